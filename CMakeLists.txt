@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.20)
+project(fempd VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FEMPD_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# Dependencies: Debian packages only (see DEVELOPERS.md for which ones).
+find_package(MPI REQUIRED COMPONENTS CXX)
+# Debian's Trilinos 13.2 configs: the whole stack comes with trilinos-all-dev.
+find_package(Trilinos REQUIRED COMPONENTS Tpetra Belos Ifpack2 Amesos2 Kokkos Teuchos)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+# Trilinos as one interface target (its own CMake targets carry no usage requirements).
+add_library(fempd_trilinos INTERFACE)
+target_include_directories(fempd_trilinos SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+target_link_libraries(fempd_trilinos INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Device-side physics and loops (no Tpetra, MPI or YAML here).
+add_library(fempd_kernels STATIC
+  kokkos_kernels/column_layout.cpp
+  kokkos_kernels/coupled_csr.cpp
+  kokkos_kernels/equilibrium_kernels.cpp
+  kokkos_kernels/neighbor_list.cpp)
+target_include_directories(fempd_kernels PUBLIC ${CMAKE_SOURCE_DIR}/kokkos_kernels)
+target_link_libraries(fempd_kernels PUBLIC fempd_trilinos)
+
+# The problem: scenes, model, boundary conditions, linear algebra, diagnostics, output.
+add_library(fempd_lib STATIC
+  src/app/run_scene.cpp
+  src/bc/boundary_conditions.cpp
+  src/bc/node_selection.cpp
+  src/core/runtime.cpp
+  src/diagnostics/equilibrium.cpp
+  src/linalg/linear_system.cpp
+  src/linalg/parameter_list.cpp
+  src/linalg/solve_direct.cpp
+  src/linalg/solve_iterative.cpp
+  src/model/model.cpp
+  src/output/console_report.cpp
+  src/output/node_table.cpp
+  src/output/summary_json.cpp
+  src/scene/expression.cpp
+  src/scene/scene_loader.cpp
+  src/scene/scene_node.cpp)
+target_include_directories(fempd_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(fempd_lib PUBLIC fempd_kernels yaml-cpp nlohmann_json::nlohmann_json
+  PkgConfig::MUPARSER MPI::MPI_CXX)
+
+add_executable(fempd src/app/main.cpp)
+target_link_libraries(fempd PRIVATE fempd_lib CLI11::CLI11)
+
+if(FEMPD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,181 @@
+#include "coupled_csr.hpp"
+
+#include "bond_law.hpp"
+
+namespace fempd {
+
+namespace {
+
+// The 3 (1D) or 3x3 (2D) box of nodes around a FEM node: box position
+// p = (ox + 1) + 3 (oy + 1). Visits in increasing global id.
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, F&& f) {
+  const int oy_lo = grid.dim == 1 ? 0 : -1, oy_hi = grid.dim == 1 ? 0 : 1;
+  for (int oy = oy_lo; oy <= oy_hi; ++oy)
+    for (int ox = -1; ox <= 1; ++ox)
+      if (grid.inside(i + ox, j + oy)) f((ox + 1) + 3 * (oy + 1), grid.node(i + ox, j + oy));
+}
+
+// Sum of the element blocks of every element around node (i, j), per box node.
+KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
+                                           GO i, GO j, double acc[9][kMaxDim][kMaxDim]) {
+  const int dim = grid.dim;
+  for (int p = 0; p < 9; ++p)
+    for (int a = 0; a < kMaxDim; ++a)
+      for (int b = 0; b < kMaxDim; ++b) acc[p][a][b] = 0.0;
+  const int cy_lo = dim == 1 ? 0 : -1;
+  const int nbx = 2, nby = dim == 1 ? 1 : 2;  // nodes per element along each axis
+  for (int cy = cy_lo; cy <= 0; ++cy)
+    for (int cx = -1; cx <= 0; ++cx) {
+      const GO ci = i + cx, cj = j + cy;  // element's lower-left node
+      if (ci < 0 || ci >= grid.nx - 1) continue;
+      if (dim == 2 && (cj < 0 || cj >= grid.ny - 1)) continue;
+      const int a = int(i - ci) + 2 * int(j - cj);  // this node inside the element
+      for (int by = 0; by < nby; ++by)
+        for (int bx = 0; bx < nbx; ++bx) {
+          const int b = bx + 2 * by;
+          const int p = (cx + bx + 1) + 3 * (cy + by + 1);
+          for (int r = 0; r < dim; ++r)
+            for (int c = 0; c < dim; ++c) acc[p][r][c] += Ke.k[dim * a + r][dim * b + c];
+        }
+    }
+}
+
+// Position of a column inside a row whose columns, in global order, split into
+// left ghosts (gid < n0), owned, and right ghosts: local order is owned, left, right.
+KOKKOS_INLINE_FUNCTION int sorted_slot(int q, GO gid, GO n0, GO n1, int n_left, int n_owned) {
+  if (gid < n0) return n_owned + q;
+  if (gid < n1) return q - n_left;
+  return q;
+}
+
+}  // namespace
+
+GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd) {
+  const GO r = any_pd ? std::max<GO>(1, pd::stencil_radius(horizon_ratio)) : 1;
+  return grid.dim == 1 ? r : r * grid.nx + r;
+}
+
+CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
+  const GridDesc grid = in.grid;
+  const int dim = grid.dim;
+  const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
+  const auto is_pd = in.owned_is_pd;
+  const auto fam_off = in.families.offsets;
+  const auto fam_nbr = in.families.neighbor;
+  const auto fam_st = in.families.stencil;
+  const auto stencil = in.stencil;
+  const fem::ElementMatrix Ke = in.element;
+  const double c = in.micromodulus, V = in.node_volume, dx = grid.dx;
+
+  CoupledRows out;
+  const bool any_pd = in.families.neighbor.extent(0) > 0;
+  out.columns = make_column_window(n0, n_owned, grid.num_nodes(),
+                                   column_reach(grid, in.horizon_ratio, any_pd));
+  ColumnLayout& cols = out.columns;
+  auto marks = cols.marks;
+  const GO lo = cols.lo;
+
+  // Count column nodes per row node and mark them in the column window.
+  DeviceView<size_t*> node_ptr("fempd::node_row_ptr", n_owned + 1);
+  Kokkos::parallel_for(
+      "fempd::coupled::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n;
+        size_t count = 0;
+        auto mark = [&](GO col) {
+          Kokkos::atomic_exchange(&marks(col - lo), 1);
+          ++count;
+        };
+        if (is_pd(n)) {
+          mark(g);
+          for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) mark(fam_nbr(q));
+        } else {
+          for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
+        }
+        node_ptr(n + 1) = count;
+      });
+  Kokkos::parallel_scan(
+      "fempd::coupled::scan_columns", RangePolicy(0, n_owned + 1),
+      KOKKOS_LAMBDA(const GO n, size_t& partial, const bool final) {
+        partial += node_ptr(n);
+        if (final) node_ptr(n) = partial;
+      });
+  finalize_column_layout(cols);
+  const auto local_col = cols;  // copy for capture
+
+  size_t node_entries = 0;
+  Kokkos::deep_copy(node_entries, Kokkos::subview(node_ptr, n_owned));
+  const size_t nnz = node_entries * size_t(dim * dim);
+  out.csr.row_ptr = DeviceView<size_t*>("fempd::csr_row_ptr", n_owned * dim + 1);
+  out.csr.col = DeviceView<LO*>(Kokkos::view_alloc("fempd::csr_col", Kokkos::WithoutInitializing), nnz);
+  out.csr.val = DeviceView<double*>(Kokkos::view_alloc("fempd::csr_val", Kokkos::WithoutInitializing), nnz);
+  auto row_ptr = out.csr.row_ptr;
+  auto colv = out.csr.col;
+  auto valv = out.csr.val;
+
+  Kokkos::parallel_for(
+      "fempd::coupled::fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n;
+        const size_t begin = node_ptr(n);
+        const int ncols = int(node_ptr(n + 1) - begin);
+        // Row pointers of this node's dim rows.
+        for (int r = 0; r < dim; ++r)
+          row_ptr(n * dim + r + 1) = size_t(dim) * (size_t(dim) * begin + size_t(r + 1) * ncols);
+        auto write_block = [&](int slot, GO col_node, const double blk[kMaxDim][kMaxDim]) {
+          const LO lc = local_col.local(col_node);
+          for (int r = 0; r < dim; ++r) {
+            const size_t base = size_t(dim) * (size_t(dim) * begin + size_t(r) * ncols);
+            for (int cc = 0; cc < dim; ++cc) {
+              colv(base + size_t(slot) * dim + cc) = lc * dim + cc;
+              valv(base + size_t(slot) * dim + cc) = blk[r][cc];
+            }
+          }
+        };
+        if (is_pd(n)) {
+          // Columns in global order: family members below g, g itself, members above.
+          const size_t f0 = fam_off(n), f1 = fam_off(n + 1);
+          int n_left = 0, n_mine = 1, self_q = 0;
+          for (size_t q = f0; q < f1; ++q) {
+            const GO col = fam_nbr(q);
+            if (col < n0) ++n_left;
+            else if (col < n1) ++n_mine;
+            if (col < g) ++self_q;
+          }
+          double self_blk[kMaxDim][kMaxDim] = {};
+          int q = 0;
+          for (size_t b = f0; b < f1; ++b, ++q) {
+            if (q == self_q) ++q;  // leave the diagonal's slot
+            const pd::StencilEntry& s = stencil(fam_st(b));
+            const double r = s.s * dx;
+            const double k = pd::bond_stiffness(c, s.beta, V, V, r);
+            double blk[kMaxDim][kMaxDim];
+            pd::bond_block(dim, k, s.di * dx, s.dj * dx, r, blk);
+            for (int a = 0; a < dim; ++a)
+              for (int e = 0; e < dim; ++e) {
+                self_blk[a][e] += blk[a][e];
+                blk[a][e] = -blk[a][e];
+              }
+            const GO col = fam_nbr(b);
+            write_block(sorted_slot(q, col, n0, n1, n_left, n_mine), col, blk);
+          }
+          write_block(sorted_slot(self_q, g, n0, n1, n_left, n_mine), g, self_blk);
+        } else {
+          double acc[9][kMaxDim][kMaxDim];
+          const GO i = grid.ix(g), j = grid.iy(g);
+          fem_row_blocks(grid, Ke, i, j, acc);
+          int n_left = 0, n_mine = 0;
+          for_each_box_node(grid, i, j, [&](int, GO col) {
+            if (col < n0) ++n_left;
+            else if (col < n1) ++n_mine;
+          });
+          int q = 0;
+          for_each_box_node(grid, i, j, [&](int p, GO col) {
+            write_block(sorted_slot(q, col, n0, n1, n_left, n_mine), col, acc[p]);
+            ++q;
+          });
+        }
+      });
+  return out;
+}
+
+}  // namespace fempd

@@ -1,0 +1,49 @@
+// The coupled FEM-PD stiffness rows of one rank, built as a local CSR by
+// count -> scan -> fill kernels (the layout Tpetra's CrsMatrix takes without copies).
+//
+// Coupling rule (seed Sec. 2.2): the row of a FEM node holds element terms only,
+// summed over every element around it (all columns of those elements); the row of
+// a PD node holds bond terms only, to every node inside its horizon, FEM or PD.
+// The matrix is therefore nonsymmetric across the coupling zone.
+// Rows are dofs n * dim + c of owned nodes n; columns follow ColumnLayout, sorted.
+#pragma once
+
+#include "column_layout.hpp"
+#include "fem_elements.hpp"
+#include "grid.hpp"
+#include "neighbor_list.hpp"
+
+namespace fempd {
+
+struct LocalCsr {
+  DeviceView<size_t*> row_ptr;
+  DeviceView<LO*> col;
+  DeviceView<double*> val;
+  size_t nnz() const { return val.extent(0); }
+};
+
+struct CoupledRowsInput {
+  GridDesc grid;
+  GO n0 = 0, n_owned = 0;                    // owned node range
+  DeviceView<std::uint8_t*> owned_is_pd;     // region flag of each owned node
+  // Peridynamics (used by PD rows only).
+  pd::NeighborList families;
+  DeviceView<pd::StencilEntry*> stencil;
+  double micromodulus = 0.0;
+  double node_volume = 0.0;                  // V_i = A dx (1D) or t dx^2 (2D)
+  double horizon_ratio = 0.0;                // m = delta / dx (sets the window reach)
+  // Finite elements (used by FEM rows only).
+  fem::ElementMatrix element;
+};
+
+struct CoupledRows {
+  ColumnLayout columns;  // node-level columns; dof column = node column * dim + c
+  LocalCsr csr;
+};
+
+CoupledRows assemble_coupled_rows(const CoupledRowsInput& in);
+
+// Farthest global-id distance between a row node and any of its columns.
+GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd);
+
+}  // namespace fempd

@@ -1,0 +1,85 @@
+// Element stiffness matrices on a uniform grid.
+//
+// All elements of a uniform grid with one material are identical, so a single
+// element matrix is computed once (host) and read by the assembly kernel.
+// Local node order is tensor order: node b = bx + 2 by at offset (bx, by) from the
+// element's lower-left node; dof index 2 b + component in 2D, b in 1D.
+//   1D bar:  K = (E A / dx) [[1, -1], [-1, 1]]
+//   2D Q4:   K = t * sum_gauss B^T D B det(J), 2x2 Gauss, plane stress or strain.
+#pragma once
+
+#include "bond_law.hpp"
+#include "kokkos_types.hpp"
+
+namespace fempd::fem {
+
+inline constexpr int kMaxElementDofs = 8;
+
+struct ElementMatrix {
+  int ndofs = 0;  // 2 (bar) or 8 (Q4)
+  double k[kMaxElementDofs][kMaxElementDofs] = {};
+};
+
+inline ElementMatrix bar_element(double E, double area, double dx) {
+  ElementMatrix K;
+  K.ndofs = 2;
+  const double a = E * area / dx;
+  K.k[0][0] = a;  K.k[0][1] = -a;
+  K.k[1][0] = -a; K.k[1][1] = a;
+  return K;
+}
+
+// Constitutive matrix D (Voigt: xx, yy, xy with engineering shear).
+inline void plane_elasticity(double E, double nu, pd::PlaneModel plane, double D[3][3]) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) D[i][j] = 0.0;
+  if (plane == pd::PlaneModel::Stress) {
+    const double f = E / (1.0 - nu * nu);
+    D[0][0] = D[1][1] = f;
+    D[0][1] = D[1][0] = f * nu;
+    D[2][2] = f * 0.5 * (1.0 - nu);
+  } else {
+    const double f = E / ((1.0 + nu) * (1.0 - 2.0 * nu));
+    D[0][0] = D[1][1] = f * (1.0 - nu);
+    D[0][1] = D[1][0] = f * nu;
+    D[2][2] = f * 0.5 * (1.0 - 2.0 * nu);
+  }
+}
+
+// Square bilinear quadrilateral of side h, thickness t, full 2x2 Gauss.
+inline ElementMatrix quad4_element(double E, double nu, double t, double h,
+                                   pd::PlaneModel plane) {
+  ElementMatrix K;
+  K.ndofs = 8;
+  double D[3][3];
+  plane_elasticity(E, nu, plane, D);
+  const double g = 1.0 / 1.7320508075688772;  // 1/sqrt(3)
+  const double gauss[2] = {-g, g};
+  const double sgn[2] = {-1.0, 1.0};  // reference coordinate of local node bx or by
+  const double detJ = 0.25 * h * h;
+  for (double xi : gauss) {
+    for (double eta : gauss) {
+      double B[3][8] = {};
+      for (int b = 0; b < 4; ++b) {
+        const double sx = sgn[b % 2], sy = sgn[b / 2];
+        // N_b = (1 + sx xi)(1 + sy eta) / 4, d/dx = (2/h) d/dxi.
+        const double dNdx = 0.25 * sx * (1.0 + sy * eta) * (2.0 / h);
+        const double dNdy = 0.25 * sy * (1.0 + sx * xi) * (2.0 / h);
+        B[0][2 * b] = dNdx;
+        B[1][2 * b + 1] = dNdy;
+        B[2][2 * b] = dNdy;
+        B[2][2 * b + 1] = dNdx;
+      }
+      for (int p = 0; p < 8; ++p)
+        for (int q = 0; q < 8; ++q) {
+          double s = 0.0;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) s += B[i][p] * D[i][j] * B[j][q];
+          K.k[p][q] += t * s * detJ;  // Gauss weights are 1
+        }
+    }
+  }
+  return K;
+}
+
+}  // namespace fempd::fem

@@ -1,0 +1,85 @@
+#include "neighbor_list.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace fempd::pd {
+
+DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule) {
+  const int R = stencil_radius(m);
+  const int Rj = dim == 1 ? 0 : R;
+  std::vector<StencilEntry> entries;
+  for (int dj = -Rj; dj <= Rj; ++dj)
+    for (int di = -R; di <= R; ++di) {
+      const double beta = partial_volume(rule, dim, di, dj, m);
+      if (beta <= 0.0) continue;
+      const double s = std::sqrt(double(di) * di + double(dj) * dj);
+      entries.push_back({di, dj, s, beta});
+    }
+  DeviceView<StencilEntry*> view("fempd::pd::stencil", entries.size());
+  auto host = Kokkos::create_mirror_view(view);
+  for (size_t k = 0; k < entries.size(); ++k) host(k) = entries[k];
+  Kokkos::deep_copy(view, host);
+  return view;
+}
+
+size_t NeighborList::num_bonds() const {
+  if (offsets.extent(0) == 0) return 0;
+  size_t last = 0;
+  Kokkos::deep_copy(last, Kokkos::subview(offsets, offsets.extent(0) - 1));
+  return last;
+}
+
+NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
+                                 const DeviceView<std::uint8_t*>& owned_is_pd,
+                                 const DeviceView<StencilEntry*>& stencil) {
+  NeighborList list;
+  list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
+  auto offsets = list.offsets;
+  const int nst = int(stencil.extent(0));
+
+  // Count: stencil offsets that land inside the grid.
+  Kokkos::parallel_for(
+      "fempd::pd::neighbor_count", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        size_t count = 0;
+        if (owned_is_pd(n)) {
+          const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+          for (int s = 0; s < nst; ++s)
+            if (grid.inside(i + stencil(s).di, j + stencil(s).dj)) ++count;
+        }
+        offsets(n + 1) = count;
+      });
+  // Scan: offsets(n) = sum of counts before n.
+  Kokkos::parallel_scan(
+      "fempd::pd::neighbor_scan", RangePolicy(0, n_owned + 1),
+      KOKKOS_LAMBDA(const GO n, size_t& partial, const bool final) {
+        partial += offsets(n);
+        if (final) offsets(n) = partial;
+      });
+  size_t total = 0;
+  Kokkos::deep_copy(total, Kokkos::subview(offsets, n_owned));
+
+  list.neighbor = DeviceView<GO*>(Kokkos::view_alloc("fempd::pd::neighbors",
+                                                     Kokkos::WithoutInitializing), total);
+  list.stencil = DeviceView<int*>(Kokkos::view_alloc("fempd::pd::neighbor_stencil",
+                                                     Kokkos::WithoutInitializing), total);
+  auto neighbor = list.neighbor;
+  auto which = list.stencil;
+  // Fill, in stencil order (increasing global id).
+  Kokkos::parallel_for(
+      "fempd::pd::neighbor_fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        if (!owned_is_pd(n)) return;
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+        size_t q = offsets(n);
+        for (int s = 0; s < nst; ++s) {
+          const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
+          if (!grid.inside(ii, jj)) continue;
+          neighbor(q) = grid.node(ii, jj);
+          which(q) = s;
+          ++q;
+        }
+      });
+  return list;
+}
+
+}  // namespace fempd::pd

@@ -1,0 +1,34 @@
+// PD families on a structured grid: an integer-offset stencil and the per-node
+// neighbour list built from it by count -> scan -> fill kernels.
+#pragma once
+
+#include "grid.hpp"
+#include "partial_volume.hpp"
+
+namespace fempd::pd {
+
+// One offset of the horizon stencil: grid offset, |xi| / dx and beta.
+struct StencilEntry {
+  int di, dj;
+  double s;     // |xi| / dx
+  double beta;  // partial-volume factor, > 0
+};
+
+// All offsets with beta > 0 (self excluded), ordered by (dj, di) so that the
+// neighbours of a node come out in increasing global id.
+DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule);
+
+// Families of the owned nodes [n0, n0 + n_owned). Only PD nodes have bonds; FEM
+// nodes have empty families. offsets has n_owned + 1 entries.
+struct NeighborList {
+  DeviceView<size_t*> offsets;
+  DeviceView<GO*> neighbor;   // global node id of family member
+  DeviceView<int*> stencil;   // index into the stencil (geometry and beta)
+  size_t num_bonds() const;
+};
+
+NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
+                                 const DeviceView<std::uint8_t*>& owned_is_pd,
+                                 const DeviceView<StencilEntry*>& stencil);
+
+}  // namespace fempd::pd

@@ -1,0 +1,48 @@
+// One run of a scene, the way the method reads (cf. deal.II step-8):
+//   build_model -> assemble_rows -> operator -> (impose u | solve) -> diagnostics -> output.
+#pragma once
+
+#include <mpi.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics/equilibrium.hpp"
+#include "linalg/linear_system.hpp"
+#include "scene/scene.hpp"
+
+namespace fempd {
+
+struct RunOptions {
+  std::string out_dir;   // empty: write nothing
+  bool quiet = false;    // no report on stdout
+};
+
+struct Timings {
+  double neighbors = 0, assembly = 0, solve = 0, total = 0;
+};
+
+// Node data gathered on rank 0 (empty elsewhere), node-major dofs.
+struct NodeTable {
+  std::vector<double> x, y, u, f, reaction;
+  std::vector<int> is_pd, fixed;
+};
+
+struct RunResult {
+  int ranks = 1;
+  int dim = 1;
+  long long nodes = 0, fem_nodes = 0, pd_nodes = 0, dofs = 0, elements = 0, bonds = 0, nnz = 0;
+  double horizon = 0, m = 0, micromodulus = 0;
+  EquilibriumReport equilibrium;
+  std::vector<TransitionReport> transitions;
+  std::optional<SolveReport> solve;
+  Timings timing;
+  NodeTable nodes_table;  // rank 0 only
+};
+
+// Runs the scene; throws Error (on every rank) for a solve that fails its
+// true-residual check.
+RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options = {});
+
+}  // namespace fempd

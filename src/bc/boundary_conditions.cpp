@@ -1,0 +1,117 @@
+#include "bc/boundary_conditions.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "bc/node_selection.hpp"
+#include "core/error.hpp"
+
+namespace fempd {
+
+namespace {
+
+const char* kComp[2] = {"u", "v"};
+
+// Rigid-body modes of the plane (two translations, one rotation) or the line (one
+// translation) must all be stopped by the constrained dofs: the matrix of the modes
+// restricted to those dofs must have full column rank.
+void check_rigid_body_modes(const GridDesc& grid, const std::map<GO, double>& fixed_dofs) {
+  const int dim = grid.dim;
+  if (dim == 1) {
+    if (fixed_dofs.empty())
+      throw Error("not enough constraints: the rigid-body translation along x is free "
+                  "(a static job needs at least one 'u' constraint)");
+    return;
+  }
+  const double L = grid.dx * double(std::max(grid.nx, grid.ny));
+  const double xc = grid.x0 + 0.5 * grid.dx * double(grid.nx - 1);
+  const double yc = grid.y0 + 0.5 * grid.dx * double(grid.ny - 1);
+  double G[3][3] = {};
+  for (const auto& [dof, value] : fixed_dofs) {
+    (void)value;
+    const GO n = dof / 2;
+    const int c = int(dof % 2);
+    const double row[3] = {c == 0 ? 1.0 : 0.0, c == 1 ? 1.0 : 0.0,
+                           c == 0 ? -(grid.y(n) - yc) / L : (grid.x(n) - xc) / L};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) G[a][b] += row[a] * row[b];
+  }
+  // Cholesky of the Gram matrix with a relative pivot test.
+  const char* names[3] = {"translation along x", "translation along y", "rotation"};
+  double scale = 1.0;
+  for (int a = 0; a < 3; ++a) scale = std::max(scale, G[a][a]);
+  double Lm[3][3] = {};
+  for (int j = 0; j < 3; ++j) {
+    double d = G[j][j];
+    for (int k = 0; k < j; ++k) d -= Lm[j][k] * Lm[j][k];
+    if (d <= 1e-12 * scale)
+      throw Error(std::string("not enough constraints: the rigid-body ") + names[j] +
+                  " is free (constrain more dofs)");
+    Lm[j][j] = std::sqrt(d);
+    for (int i = j + 1; i < 3; ++i) {
+      double s = G[i][j];
+      for (int k = 0; k < j; ++k) s -= Lm[i][k] * Lm[j][k];
+      Lm[i][j] = s / Lm[j][j];
+    }
+  }
+}
+
+}  // namespace
+
+BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& model) {
+  const GridDesc& grid = model.grid;
+  const int dim = grid.dim;
+  // Global view first (identical on every rank), so checks fail everywhere alike.
+  std::map<GO, double> fixed;            // dof -> value
+  std::map<GO, std::string> fixed_from;  // dof -> scene key
+  for (const Constraint& con : scene.constraints)
+    for (GO n : select_nodes(grid, con.at))
+      for (int c = 0; c < dim; ++c) {
+        if (!con.value[c]) continue;
+        const GO dof = n * dim + c;
+        const auto it = fixed.find(dof);
+        if (it != fixed.end() && it->second != *con.value[c]) {
+          std::ostringstream os;
+          os << "conflicting constraints on node " << n << " (" << kComp[c] << "): "
+             << it->second << " from '" << fixed_from[dof] << "' and " << *con.value[c]
+             << " from '" << con.at.where << "'";
+          throw Error(os.str());
+        }
+        fixed[dof] = *con.value[c];
+        fixed_from[dof] = con.at.where;
+      }
+  check_rigid_body_modes(grid, fixed);
+
+  BoundaryConditions bc;
+  const GO n_dofs = model.owned.count * dim, d0 = model.owned.first * dim;
+  bc.fixed = DeviceView<std::uint8_t*>("fempd::bc_fixed", n_dofs);
+  bc.value = DeviceView<double*>("fempd::bc_value", n_dofs);
+  bc.loads = DeviceView<double*>("fempd::bc_loads", n_dofs);
+  auto h_fixed = Kokkos::create_mirror_view(bc.fixed);
+  auto h_value = Kokkos::create_mirror_view(bc.value);
+  auto h_loads = Kokkos::create_mirror_view(bc.loads);
+  Kokkos::deep_copy(h_fixed, 0);
+  Kokkos::deep_copy(h_value, 0.0);
+  Kokkos::deep_copy(h_loads, 0.0);
+  for (const auto& [dof, value] : fixed)
+    if (dof >= d0 && dof < d0 + n_dofs) {
+      h_fixed(dof - d0) = 1;
+      h_value(dof - d0) = value;
+    }
+  for (const PointLoad& load : scene.loads) {
+    const std::vector<GO> nodes = select_nodes(grid, load.at);
+    for (GO n : nodes)
+      for (int c = 0; c < dim; ++c) {
+        const GO dof = n * dim + c;
+        if (dof >= d0 && dof < d0 + n_dofs) h_loads(dof - d0) += load.force[c];
+      }
+  }
+  Kokkos::deep_copy(bc.fixed, h_fixed);
+  Kokkos::deep_copy(bc.value, h_value);
+  Kokkos::deep_copy(bc.loads, h_loads);
+  bc.num_fixed = (long long)fixed.size();
+  return bc;
+}
+
+}  // namespace fempd

@@ -1,0 +1,58 @@
+#include "bc/node_selection.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace fempd {
+
+namespace {
+std::string point_text(const GridDesc& g, double x, double y) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "(" << x;
+  if (g.dim == 2) os << ", " << y;
+  os << ")";
+  return os.str();
+}
+}  // namespace
+
+std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
+  const double tol = 1e-6 * grid.dx;
+  const double x1 = grid.x0 + grid.dx * double(grid.nx - 1);
+  const double y1 = grid.y0 + grid.dx * double(grid.ny - 1);
+  std::vector<GO> nodes;
+  if (sel.kind == NodeSelector::Kind::Point) {
+    const double fi = (sel.x - grid.x0) / grid.dx;
+    const double fj = grid.dim == 2 ? (sel.y - grid.y0) / grid.dx : 0.0;
+    const double ri = std::round(fi), rj = std::round(fj);
+    if (sel.x < grid.x0 - tol || sel.x > x1 + tol ||
+        (grid.dim == 2 && (sel.y < grid.y0 - tol || sel.y > y1 + tol)))
+      throw Error("scene key '" + sel.where + "': the point " + point_text(grid, sel.x, sel.y) +
+                  " lies outside the domain");
+    const double dist = grid.dx * std::hypot(fi - ri, fj - rj);
+    if (dist > tol)
+      throw Error("scene key '" + sel.where + "': no node at " + point_text(grid, sel.x, sel.y) +
+                  " (the nearest is " +
+                  point_text(grid, grid.x0 + ri * grid.dx, grid.y0 + rj * grid.dx) + ", " +
+                  std::to_string(dist) + " away; spacing " + std::to_string(grid.dx) + ")");
+    nodes.push_back(grid.node(GO(ri), GO(rj)));
+    return nodes;
+  }
+  const Box& b = sel.box;
+  const GO i0 = std::max<GO>(0, GO(std::ceil((b.xmin - grid.x0 - tol) / grid.dx)));
+  const GO i1 = std::min<GO>(grid.nx - 1, GO(std::floor((b.xmax - grid.x0 + tol) / grid.dx)));
+  GO j0 = 0, j1 = 0;
+  if (grid.dim == 2) {
+    j0 = std::max<GO>(0, GO(std::ceil((b.ymin - grid.y0 - tol) / grid.dx)));
+    j1 = std::min<GO>(grid.ny - 1, GO(std::floor((b.ymax - grid.y0 + tol) / grid.dx)));
+  }
+  for (GO j = j0; j <= j1; ++j)
+    for (GO i = i0; i <= i1; ++i) nodes.push_back(grid.node(i, j));
+  if (nodes.empty())
+    throw Error("scene key '" + sel.where + "': the box contains no node of the grid");
+  return nodes;
+}
+
+}  // namespace fempd

@@ -1,0 +1,43 @@
+// Overall-equilibrium diagnostics (seed Sec. 3-4, shared/CONVENTIONS.md):
+// sums of nodal forces, out-of-balance error e_r per component, and the FEM
+// force and PD force flux across every FEM/PD transition.
+#pragma once
+
+#include <mpi.h>
+
+#include <vector>
+
+#include "bc/boundary_conditions.hpp"
+#include "model/model.hpp"
+
+namespace fempd {
+
+struct EquilibriumReport {
+  bool is_static = false;
+  std::vector<double> sum_f, sum_abs_f, e_r;      // e_r is NaN where undefined (null)
+  std::vector<double> sum_external, sum_reactions;  // static runs only
+};
+
+// Imposed displacement: e_r = sum_f / (0.5 sum_abs_f), f = K u.
+EquilibriumReport imposed_equilibrium(const DeviceView<const double*>& f, int dim, MPI_Comm comm);
+
+// Static: R = K u - F at constrained dofs; e_r = (sum F + sum R) / |sum F|.
+// Also returns the reactions (zero at free dofs) through `reactions`.
+EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
+                                     const BoundaryConditions& bc, int dim, MPI_Comm comm,
+                                     const DeviceView<double*>& reactions);
+
+struct TransitionReport {
+  double x = 0;          // cut between the last FEM and the first PD node
+  double fem_force = 0;  // element force across the cut (tension positive)
+  double pd_flux = 0;    // bond forces across the cut acting on PD nodes
+};
+
+// Positions of the FEM/PD transitions along the bar (1D; empty in 2D).
+std::vector<double> transition_cuts(const Scene& scene, const Model& model);
+
+std::vector<TransitionReport> transition_forces(const Model& model, const CoupledRows& rows,
+                                                const DeviceView<const double*>& u_columns,
+                                                const std::vector<double>& cuts, MPI_Comm comm);
+
+}  // namespace fempd

@@ -1,0 +1,143 @@
+#include "linalg/linear_system.hpp"
+
+#include <Teuchos_DefaultMpiComm.hpp>
+
+#include <chrono>
+#include <vector>
+
+#include "core/error.hpp"
+#include "linalg/tpetra_types.hpp"
+
+namespace fempd {
+
+using namespace tpetra;
+using Teuchos::RCP;
+using Teuchos::rcp;
+
+struct LinearSystem::Impl {
+  MPI_Comm comm;
+  int dim;
+  CoupledRows rows;  // shares its Views with the matrix (no copy of the values)
+  RCP<const Teuchos::Comm<int>> tcomm;
+  RCP<const Map> row_map, col_map;
+  RCP<Matrix> K;
+  double construct_s = 0;
+
+  // Owned-dof vector <-> Tpetra vector on the row map.
+  RCP<Vector> wrap(const DeviceView<const double*>& x) const {
+    auto v = rcp(new Vector(row_map, false));
+    auto view = v->getLocalViewDevice(Tpetra::Access::OverwriteAll);
+    Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
+    return v;
+  }
+  static void unwrap(const MV& v, const DeviceView<double*>& x) {
+    auto view = v.getLocalViewDevice(Tpetra::Access::ReadOnly);
+    Kokkos::deep_copy(x, Kokkos::subview(view, Kokkos::ALL(), 0));
+  }
+};
+
+LinearSystem::LinearSystem(MPI_Comm comm, int dim, long long num_nodes, const CoupledRows& rows)
+    : impl_(std::make_unique<Impl>()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& I = *impl_;
+  I.comm = comm;
+  I.dim = dim;
+  I.rows = rows;
+  I.tcomm = rcp(new Teuchos::MpiComm<int>(comm));
+  const ColumnLayout& cols = rows.columns;
+  const GO n_dofs = GO(num_nodes) * dim;
+  I.row_map = rcp(new Map(n_dofs, size_t(cols.n_owned * dim), 0, I.tcomm));
+
+  // Column map: owned dofs then ghost dofs, node-major.
+  auto ghosts = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cols.ghosts);
+  std::vector<GO> col_ids;
+  col_ids.reserve(size_t(cols.num_columns()) * dim);
+  for (GO n = 0; n < cols.n_owned; ++n)
+    for (int c = 0; c < dim; ++c) col_ids.push_back((cols.n0 + n) * dim + c);
+  for (size_t k = 0; k < ghosts.extent(0); ++k)
+    for (int c = 0; c < dim; ++c) col_ids.push_back(ghosts(k) * dim + c);
+  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  I.col_map = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(col_ids), 0, I.tcomm));
+
+  I.K = rcp(new Matrix(I.row_map, I.col_map, rows.csr.row_ptr, rows.csr.col, rows.csr.val));
+  I.K->expertStaticFillComplete(I.row_map, I.row_map);
+  I.construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+LinearSystem::~LinearSystem() = default;
+
+double LinearSystem::construction_seconds() const { return impl_->construct_s; }
+
+long long LinearSystem::global_nnz() const { return (long long)impl_->K->getGlobalNumEntries(); }
+
+void LinearSystem::apply(const DeviceView<const double*>& x, const DeviceView<double*>& y) const {
+  auto X = impl_->wrap(x);
+  Vector Y(impl_->row_map, false);
+  impl_->K->apply(*X, Y);
+  Impl::unwrap(Y, y);
+}
+
+DeviceView<double*> LinearSystem::to_columns(const DeviceView<const double*>& x) const {
+  const Impl& I = *impl_;
+  auto X = I.wrap(x);
+  Vector Xc(I.col_map, false);
+  auto importer = I.K->getGraph()->getImporter();
+  if (importer.is_null()) Xc.doImport(*X, Tpetra::Import<LO, GO>(I.row_map, I.col_map), Tpetra::INSERT);
+  else Xc.doImport(*X, *importer, Tpetra::INSERT);
+  DeviceView<double*> out("fempd::columns_vector", I.col_map->getNodeNumElements());
+  Impl::unwrap(Xc, out);
+  return out;
+}
+
+SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
+                                const DeviceView<const double*>& fixed_value,
+                                const DeviceView<const double*>& loads,
+                                const DeviceView<double*>& u) const {
+  const Impl& I = *impl_;
+  const LocalCsr& csr = I.rows.csr;
+  const LO n_rows = LO(csr.row_ptr.extent(0) - 1);
+
+  // Copy of K with constrained rows replaced by d_i e_i (d_i = K_ii, or 1 where
+  // the row has no diagonal stiffness), and the matching right-hand side.
+  DeviceView<double*> vals(Kokkos::view_alloc("fempd::bc_values", Kokkos::WithoutInitializing),
+                           csr.nnz());
+  Kokkos::deep_copy(vals, csr.val);
+  DeviceView<double*> b("fempd::bc_rhs", n_rows), x0("fempd::bc_guess", n_rows);
+  const auto row_ptr = csr.row_ptr;
+  const auto col = csr.col;
+  Kokkos::parallel_for(
+      "fempd::bc::constrain_rows", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r) {
+        if (!fixed(r)) {
+          b(r) = loads(r);
+          return;
+        }
+        double d = 0.0;
+        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q)
+          if (col(q) == r) d = vals(q);
+        if (!(d > 0.0)) d = 1.0;
+        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) vals(q) = col(q) == r ? d : 0.0;
+        b(r) = d * fixed_value(r);
+        x0(r) = fixed_value(r);
+      });
+  auto A = rcp(new Matrix(I.K->getCrsGraph(), vals));
+  A->fillComplete(I.row_map, I.row_map);
+
+  RCP<MV> X = I.wrap(x0);
+  RCP<const MV> B = I.wrap(b);
+  SolveReport report;
+  if (spec.kind == SolverSpec::Kind::Direct) solve_direct(A, X, B, spec, report);
+  else solve_iterative(A, X, B, spec, report);
+
+  // The true residual, whatever the solver claimed.
+  Vector R(I.row_map, false);
+  A->apply(*X, R);
+  R.update(1.0, *B, -1.0);
+  const double rnorm = R.norm2(), bnorm = B->getVector(0)->norm2();
+  report.relative_residual = bnorm > 0 ? rnorm / bnorm : rnorm;
+  report.converged = std::isfinite(report.relative_residual) &&
+                     report.relative_residual <= spec.residual_check;
+  Impl::unwrap(*X, u);
+  return report;
+}
+
+}  // namespace fempd

@@ -1,0 +1,120 @@
+#include "model/model.hpp"
+
+#include <chrono>
+
+#include "core/error.hpp"
+
+namespace fempd {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+Model build_model(const Scene& scene, MPI_Comm comm) {
+  Model model;
+  const DomainSpec& d = scene.domain;
+  model.grid.dim = d.dim;
+  model.grid.nx = d.nx;
+  model.grid.ny = d.dim == 2 ? d.ny : 1;
+  model.grid.x0 = d.xmin;
+  model.grid.y0 = d.dim == 2 ? d.ymin : 0.0;
+  model.grid.dx = d.spacing;
+  const GridDesc grid = model.grid;
+  model.owned = block_partition(grid.num_nodes(), mpi_rank(comm), mpi_size(comm));
+  if (model.owned.count == 0)
+    throw Error("the grid has " + std::to_string(grid.num_nodes()) + " nodes, fewer than the " +
+                std::to_string(mpi_size(comm)) + " MPI ranks");
+
+  // Regions.
+  model.regions.grid = grid;
+  model.regions.tol = 1e-9 * grid.dx;
+  model.regions.boxes = DeviceView<Box*>("fempd::pd_boxes", scene.pd_regions.size());
+  {
+    auto host = Kokkos::create_mirror_view(model.regions.boxes);
+    for (size_t b = 0; b < scene.pd_regions.size(); ++b) host(b) = scene.pd_regions[b];
+    Kokkos::deep_copy(model.regions.boxes, host);
+  }
+  const RegionMap regions = model.regions;
+  const GO n0 = model.owned.first, n_owned = model.owned.count;
+  model.owned_is_pd = DeviceView<std::uint8_t*>("fempd::owned_is_pd", n_owned);
+  auto is_pd = model.owned_is_pd;
+  long long local_pd = 0;
+  Kokkos::parallel_reduce(
+      "fempd::model::regions", RangePolicy(0, n_owned),
+      KOKKOS_LAMBDA(const GO n, long long& count) {
+        is_pd(n) = regions.is_pd(n0 + n) ? 1 : 0;
+        count += is_pd(n);
+      },
+      local_pd);
+  model.pd_nodes = sum_over_ranks(local_pd, comm);
+  model.fem_nodes = grid.num_nodes() - model.pd_nodes;
+
+  // Elements: cells with at least one FEM node, counted by their lower-left node.
+  long long local_cells = 0;
+  Kokkos::parallel_reduce(
+      "fempd::model::count_elements", RangePolicy(0, n_owned),
+      KOKKOS_LAMBDA(const GO n, long long& count) {
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+        if (i + 1 >= grid.nx || (grid.dim == 2 && j + 1 >= grid.ny)) return;
+        bool any_fem = !regions.is_pd(g) || !regions.is_pd(grid.node(i + 1, j));
+        if (grid.dim == 2)
+          any_fem = any_fem || !regions.is_pd(grid.node(i, j + 1)) ||
+                    !regions.is_pd(grid.node(i + 1, j + 1));
+        if (any_fem) ++count;
+      },
+      local_cells);
+  model.elements = sum_over_ranks(local_cells, comm);
+
+  const MaterialSpec& mat = scene.material;
+  model.node_volume = d.dim == 1 ? mat.area * grid.dx : mat.thickness * grid.dx * grid.dx;
+  if (model.fem_nodes > 0)
+    model.element = d.dim == 1 ? fem::bar_element(mat.E, mat.area, grid.dx)
+                               : fem::quad4_element(mat.E, mat.nu, mat.thickness, grid.dx, mat.plane);
+  if (scene.peridynamics) {
+    const PeridynamicsSpec& p = *scene.peridynamics;
+    model.m = p.m;
+    model.delta = p.delta;
+    model.rule = p.rule;
+    model.micromodulus = p.micromodulus ? *p.micromodulus
+                         : d.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, p.delta)
+                                        : pd::micromodulus_2d(mat.E, mat.thickness, p.delta, mat.plane);
+  }
+  return model;
+}
+
+AssembledRows assemble_rows(const Model& model, MPI_Comm comm) {
+  AssembledRows out;
+  const GO n_owned = model.owned.count;
+  auto t0 = std::chrono::steady_clock::now();
+  DeviceView<pd::StencilEntry*> stencil;
+  if (model.pd_nodes > 0) {
+    stencil = pd::make_stencil(model.dim(), model.m, model.rule);
+    out.families = pd::build_neighbor_list(model.grid, model.owned.first, n_owned,
+                                           model.owned_is_pd, stencil);
+  } else {
+    // No PD node: no search, empty families.
+    out.families.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
+  }
+  out.bonds = sum_over_ranks((long long)out.families.num_bonds(), comm);
+  out.neighbors_s = max_over_ranks(seconds_since(t0), comm);
+
+  t0 = std::chrono::steady_clock::now();
+  CoupledRowsInput in;
+  in.grid = model.grid;
+  in.n0 = model.owned.first;
+  in.n_owned = n_owned;
+  in.owned_is_pd = model.owned_is_pd;
+  in.families = out.families;
+  in.stencil = stencil;
+  in.micromodulus = model.micromodulus;
+  in.node_volume = model.node_volume;
+  in.horizon_ratio = model.m;
+  in.element = model.element;
+  out.rows = assemble_coupled_rows(in);
+  out.rows_s = max_over_ranks(seconds_since(t0), comm);
+  return out;
+}
+
+}  // namespace fempd

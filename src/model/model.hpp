@@ -1,0 +1,46 @@
+// The discrete model of a scene on this rank: grid, regions, owned nodes, the
+// PD family stencil and the element matrix; and its assembly into local rows.
+#pragma once
+
+#include <mpi.h>
+
+#include "coupled_csr.hpp"
+#include "core/mpi_utils.hpp"
+#include "fem_elements.hpp"
+#include "neighbor_list.hpp"
+#include "scene/scene.hpp"
+
+namespace fempd {
+
+struct Model {
+  GridDesc grid;
+  BlockRange owned;                         // owned node range of this rank
+  RegionMap regions;
+  DeviceView<std::uint8_t*> owned_is_pd;    // per owned node
+  long long pd_nodes = 0, fem_nodes = 0;    // global counts
+  long long elements = 0;                   // global: cells with at least one FEM node
+  double node_volume = 0;                   // A dx (1D), t dx^2 (2D)
+  // Peridynamics (meaningful when pd_nodes > 0).
+  double m = 0, delta = 0, micromodulus = 0;
+  pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
+  fem::ElementMatrix element;
+
+  int dim() const { return grid.dim; }
+  long long num_nodes() const { return grid.num_nodes(); }
+  long long num_dofs() const { return grid.num_nodes() * grid.dim; }
+  long long owned_dofs() const { return owned.count * grid.dim; }
+};
+
+Model build_model(const Scene& scene, MPI_Comm comm);
+
+struct AssembledRows {
+  pd::NeighborList families;
+  CoupledRows rows;
+  long long bonds = 0;  // global number of (PD node, family member) pairs
+  double neighbors_s = 0, rows_s = 0;
+};
+
+// Families (only when the model has PD nodes) and the coupled local CSR.
+AssembledRows assemble_rows(const Model& model, MPI_Comm comm);
+
+}  // namespace fempd

@@ -1,0 +1,54 @@
+#include "output/console_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace fempd {
+
+namespace {
+void print_vector(const char* label, const std::vector<double>& v) {
+  const char* comp[2] = {"x", "y"};
+  std::printf("  %-14s", label);
+  for (size_t c = 0; c < v.size(); ++c) {
+    if (std::isfinite(v[c])) std::printf("  %s: % .6e", comp[c], v[c]);
+    else std::printf("  %s: %13s", comp[c], "n/a");
+  }
+  std::printf("\n");
+}
+}  // namespace
+
+void print_report(const Scene& scene, const RunResult& res, const std::string& out_dir) {
+  std::printf("fempd: %s%s%s on %d rank(s)\n", scene.path.c_str(),
+              scene.case_name.empty() ? "" : ", case ", scene.case_name.c_str(), res.ranks);
+  std::printf("model: %dD, %lld nodes (%lld FEM, %lld PD), %lld dofs, %lld elements, %lld bonds, "
+              "%lld nonzeros\n",
+              res.dim, res.nodes, res.fem_nodes, res.pd_nodes, res.dofs, res.elements, res.bonds,
+              res.nnz);
+  if (res.pd_nodes > 0)
+    std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s\n", res.horizon,
+                res.m, res.micromodulus, to_string(scene.peridynamics->rule).c_str());
+  if (res.solve)
+    std::printf("solve: %s, %d iteration(s), true relative residual %.3e\n",
+                res.solve->method.c_str(), res.solve->iterations, res.solve->relative_residual);
+  const EquilibriumReport& eq = res.equilibrium;
+  std::printf("equilibrium (%s):\n", eq.is_static ? "static: e_r = (sum F_ext + sum R) / |sum F_ext|"
+                                                  : "imposed u: e_r = sum f / (0.5 sum |f|)");
+  print_vector("sum f", eq.sum_f);
+  print_vector("sum |f|", eq.sum_abs_f);
+  if (eq.is_static) {
+    print_vector("sum F_ext", eq.sum_external);
+    print_vector("sum R", eq.sum_reactions);
+  }
+  print_vector("e_r", eq.e_r);
+  for (const TransitionReport& t : res.transitions)
+    std::printf("transition at x = %.6g: FEM force % .7f, PD force flux % .7f\n", t.x, t.fem_force,
+                t.pd_flux);
+  std::printf("time: neighbours %.3g s, assembly %.3g s, solve %.3g s, total %.3g s\n",
+              res.timing.neighbors, res.timing.assembly, res.timing.solve, res.timing.total);
+  if (!out_dir.empty())
+    std::printf("wrote %s/summary.json%s\n", out_dir.c_str(),
+                scene.output.csv ? (" and " + out_dir + "/nodes.csv").c_str() : "");
+  std::fflush(stdout);
+}
+
+}  // namespace fempd

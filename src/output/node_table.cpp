@@ -1,0 +1,118 @@
+#include "output/node_table.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/mpi_utils.hpp"
+
+namespace fempd {
+
+namespace {
+
+template <class T>
+std::vector<T> gather_to_root(const std::vector<T>& mine, MPI_Datatype type, MPI_Comm comm) {
+  const int size = mpi_size(comm), rank = mpi_rank(comm);
+  int count = int(mine.size());
+  std::vector<int> counts(size), displs(size);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  std::vector<T> all;
+  if (rank == 0) {
+    int total = 0;
+    for (int r = 0; r < size; ++r) {
+      displs[r] = total;
+      total += counts[r];
+    }
+    all.resize(total);
+  }
+  MPI_Gatherv(mine.data(), count, type, all.data(), counts.data(), displs.data(), type, 0, comm);
+  return all;
+}
+
+template <class T>
+std::vector<T> to_host_vector(const DeviceView<const T*>& v) {
+  std::vector<T> out(v.extent(0));
+  if (!out.empty()) {
+    Kokkos::View<T*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged> h(out.data(), out.size());
+    Kokkos::deep_copy(h, v);
+  }
+  return out;
+}
+
+}  // namespace
+
+NodeTable gather_node_table(const Model& model, const DeviceView<const double*>& u,
+                            const DeviceView<const double*>& f,
+                            const DeviceView<const double*>& reactions,
+                            const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm) {
+  std::vector<double> x, y;
+  for (GO n = 0; n < model.owned.count; ++n) {
+    x.push_back(model.grid.x(model.owned.first + n));
+    y.push_back(model.grid.y(model.owned.first + n));
+  }
+  const auto pd8 = to_host_vector<std::uint8_t>(model.owned_is_pd);
+  const std::vector<int> pd(pd8.begin(), pd8.end());
+  std::vector<int> fx(u.extent(0), 0);
+  if (fixed.extent(0) > 0) {
+    const auto f8 = to_host_vector<std::uint8_t>(fixed);
+    fx.assign(f8.begin(), f8.end());
+  }
+  NodeTable t;
+  t.x = gather_to_root(x, MPI_DOUBLE, comm);
+  t.y = gather_to_root(y, MPI_DOUBLE, comm);
+  t.is_pd = gather_to_root(pd, MPI_INT, comm);
+  t.u = gather_to_root(to_host_vector<double>(u), MPI_DOUBLE, comm);
+  t.f = gather_to_root(to_host_vector<double>(f), MPI_DOUBLE, comm);
+  t.reaction = gather_to_root(to_host_vector<double>(reactions), MPI_DOUBLE, comm);
+  t.fixed = gather_to_root(fx, MPI_INT, comm);
+  return t;
+}
+
+void ensure_output_dir(const std::string& dir, MPI_Comm comm) {
+  int ok = 1;
+  std::string why;
+  if (mpi_rank(comm) == 0) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+      ok = 0;
+      why = ec.message();
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) throw Error("cannot create the output folder '" + dir + "'" + (why.empty() ? "" : ": " + why));
+}
+
+void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm) {
+  ensure_output_dir(dir, comm);
+  int ok = 1;
+  const std::string path = dir + "/nodes.csv";
+  if (mpi_rank(comm) == 0) {
+    const NodeTable& t = res.nodes_table;
+    const int dim = res.dim;
+    std::FILE* out = std::fopen(path.c_str(), "w");
+    if (!out) {
+      ok = 0;
+    } else {
+      std::fprintf(out, dim == 1 ? "node,x,region,u,fx,rx\n" : "node,x,y,region,u,v,fx,fy,rx,ry\n");
+      for (size_t n = 0; n < t.x.size(); ++n) {
+        std::fprintf(out, "%zu,%.17g", n, t.x[n]);
+        if (dim == 2) std::fprintf(out, ",%.17g", t.y[n]);
+        std::fprintf(out, ",%s", t.is_pd[n] ? "pd" : "fem");
+        for (int c = 0; c < dim; ++c) std::fprintf(out, ",%.17g", t.u[n * dim + c]);
+        for (int c = 0; c < dim; ++c) std::fprintf(out, ",%.17g", t.f[n * dim + c]);
+        for (int c = 0; c < dim; ++c) {
+          if (t.fixed[n * dim + c]) std::fprintf(out, ",%.17g", t.reaction[n * dim + c]);
+          else std::fprintf(out, ",");
+        }
+        std::fprintf(out, "\n");
+      }
+      ok = std::fclose(out) == 0;
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) throw Error("cannot write '" + path + "'");
+}
+
+}  // namespace fempd

@@ -1,0 +1,26 @@
+// Per-node results gathered on rank 0 and written as CSV.
+#pragma once
+
+#include <mpi.h>
+
+#include <string>
+
+#include "app/run_scene.hpp"
+#include "model/model.hpp"
+
+namespace fempd {
+
+// `fixed` may be empty (imposed-displacement runs).
+NodeTable gather_node_table(const Model& model, const DeviceView<const double*>& u,
+                            const DeviceView<const double*>& f,
+                            const DeviceView<const double*>& reactions,
+                            const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm);
+
+// nodes.csv: node, x[, y], region, u[, v], fx[, fy], rx[, ry] (reaction blank
+// where the dof is free).
+void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm);
+
+// Creates dir (and parents) on rank 0; throws Error on failure, on every rank.
+void ensure_output_dir(const std::string& dir, MPI_Comm comm);
+
+}  // namespace fempd

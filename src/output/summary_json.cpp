@@ -1,0 +1,73 @@
+#include "output/summary_json.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/mpi_utils.hpp"
+#include "output/node_table.hpp"
+
+namespace fempd {
+
+namespace {
+nlohmann::ordered_json numbers_or_null(const std::vector<double>& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr));
+  return a;
+}
+}  // namespace
+
+nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
+  using json = nlohmann::ordered_json;
+  json j;
+  j["scene"] = scene.path;
+  j["case"] = scene.case_name.empty() ? json(nullptr) : json(scene.case_name);
+  j["ranks"] = res.ranks;
+  j["model"] = {{"dimension", res.dim},     {"nodes", res.nodes},
+                {"fem_nodes", res.fem_nodes}, {"pd_nodes", res.pd_nodes},
+                {"dofs", res.dofs},          {"elements", res.elements},
+                {"bonds", res.bonds},        {"nnz", res.nnz}};
+  if (res.pd_nodes > 0 || scene.peridynamics)
+    j["model"]["peridynamics"] = {{"horizon", res.horizon},
+                                  {"m", res.m},
+                                  {"micromodulus", res.micromodulus},
+                                  {"partial_volume", to_string(scene.peridynamics->rule)}};
+  const EquilibriumReport& eq = res.equilibrium;
+  j["equilibrium"] = {{"sum_f", numbers_or_null(eq.sum_f)},
+                      {"sum_abs_f", numbers_or_null(eq.sum_abs_f)},
+                      {"e_r", numbers_or_null(eq.e_r)},
+                      {"sum_external", eq.is_static ? numbers_or_null(eq.sum_external) : json(nullptr)},
+                      {"sum_reactions", eq.is_static ? numbers_or_null(eq.sum_reactions) : json(nullptr)}};
+  j["transitions"] = json::array();
+  for (const TransitionReport& t : res.transitions)
+    j["transitions"].push_back({{"x", t.x}, {"fem_force", t.fem_force}, {"pd_flux", t.pd_flux}});
+  if (res.solve)
+    j["solver"] = {{"method", res.solve->method},
+                   {"iterations", res.solve->iterations},
+                   {"relative_residual", res.solve->relative_residual},
+                   {"converged", res.solve->converged},
+                   {"status", res.solve->solver_status}};
+  else
+    j["solver"] = nullptr;
+  j["timing_s"] = {{"neighbors", res.timing.neighbors},
+                   {"assembly", res.timing.assembly},
+                   {"solve", res.timing.solve},
+                   {"total", res.timing.total}};
+  return j;
+}
+
+void write_summary_json(const Scene& scene, const RunResult& res, const std::string& dir,
+                        MPI_Comm comm) {
+  ensure_output_dir(dir, comm);
+  int ok = 1;
+  const std::string path = dir + "/summary.json";
+  if (mpi_rank(comm) == 0) {
+    std::ofstream out(path);
+    out << summary_json(scene, res).dump(2) << "\n";
+    ok = bool(out);
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) throw Error("cannot write '" + path + "'");
+}
+
+}  // namespace fempd

@@ -1,0 +1,17 @@
+// summary.json: the output contract of shared/CONVENTIONS.md (scripts read it).
+#pragma once
+
+#include <mpi.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/run_scene.hpp"
+
+namespace fempd {
+
+nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res);
+void write_summary_json(const Scene& scene, const RunResult& res, const std::string& dir,
+                        MPI_Comm comm);
+
+}  // namespace fempd

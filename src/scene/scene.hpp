@@ -1,0 +1,104 @@
+// A validated scene: everything a run needs, read from YAML (docs/scenes.md).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bond_law.hpp"
+#include "grid.hpp"
+#include "partial_volume.hpp"
+#include "scene/expression.hpp"
+
+namespace fempd {
+
+struct DomainSpec {
+  int dim = 1;
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  double spacing = 0;  // dx = dy
+  long long nx = 0, ny = 1;
+};
+
+struct MaterialSpec {
+  double E = 0;
+  double area = 1;       // 1D cross-section
+  double thickness = 1;  // 2D
+  double nu = 1.0 / 3.0;
+  pd::PlaneModel plane = pd::PlaneModel::Stress;
+};
+
+struct PeridynamicsSpec {
+  double m = 0;      // horizon ratio delta / dx
+  double delta = 0;  // horizon
+  std::optional<double> micromodulus;  // default: from E (CONVENTIONS.md)
+  pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
+};
+
+// Nodes picked by coordinate: the nearest node to a point (must lie within
+// half a spacing), or all nodes inside a box.
+struct NodeSelector {
+  enum class Kind { Point, Box } kind = Kind::Point;
+  double x = 0, y = 0;
+  Box box{};
+  std::string where;  // scene key path, for messages
+};
+
+struct Constraint {
+  NodeSelector at;
+  std::optional<double> value[kMaxDim];  // prescribed u, v
+};
+
+struct PointLoad {
+  NodeSelector at;
+  double force[kMaxDim] = {0, 0};
+};
+
+enum class JobType { ImposedDisplacement, Static };
+
+struct SolverSpec {
+  enum class Kind { Iterative, Direct } kind = Kind::Iterative;
+  std::string method = "GMRES";        // Belos solver name
+  std::string preconditioner = "RILUK";  // Ifpack2 name or "none"
+  std::string direct = "KLU2";         // Amesos2 solver name
+  double tolerance = 1e-10;
+  int max_iterations = 5000;
+  int restart = 200;
+  double residual_check = 0;           // accepted true relative residual
+  YAML::Node belos, ifpack2, amesos2;  // passed through to Trilinos
+};
+
+struct OutputSpec {
+  bool csv = true;
+};
+
+struct Scene {
+  std::string path;
+  std::string case_name;  // selected entry of `cases`, empty if none
+  ParameterTable parameters;
+  DomainSpec domain;
+  MaterialSpec material;
+  std::vector<Box> pd_regions;
+  std::optional<PeridynamicsSpec> peridynamics;  // present when any PD region
+  JobType job = JobType::ImposedDisplacement;
+  std::vector<std::string> displacement;  // imposed: one expression per component
+  std::vector<Constraint> constraints;
+  std::vector<PointLoad> loads;
+  SolverSpec solver;
+  OutputSpec output;
+};
+
+struct SceneOptions {
+  std::vector<std::string> overrides;  // --set key=value, applied in order
+  std::string case_name;               // --case
+};
+
+// Reads, overrides and validates a scene; throws Error naming the key at fault.
+Scene load_scene(const std::string& path, const SceneOptions& options = {});
+Scene load_scene_from_string(const std::string& yaml, const std::string& name,
+                             const SceneOptions& options = {});
+
+std::string to_string(pd::PartialVolumeRule rule);
+
+}  // namespace fempd

@@ -1,0 +1,416 @@
+// Scene reading and validation. Order: file -> case overrides -> --set overrides
+// -> parameters -> sections -> unknown-key check. Every message names the key.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_node.hpp"
+
+namespace fempd {
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// A whole-number count of spacings in [a, b], tolerant of round-off.
+long long spacing_count(double a, double b, double dx, const std::string& where) {
+  const double n = (b - a) / dx;
+  const double r = std::round(n);
+  if (std::fabs(n - r) > 1e-6 * std::max(1.0, r))
+    throw Error(where + ": the length " + format_number(b - a) + " is not a whole number of spacings " +
+                format_number(dx) + " (" + format_number(n) + ")");
+  return static_cast<long long>(r);
+}
+
+std::pair<double, double> read_range(const SceneNode& node, const std::string& key) {
+  const std::vector<double> v = node.numbers(key);
+  if (v.size() != 2)
+    throw Error("scene key '" + node.key_path(key) + "': expected [min, max], got " +
+                std::to_string(v.size()) + " numbers");
+  if (!(v[1] > v[0]))
+    throw Error("scene key '" + node.key_path(key) + "': max " + format_number(v[1]) +
+                " must exceed min " + format_number(v[0]));
+  return {v[0], v[1]};
+}
+
+void read_parameters(const SceneNode& root, ParameterTable& params) {
+  const auto node = root.optional_child("parameters");
+  if (!node) return;
+  if (!node->is_map()) throw Error("scene key 'parameters': expected a map of name: number");
+  for (const std::string& name : node->keys()) {
+    const bool ident = !name.empty() && (std::isalpha((unsigned char)name[0]) || name[0] == '_') &&
+                       std::all_of(name.begin(), name.end(), [](unsigned char c) {
+                         return std::isalnum(c) || c == '_';
+                       });
+    if (!ident) throw Error("scene key 'parameters." + name + "': not a valid parameter name");
+    if (name == "x" || name == "y")
+      throw Error("scene key 'parameters." + name + "': x and y are reserved for coordinates");
+    // Earlier parameters may be used by later ones (node reads with `params`).
+    params[name] = node->number(name);
+  }
+}
+
+DomainSpec read_domain(const SceneNode& root) {
+  const SceneNode d = root.child("domain");
+  DomainSpec dom;
+  const long long dim = d.integer("dimension");
+  if (dim != 1 && dim != 2)
+    throw Error("scene key 'domain.dimension': must be 1 or 2, got " + std::to_string(dim));
+  dom.dim = int(dim);
+  std::tie(dom.xmin, dom.xmax) = read_range(d, "x");
+  if (dom.dim == 2) std::tie(dom.ymin, dom.ymax) = read_range(d, "y");
+  const bool has_spacing = d.has("spacing"), has_nodes = d.has("nodes");
+  if (has_spacing == has_nodes)
+    throw Error("scene key 'domain': give exactly one of 'spacing' or 'nodes'");
+  constexpr long long kMaxNodes = 500'000'000;  // local indices are 32-bit
+  if (has_spacing) {
+    dom.spacing = d.number("spacing");
+    if (!(dom.spacing > 0))
+      throw Error("scene key 'domain.spacing': must be positive, got " + format_number(dom.spacing));
+    const double nx = (dom.xmax - dom.xmin) / dom.spacing;
+    const double ny = dom.dim == 2 ? (dom.ymax - dom.ymin) / dom.spacing : 0.0;
+    if (nx + 1 > kMaxNodes || (ny + 1) * (nx + 1) > kMaxNodes)
+      throw Error("scene key 'domain.spacing': " + format_number(dom.spacing) +
+                  " gives more than " + std::to_string(kMaxNodes) + " nodes");
+    dom.nx = spacing_count(dom.xmin, dom.xmax, dom.spacing, "scene key 'domain.spacing' (x)") + 1;
+    if (dom.dim == 2)
+      dom.ny = spacing_count(dom.ymin, dom.ymax, dom.spacing, "scene key 'domain.spacing' (y)") + 1;
+  } else if (dom.dim == 1) {
+    dom.nx = d.integer("nodes");
+    if (dom.nx < 2 || dom.nx > kMaxNodes)
+      throw Error("scene key 'domain.nodes': must be between 2 and " + std::to_string(kMaxNodes) +
+                  ", got " + std::to_string(dom.nx));
+    dom.spacing = (dom.xmax - dom.xmin) / double(dom.nx - 1);
+  } else {
+    const std::vector<double> n = d.numbers("nodes");
+    if (n.size() != 2 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]) || n[0] < 2 ||
+        n[1] < 2 || n[0] * n[1] > kMaxNodes)
+      throw Error("scene key 'domain.nodes': expected [nx, ny], whole numbers >= 2 (at most " +
+                  std::to_string(kMaxNodes) + " nodes)");
+    dom.nx = (long long)n[0];
+    dom.ny = (long long)n[1];
+    dom.spacing = (dom.xmax - dom.xmin) / double(dom.nx - 1);
+    const double dy = (dom.ymax - dom.ymin) / double(dom.ny - 1);
+    if (std::fabs(dy - dom.spacing) > 1e-9 * dom.spacing)
+      throw Error("scene key 'domain.nodes': the grid must be square (dx = dy); got dx = " +
+                  format_number(dom.spacing) + ", dy = " + format_number(dy));
+  }
+  return dom;
+}
+
+MaterialSpec read_material(const SceneNode& root, int dim) {
+  const SceneNode m = root.child("material");
+  MaterialSpec mat;
+  mat.E = m.number("E");
+  if (!(mat.E > 0)) throw Error("scene key 'material.E': must be positive, got " + format_number(mat.E));
+  if (dim == 1) {
+    mat.area = m.number_or("area", 1.0);
+    if (!(mat.area > 0))
+      throw Error("scene key 'material.area': must be positive, got " + format_number(mat.area));
+  } else {
+    mat.thickness = m.number_or("thickness", 1.0);
+    if (!(mat.thickness > 0))
+      throw Error("scene key 'material.thickness': must be positive, got " +
+                  format_number(mat.thickness));
+    mat.nu = m.number_or("nu", 1.0 / 3.0);
+    if (!(mat.nu > -1.0 && mat.nu < 0.5))
+      throw Error("scene key 'material.nu': must lie in (-1, 0.5), got " + format_number(mat.nu));
+    const std::string plane = lower(m.text_or("plane", "stress"));
+    if (plane == "stress") mat.plane = pd::PlaneModel::Stress;
+    else if (plane == "strain") mat.plane = pd::PlaneModel::Strain;
+    else throw Error("scene key 'material.plane': must be 'stress' or 'strain', got '" + plane + "'");
+  }
+  return mat;
+}
+
+std::vector<Box> read_regions(const SceneNode& root, const DomainSpec& dom) {
+  std::vector<Box> boxes;
+  const auto regions = root.optional_child("regions");
+  if (!regions) return boxes;
+  const auto pd = regions->optional_child("pd");
+  if (!pd) return boxes;
+  const double big = 1e300;
+  if (pd->is_scalar()) {
+    if (lower(pd->as_text()) != "all")
+      throw Error("scene key 'regions.pd': expected a list of boxes or 'all', got '" +
+                  pd->as_text() + "'");
+    boxes.push_back({dom.xmin, dom.xmax, dom.dim == 2 ? dom.ymin : -big, dom.dim == 2 ? dom.ymax : big});
+    return boxes;
+  }
+  if (!pd->is_sequence()) throw Error("scene key 'regions.pd': expected a list of boxes or 'all'");
+  const double tol = 1e-9 * dom.spacing;
+  for (size_t i = 0; i < pd->size(); ++i) {
+    const SceneNode b = pd->element(i);
+    Box box{};
+    std::tie(box.xmin, box.xmax) = read_range(b, "x");
+    if (dom.dim == 2) std::tie(box.ymin, box.ymax) = read_range(b, "y");
+    else box.ymin = -big, box.ymax = big;
+    const bool inside = box.xmin >= dom.xmin - tol && box.xmax <= dom.xmax + tol &&
+                        (dom.dim == 1 || (box.ymin >= dom.ymin - tol && box.ymax <= dom.ymax + tol));
+    if (!inside)
+      throw Error("scene key '" + b.path() + "': the PD region x in [" + format_number(box.xmin) +
+                  ", " + format_number(box.xmax) + "]" +
+                  (dom.dim == 2 ? ", y in [" + format_number(box.ymin) + ", " + format_number(box.ymax) + "]" : "") +
+                  " lies outside the domain");
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+pd::PartialVolumeRule parse_rule(const std::string& text, const std::string& where) {
+  const std::string t = lower(text);
+  if (t == "hhb" || t == "pa-hhb") return pd::PartialVolumeRule::HHB;
+  if (t == "fa" || t == "full") return pd::PartialVolumeRule::FullArea;
+  if (t == "pdlammps" || t == "pa-pdlammps") return pd::PartialVolumeRule::PDLAMMPS;
+  if (t == "ac" || t == "pa-ac") return pd::PartialVolumeRule::AnalyticArea;
+  throw Error("scene key '" + where + "': unknown partial-volume rule '" + text +
+              "' (expected hhb, fa, pdlammps or ac)");
+}
+
+PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom) {
+  const SceneNode p = root.child("peridynamics");
+  PeridynamicsSpec spec;
+  const bool has_m = p.has("m"), has_delta = p.has("delta");
+  if (has_m == has_delta)
+    throw Error("scene key 'peridynamics': give exactly one of 'm' (delta / spacing) or 'delta'");
+  if (has_m) {
+    spec.m = p.number("m");
+    spec.delta = spec.m * dom.spacing;
+  } else {
+    spec.delta = p.number("delta");
+    spec.m = spec.delta / dom.spacing;
+  }
+  if (!(spec.m >= 1.0 - 1e-12))
+    throw Error("scene key 'peridynamics." + std::string(has_m ? "m" : "delta") +
+                "': the horizon " + format_number(spec.delta) + " is below the grid spacing " +
+                format_number(dom.spacing) + " (m = " + format_number(spec.m) + " < 1)");
+  if (spec.m > 50)
+    throw Error("scene key 'peridynamics': horizon ratio m = " + format_number(spec.m) +
+                " exceeds the supported maximum of 50");
+  if (p.has("micromodulus")) {
+    const double c = p.number("micromodulus");
+    if (!(c > 0))
+      throw Error("scene key 'peridynamics.micromodulus': must be positive, got " + format_number(c));
+    spec.micromodulus = c;
+  }
+  if (p.has("partial_volume"))
+    spec.rule = parse_rule(p.text("partial_volume"), "peridynamics.partial_volume");
+  return spec;
+}
+
+NodeSelector read_selector(const SceneNode& item, const DomainSpec& dom) {
+  NodeSelector sel;
+  const bool has_point = item.has("point"), has_box = item.has("box");
+  if (has_point == has_box)
+    throw Error("scene key '" + item.path() + "': give exactly one of 'point' or 'box'");
+  if (has_point) {
+    const std::vector<double> p = item.numbers("point");
+    if (int(p.size()) != dom.dim)
+      throw Error("scene key '" + item.key_path("point") + "': expected " +
+                  std::to_string(dom.dim) + " coordinate(s), got " + std::to_string(p.size()));
+    sel.kind = NodeSelector::Kind::Point;
+    sel.x = p[0];
+    sel.y = dom.dim == 2 ? p[1] : 0.0;
+    sel.where = item.key_path("point");
+  } else {
+    const SceneNode b = item.child("box");
+    sel.kind = NodeSelector::Kind::Box;
+    std::tie(sel.box.xmin, sel.box.xmax) = read_range(b, "x");
+    if (dom.dim == 2) std::tie(sel.box.ymin, sel.box.ymax) = read_range(b, "y");
+    else sel.box.ymin = -1e300, sel.box.ymax = 1e300;
+    sel.where = b.path();
+  }
+  return sel;
+}
+
+void read_job(const SceneNode& root, Scene& scene) {
+  const SceneNode job = root.child("job");
+  const std::string type = lower(job.text("type"));
+  const int dim = scene.domain.dim;
+  const char* comp_names[2] = {"u", "v"};
+  const char* force_names[2] = {"fx", "fy"};
+  if (type == "imposed_displacement" || type == "imposed") {
+    scene.job = JobType::ImposedDisplacement;
+    const SceneNode disp = job.child("displacement");
+    for (int c = 0; c < dim; ++c) {
+      const std::string text = disp.has(comp_names[c]) ? disp.text(comp_names[c]) : "0";
+      Expression(text, scene.parameters, "scene key '" + disp.key_path(comp_names[c]) + "'");
+      scene.displacement.push_back(text);
+    }
+  } else if (type == "static") {
+    scene.job = JobType::Static;
+    if (const auto cons = job.optional_child("constraints")) {
+      if (!cons->is_sequence()) throw Error("scene key 'job.constraints': expected a list");
+      for (size_t i = 0; i < cons->size(); ++i) {
+        const SceneNode item = cons->element(i);
+        Constraint con;
+        con.at = read_selector(item, scene.domain);
+        bool any = false;
+        for (int c = 0; c < dim; ++c)
+          if (item.has(comp_names[c])) {
+            con.value[c] = item.number(comp_names[c]);
+            any = true;
+          }
+        if (!any)
+          throw Error("scene key '" + item.path() + "': a constraint needs " +
+                      (dim == 1 ? std::string("'u'") : std::string("'u' and/or 'v'")));
+        scene.constraints.push_back(con);
+      }
+    }
+    if (const auto loads = job.optional_child("loads")) {
+      if (!loads->is_sequence()) throw Error("scene key 'job.loads': expected a list");
+      for (size_t i = 0; i < loads->size(); ++i) {
+        const SceneNode item = loads->element(i);
+        PointLoad load;
+        load.at = read_selector(item, scene.domain);
+        bool any = false;
+        for (int c = 0; c < dim; ++c)
+          if (item.has(force_names[c])) {
+            load.force[c] = item.number(force_names[c]);
+            any = true;
+          }
+        if (!any)
+          throw Error("scene key '" + item.path() + "': a load needs " +
+                      (dim == 1 ? std::string("'fx'") : std::string("'fx' and/or 'fy'")));
+        scene.loads.push_back(load);
+      }
+    }
+  } else {
+    throw Error("scene key 'job.type': must be 'imposed_displacement' or 'static', got '" + type + "'");
+  }
+}
+
+SolverSpec read_solver(const SceneNode& root) {
+  SolverSpec s;
+  const auto node = root.optional_child("solver");
+  if (!node) {
+    s.residual_check = 10.0 * s.tolerance;
+    return s;
+  }
+  const std::string type = lower(node->text_or("type", "iterative"));
+  if (type == "iterative") s.kind = SolverSpec::Kind::Iterative;
+  else if (type == "direct") s.kind = SolverSpec::Kind::Direct;
+  else throw Error("scene key 'solver.type': must be 'iterative' or 'direct', got '" + type + "'");
+  s.method = node->text_or("method", s.method);
+  s.preconditioner = node->text_or("preconditioner", s.preconditioner);
+  s.direct = node->text_or("direct", s.direct);
+  s.tolerance = node->number_or("tolerance", s.tolerance);
+  if (!(s.tolerance > 0 && s.tolerance < 1))
+    throw Error("scene key 'solver.tolerance': must lie in (0, 1), got " + format_number(s.tolerance));
+  const double max_it = node->number_or("max_iterations", s.max_iterations);
+  if (!(max_it >= 1 && max_it <= 1e8 && max_it == std::floor(max_it)))
+    throw Error("scene key 'solver.max_iterations': must be a whole number >= 1");
+  s.max_iterations = int(max_it);
+  const double restart = node->number_or("restart", s.restart);
+  if (!(restart >= 1 && restart <= 1e5 && restart == std::floor(restart)))
+    throw Error("scene key 'solver.restart': must be a whole number >= 1");
+  s.restart = int(restart);
+  const double fallback_check = s.kind == SolverSpec::Kind::Direct ? 1e-9 : 10.0 * s.tolerance;
+  s.residual_check = node->number_or("residual_check", fallback_check);
+  if (!(s.residual_check > 0))
+    throw Error("scene key 'solver.residual_check': must be positive");
+  if (node->has("belos")) s.belos = node->passthrough("belos");
+  if (node->has("ifpack2")) s.ifpack2 = node->passthrough("ifpack2");
+  if (node->has("amesos2")) s.amesos2 = node->passthrough("amesos2");
+  for (const auto* sub : {&s.belos, &s.ifpack2, &s.amesos2})
+    if (sub->IsDefined() && !sub->IsNull() && !sub->IsMap())
+      throw Error("scene key 'solver': the belos, ifpack2 and amesos2 entries must be maps");
+  return s;
+}
+
+Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& options) {
+  if (!root.IsDefined() || root.IsNull())
+    throw Error("scene '" + name + "' is empty");
+  if (!root.IsMap()) throw Error("scene '" + name + "': the top level must be a map of sections");
+
+  Scene scene;
+  scene.path = name;
+  // Cases: named sets of overrides, applied before --set.
+  scene.case_name = options.case_name;
+  if (scene.case_name.empty() && root["default_case"].IsDefined())
+    scene.case_name = root["default_case"].as<std::string>();
+  if (!scene.case_name.empty()) {
+    const YAML::Node cases = root["cases"];
+    if (!cases.IsDefined() || !cases.IsMap())
+      throw Error("case '" + scene.case_name + "' requested but the scene has no 'cases' map");
+    const YAML::Node chosen = cases[scene.case_name];
+    if (!chosen.IsDefined()) {
+      std::string names;
+      for (const auto& kv : cases) names += (names.empty() ? "" : ", ") + kv.first.as<std::string>();
+      throw Error("unknown case '" + scene.case_name + "' (the scene has: " + names + ")");
+    }
+    if (!chosen.IsMap())
+      throw Error("scene key 'cases." + scene.case_name + "': expected a map of key.path: value");
+    for (const auto& kv : chosen)
+      set_path(root, kv.first.as<std::string>(), YAML::Clone(kv.second),
+               "scene key 'cases." + scene.case_name + "." + kv.first.as<std::string>() + "'");
+  }
+  for (const std::string& assignment : options.overrides) apply_override(root, assignment);
+
+  auto tracker = std::make_shared<KeyTracker>();
+  const SceneNode top(root, "", tracker, &scene.parameters);
+  if (top.has("cases")) top.passthrough("cases");
+  if (top.has("default_case")) top.text("default_case");
+  read_parameters(top, scene.parameters);
+  scene.domain = read_domain(top);
+  scene.material = read_material(top, scene.domain.dim);
+  scene.pd_regions = read_regions(top, scene.domain);
+  if (!scene.pd_regions.empty()) {
+    scene.peridynamics = read_peridynamics(top, scene.domain);
+  } else if (top.has("peridynamics")) {
+    // No PD region: the block is read (so its keys are checked) but unused.
+    scene.peridynamics = read_peridynamics(top, scene.domain);
+  }
+  read_job(top, scene);
+  scene.solver = read_solver(top);
+  if (const auto out = top.optional_child("output")) scene.output.csv = out->flag_or("csv", true);
+  check_unknown_keys(root, *tracker);
+  return scene;
+}
+
+}  // namespace
+
+Scene load_scene_from_string(const std::string& yaml, const std::string& name,
+                             const SceneOptions& options) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error("scene '" + name + "' is not valid YAML: " + e.what());
+  }
+  return read_scene(root, name, options);
+}
+
+Scene load_scene(const std::string& path, const SceneOptions& options) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open scene file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_scene_from_string(ss.str(), path, options);
+}
+
+std::string to_string(pd::PartialVolumeRule rule) {
+  switch (rule) {
+    case pd::PartialVolumeRule::FullArea: return "fa";
+    case pd::PartialVolumeRule::HHB: return "hhb";
+    case pd::PartialVolumeRule::PDLAMMPS: return "pdlammps";
+    case pd::PartialVolumeRule::AnalyticArea: return "ac";
+  }
+  return "?";
+}
+
+}  // namespace fempd
