@@ -1,1 +1,59 @@
+# fempd tests: GoogleTest suites mirroring src/ and kokkos_kernels/, each run at
+# 1, 2 and 3 MPI ranks (3 catches uneven splits), plus command-line checks.
+include(${PROJECT_SOURCE_DIR}/cmake/FempdTesting.cmake)
+find_package(GTest REQUIRED)
 
+add_library(fempd_test_support STATIC support/test_support.cpp)
+target_include_directories(fempd_test_support PUBLIC support)
+target_link_libraries(fempd_test_support PUBLIC fempd_lib GTest::gtest)
+
+fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
+  SOURCES kokkos_kernels/test_partial_volume.cpp
+          kokkos_kernels/test_bond_law_and_elements.cpp
+          kokkos_kernels/test_neighbor_list.cpp
+          kokkos_kernels/test_coupled_csr.cpp)
+fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
+  SOURCES scene/test_scene_loader.cpp)
+fempd_add_gtest(NAME test_app RANKS 1 2 3 LABELS quick
+  SOURCES app/test_paper_tables.cpp
+          app/test_static_bar.cpp
+          app/test_rank_invariance.cpp)
+
+# Every shipped scene runs, alone and on two ranks.
+file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
+foreach(scene ${scenes})
+  get_filename_component(stem ${scene} NAME_WE)
+  fempd_add_cli_test(NAME scene.${stem} RANKS 1 2 LABELS quick
+    ARGS run inputs/${scene} --out ${CMAKE_BINARY_DIR}/scene_runs/${stem}-np@NP@
+    EXPECT_OUTPUT "e_r")
+endforeach()
+
+# The command line and bad input: a clear message and a non-zero exit on every rank.
+fempd_add_cli_test(NAME cli.help RANKS 1 ARGS --help EXPECT_OUTPUT "run.*validate")
+fempd_add_cli_test(NAME cli.validate RANKS 1 2 ARGS validate inputs/bar1d_table2.yaml
+  EXPECT_OUTPUT "scene OK")
+fempd_add_cli_test(NAME cli.table2_gamma3 RANKS 2
+  ARGS run inputs/bar1d_table2.yaml --set parameters.gamma=3 --out ${CMAKE_BINARY_DIR}/cli_runs/t2g3
+  EXPECT_OUTPUT "e_r +x: +2.954210e-04.*FEM force +0.0072040, PD force flux +0.0072120")
+fempd_add_cli_test(NAME cli.no_subcommand RANKS 1 2 ARGS EXPECT_FAIL "subcommand")
+fempd_add_cli_test(NAME cli.missing_file RANKS 1 2 ARGS run no/such/scene.yaml
+  EXPECT_FAIL "cannot open scene file 'no/such/scene.yaml'")
+fempd_add_cli_test(NAME cli.unknown_key RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set material.aera=1
+  EXPECT_FAIL "unknown scene key 'material.aera' \\(did you mean 'area'\\?\\)")
+fempd_add_cli_test(NAME cli.negative_spacing RANKS 1 2
+  ARGS validate inputs/bar1d_static.yaml --set domain.spacing=-0.01
+  EXPECT_FAIL "'domain.spacing': must be positive")
+fempd_add_cli_test(NAME cli.bad_expression RANKS 1 2
+  ARGS run inputs/bar1d_table2.yaml --set "job.displacement.u=a0*x^"
+  EXPECT_FAIL "job.displacement.u': cannot parse expression")
+fempd_add_cli_test(NAME cli.unconstrained RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set "job.constraints=[]"
+  EXPECT_FAIL "not enough constraints")
+fempd_add_cli_test(NAME cli.horizon_below_spacing RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set peridynamics.m=0.5
+  EXPECT_FAIL "below the grid spacing")
+fempd_add_cli_test(NAME cli.not_converged RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set solver.max_iterations=1 --set solver.restart=1
+       --set solver.preconditioner=none
+  EXPECT_FAIL "the solve failed: GMRES reached a true relative residual")

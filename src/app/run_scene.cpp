@@ -10,6 +10,7 @@
 #include "output/console_report.hpp"
 #include "output/node_table.hpp"
 #include "output/summary_json.hpp"
+#include "ordered_apply.hpp"
 #include "scene/expression.hpp"
 
 namespace fempd {
@@ -68,8 +69,6 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   BoundaryConditions bc;
   if (scene.job == JobType::ImposedDisplacement) {
     u = imposed_displacement(scene, model);
-    system.apply(u, f);
-    res.equilibrium = imposed_equilibrium(f, model.dim(), comm);
   } else {
     bc = build_boundary_conditions(scene, model);
     u = DeviceView<double*>("fempd::u", n_dofs);
@@ -87,13 +86,19 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       throw Error(os.str());
     }
     res.solve = report;
-    system.apply(u, f);
+  }
+  // f = K u in global column order: bitwise the same on any number of ranks.
+  const DeviceView<double*> u_columns = system.to_columns(u);
+  ordered_apply(assembled.rows, model.dim(), u_columns, f);
+  if (scene.job == JobType::ImposedDisplacement) {
+    res.equilibrium = imposed_equilibrium(f, model.dim(), comm);
+  } else {
     res.equilibrium = static_equilibrium(f, bc, model.dim(), comm, reactions);
   }
 
   const std::vector<double> cuts = transition_cuts(scene, model);
   if (!cuts.empty())
-    res.transitions = transition_forces(model, assembled.rows, system.to_columns(u), cuts, comm);
+    res.transitions = transition_forces(model, assembled.rows, u_columns, cuts, comm);
   res.timing.total = max_over_ranks(seconds_since(t_start), comm);
 
   res.nodes_table = gather_node_table(model, u, f, reactions, bc.fixed, comm);

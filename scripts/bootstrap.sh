@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian packages fempd needs (only those missing) and builds it in
+# build/. Safe to run again: it does nothing that is already done.
+# Usage: scripts/bootstrap.sh [extra cmake -D options]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Debian 12 packages. trilinos-all-dev (not trilinos-dev): the small package leaves
+# CMake configs that name packages it did not install; scotch is on Trilinos' link line.
+packages=(g++ cmake make pkg-config
+          trilinos-all-dev libptscotch-dev libscotch-dev
+          libopenmpi-dev openmpi-bin
+          libyaml-cpp-dev libgtest-dev libmuparser-dev nlohmann-json3-dev libcli11-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "bootstrap: installing ${missing[*]}"
+  if [ "$(id -u)" -eq 0 ]; then sudo=""; elif command -v sudo >/dev/null; then sudo="sudo"; else
+    echo "bootstrap: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+cmake --build build -j "$(nproc)"

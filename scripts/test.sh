@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The README's second command (and CI's): install, build, and run the whole test
+# suite - unit and MPI tests at 1, 2 and 3 ranks, every scene, the command line.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/bootstrap.sh
+source scripts/mpi_env.sh
+cd build
+ctest --output-on-failure -j "$(nproc)" "$@"

@@ -1,0 +1,99 @@
+// PD families from the stencil kernels against a brute-force O(N^2) search, on
+// each rank's owned range (so uneven splits at 2 and 3 ranks are covered).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "core/mpi_utils.hpp"
+#include "neighbor_list.hpp"
+
+using namespace fempd;
+using pd::PartialVolumeRule;
+
+namespace {
+
+// Membership straight from each rule's definition (docs/partial_volumes.md).
+bool in_family(PartialVolumeRule rule, double s, double m, double di, double dj) {
+  const double tol = 1e-9;
+  switch (rule) {
+    case PartialVolumeRule::FullArea: return s <= m + tol;
+    case PartialVolumeRule::HHB: return s < m + 0.5 - tol;
+    case PartialVolumeRule::PDLAMMPS: return s <= m + tol;
+    case PartialVolumeRule::AnalyticArea: {
+      // The cell reaches inside the disk: its nearest point is closer than delta.
+      const double nx = std::max(0.0, std::fabs(di) - 0.5), ny = std::max(0.0, std::fabs(dj) - 0.5);
+      return nx * nx + ny * ny < m * m - tol;
+    }
+  }
+  return false;
+}
+
+struct Case {
+  int dim;
+  long long nx, ny;
+  double m;
+  PartialVolumeRule rule;
+};
+
+class NeighborList : public ::testing::TestWithParam<Case> {};
+
+}  // namespace
+
+TEST_P(NeighborList, MatchesBruteForce) {
+  const Case c = GetParam();
+  GridDesc grid;
+  grid.dim = c.dim;
+  grid.nx = c.nx;
+  grid.ny = c.ny;
+  grid.dx = 0.1;
+  grid.x0 = -0.3;
+  grid.y0 = 0.7;
+  const BlockRange own = block_partition(grid.num_nodes(), mpi_rank(MPI_COMM_WORLD), mpi_size(MPI_COMM_WORLD));
+  // Every other node is PD, to check that FEM rows get no family.
+  DeviceView<std::uint8_t*> is_pd("is_pd", own.count);
+  auto h_pd = Kokkos::create_mirror_view(is_pd);
+  for (GO n = 0; n < own.count; ++n) h_pd(n) = ((own.first + n) % 3 != 1);
+  Kokkos::deep_copy(is_pd, h_pd);
+
+  const auto stencil = pd::make_stencil(c.dim, c.m, c.rule);
+  const pd::NeighborList list = pd::build_neighbor_list(grid, own.first, own.count, is_pd, stencil);
+  const auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
+  const auto nbr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.neighbor);
+  const auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.stencil);
+  const auto h_st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
+
+  for (GO n = 0; n < own.count; ++n) {
+    const GO g = own.first + n;
+    std::set<GO> expected;
+    if (h_pd(n))
+      for (GO k = 0; k < grid.num_nodes(); ++k) {
+        if (k == g) continue;
+        const double dx = (grid.x(k) - grid.x(g)) / grid.dx, dy = (grid.y(k) - grid.y(g)) / grid.dx;
+        if (in_family(c.rule, std::hypot(dx, dy), c.m, dx, dy)) expected.insert(k);
+      }
+    std::set<GO> got;
+    for (size_t q = off(n); q < off(n + 1); ++q) {
+      got.insert(nbr(q));
+      // The stored stencil entry is the real offset to that neighbour.
+      const auto& e = h_st(st(q));
+      EXPECT_EQ(grid.ix(nbr(q)) - grid.ix(g), e.di);
+      EXPECT_EQ(grid.iy(nbr(q)) - grid.iy(g), e.dj);
+      if (q > off(n)) {
+        EXPECT_LT(nbr(q - 1), nbr(q)) << "neighbours in increasing order";
+      }
+    }
+    EXPECT_EQ(got, expected) << "node " << g;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Grids, NeighborList,
+    ::testing::Values(Case{1, 23, 1, 3.0, PartialVolumeRule::HHB},
+                      Case{1, 23, 1, 0.06 / 0.02, PartialVolumeRule::HHB},
+                      Case{1, 17, 1, 2.5, PartialVolumeRule::FullArea},
+                      Case{2, 11, 9, 3.0, PartialVolumeRule::HHB},
+                      Case{2, 11, 9, 3.0, PartialVolumeRule::PDLAMMPS},
+                      Case{2, 11, 9, 3.0, PartialVolumeRule::FullArea},
+                      Case{2, 12, 7, 2.7, PartialVolumeRule::AnalyticArea},
+                      Case{2, 10, 10, 3.015, PartialVolumeRule::HHB}));

@@ -1,0 +1,165 @@
+// Scene reading: overrides, cases, expressions, and a table of malformed scenes,
+// each with the message it must produce.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "test_support.hpp"
+
+using namespace fempd;
+
+namespace {
+
+const std::string kGood = R"(
+parameters: {a0: 0.01, gamma: 3, half: gamma / 2}
+domain: {dimension: 1, x: [0, 1], nodes: 51}
+material: {E: 1, area: 1}
+regions: {pd: [{x: [0.5, 1.0]}]}
+peridynamics: {m: 3}
+job: {type: imposed_displacement, displacement: {u: "a0 * x^gamma"}}
+)";
+
+const std::string kStatic = R"(
+domain: {dimension: 1, x: [0, 1], spacing: 0.1}
+material: {E: 1}
+regions: {pd: [{x: [0.3, 0.7]}]}
+peridynamics: {m: 2}
+job:
+  type: static
+  constraints: [{point: [0], u: 0}]
+  loads: [{point: [1], fx: 1}]
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at == std::string::npos) throw std::logic_error("test setup: '" + from + "' not in scene");
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(SceneLoader, ReadsAGoodScene) {
+  const Scene s = testkit::scene_from(kGood);
+  EXPECT_EQ(s.domain.dim, 1);
+  EXPECT_EQ(s.domain.nx, 51);
+  EXPECT_DOUBLE_EQ(s.domain.spacing, 0.02);
+  ASSERT_TRUE(s.peridynamics);
+  EXPECT_DOUBLE_EQ(s.peridynamics->m, 3.0);
+  EXPECT_NEAR(s.peridynamics->delta, 0.06, 1e-15);
+  EXPECT_EQ(s.peridynamics->rule, pd::PartialVolumeRule::HHB);
+  EXPECT_DOUBLE_EQ(s.parameters.at("half"), 1.5);  // parameters may use earlier ones
+  ASSERT_EQ(s.pd_regions.size(), 1u);
+}
+
+TEST(SceneLoader, SetOverridesValuesAndParameters) {
+  SceneOptions o;
+  o.overrides = {"parameters.gamma=4", "peridynamics.partial_volume=fa", "material.E=2*2"};
+  const Scene s = testkit::scene_from(kGood, o);
+  EXPECT_DOUBLE_EQ(s.parameters.at("gamma"), 4.0);
+  EXPECT_DOUBLE_EQ(s.parameters.at("half"), 2.0);
+  EXPECT_EQ(s.peridynamics->rule, pd::PartialVolumeRule::FullArea);
+  EXPECT_DOUBLE_EQ(s.material.E, 4.0);  // numbers may be expressions
+}
+
+TEST(SceneLoader, CasesApplyTheirOverrides) {
+  const std::string yaml = kGood + "cases: {fine: {domain.nodes: 101, parameters.a0: 0.5}}\n";
+  SceneOptions o;
+  o.case_name = "fine";
+  const Scene s = testkit::scene_from(yaml, o);
+  EXPECT_EQ(s.domain.nx, 101);
+  EXPECT_DOUBLE_EQ(s.parameters.at("a0"), 0.5);
+  EXPECT_EQ(s.case_name, "fine");
+}
+
+TEST(SceneLoader, HorizonAsDelta) {
+  const Scene s = testkit::scene_from(replace(kGood, "{m: 3}", "{delta: 0.05}"));
+  EXPECT_NEAR(s.peridynamics->m, 2.5, 1e-12);
+}
+
+struct BadScene {
+  const char* name;
+  std::string yaml;
+  std::vector<std::string> overrides;
+  const char* message;  // must appear in the error
+};
+
+class MalformedScene : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(MalformedScene, FailsWithAClearMessage) {
+  const BadScene& bad = GetParam();
+  SceneOptions o;
+  o.overrides = bad.overrides;
+  try {
+    const Scene s = testkit::scene_from(bad.yaml, o);
+    // Some problems are found when the model or the constraints are built.
+    const Model model = build_model(s, testkit::world());
+    if (s.job == JobType::Static) build_boundary_conditions(s, model);
+    FAIL() << "no error for " << bad.name;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad.message), std::string::npos)
+        << bad.name << ": got \"" << e.what() << "\"";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, MalformedScene,
+    ::testing::Values(
+        BadScene{"empty", "", {}, "is empty"},
+        BadScene{"broken_yaml", "domain: [1, 2\n", {}, "not valid YAML"},
+        BadScene{"top_level_list", "- 1\n- 2\n", {}, "top level must be a map"},
+        BadScene{"missing_domain", replace(kGood, "domain:", "domainx:"), {}, "'domain' is missing"},
+        BadScene{"unknown_key", kGood + "solver: {tolerence: 1e-9}\n", {}, "unknown scene key 'solver.tolerence' (did you mean 'tolerance'?)"},
+        BadScene{"misspelt_top", kGood + "ouptut: {csv: true}\n", {}, "unknown scene key 'ouptut' (did you mean 'output'?)"},
+        BadScene{"unknown_set", kGood, {"material.Young=1"}, "unknown scene key 'material.Young'"},
+        BadScene{"set_without_value", kGood, {"material.E"}, "expected key.path=value"},
+        BadScene{"wrong_type_E", kGood, {"material.E=soft"}, "scene key 'material.E': expected a number or an expression"},
+        BadScene{"list_for_number", kGood, {"material.E=[1, 2]"}, "scene key 'material.E': expected a number, got a list"},
+        BadScene{"negative_E", kGood, {"material.E=-1"}, "'material.E': must be positive"},
+        BadScene{"zero_area", kGood, {"material.area=0"}, "'material.area': must be positive"},
+        BadScene{"huge_number", kGood, {"material.E=1e400"}, "out of the range"},
+        BadScene{"nan", kGood, {"material.E=nan"}, "material.E"},
+        BadScene{"bad_dimension", kGood, {"domain.dimension=3"}, "must be 1 or 2"},
+        BadScene{"fractional_dimension", kGood, {"domain.dimension=1.5"}, "expected a whole number"},
+        BadScene{"reversed_range", kGood, {"domain.x=[1, 0]"}, "'domain.x': max 0 must exceed min 1"},
+        BadScene{"range_of_three", kGood, {"domain.x=[0, 1, 2]"}, "expected [min, max]"},
+        BadScene{"spacing_and_nodes", kGood, {"domain.spacing=0.02"}, "exactly one of 'spacing' or 'nodes'"},
+        BadScene{"zero_spacing", replace(kGood, "nodes: 51", "spacing: 0"), {}, "'domain.spacing': must be positive"},
+        BadScene{"negative_spacing", replace(kGood, "nodes: 51", "spacing: -0.1"), {}, "'domain.spacing': must be positive"},
+        BadScene{"spacing_not_dividing", replace(kGood, "nodes: 51", "spacing: 0.03"), {}, "not a whole number of spacings"},
+        BadScene{"too_many_nodes", replace(kGood, "nodes: 51", "spacing: 1e-12"), {}, "nodes"},
+        BadScene{"one_node", kGood, {"domain.nodes=1"}, "'domain.nodes': must be between 2"},
+        BadScene{"negative_nodes", kGood, {"domain.nodes=-5"}, "'domain.nodes': must be between 2"},
+        BadScene{"horizon_below_spacing", kGood, {"peridynamics.m=0.5"}, "below the grid spacing"},
+        BadScene{"delta_below_spacing", replace(kGood, "{m: 3}", "{delta: 0.01}"), {}, "below the grid spacing"},
+        BadScene{"m_and_delta", replace(kGood, "{m: 3}", "{m: 3, delta: 0.06}"), {}, "exactly one of 'm'"},
+        BadScene{"no_peridynamics", replace(kGood, "peridynamics: {m: 3}", ""), {}, "'peridynamics' is missing"},
+        BadScene{"bad_rule", kGood, {"peridynamics.partial_volume=magic"}, "unknown partial-volume rule 'magic'"},
+        BadScene{"negative_micromodulus", kGood, {"peridynamics.micromodulus=-3"}, "'peridynamics.micromodulus': must be positive"},
+        BadScene{"pd_outside_bar", replace(kGood, "[0.5, 1.0]", "[0.5, 1.2]"), {}, "regions.pd[0]': the PD region x in [0.5, 1.2] lies outside the domain"},
+        BadScene{"pd_reversed", replace(kGood, "[0.5, 1.0]", "[0.8, 0.6]"), {}, "regions.pd[0].x': max"},
+        BadScene{"pd_not_list", replace(kGood, "[{x: [0.5, 1.0]}]", "everything"), {}, "expected a list of boxes or 'all'"},
+        BadScene{"expression_does_not_parse", kGood, {"job.displacement.u=a0 * (x"}, "job.displacement.u': cannot parse expression"},
+        BadScene{"expression_unknown_name", kGood, {"job.displacement.u=b0 * x"}, "job.displacement.u': cannot parse"},
+        BadScene{"unknown_job", kGood, {"job.type=dynamic"}, "'job.type': must be 'imposed_displacement' or 'static'"},
+        BadScene{"missing_displacement", replace(kGood, ", displacement: {u: \"a0 * x^gamma\"}", ""), {}, "'job.displacement' is missing"},
+        BadScene{"reserved_parameter", kGood, {"parameters.x=1"}, "reserved for coordinates"},
+        BadScene{"bad_parameter_name", kGood, {"parameters.2a=1"}, "not a valid parameter name"},
+        BadScene{"unknown_case", kGood + "cases: {a: {material.E: 2}}\ndefault_case: b\n", {}, "unknown case 'b' (the scene has: a)"},
+        BadScene{"case_without_cases", kGood + "default_case: a\n", {}, "has no 'cases' map"},
+        BadScene{"v_in_1d", kGood, {"job.displacement.v=0"}, "unknown scene key 'job.displacement.v'"},
+        BadScene{"unconstrained_static", replace(kStatic, "constraints: [{point: [0], u: 0}]", "constraints: []"), {}, "not enough constraints: the rigid-body translation along x is free"},
+        BadScene{"no_node_at_point", replace(kStatic, "point: [1], fx", "point: [0.95], fx"), {}, "'job.loads[0].point': no node at (0.95)"},
+        BadScene{"point_outside", replace(kStatic, "point: [1], fx", "point: [3], fx"), {}, "lies outside the domain"},
+        BadScene{"conflicting_constraints", replace(kStatic, "[{point: [0], u: 0}]", "[{point: [0], u: 0}, {point: [0], u: 1}]"), {}, "conflicting constraints on node 0"},
+        BadScene{"constraint_without_value", replace(kStatic, "{point: [0], u: 0}", "{point: [0]}"), {}, "a constraint needs 'u'"},
+        BadScene{"point_and_box", replace(kStatic, "{point: [0], u: 0}", "{point: [0], box: {x: [0, 1]}, u: 0}"), {}, "exactly one of 'point' or 'box'"},
+        BadScene{"point_wrong_arity", replace(kStatic, "{point: [0], u: 0}", "{point: [0, 1], u: 0}"), {}, "expected 1 coordinate(s), got 2"},
+        BadScene{"bad_solver_type", kStatic, {"solver.type=magic"}, "'solver.type': must be 'iterative' or 'direct'"},
+        BadScene{"bad_tolerance", kStatic, {"solver.tolerance=2"}, "'solver.tolerance': must lie in (0, 1)"},
+        BadScene{"bad_max_iterations", kStatic, {"solver.max_iterations=0.5"}, "'solver.max_iterations'"},
+        BadScene{"belos_not_map", kStatic, {"solver.belos=3"}, "must be maps"},
+        BadScene{"nu_out_of_range_2d", R"(
+domain: {dimension: 2, x: [0, 4], y: [0, 2], spacing: 1}
+material: {E: 1, nu: 0.5}
+job: {type: imposed_displacement, displacement: {u: x}}
+)", {}, "'material.nu': must lie in (-1, 0.5)"}),
+    [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });

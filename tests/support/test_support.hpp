@@ -1,0 +1,28 @@
+// Helpers shared by the tests: run a scene held in a string, gather a matrix.
+#pragma once
+
+#include <mpi.h>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/run_scene.hpp"
+#include "model/model.hpp"
+
+namespace fempd::testkit {
+
+inline MPI_Comm world() { return MPI_COMM_WORLD; }
+
+Scene scene_from(const std::string& yaml, const SceneOptions& options = {});
+RunResult run_quiet(const std::string& yaml, const SceneOptions& options = {});
+RunResult run_file_quiet(const std::string& path, const SceneOptions& options = {});
+
+// The assembled global matrix as (row, col) -> value, complete on every rank.
+std::map<std::pair<GO, GO>, double> gather_matrix(const CoupledRows& rows, int dim, MPI_Comm comm);
+
+// Significant-digit comparison: |a - b| <= half a unit in the last printed place.
+bool same_printed_digits(double value, double printed, int significant_digits);
+
+}  // namespace fempd::testkit
