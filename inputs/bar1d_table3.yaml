@@ -12,17 +12,18 @@
 #   so u' goes from s1 to s2 (C1 at both joints), u''' = 2 (s2 - s1) / L^2.
 # Expected (paper: (a) -2.51e-14, (b) -2.00e-14, (c) 6.94e-4 with its own placement):
 #   (a), (b): e_r at round-off; (c): e_r clearly above it (fempd: sum_f 6.67e-6, e_r 6.67e-4).
-#   fempd run inputs/bar1d_table3.yaml --case a
+#   fempd run inputs/bar1d_table3.yaml --set parameters.case=a     (or --case a)
 parameters:
+  case: c        # a | b | c, see variants
   s1: 0.009
   s2: 0.010
   x1: 0.4
   x2: 0.6
-default_case: c
-cases:
-  a: {parameters.x1: 0.1, parameters.x2: 0.3}
-  b: {parameters.x1: 0.7, parameters.x2: 0.9}
-  c: {parameters.x1: 0.4, parameters.x2: 0.6}
+variants:
+  case:
+    a: {parameters.x1: 0.1, parameters.x2: 0.3}
+    b: {parameters.x1: 0.7, parameters.x2: 0.9}
+    c: {parameters.x1: 0.4, parameters.x2: 0.6}
 domain:
   dimension: 1
   x: [0, 1]

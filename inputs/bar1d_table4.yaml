@@ -2,20 +2,21 @@
 # zone) under horizon refinement at fixed m = 3: delta = 0.06, 0.03, 0.015, 0.0075
 # (dx = delta / 3 = 0.02, 0.01, 0.005, 0.0025; 51 to 401 nodes). The cubic stays on
 # [0.4, 0.6] and the PD region on x >= 0.5 (see inputs/bar1d_table3.yaml for u).
-#   fempd run inputs/bar1d_table4.yaml --case d0.03
+#   fempd run inputs/bar1d_table4.yaml --set parameters.horizon=0.03
 # Expected: e_r falls as delta^2, a ratio of 4 per halving (paper: 6.94e-4, 1.73e-4,
 # 4.34e-5, 1.08e-5 with its own cubic; fempd: 6.67e-4, 1.67e-4, 4.17e-5, 1.04e-5).
 parameters:
+  horizon: 0.06   # 0.06 | 0.03 | 0.015 | 0.0075, see variants
   s1: 0.009
   s2: 0.010
   x1: 0.4
   x2: 0.6
-default_case: d0.06
-cases:
-  d0.06: {domain.spacing: 0.02}
-  d0.03: {domain.spacing: 0.01}
-  d0.015: {domain.spacing: 0.005}
-  d0.0075: {domain.spacing: 0.0025}
+variants:
+  horizon:
+    "0.06": {domain.spacing: 0.02}
+    "0.03": {domain.spacing: 0.01}
+    "0.015": {domain.spacing: 0.005}
+    "0.0075": {domain.spacing: 0.0025}
 domain:
   dimension: 1
   x: [0, 1]

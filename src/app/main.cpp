@@ -19,7 +19,7 @@ constexpr const char* kVersion = "0.1.0";
 
 std::string default_out_dir(const fempd::Scene& scene) {
   std::string stem = std::filesystem::path(scene.path).stem().string();
-  if (!scene.case_name.empty()) stem += "-" + scene.case_name;
+  for (const auto& [param, value] : scene.variants) stem += "-" + value;
   return "out/" + stem;
 }
 
@@ -35,7 +35,7 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
   auto add_scene_options = [&](CLI::App* sub) {
     sub->add_option("scene", scene_path, "scene file (YAML)")->required();
     sub->add_option("--set", overrides, "override a scene value: key.path=value (repeatable)");
-    sub->add_option("--case", case_name, "select an entry of the scene's 'cases'");
+    sub->add_option("--case", case_name, "shorthand for --set parameters.case=NAME (scenes with case variants)");
   };
   CLI::App* run = app.add_subcommand("run", "run a scene and write summary.json and nodes.csv");
   add_scene_options(run);
@@ -62,8 +62,8 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
     if (scene.job == fempd::JobType::Static) fempd::build_boundary_conditions(scene, model);
     if (rank == 0)
       std::printf("scene OK: %s%s%s: %dD, %lld nodes (%lld FEM, %lld PD), %s job\n",
-                  scene.path.c_str(), scene.case_name.empty() ? "" : ", case ",
-                  scene.case_name.c_str(), model.dim(), model.num_nodes(), model.fem_nodes,
+                  scene.path.c_str(), scene.variants.empty() ? "" : ", ",
+                  scene.variant_label().c_str(), model.dim(), model.num_nodes(), model.fem_nodes,
                   model.pd_nodes,
                   scene.job == fempd::JobType::Static ? "static" : "imposed-displacement");
     return 0;

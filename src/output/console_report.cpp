@@ -19,7 +19,7 @@ void print_vector(const char* label, const std::vector<double>& v) {
 
 void print_report(const Scene& scene, const RunResult& res, const std::string& out_dir) {
   std::printf("fempd: %s%s%s on %d rank(s)\n", scene.path.c_str(),
-              scene.case_name.empty() ? "" : ", case ", scene.case_name.c_str(), res.ranks);
+              scene.variants.empty() ? "" : ", ", scene.variant_label().c_str(), res.ranks);
   std::printf("model: %dD, %lld nodes (%lld FEM, %lld PD), %lld dofs, %lld elements, %lld bonds, "
               "%lld nonzeros\n",
               res.dim, res.nodes, res.fem_nodes, res.pd_nodes, res.dofs, res.elements, res.bonds,

@@ -21,7 +21,10 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
   using json = nlohmann::ordered_json;
   json j;
   j["scene"] = scene.path;
-  j["case"] = scene.case_name.empty() ? json(nullptr) : json(scene.case_name);
+  j["variants"] = json::object();
+  for (const auto& [param, value] : scene.variants) j["variants"][param] = value;
+  j["parameters"] = json::object();
+  for (const auto& [name, value] : scene.parameters) j["parameters"][name] = value;
   j["ranks"] = res.ranks;
   j["model"] = {{"dimension", res.dim},     {"nodes", res.nodes},
                 {"fem_nodes", res.fem_nodes}, {"pd_nodes", res.pd_nodes},

@@ -75,7 +75,8 @@ struct OutputSpec {
 
 struct Scene {
   std::string path;
-  std::string case_name;  // selected entry of `cases`, empty if none
+  std::vector<std::pair<std::string, std::string>> variants;  // (parameter, chosen value)
+  std::string variant_label() const;  // "model=coupled", "" if none
   ParameterTable parameters;
   DomainSpec domain;
   MaterialSpec material;
@@ -91,7 +92,7 @@ struct Scene {
 
 struct SceneOptions {
   std::vector<std::string> overrides;  // --set key=value, applied in order
-  std::string case_name;               // --case
+  std::string case_name;               // --case X: shorthand for --set parameters.case=X
 };
 
 // Reads, overrides and validates a scene; throws Error naming the key at fault.

@@ -1,4 +1,4 @@
-// Scene reading and validation. Order: file -> case overrides -> --set overrides
+// Scene reading and validation. Order: file -> --set -> variants -> --set again
 // -> parameters -> sections -> unknown-key check. Every message names the key.
 #include <algorithm>
 #include <cctype>
@@ -47,11 +47,52 @@ std::pair<double, double> read_range(const SceneNode& node, const std::string& k
   return {v[0], v[1]};
 }
 
-void read_parameters(const SceneNode& root, ParameterTable& params) {
+// Variants: `variants: {P: {V: {key.path: value, ...}}}` applies the overrides of
+// entry V when the string parameter P has the value V (e.g. model: fem|pd|coupled).
+void apply_variants(YAML::Node& root, Scene& scene) {
+  const YAML::Node variants = root["variants"];
+  if (!variants.IsDefined() || variants.IsNull()) return;
+  if (!variants.IsMap())
+    throw Error("scene key 'variants': expected a map of parameter: {value: {key.path: value}}");
+  for (const auto& kv : variants) {
+    const std::string param = kv.first.as<std::string>();
+    const YAML::Node choices = kv.second;
+    if (!choices.IsMap())
+      throw Error("scene key 'variants." + param + "': expected a map of value: {key.path: value}");
+    std::string names;
+    for (const auto& c : choices) names += (names.empty() ? "" : ", ") + c.first.as<std::string>();
+    const YAML::Node chosen_value = root["parameters"][param];
+    if (!chosen_value.IsDefined() || !chosen_value.IsScalar())
+      throw Error("scene key 'parameters." + param + "' is missing: it selects one of the variants (" +
+                  names + ")");
+    const std::string value = chosen_value.Scalar();
+    const YAML::Node chosen = choices[value];
+    if (!chosen.IsDefined())
+      throw Error("scene key 'parameters." + param + "': unknown variant '" + value + "' (the scene has: " +
+                  names + ")");
+    if (!chosen.IsMap() && !chosen.IsNull())
+      throw Error("scene key 'variants." + param + "." + value + "': expected a map of key.path: value");
+    if (chosen.IsMap())
+      for (const auto& o : chosen)
+        set_path(root, o.first.as<std::string>(), YAML::Clone(o.second),
+                 "scene key 'variants." + param + "." + value + "." + o.first.as<std::string>() + "'");
+    scene.variants.emplace_back(param, value);
+  }
+}
+
+bool is_variant_selector(const Scene& scene, const std::string& name) {
+  for (const auto& [param, value] : scene.variants)
+    if (param == name) return true;
+  return false;
+}
+
+void read_parameters(const SceneNode& root, Scene& scene) {
+  ParameterTable& params = scene.parameters;
   const auto node = root.optional_child("parameters");
   if (!node) return;
   if (!node->is_map()) throw Error("scene key 'parameters': expected a map of name: number");
   for (const std::string& name : node->keys()) {
+    if (is_variant_selector(scene, name)) continue;  // a string, consumed by the variants
     const bool ident = !name.empty() && (std::isalpha((unsigned char)name[0]) || name[0] == '_') &&
                        std::all_of(name.begin(), name.end(), [](unsigned char c) {
                          return std::isalnum(c) || c == '_';
@@ -339,33 +380,18 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
 
   Scene scene;
   scene.path = name;
-  // Cases: named sets of overrides, applied before --set.
-  scene.case_name = options.case_name;
-  if (scene.case_name.empty() && root["default_case"].IsDefined())
-    scene.case_name = root["default_case"].as<std::string>();
-  if (!scene.case_name.empty()) {
-    const YAML::Node cases = root["cases"];
-    if (!cases.IsDefined() || !cases.IsMap())
-      throw Error("case '" + scene.case_name + "' requested but the scene has no 'cases' map");
-    const YAML::Node chosen = cases[scene.case_name];
-    if (!chosen.IsDefined()) {
-      std::string names;
-      for (const auto& kv : cases) names += (names.empty() ? "" : ", ") + kv.first.as<std::string>();
-      throw Error("unknown case '" + scene.case_name + "' (the scene has: " + names + ")");
-    }
-    if (!chosen.IsMap())
-      throw Error("scene key 'cases." + scene.case_name + "': expected a map of key.path: value");
-    for (const auto& kv : chosen)
-      set_path(root, kv.first.as<std::string>(), YAML::Clone(kv.second),
-               "scene key 'cases." + scene.case_name + "." + kv.first.as<std::string>() + "'");
-  }
-  for (const std::string& assignment : options.overrides) apply_override(root, assignment);
+  std::vector<std::string> overrides = options.overrides;
+  if (!options.case_name.empty()) overrides.insert(overrides.begin(), "parameters.case=" + options.case_name);
+  // --set first, so that it can choose variants; variant overrides next; --set
+  // again, so that the user's values win over the variant's.
+  for (const std::string& assignment : overrides) apply_override(root, assignment);
+  apply_variants(root, scene);
+  for (const std::string& assignment : overrides) apply_override(root, assignment);
 
   auto tracker = std::make_shared<KeyTracker>();
   const SceneNode top(root, "", tracker, &scene.parameters);
-  if (top.has("cases")) top.passthrough("cases");
-  if (top.has("default_case")) top.text("default_case");
-  read_parameters(top, scene.parameters);
+  if (top.has("variants")) top.passthrough("variants");
+  read_parameters(top, scene);
   scene.domain = read_domain(top);
   scene.material = read_material(top, scene.domain.dim);
   scene.pd_regions = read_regions(top, scene.domain);
@@ -401,6 +427,12 @@ Scene load_scene(const std::string& path, const SceneOptions& options) {
   std::stringstream ss;
   ss << in.rdbuf();
   return load_scene_from_string(ss.str(), path, options);
+}
+
+std::string Scene::variant_label() const {
+  std::string out;
+  for (const auto& [param, value] : variants) out += (out.empty() ? "" : ",") + param + "=" + value;
+  return out;
 }
 
 std::string to_string(pd::PartialVolumeRule rule) {

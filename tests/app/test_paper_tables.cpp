@@ -17,9 +17,9 @@ RunResult table2(int gamma) {
   return testkit::run_file_quiet("inputs/bar1d_table2.yaml", o);
 }
 
-RunResult with_case(const std::string& path, const std::string& name) {
+RunResult with_variant(const std::string& path, const std::string& param, const std::string& value) {
   SceneOptions o;
-  o.case_name = name;
+  o.overrides = {"parameters." + param + "=" + value};
   return testkit::run_file_quiet(path, o);
 }
 
@@ -66,19 +66,19 @@ TEST(PaperTable2, ModelCounts) {
 
 TEST(PaperTable3, OnlyTheCouplingZoneIsOutOfBalance) {
   for (const char* name : {"a", "b"}) {
-    const RunResult r = with_case("inputs/bar1d_table3.yaml", name);
+    const RunResult r = with_variant("inputs/bar1d_table3.yaml", "case", name);
     EXPECT_LT(std::fabs(r.equilibrium.e_r[0]), 1e-12) << "case " << name;
     EXPECT_GT(r.equilibrium.sum_abs_f[0], 1e-3) << "the field must load the nodes";
   }
-  const RunResult c = with_case("inputs/bar1d_table3.yaml", "c");
+  const RunResult c = with_variant("inputs/bar1d_table3.yaml", "case", "c");
   EXPECT_GT(c.equilibrium.e_r[0], 1e-5);
   EXPECT_GT(c.equilibrium.sum_f[0], 1e-8);
 }
 
 TEST(PaperTable4, OutOfBalanceFallsAsDeltaSquared) {
   std::vector<double> e;
-  for (const char* name : {"d0.06", "d0.03", "d0.015", "d0.0075"})
-    e.push_back(with_case("inputs/bar1d_table4.yaml", name).equilibrium.e_r[0]);
+  for (const char* delta : {"0.06", "0.03", "0.015", "0.0075"})
+    e.push_back(with_variant("inputs/bar1d_table4.yaml", "horizon", delta).equilibrium.e_r[0]);
   for (size_t k = 1; k < e.size(); ++k)
     EXPECT_NEAR(e[k - 1] / e[k], 4.0, 0.08) << "halving " << k;
 }

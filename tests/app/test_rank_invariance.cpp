@@ -81,6 +81,6 @@ TEST(RankInvariance, StaticBar) { check("inputs/bar1d_static.yaml", {}); }
 
 TEST(RankInvariance, Table4Finest) {
   SceneOptions o;
-  o.case_name = "d0.0075";
+  o.overrides = {"parameters.horizon=0.0075"};
   check("inputs/bar1d_table4.yaml", o);
 }

@@ -60,14 +60,27 @@ TEST(SceneLoader, SetOverridesValuesAndParameters) {
   EXPECT_DOUBLE_EQ(s.material.E, 4.0);  // numbers may be expressions
 }
 
-TEST(SceneLoader, CasesApplyTheirOverrides) {
-  const std::string yaml = kGood + "cases: {fine: {domain.nodes: 101, parameters.a0: 0.5}}\n";
+TEST(SceneLoader, VariantsApplyTheirOverridesAndSetWins) {
+  const std::string yaml = replace(kGood, "parameters: {", "parameters: {grid: coarse, ") +
+                           "variants: {grid: {coarse: {}, fine: {domain.nodes: 101, parameters.a0: 0.5}}}\n";
   SceneOptions o;
-  o.case_name = "fine";
-  const Scene s = testkit::scene_from(yaml, o);
+  o.overrides = {"parameters.grid=fine"};
+  Scene s = testkit::scene_from(yaml, o);
   EXPECT_EQ(s.domain.nx, 101);
   EXPECT_DOUBLE_EQ(s.parameters.at("a0"), 0.5);
-  EXPECT_EQ(s.case_name, "fine");
+  EXPECT_EQ(s.variant_label(), "grid=fine");
+  EXPECT_EQ(s.parameters.count("grid"), 0u);  // a selector is not a number
+  // --set beats the variant's own value.
+  o.overrides = {"parameters.grid=fine", "parameters.a0=0.25"};
+  s = testkit::scene_from(yaml, o);
+  EXPECT_DOUBLE_EQ(s.parameters.at("a0"), 0.25);
+  EXPECT_EQ(testkit::scene_from(yaml).domain.nx, 51);
+  // --case X is --set parameters.case=X.
+  const std::string cased = replace(kGood, "parameters: {", "parameters: {case: a, ") +
+                            "variants: {case: {a: {}, b: {material.E: 7}}}\n";
+  SceneOptions c;
+  c.case_name = "b";
+  EXPECT_DOUBLE_EQ(testkit::scene_from(cased, c).material.E, 7.0);
 }
 
 TEST(SceneLoader, HorizonAsDelta) {
@@ -143,8 +156,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"missing_displacement", replace(kGood, ", displacement: {u: \"a0 * x^gamma\"}", ""), {}, "'job.displacement' is missing"},
         BadScene{"reserved_parameter", kGood, {"parameters.x=1"}, "reserved for coordinates"},
         BadScene{"bad_parameter_name", kGood, {"parameters.2a=1"}, "not a valid parameter name"},
-        BadScene{"unknown_case", kGood + "cases: {a: {material.E: 2}}\ndefault_case: b\n", {}, "unknown case 'b' (the scene has: a)"},
-        BadScene{"case_without_cases", kGood + "default_case: a\n", {}, "has no 'cases' map"},
+        BadScene{"unknown_variant", kGood + "variants: {gamma: {a: {material.E: 2}}}\n", {}, "scene key 'parameters.gamma': unknown variant '3' (the scene has: a)"},
+        BadScene{"variant_without_selector", kGood + "variants: {model: {fem: {}}}\n", {}, "scene key 'parameters.model' is missing: it selects one of the variants (fem)"},
+        BadScene{"variant_bad_override", replace(kGood, "parameters: {", "parameters: {grid: g, ") + "variants: {grid: {g: {material.Ee: 2}}}\n", {}, "unknown scene key 'material.Ee'"},
         BadScene{"v_in_1d", kGood, {"job.displacement.v=0"}, "unknown scene key 'job.displacement.v'"},
         BadScene{"unconstrained_static", replace(kStatic, "constraints: [{point: [0], u: 0}]", "constraints: []"), {}, "not enough constraints: the rigid-body translation along x is free"},
         BadScene{"no_node_at_point", replace(kStatic, "point: [1], fx", "point: [0.95], fx"), {}, "'job.loads[0].point': no node at (0.95)"},
