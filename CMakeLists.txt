@@ -54,6 +54,7 @@ add_library(fempd_lib STATIC
   src/output/console_report.cpp
   src/output/node_table.cpp
   src/output/summary_json.cpp
+  src/output/vtu_writer.cpp
   src/scene/expression.cpp
   src/scene/scene_loader.cpp
   src/scene/scene_node.cpp)

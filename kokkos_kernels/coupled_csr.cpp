@@ -17,8 +17,11 @@ KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, 
 }
 
 // Sum of the element blocks of every element around node (i, j), per box node.
+// An element is a cell with at least one FEM node: around a FEM node every cell is
+// one (check_cells = false); around a PD node each cell is checked.
 KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
-                                           GO i, GO j, double acc[9][kMaxDim][kMaxDim]) {
+                                           GO i, GO j, bool check_cells, const RegionMap& regions,
+                                           double acc[9][kMaxDim][kMaxDim]) {
   const int dim = grid.dim;
   for (int p = 0; p < 9; ++p)
     for (int a = 0; a < kMaxDim; ++a)
@@ -30,6 +33,12 @@ KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::Elem
       const GO ci = i + cx, cj = j + cy;  // element's lower-left node
       if (ci < 0 || ci >= grid.nx - 1) continue;
       if (dim == 2 && (cj < 0 || cj >= grid.ny - 1)) continue;
+      if (check_cells) {
+        bool all_pd = regions.is_pd(grid.node(ci, cj)) && regions.is_pd(grid.node(ci + 1, cj));
+        if (dim == 2)
+          all_pd = all_pd && regions.is_pd(grid.node(ci, cj + 1)) && regions.is_pd(grid.node(ci + 1, cj + 1));
+        if (all_pd) continue;
+      }
       const int a = int(i - ci) + 2 * int(j - cj);  // this node inside the element
       for (int by = 0; by < nby; ++by)
         for (int bx = 0; bx < nbx; ++bx) {
@@ -67,9 +76,27 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
   const auto stencil = in.stencil;
   const fem::ElementMatrix Ke = in.element;
   const double c = in.micromodulus, V = in.node_volume, dx = grid.dx;
+  const bool complement = in.complement;
+  const RegionMap regions = in.regions;
+  const int n_stencil = int(stencil.extent(0));
+  // Which rows hold bonds: PD rows (coupled) or FEM rows (complement).
+  auto bond_row = KOKKOS_LAMBDA(const GO n) { return (is_pd(n) != 0) != complement; };
+  // Bond partners of owned node n in increasing global id, as (node, stencil entry):
+  // the PD family (coupled), or the PD nodes whose horizon holds n (complement).
+  auto for_each_bond = KOKKOS_LAMBDA(const GO n, auto&& f) {
+    if (!complement) {
+      for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) f(fam_nbr(q), fam_st(q));
+      return;
+    }
+    const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+    for (int s = 0; s < n_stencil; ++s) {
+      const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
+      if (grid.inside(ii, jj) && regions.is_pd(grid.node(ii, jj))) f(grid.node(ii, jj), s);
+    }
+  };
 
   CoupledRows out;
-  const bool any_pd = in.families.neighbor.extent(0) > 0;
+  const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.complement && n_stencil > 0);
   out.columns = make_column_window(n0, n_owned, grid.num_nodes(),
                                    column_reach(grid, in.horizon_ratio, any_pd));
   ColumnLayout& cols = out.columns;
@@ -86,9 +113,9 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
           Kokkos::atomic_exchange(&marks(col - lo), 1);
           ++count;
         };
-        if (is_pd(n)) {
+        if (bond_row(n)) {
           mark(g);
-          for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) mark(fam_nbr(q));
+          for_each_bond(n, [&](GO col, int) { mark(col); });
         } else {
           for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
         }
@@ -131,21 +158,19 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
             }
           }
         };
-        if (is_pd(n)) {
-          // Columns in global order: family members below g, g itself, members above.
-          const size_t f0 = fam_off(n), f1 = fam_off(n + 1);
+        if (bond_row(n)) {
+          // Columns in global order: bond partners below g, g itself, partners above.
           int n_left = 0, n_mine = 1, self_q = 0;
-          for (size_t q = f0; q < f1; ++q) {
-            const GO col = fam_nbr(q);
+          for_each_bond(n, [&](GO col, int) {
             if (col < n0) ++n_left;
             else if (col < n1) ++n_mine;
             if (col < g) ++self_q;
-          }
+          });
           double self_blk[kMaxDim][kMaxDim] = {};
           int q = 0;
-          for (size_t b = f0; b < f1; ++b, ++q) {
+          for_each_bond(n, [&](GO col, int st) {
             if (q == self_q) ++q;  // leave the diagonal's slot
-            const pd::StencilEntry& s = stencil(fam_st(b));
+            const pd::StencilEntry& s = stencil(st);
             const double r = s.s * dx;
             const double k = pd::bond_stiffness(c, s.beta, V, V, r);
             double blk[kMaxDim][kMaxDim];
@@ -155,14 +180,14 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
                 self_blk[a][e] += blk[a][e];
                 blk[a][e] = -blk[a][e];
               }
-            const GO col = fam_nbr(b);
             write_block(sorted_slot(q, col, n0, n1, n_left, n_mine), col, blk);
-          }
+            ++q;
+          });
           write_block(sorted_slot(self_q, g, n0, n1, n_left, n_mine), g, self_blk);
         } else {
           double acc[9][kMaxDim][kMaxDim];
           const GO i = grid.ix(g), j = grid.iy(g);
-          fem_row_blocks(grid, Ke, i, j, acc);
+          fem_row_blocks(grid, Ke, i, j, complement, regions, acc);
           int n_left = 0, n_mine = 0;
           for_each_box_node(grid, i, j, [&](int, GO col) {
             if (col < n0) ++n_left;

@@ -6,6 +6,12 @@
 // a PD node holds bond terms only, to every node inside its horizon, FEM or PD.
 // The matrix is therefore nonsymmetric across the coupling zone.
 // Rows are dofs n * dim + c of owned nodes n; columns follow ColumnLayout, sorted.
+//
+// The complement rows are the terms the coupling rule drops: bond terms in the rows
+// of FEM nodes (to the PD nodes whose horizon holds them) and element terms in the
+// rows of PD nodes. K + K_c is the balanced operator (every bond and element acting
+// on all its nodes), so 1^T K u = -1^T K_c u: o = -K_c u is the out-of-balance
+// force of each node, zero away from the coupling zone, summing to sum_f.
 #pragma once
 
 #include "column_layout.hpp"
@@ -34,6 +40,9 @@ struct CoupledRowsInput {
   double horizon_ratio = 0.0;                // m = delta / dx (sets the window reach)
   // Finite elements (used by FEM rows only).
   fem::ElementMatrix element;
+  // Complement rows instead of coupled rows (needs the regions of all nodes).
+  bool complement = false;
+  RegionMap regions;
 };
 
 struct CoupledRows {

@@ -10,6 +10,7 @@
 #include "output/console_report.hpp"
 #include "output/node_table.hpp"
 #include "output/summary_json.hpp"
+#include "output/vtu_writer.hpp"
 #include "ordered_apply.hpp"
 #include "scene/expression.hpp"
 
@@ -93,18 +94,30 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   if (scene.job == JobType::ImposedDisplacement) {
     res.equilibrium = imposed_equilibrium(f, model.dim(), comm);
   } else {
-    res.equilibrium = static_equilibrium(f, bc, model.dim(), comm, reactions);
+    res.equilibrium = static_equilibrium(f, bc, model, comm, reactions);
   }
+
+  // Where the imbalance sits: o = -K_c u (zero unless both FEM and PD are present).
+  DeviceView<double*> out_of_balance("fempd::out_of_balance", n_dofs);
+  if (model.pd_nodes > 0 && model.fem_nodes > 0) {
+    const CoupledRows complement = assemble_complement_rows(model);
+    const LinearSystem complement_system(comm, model.dim(), model.num_nodes(), complement);
+    ordered_apply(complement, model.dim(), complement_system.to_columns(u), out_of_balance);
+    auto o = out_of_balance;
+    Kokkos::parallel_for("fempd::negate", RangePolicy(0, n_dofs), KOKKOS_LAMBDA(const GO d) { o(d) = -o(d); });
+  }
+  res.out_of_balance = out_of_balance_sums(out_of_balance, model.owned_is_pd, model.dim(), comm);
 
   const std::vector<double> cuts = transition_cuts(scene, model);
   if (!cuts.empty())
     res.transitions = transition_forces(model, assembled.rows, u_columns, cuts, comm);
   res.timing.total = max_over_ranks(seconds_since(t_start), comm);
 
-  res.nodes_table = gather_node_table(model, u, f, reactions, bc.fixed, comm);
+  res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, bc.fixed, comm);
   if (!options.out_dir.empty()) {
     write_summary_json(scene, res, options.out_dir, comm);
     if (scene.output.csv) write_node_csv(res, options.out_dir, comm);
+    if (scene.output.vtu) write_vtu(model, res, options.out_dir, comm);
   }
   if (!options.quiet && mpi_rank(comm) == 0) print_report(scene, res, options.out_dir);
   return res;

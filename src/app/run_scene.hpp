@@ -25,7 +25,7 @@ struct Timings {
 
 // Node data gathered on rank 0 (empty elsewhere), node-major dofs.
 struct NodeTable {
-  std::vector<double> x, y, u, f, reaction;
+  std::vector<double> x, y, u, f, external, reaction, out_of_balance;
   std::vector<int> is_pd, fixed;
 };
 
@@ -35,6 +35,7 @@ struct RunResult {
   long long nodes = 0, fem_nodes = 0, pd_nodes = 0, dofs = 0, elements = 0, bonds = 0, nnz = 0;
   double horizon = 0, m = 0, micromodulus = 0;
   EquilibriumReport equilibrium;
+  OutOfBalanceReport out_of_balance;  // where the imbalance sits (per region)
   std::vector<TransitionReport> transitions;
   std::optional<SolveReport> solve;
   Timings timing;

@@ -107,6 +107,23 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
         if (dof >= d0 && dof < d0 + n_dofs) h_loads(dof - d0) += load.force[c];
       }
   }
+  // Tractions: consistent nodal forces t * thickness * dx / 2 per edge end.
+  const double thickness = scene.material.thickness;
+  for (const Traction& tr : scene.tractions) {
+    const std::vector<GO> nodes = select_nodes(grid, tr.at);
+    if (nodes.size() < 2)
+      throw Error("scene key '" + tr.at.where + "': a traction needs a segment covering at least one grid edge");
+    for (size_t k = 0; k + 1 < nodes.size(); ++k) {
+      const double len = std::hypot(grid.x(nodes[k + 1]) - grid.x(nodes[k]), grid.y(nodes[k + 1]) - grid.y(nodes[k]));
+      if (std::fabs(len - grid.dx) > 1e-6 * grid.dx)
+        throw Error("scene key '" + tr.at.where + "': a traction segment must run along a grid line");
+      for (GO n : {nodes[k], nodes[k + 1]})
+        for (int c = 0; c < dim; ++c) {
+          const GO dof = n * dim + c;
+          if (dof >= d0 && dof < d0 + n_dofs) h_loads(dof - d0) += 0.5 * tr.t[c] * thickness * grid.dx;
+        }
+    }
+  }
   Kokkos::deep_copy(bc.fixed, h_fixed);
   Kokkos::deep_copy(bc.value, h_value);
   Kokkos::deep_copy(bc.loads, h_loads);

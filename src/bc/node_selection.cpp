@@ -1,5 +1,6 @@
 #include "bc/node_selection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -40,7 +41,34 @@ std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
     nodes.push_back(grid.node(GO(ri), GO(rj)));
     return nodes;
   }
+  if (sel.kind == NodeSelector::Kind::Segment) {
+    // Nodes within tol of the segment, in order along it.
+    const double ex = sel.x2 - sel.x, ey = sel.y2 - sel.y, len2 = ex * ex + ey * ey;
+    const double xlo = std::min(sel.x, sel.x2), xhi = std::max(sel.x, sel.x2);
+    const double ylo = std::min(sel.y, sel.y2), yhi = std::max(sel.y, sel.y2);
+    const GO i0 = std::max<GO>(0, GO(std::ceil((xlo - grid.x0 - tol) / grid.dx)));
+    const GO i1 = std::min<GO>(grid.nx - 1, GO(std::floor((xhi - grid.x0 + tol) / grid.dx)));
+    const GO j0 = grid.dim == 2 ? std::max<GO>(0, GO(std::ceil((ylo - grid.y0 - tol) / grid.dx))) : 0;
+    const GO j1 = grid.dim == 2 ? std::min<GO>(grid.ny - 1, GO(std::floor((yhi - grid.y0 + tol) / grid.dx))) : 0;
+    std::vector<std::pair<double, GO>> along;
+    for (GO j = j0; j <= j1; ++j)
+      for (GO i = i0; i <= i1; ++i) {
+        const GO g = grid.node(i, j);
+        const double px = grid.x(g) - sel.x, py = grid.y(g) - sel.y;
+        const double s = len2 > 0 ? std::clamp((px * ex + py * ey) / len2, 0.0, 1.0) : 0.0;
+        if (std::hypot(px - s * ex, py - s * ey) <= tol) along.emplace_back(s, g);
+      }
+    std::sort(along.begin(), along.end());
+    for (const auto& a : along) nodes.push_back(a.second);
+    if (nodes.empty())
+      throw Error("scene key '" + sel.where + "': no node lies on the segment from " +
+                  point_text(grid, sel.x, sel.y) + " to " + point_text(grid, sel.x2, sel.y2));
+    return nodes;
+  }
   const Box& b = sel.box;
+  if (b.xmax < grid.x0 - tol || b.xmin > x1 + tol ||
+      (grid.dim == 2 && (b.ymax < grid.y0 - tol || b.ymin > y1 + tol)))
+    throw Error("scene key '" + sel.where + "': the box lies outside the domain");
   const GO i0 = std::max<GO>(0, GO(std::ceil((b.xmin - grid.x0 - tol) / grid.dx)));
   const GO i1 = std::min<GO>(grid.nx - 1, GO(std::floor((b.xmax - grid.x0 + tol) / grid.dx)));
   GO j0 = 0, j1 = 0;

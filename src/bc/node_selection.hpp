@@ -8,8 +8,9 @@
 
 namespace fempd {
 
-// Global ids of the selected nodes, ascending. A point must coincide with a node
-// (within 1e-6 dx); a box must contain at least one node. Otherwise Error.
+// Global ids of the selected nodes: ascending for a box, in order along a segment.
+// A point must coincide with a node (within 1e-6 dx); a segment or box must hold
+// at least one node. Otherwise Error naming the scene key.
 std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel);
 
 }  // namespace fempd

@@ -26,8 +26,9 @@ EquilibriumReport imposed_equilibrium(const DeviceView<const double*>& f, int di
 }
 
 EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
-                                     const BoundaryConditions& bc, int dim, MPI_Comm comm,
-                                     const DeviceView<double*>& reactions) {
+                                     const BoundaryConditions& bc, const Model& model,
+                                     MPI_Comm comm, const DeviceView<double*>& reactions) {
+  const int dim = model.dim();
   const auto fixed = bc.fixed;
   const auto loads = bc.loads;
   Kokkos::parallel_for(
@@ -43,6 +44,78 @@ EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
     rep.sum_external.push_back(ext);
     rep.sum_reactions.push_back(react);
     rep.e_r[c] = ext != 0.0 ? (ext + react) / std::fabs(ext) : kNull;
+  }
+  if (dim == 2) {
+    const GridDesc& g = model.grid;
+    const double xc = g.x0 + 0.5 * g.dx * double(g.nx - 1), yc = g.y0 + 0.5 * g.dx * double(g.ny - 1);
+    const MomentSums ext = moment_sums(model, loads, {}, xc, yc, comm);
+    const MomentSums react = moment_sums(model, reactions, fixed, xc, yc, comm);
+    rep.has_moment = true;
+    rep.moment_external = ext.moment;
+    rep.moment_reactions = react.moment;
+    rep.moment_e_r = ext.magnitude > 0 ? (ext.moment + react.moment) / ext.magnitude : kNull;
+  }
+  return rep;
+}
+
+namespace {
+struct MomentFunctor : DoubleDoubleReduceBase {
+  GridDesc grid;
+  GO n0;
+  DeviceView<const double*> v;
+  DeviceView<const std::uint8_t*> mask;
+  double xc, yc;
+  bool magnitude;
+  KOKKOS_INLINE_FUNCTION void operator()(const GO n, value_type& acc) const {
+    const GO g = n0 + n;
+    const bool use_x = mask.extent(0) == 0 || mask(2 * n), use_y = mask.extent(0) == 0 || mask(2 * n + 1);
+    const double mx = use_y ? (grid.x(g) - xc) * v(2 * n + 1) : 0.0;
+    const double my = use_x ? -(grid.y(g) - yc) * v(2 * n) : 0.0;
+    if (magnitude) {
+      acc.add(mx < 0 ? -mx : mx);
+      acc.add(my < 0 ? -my : my);
+    } else {
+      acc.add(mx);
+      acc.add(my);
+    }
+  }
+};
+}  // namespace
+
+MomentSums moment_sums(const Model& model, const DeviceView<const double*>& v,
+                       const DeviceView<const std::uint8_t*>& mask, double xc, double yc,
+                       MPI_Comm comm) {
+  MomentFunctor f;
+  f.grid = model.grid;
+  f.n0 = model.owned.first;
+  f.v = v;
+  f.mask = mask;
+  f.xc = xc;
+  f.yc = yc;
+  MomentSums out;
+  DoubleDouble m, mag;
+  f.magnitude = false;
+  Kokkos::parallel_reduce("fempd::diag::moment", RangePolicy(0, model.owned.count), f, m);
+  f.magnitude = true;
+  Kokkos::parallel_reduce("fempd::diag::moment_magnitude", RangePolicy(0, model.owned.count), f, mag);
+  out.moment = compensated_sum_over_ranks(m, comm);
+  out.magnitude = compensated_sum_over_ranks(mag, comm);
+  return out;
+}
+
+OutOfBalanceReport out_of_balance_sums(const DeviceView<const double*>& o,
+                                       const DeviceView<const std::uint8_t*>& owned_is_pd, int dim,
+                                       MPI_Comm comm) {
+  DeviceView<std::uint8_t*> fem_mask("fempd::fem_dofs", o.extent(0)), pd_mask("fempd::pd_dofs", o.extent(0));
+  Kokkos::parallel_for(
+      "fempd::diag::region_masks", RangePolicy(0, GO(o.extent(0))), KOKKOS_LAMBDA(const GO d) {
+        pd_mask(d) = owned_is_pd(d / dim);
+        fem_mask(d) = 1 - owned_is_pd(d / dim);
+      });
+  OutOfBalanceReport rep;
+  for (int c = 0; c < dim; ++c) {
+    rep.fem.push_back(compensated_sum_over_ranks(masked_component_sums(o, fem_mask, dim, c).sum, comm));
+    rep.pd.push_back(compensated_sum_over_ranks(masked_component_sums(o, pd_mask, dim, c).sum, comm));
   }
   return rep;
 }

@@ -16,6 +16,10 @@ struct EquilibriumReport {
   bool is_static = false;
   std::vector<double> sum_f, sum_abs_f, e_r;      // e_r is NaN where undefined (null)
   std::vector<double> sum_external, sum_reactions;  // static runs only
+  // 2D static runs: moments of loads and reactions about the domain centre and
+  // (external + reactions) / (sum of |moment| of the loads), NaN if no load moment.
+  double moment_external = 0, moment_reactions = 0, moment_e_r = 0;
+  bool has_moment = false;
 };
 
 // Imposed displacement: e_r = sum_f / (0.5 sum_abs_f), f = K u.
@@ -24,8 +28,27 @@ EquilibriumReport imposed_equilibrium(const DeviceView<const double*>& f, int di
 // Static: R = K u - F at constrained dofs; e_r = (sum F + sum R) / |sum F|.
 // Also returns the reactions (zero at free dofs) through `reactions`.
 EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
-                                     const BoundaryConditions& bc, int dim, MPI_Comm comm,
-                                     const DeviceView<double*>& reactions);
+                                     const BoundaryConditions& bc, const Model& model,
+                                     MPI_Comm comm, const DeviceView<double*>& reactions);
+
+// Out-of-balance force o = -K_c u per node (coupled_csr.hpp), summed per region.
+// fem + pd equals sum_f to round-off; both are zero for FEM-only and PD-only models.
+struct OutOfBalanceReport {
+  std::vector<double> fem, pd;  // per component
+};
+
+OutOfBalanceReport out_of_balance_sums(const DeviceView<const double*>& o,
+                                       const DeviceView<const std::uint8_t*>& owned_is_pd, int dim,
+                                       MPI_Comm comm);
+
+// Moment about (xc, yc) of nodal forces v (2D): sum (x - xc) v_y - (y - yc) v_x,
+// optionally over masked dofs only; and the sum of the magnitudes of its terms.
+struct MomentSums {
+  double moment = 0, magnitude = 0;
+};
+MomentSums moment_sums(const Model& model, const DeviceView<const double*>& v,
+                       const DeviceView<const std::uint8_t*>& mask, double xc, double yc,
+                       MPI_Comm comm);
 
 struct TransitionReport {
   double x = 0;          // cut between the last FEM and the first PD node

@@ -84,6 +84,24 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   return model;
 }
 
+static CoupledRowsInput rows_input(const Model& model, const pd::NeighborList& families,
+                            const DeviceView<pd::StencilEntry*>& stencil, bool complement) {
+  CoupledRowsInput in;
+  in.grid = model.grid;
+  in.n0 = model.owned.first;
+  in.n_owned = model.owned.count;
+  in.owned_is_pd = model.owned_is_pd;
+  in.families = families;
+  in.stencil = stencil;
+  in.micromodulus = model.micromodulus;
+  in.node_volume = model.node_volume;
+  in.horizon_ratio = model.m;
+  in.element = model.element;
+  in.complement = complement;
+  in.regions = model.regions;
+  return in;
+}
+
 AssembledRows assemble_rows(const Model& model, MPI_Comm comm) {
   AssembledRows out;
   const GO n_owned = model.owned.count;
@@ -101,20 +119,15 @@ AssembledRows assemble_rows(const Model& model, MPI_Comm comm) {
   out.neighbors_s = max_over_ranks(seconds_since(t0), comm);
 
   t0 = std::chrono::steady_clock::now();
-  CoupledRowsInput in;
-  in.grid = model.grid;
-  in.n0 = model.owned.first;
-  in.n_owned = n_owned;
-  in.owned_is_pd = model.owned_is_pd;
-  in.families = out.families;
-  in.stencil = stencil;
-  in.micromodulus = model.micromodulus;
-  in.node_volume = model.node_volume;
-  in.horizon_ratio = model.m;
-  in.element = model.element;
-  out.rows = assemble_coupled_rows(in);
+  out.rows = assemble_coupled_rows(rows_input(model, out.families, stencil, false));
   out.rows_s = max_over_ranks(seconds_since(t0), comm);
   return out;
+}
+
+CoupledRows assemble_complement_rows(const Model& model) {
+  const auto stencil = pd::make_stencil(model.dim(), model.m, model.rule);
+  pd::NeighborList none;
+  return assemble_coupled_rows(rows_input(model, none, stencil, true));
 }
 
 }  // namespace fempd

@@ -43,4 +43,8 @@ struct AssembledRows {
 // Families (only when the model has PD nodes) and the coupled local CSR.
 AssembledRows assemble_rows(const Model& model, MPI_Comm comm);
 
+// The complement rows K_c (terms the coupling drops; see coupled_csr.hpp). Only
+// meaningful for a model with both FEM and PD nodes.
+CoupledRows assemble_complement_rows(const Model& model);
+
 }  // namespace fempd

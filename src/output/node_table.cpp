@@ -44,7 +44,9 @@ std::vector<T> to_host_vector(const DeviceView<const T*>& v) {
 
 NodeTable gather_node_table(const Model& model, const DeviceView<const double*>& u,
                             const DeviceView<const double*>& f,
+                            const DeviceView<const double*>& loads,
                             const DeviceView<const double*>& reactions,
+                            const DeviceView<const double*>& out_of_balance,
                             const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm) {
   std::vector<double> x, y;
   for (GO n = 0; n < model.owned.count; ++n) {
@@ -65,6 +67,10 @@ NodeTable gather_node_table(const Model& model, const DeviceView<const double*>&
   t.u = gather_to_root(to_host_vector<double>(u), MPI_DOUBLE, comm);
   t.f = gather_to_root(to_host_vector<double>(f), MPI_DOUBLE, comm);
   t.reaction = gather_to_root(to_host_vector<double>(reactions), MPI_DOUBLE, comm);
+  std::vector<double> ext(u.extent(0), 0.0);
+  if (loads.extent(0) > 0) ext = to_host_vector<double>(loads);
+  t.external = gather_to_root(ext, MPI_DOUBLE, comm);
+  t.out_of_balance = gather_to_root(to_host_vector<double>(out_of_balance), MPI_DOUBLE, comm);
   t.fixed = gather_to_root(fx, MPI_INT, comm);
   return t;
 }

@@ -10,10 +10,12 @@
 
 namespace fempd {
 
-// `fixed` may be empty (imposed-displacement runs).
+// `loads` and `fixed` may be empty (imposed-displacement runs).
 NodeTable gather_node_table(const Model& model, const DeviceView<const double*>& u,
                             const DeviceView<const double*>& f,
+                            const DeviceView<const double*>& loads,
                             const DeviceView<const double*>& reactions,
+                            const DeviceView<const double*>& out_of_balance,
                             const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm);
 
 // nodes.csv: node, x[, y], region, u[, v], fx[, fy], rx[, ry] (reaction blank

@@ -41,6 +41,12 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                       {"e_r", numbers_or_null(eq.e_r)},
                       {"sum_external", eq.is_static ? numbers_or_null(eq.sum_external) : json(nullptr)},
                       {"sum_reactions", eq.is_static ? numbers_or_null(eq.sum_reactions) : json(nullptr)}};
+  if (eq.is_static && eq.has_moment)
+    j["equilibrium"]["moment"] = {{"external", eq.moment_external},
+                                  {"reactions", eq.moment_reactions},
+                                  {"e_r", std::isfinite(eq.moment_e_r) ? json(eq.moment_e_r) : json(nullptr)}};
+  j["equilibrium"]["out_of_balance"] = {{"fem_nodes", numbers_or_null(res.out_of_balance.fem)},
+                                        {"pd_nodes", numbers_or_null(res.out_of_balance.pd)}};
   j["transitions"] = json::array();
   for (const TransitionReport& t : res.transitions)
     j["transitions"].push_back({{"x", t.x}, {"fem_force", t.fem_force}, {"pd_flux", t.pd_flux}});

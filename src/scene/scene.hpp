@@ -36,11 +36,12 @@ struct PeridynamicsSpec {
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
 };
 
-// Nodes picked by coordinate: the nearest node to a point (must lie within
-// half a spacing), or all nodes inside a box.
+// Nodes picked by coordinate: the node at a point (within 1e-6 dx), the nodes on
+// a line segment (within 1e-6 dx of it), or all nodes inside a box.
 struct NodeSelector {
-  enum class Kind { Point, Box } kind = Kind::Point;
-  double x = 0, y = 0;
+  enum class Kind { Point, Segment, Box } kind = Kind::Point;
+  double x = 0, y = 0;    // point, or the segment's first end
+  double x2 = 0, y2 = 0;  // the segment's second end
   Box box{};
   std::string where;  // scene key path, for messages
 };
@@ -53,6 +54,14 @@ struct Constraint {
 struct PointLoad {
   NodeSelector at;
   double force[kMaxDim] = {0, 0};
+};
+
+// Edge traction (force per unit area) on a segment of the boundary, turned into
+// consistent nodal forces: each grid edge of length dx gives t * thickness * dx / 2
+// to both of its nodes (exact for bilinear elements, and the same lumping for PD).
+struct Traction {
+  NodeSelector at;  // a segment along a grid line
+  double t[kMaxDim] = {0, 0};
 };
 
 enum class JobType { ImposedDisplacement, Static };
@@ -71,6 +80,7 @@ struct SolverSpec {
 
 struct OutputSpec {
   bool csv = true;
+  bool vtu = true;
 };
 
 struct Scene {
@@ -86,6 +96,7 @@ struct Scene {
   std::vector<std::string> displacement;  // imposed: one expression per component
   std::vector<Constraint> constraints;
   std::vector<PointLoad> loads;
+  std::vector<Traction> tractions;
   SolverSpec solver;
   OutputSpec output;
 };

@@ -36,14 +36,15 @@ long long spacing_count(double a, double b, double dx, const std::string& where)
   return static_cast<long long>(r);
 }
 
-std::pair<double, double> read_range(const SceneNode& node, const std::string& key) {
+std::pair<double, double> read_range(const SceneNode& node, const std::string& key,
+                                     bool allow_empty_width = false) {
   const std::vector<double> v = node.numbers(key);
   if (v.size() != 2)
     throw Error("scene key '" + node.key_path(key) + "': expected [min, max], got " +
                 std::to_string(v.size()) + " numbers");
-  if (!(v[1] > v[0]))
+  if (!(v[1] > v[0]) && !(allow_empty_width && v[1] == v[0]))
     throw Error("scene key '" + node.key_path(key) + "': max " + format_number(v[1]) +
-                " must exceed min " + format_number(v[0]));
+                (allow_empty_width ? " must not be below min " : " must exceed min ") + format_number(v[0]));
   return {v[0], v[1]};
 }
 
@@ -253,25 +254,39 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
   return spec;
 }
 
+std::pair<double, double> read_point(const SceneNode& node, const DomainSpec& dom) {
+  const std::vector<double> p = node.as_numbers();
+  if (int(p.size()) != dom.dim)
+    throw Error("scene key '" + node.path() + "': expected " + std::to_string(dom.dim) +
+                " coordinate(s), got " + std::to_string(p.size()));
+  return {p[0], dom.dim == 2 ? p[1] : 0.0};
+}
+
 NodeSelector read_selector(const SceneNode& item, const DomainSpec& dom) {
   NodeSelector sel;
-  const bool has_point = item.has("point"), has_box = item.has("box");
-  if (has_point == has_box)
-    throw Error("scene key '" + item.path() + "': give exactly one of 'point' or 'box'");
-  if (has_point) {
-    const std::vector<double> p = item.numbers("point");
-    if (int(p.size()) != dom.dim)
-      throw Error("scene key '" + item.key_path("point") + "': expected " +
-                  std::to_string(dom.dim) + " coordinate(s), got " + std::to_string(p.size()));
+  const int given = int(item.has("point")) + int(item.has("segment")) + int(item.has("box"));
+  if (given != 1)
+    throw Error("scene key '" + item.path() + "': give exactly one of 'point', 'segment' or 'box'");
+  if (item.has("segment")) {
+    const SceneNode seg = item.child("segment");
+    if (!seg.is_sequence() || seg.size() != 2)
+      throw Error("scene key '" + seg.path() + "': expected two end points [[x1, y1], [x2, y2]]");
+    sel.kind = NodeSelector::Kind::Segment;
+    std::tie(sel.x, sel.y) = read_point(seg.element(0), dom);
+    std::tie(sel.x2, sel.y2) = read_point(seg.element(1), dom);
+    sel.where = seg.path();
+    return sel;
+  }
+  if (item.has("point")) {
     sel.kind = NodeSelector::Kind::Point;
-    sel.x = p[0];
-    sel.y = dom.dim == 2 ? p[1] : 0.0;
+    std::tie(sel.x, sel.y) = read_point(item.child("point"), dom);
     sel.where = item.key_path("point");
   } else {
     const SceneNode b = item.child("box");
     sel.kind = NodeSelector::Kind::Box;
-    std::tie(sel.box.xmin, sel.box.xmax) = read_range(b, "x");
-    if (dom.dim == 2) std::tie(sel.box.ymin, sel.box.ymax) = read_range(b, "y");
+    // A selector box may be flat (a line of nodes): min = max is allowed.
+    std::tie(sel.box.xmin, sel.box.xmax) = read_range(b, "x", true);
+    if (dom.dim == 2) std::tie(sel.box.ymin, sel.box.ymax) = read_range(b, "y", true);
     else sel.box.ymin = -1e300, sel.box.ymax = 1e300;
     sel.where = b.path();
   }
@@ -328,6 +343,26 @@ void read_job(const SceneNode& root, Scene& scene) {
           throw Error("scene key '" + item.path() + "': a load needs " +
                       (dim == 1 ? std::string("'fx'") : std::string("'fx' and/or 'fy'")));
         scene.loads.push_back(load);
+      }
+    }
+    if (const auto tr = job.optional_child("tractions")) {
+      if (dim == 1) throw Error("scene key 'job.tractions': tractions need a 2D domain (use loads in 1D)");
+      if (!tr->is_sequence()) throw Error("scene key 'job.tractions': expected a list");
+      const char* traction_names[2] = {"tx", "ty"};
+      for (size_t i = 0; i < tr->size(); ++i) {
+        const SceneNode item = tr->element(i);
+        Traction t;
+        t.at = read_selector(item, scene.domain);
+        if (t.at.kind != NodeSelector::Kind::Segment)
+          throw Error("scene key '" + item.path() + "': a traction acts on a 'segment' of the boundary");
+        bool any = false;
+        for (int c = 0; c < dim; ++c)
+          if (item.has(traction_names[c])) {
+            t.t[c] = item.number(traction_names[c]);
+            any = true;
+          }
+        if (!any) throw Error("scene key '" + item.path() + "': a traction needs 'tx' and/or 'ty'");
+        scene.tractions.push_back(t);
       }
     }
   } else {
@@ -403,7 +438,10 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   }
   read_job(top, scene);
   scene.solver = read_solver(top);
-  if (const auto out = top.optional_child("output")) scene.output.csv = out->flag_or("csv", true);
+  if (const auto out = top.optional_child("output")) {
+    scene.output.csv = out->flag_or("csv", true);
+    scene.output.vtu = out->flag_or("vtu", true);
+  }
   check_unknown_keys(root, *tracker);
   return scene;
 }

@@ -143,12 +143,14 @@ bool SceneNode::flag_or(const std::string& key, bool fallback) const {
 }
 
 std::vector<double> SceneNode::numbers(const std::string& key) const {
-  const SceneNode seq = child(key);
-  if (!seq.is_sequence())
-    throw Error("scene key '" + seq.path() + "': expected a list of numbers, got " +
-                describe(seq.node_));
+  return child(key).as_numbers();
+}
+
+std::vector<double> SceneNode::as_numbers() const {
+  if (!node_.IsSequence())
+    throw Error("scene key '" + path_ + "': expected a list of numbers, got " + describe(node_));
   std::vector<double> out;
-  for (size_t i = 0; i < seq.size(); ++i) out.push_back(seq.element(i).as_number());
+  for (size_t i = 0; i < size(); ++i) out.push_back(element(i).as_number());
   return out;
 }
 

@@ -47,6 +47,7 @@ class SceneNode {
   size_t size() const { return node_.size(); }
   SceneNode element(size_t i) const;
   double as_number() const;
+  std::vector<double> as_numbers() const;  // this node as a list of numbers
   std::string as_text() const;
   std::vector<std::string> keys() const;  // of a map, all marked used
   // A subtree handed on untouched (e.g. Trilinos parameters): marked used whole.

@@ -84,19 +84,15 @@ TEST(StaticBar, AllPdAndAllFem) {
   expect_uniform_strain(rf, 1.0, 1.0);
 }
 
-TEST(StaticBar, DirectSolverIsCheckedByItsTrueResidual) {
+TEST(StaticBar, DirectSolverWorksOnAnyRankCount) {
+  // Amesos2 on several ranks returns a wrong x in this Trilinos build; fempd gathers
+  // the system to rank 0 there. Either way the true residual is checked.
   SceneOptions o;
   o.overrides = {"solver.type=direct"};
-  // KLU2 is exact on one rank; in this Trilinos build it was seen to return x = b
-  // on several ranks, which the residual check must catch rather than report.
-  try {
-    const RunResult r = testkit::run_file_quiet("inputs/bar1d_static.yaml", o);
-    expect_uniform_strain(r, 1.0, 1.0);
-    EXPECT_EQ(r.solve->method, "Amesos2 KLU2");
-  } catch (const Error& e) {
-    EXPECT_GT(mpi_size(MPI_COMM_WORLD), 1);
-    EXPECT_NE(std::string(e.what()).find("true relative residual"), std::string::npos) << e.what();
-  }
+  const RunResult r = testkit::run_file_quiet("inputs/bar1d_static.yaml", o);
+  expect_uniform_strain(r, 1.0, 1.0);
+  EXPECT_EQ(r.solve->method.rfind("Amesos2 KLU2", 0), 0u) << r.solve->method;
+  EXPECT_LT(r.solve->relative_residual, 1e-12);
 }
 
 TEST(StaticBar, NonConvergenceIsAnErrorWithTheResidual) {

@@ -29,6 +29,20 @@ bool in_family(PartialVolumeRule rule, double s, double m, double di, double dj)
   return false;
 }
 
+// beta from each rule's definition, for the rules with a closed form in |xi| / dx.
+double expected_beta(PartialVolumeRule rule, double s, double m) {
+  const double tol = 1e-9;
+  switch (rule) {
+    case PartialVolumeRule::FullArea: return s <= m + tol ? 1.0 : 0.0;
+    case PartialVolumeRule::HHB:
+      return s <= m - 0.5 + tol ? 1.0 : (s < m + 0.5 - tol ? m + 0.5 - s : 0.0);
+    case PartialVolumeRule::PDLAMMPS:
+      return s <= m - 0.5 + tol ? 1.0 : (s <= m + tol ? m + 0.5 - s : 0.0);
+    case PartialVolumeRule::AnalyticArea: return -1.0;  // checked against quadrature elsewhere
+  }
+  return 0.0;
+}
+
 struct Case {
   int dim;
   long long nx, ny;
@@ -79,6 +93,12 @@ TEST_P(NeighborList, MatchesBruteForce) {
       const auto& e = h_st(st(q));
       EXPECT_EQ(grid.ix(nbr(q)) - grid.ix(g), e.di);
       EXPECT_EQ(grid.iy(nbr(q)) - grid.iy(g), e.dj);
+      const double s = std::hypot(double(e.di), double(c.dim == 2 ? e.dj : 0));
+      EXPECT_NEAR(e.s, s, 1e-14);
+      const double beta = expected_beta(c.rule, s, c.m);
+      if (beta >= 0) {
+        EXPECT_NEAR(e.beta, beta, 1e-12) << "offset " << e.di << "," << e.dj;
+      }
       if (q > off(n)) {
         EXPECT_LT(nbr(q - 1), nbr(q)) << "neighbours in increasing order";
       }

@@ -165,7 +165,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"point_outside", replace(kStatic, "point: [1], fx", "point: [3], fx"), {}, "lies outside the domain"},
         BadScene{"conflicting_constraints", replace(kStatic, "[{point: [0], u: 0}]", "[{point: [0], u: 0}, {point: [0], u: 1}]"), {}, "conflicting constraints on node 0"},
         BadScene{"constraint_without_value", replace(kStatic, "{point: [0], u: 0}", "{point: [0]}"), {}, "a constraint needs 'u'"},
-        BadScene{"point_and_box", replace(kStatic, "{point: [0], u: 0}", "{point: [0], box: {x: [0, 1]}, u: 0}"), {}, "exactly one of 'point' or 'box'"},
+        BadScene{"point_and_box", replace(kStatic, "{point: [0], u: 0}", "{point: [0], box: {x: [0, 1]}, u: 0}"), {}, "exactly one of 'point', 'segment' or 'box'"},
         BadScene{"point_wrong_arity", replace(kStatic, "{point: [0], u: 0}", "{point: [0, 1], u: 0}"), {}, "expected 1 coordinate(s), got 2"},
         BadScene{"bad_solver_type", kStatic, {"solver.type=magic"}, "'solver.type': must be 'iterative' or 'direct'"},
         BadScene{"bad_tolerance", kStatic, {"solver.tolerance=2"}, "'solver.tolerance': must lie in (0, 1)"},

@@ -1,0 +1,48 @@
+# Seed paper, Section 3 and Table 1: a plate under two vertical forces, solved three
+# ways - FEM only, PD only, coupled - with reactions and the out-of-balance error.
+#   80 x 40, E = 1, nu = 1/3, thickness 1, plane stress, dx = dy = 1 (81 x 41 nodes).
+#   Loads: F = -0.5 (vertical) at the top-edge points x = 30 and x = 50 (the paper
+#   does not give their position; these load the span between the supports).
+#   Supports: v = 0 at the bottom-edge points x = 10 and x = 70; u = 0 at x = 40.
+#   Coupled model (the paper gives neither): PD box x in [30, 50], y in [10, 30] at
+#   the centre of the plate, delta = 3 dx (m = 3), PA-HHB partial volumes.
+#   fempd run inputs/plate2d_table1.yaml --set parameters.model=coupled
+# Expected e_r[1] = (sum F_y + sum R_y) / |sum F_y| (paper: FEM only 2.52e-14, PD only
+# 4.27e-14, coupled 6.99e-3): fem and pd at round-off, coupled of order 1e-3.
+parameters:
+  model: coupled   # fem | pd | coupled
+variants:
+  model:
+    fem: {regions.pd: []}
+    pd: {regions.pd: all}
+    coupled: {}
+domain:
+  dimension: 2
+  x: [0, 80]
+  y: [0, 40]
+  spacing: 1
+material:
+  E: 1
+  nu: 0.3333333333333333
+  thickness: 1
+  plane: stress
+regions:
+  pd:
+    - {x: [30, 50], y: [10, 30]}
+peridynamics:
+  m: 3
+  partial_volume: hhb
+job:
+  type: static
+  constraints:
+    - {point: [10, 0], v: 0}
+    - {point: [70, 0], v: 0}
+    - {point: [40, 0], u: 0}
+  loads:
+    - {point: [30, 40], fy: -0.5}
+    - {point: [50, 40], fy: -0.5}
+# A direct solve (KLU2, gathered to one rank under MPI): the static e_r is as
+# small as the residual at the free dofs, so an iterative tolerance would show in it.
+solver:
+  type: direct
+  direct: KLU2
