@@ -13,7 +13,8 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_neighbor_list.cpp
           kokkos_kernels/test_coupled_csr.cpp)
 fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
-  SOURCES scene/test_scene_loader.cpp)
+  SOURCES scene/test_scene_loader.cpp
+          scene/test_scene_docs.cpp)
 fempd_add_gtest(NAME test_app RANKS 1 2 3 LABELS quick
   SOURCES app/test_paper_tables.cpp
           app/test_static_bar.cpp

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,10 @@ struct SceneOptions {
 Scene load_scene(const std::string& path, const SceneOptions& options = {});
 Scene load_scene_from_string(const std::string& yaml, const std::string& name,
                              const SceneOptions& options = {});
+
+// Every key the reader asks for while reading this scene (present or not), with
+// sequence indices written "[]": the scene reference is checked against it.
+std::set<std::string> scene_keys_read(const std::string& yaml, const SceneOptions& options = {});
 
 std::string to_string(pd::PartialVolumeRule rule);
 

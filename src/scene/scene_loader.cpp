@@ -408,7 +408,8 @@ SolverSpec read_solver(const SceneNode& root) {
   return s;
 }
 
-Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& options) {
+Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& options,
+                 KeyTracker* keys_out = nullptr) {
   if (!root.IsDefined() || root.IsNull())
     throw Error("scene '" + name + "' is empty");
   if (!root.IsMap()) throw Error("scene '" + name + "': the top level must be a map of sections");
@@ -443,6 +444,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
     scene.output.vtu = out->flag_or("vtu", true);
   }
   check_unknown_keys(root, *tracker);
+  if (keys_out) *keys_out = *tracker;
   return scene;
 }
 
@@ -457,6 +459,12 @@ Scene load_scene_from_string(const std::string& yaml, const std::string& name,
     throw Error("scene '" + name + "' is not valid YAML: " + e.what());
   }
   return read_scene(root, name, options);
+}
+
+std::set<std::string> scene_keys_read(const std::string& yaml, const SceneOptions& options) {
+  KeyTracker keys;
+  read_scene(YAML::Load(yaml), "<keys>", options, &keys);
+  return keys.known;
 }
 
 Scene load_scene(const std::string& path, const SceneOptions& options) {
