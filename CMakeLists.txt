@@ -15,7 +15,7 @@ option(FEMPD_BUILD_TESTS "Build the GoogleTest suite" ON)
 # Dependencies: Debian packages only (see DEVELOPERS.md for which ones).
 find_package(MPI REQUIRED COMPONENTS CXX)
 # Debian's Trilinos 13.2 configs: the whole stack comes with trilinos-all-dev.
-find_package(Trilinos REQUIRED COMPONENTS Tpetra Belos Ifpack2 Amesos2 Kokkos Teuchos)
+find_package(Trilinos REQUIRED COMPONENTS Tpetra Belos Ifpack2 Amesos2 MueLu Kokkos Teuchos)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -48,6 +48,7 @@ add_library(fempd_lib STATIC
   src/diagnostics/equilibrium.cpp
   src/linalg/linear_system.cpp
   src/linalg/parameter_list.cpp
+  src/linalg/precond_muelu.cpp
   src/linalg/solve_direct.cpp
   src/linalg/solve_iterative.cpp
   src/model/model.cpp

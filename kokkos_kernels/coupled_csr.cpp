@@ -65,38 +65,55 @@ GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd) {
   return grid.dim == 1 ? r : r * grid.nx + r;
 }
 
-CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
-  const GridDesc grid = in.grid;
-  const int dim = grid.dim;
-  const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
-  const auto is_pd = in.owned_is_pd;
-  const auto fam_off = in.families.offsets;
-  const auto fam_nbr = in.families.neighbor;
-  const auto fam_st = in.families.stencil;
-  const auto stencil = in.stencil;
-  const fem::ElementMatrix Ke = in.element;
-  const double c = in.micromodulus, V = in.node_volume, dx = grid.dx;
-  const bool complement = in.complement;
-  const RegionMap regions = in.regions;
-  const int n_stencil = int(stencil.extent(0));
-  // Which rows hold bonds: PD rows (coupled) or FEM rows (complement).
-  auto bond_row = KOKKOS_LAMBDA(const GO n) { return (is_pd(n) != 0) != complement; };
+namespace {
+
+// Which columns a row has, shared by the graph and the fill kernels.
+struct RowRules {
+  GridDesc grid;
+  GO n0, n1;
+  DeviceView<std::uint8_t*> is_pd;
+  DeviceView<size_t*> fam_off;
+  DeviceView<GO*> fam_nbr;
+  DeviceView<int*> fam_st;
+  DeviceView<pd::StencilEntry*> stencil;
+  bool complement;
+  RegionMap regions;
+
+  explicit RowRules(const CoupledRowsInput& in)
+      : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
+        fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
+        stencil(in.stencil), complement(in.complement), regions(in.regions) {}
+
+  // Rows with bonds: PD rows (coupled) or FEM rows (complement).
+  KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return (is_pd(n) != 0) != complement; }
+
   // Bond partners of owned node n in increasing global id, as (node, stencil entry):
   // the PD family (coupled), or the PD nodes whose horizon holds n (complement).
-  auto for_each_bond = KOKKOS_LAMBDA(const GO n, auto&& f) {
+  template <class F>
+  KOKKOS_INLINE_FUNCTION void for_each_bond(GO n, F&& f) const {
     if (!complement) {
       for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) f(fam_nbr(q), fam_st(q));
       return;
     }
     const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
-    for (int s = 0; s < n_stencil; ++s) {
+    for (int s = 0; s < int(stencil.extent(0)); ++s) {
       const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
       if (grid.inside(ii, jj) && regions.is_pd(grid.node(ii, jj))) f(grid.node(ii, jj), s);
     }
-  };
+  }
+};
+
+}  // namespace
+
+CoupledRows build_coupled_graph(const CoupledRowsInput& in) {
+  const RowRules rules(in);
+  const GridDesc grid = in.grid;
+  const int dim = grid.dim;
+  const GO n0 = in.n0, n_owned = in.n_owned;
 
   CoupledRows out;
-  const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.complement && n_stencil > 0);
+  out.grid = grid;
+  const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.complement && in.stencil.extent(0) > 0);
   out.columns = make_column_window(n0, n_owned, grid.num_nodes(),
                                    column_reach(grid, in.horizon_ratio, any_pd));
   ColumnLayout& cols = out.columns;
@@ -104,7 +121,8 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
   const GO lo = cols.lo;
 
   // Count column nodes per row node and mark them in the column window.
-  DeviceView<size_t*> node_ptr("fempd::node_row_ptr", n_owned + 1);
+  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", n_owned + 1);
+  auto node_ptr = out.node_ptr;
   Kokkos::parallel_for(
       "fempd::coupled::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
@@ -113,9 +131,9 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
           Kokkos::atomic_exchange(&marks(col - lo), 1);
           ++count;
         };
-        if (bond_row(n)) {
+        if (rules.bond_row(n)) {
           mark(g);
-          for_each_bond(n, [&](GO col, int) { mark(col); });
+          rules.for_each_bond(n, [&](GO col, int) { mark(col); });
         } else {
           for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
         }
@@ -128,7 +146,6 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
         if (final) node_ptr(n) = partial;
       });
   finalize_column_layout(cols);
-  const auto local_col = cols;  // copy for capture
 
   size_t node_entries = 0;
   Kokkos::deep_copy(node_entries, Kokkos::subview(node_ptr, n_owned));
@@ -136,39 +153,58 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
   out.csr.row_ptr = DeviceView<size_t*>("fempd::csr_row_ptr", n_owned * dim + 1);
   out.csr.col = DeviceView<LO*>(Kokkos::view_alloc("fempd::csr_col", Kokkos::WithoutInitializing), nnz);
   out.csr.val = DeviceView<double*>(Kokkos::view_alloc("fempd::csr_val", Kokkos::WithoutInitializing), nnz);
+  // Row pointers: node n's dim rows, each with dim entries per column node.
   auto row_ptr = out.csr.row_ptr;
-  auto colv = out.csr.col;
-  auto valv = out.csr.val;
+  Kokkos::parallel_for(
+      "fempd::coupled::row_ptr", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const size_t begin = node_ptr(n), ncols = node_ptr(n + 1) - begin;
+        for (int r = 0; r < dim; ++r)
+          row_ptr(n * dim + r + 1) = size_t(dim) * (size_t(dim) * begin + size_t(r + 1) * ncols);
+      });
+  return out;
+}
+
+void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+  const RowRules rules(in);
+  const GridDesc grid = in.grid;
+  const int dim = grid.dim;
+  const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
+  const auto stencil = in.stencil;
+  const fem::ElementMatrix Ke = in.element;
+  const double c = in.micromodulus, V = in.node_volume, dx = grid.dx;
+  const bool complement = in.complement;
+  const RegionMap regions = in.regions;
+  const ColumnLayout local_col = rows.columns;
+  const auto node_ptr = rows.node_ptr;
+  const auto colv = rows.csr.col;
+  const auto valv = rows.csr.val;
 
   Kokkos::parallel_for(
       "fempd::coupled::fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
         const size_t begin = node_ptr(n);
         const int ncols = int(node_ptr(n + 1) - begin);
-        // Row pointers of this node's dim rows.
-        for (int r = 0; r < dim; ++r)
-          row_ptr(n * dim + r + 1) = size_t(dim) * (size_t(dim) * begin + size_t(r + 1) * ncols);
         auto write_block = [&](int slot, GO col_node, const double blk[kMaxDim][kMaxDim]) {
-          const LO lc = local_col.local(col_node);
+          const LO lc = values_only ? 0 : local_col.local(col_node);
           for (int r = 0; r < dim; ++r) {
             const size_t base = size_t(dim) * (size_t(dim) * begin + size_t(r) * ncols);
             for (int cc = 0; cc < dim; ++cc) {
-              colv(base + size_t(slot) * dim + cc) = lc * dim + cc;
+              if (!values_only) colv(base + size_t(slot) * dim + cc) = lc * dim + cc;
               valv(base + size_t(slot) * dim + cc) = blk[r][cc];
             }
           }
         };
-        if (bond_row(n)) {
+        if (rules.bond_row(n)) {
           // Columns in global order: bond partners below g, g itself, partners above.
           int n_left = 0, n_mine = 1, self_q = 0;
-          for_each_bond(n, [&](GO col, int) {
+          rules.for_each_bond(n, [&](GO col, int) {
             if (col < n0) ++n_left;
             else if (col < n1) ++n_mine;
             if (col < g) ++self_q;
           });
           double self_blk[kMaxDim][kMaxDim] = {};
           int q = 0;
-          for_each_bond(n, [&](GO col, int st) {
+          rules.for_each_bond(n, [&](GO col, int st) {
             if (q == self_q) ++q;  // leave the diagonal's slot
             const pd::StencilEntry& s = stencil(st);
             const double r = s.s * dx;
@@ -200,7 +236,12 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
           });
         }
       });
-  return out;
+}
+
+CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
+  CoupledRows rows = build_coupled_graph(in);
+  fill_coupled_rows(in, rows, false);
+  return rows;
 }
 
 }  // namespace fempd

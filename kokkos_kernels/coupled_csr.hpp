@@ -46,11 +46,20 @@ struct CoupledRowsInput {
 };
 
 struct CoupledRows {
-  ColumnLayout columns;  // node-level columns; dof column = node column * dim + c
+  GridDesc grid;
+  ColumnLayout columns;          // node-level columns; dof column = node column * dim + c
+  DeviceView<size_t*> node_ptr;  // node-level row offsets (entries per node row / dim^2)
   LocalCsr csr;
 };
 
+// Graph and values in one go.
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in);
+
+// The two phases apart (timed apart by the benchmarks): the graph - column layout,
+// row pointers, storage - and the fill of columns and values. values_only refills
+// the values of an existing graph in place (same pattern, e.g. a new material).
+CoupledRows build_coupled_graph(const CoupledRowsInput& in);
+void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only);
 
 // Farthest global-id distance between a row node and any of its columns.
 GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd);

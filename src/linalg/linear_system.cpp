@@ -30,6 +30,28 @@ struct LinearSystem::Impl {
     Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
     return v;
   }
+  // Rigid-body modes on the row map: translations (and the in-plane rotation about
+  // the domain centre, scaled by the domain size) - MueLu's near-null space.
+  RCP<MV> near_null_space() const {
+    const GridDesc g = rows.grid;
+    const int nmodes = dim == 1 ? 1 : 3;
+    auto modes = rcp(new MV(row_map, nmodes));
+    auto view = modes->getLocalViewDevice(Tpetra::Access::OverwriteAll);
+    const GO n0 = rows.columns.n0;
+    const double xc = g.x0 + 0.5 * g.dx * double(g.nx - 1), yc = g.y0 + 0.5 * g.dx * double(g.ny - 1);
+    const double L = g.dx * double(g.nx > g.ny ? g.nx : g.ny);
+    const int d = dim;
+    Kokkos::parallel_for(
+        "fempd::rigid_body_modes", RangePolicy(0, rows.columns.n_owned), KOKKOS_LAMBDA(const GO n) {
+          for (int c = 0; c < d; ++c)
+            for (int k = 0; k < d; ++k) view(n * d + c, k) = c == k ? 1.0 : 0.0;
+          if (d == 2) {
+            view(2 * n, 2) = -(g.y(n0 + n) - yc) / L;
+            view(2 * n + 1, 2) = (g.x(n0 + n) - xc) / L;
+          }
+        });
+    return modes;
+  }
   static void unwrap(const MV& v, const DeviceView<double*>& x) {
     auto view = v.getLocalViewDevice(Tpetra::Access::ReadOnly);
     Kokkos::deep_copy(x, Kokkos::subview(view, Kokkos::ALL(), 0));
@@ -126,7 +148,7 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   RCP<const MV> B = I.wrap(b);
   SolveReport report;
   if (spec.kind == SolverSpec::Kind::Direct) solve_direct(A, X, B, spec, report);
-  else solve_iterative(A, X, B, spec, report);
+  else solve_iterative(A, X, B, I.near_null_space(), spec, report);
 
   // The true residual, whatever the solver claimed.
   Vector R(I.row_map, false);

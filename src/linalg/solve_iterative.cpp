@@ -16,7 +16,7 @@ using Teuchos::RCP;
 using Teuchos::rcp;
 
 void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const MV>& b,
-                     const SolverSpec& spec, SolveReport& report) {
+                     const RCP<MV>& near_null_space, const SolverSpec& spec, SolveReport& report) {
   auto params = rcp(new Teuchos::ParameterList("belos"));
   params->set("Convergence Tolerance", spec.tolerance);
   params->set("Maximum Iterations", spec.max_iterations);
@@ -31,7 +31,16 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
   std::string prec_name = spec.preconditioner;
   std::transform(prec_name.begin(), prec_name.end(), prec_name.begin(), ::toupper);
   report.method = spec.method;
-  if (prec_name != "NONE") {
+  if (prec_name == "MUELU") {
+    try {
+      problem->setRightPrec(make_muelu(A, near_null_space, spec.muelu));
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw Error("MueLu setup failed: " + std::string(e.what()));
+    }
+    report.method += " + MueLu";
+  } else if (prec_name != "NONE") {
     RCP<Ifpack2::Preconditioner<Scalar, LO, GO>> prec;
     try {
       prec = Ifpack2::Factory::create<RowMatrix>(prec_name, A);

@@ -29,8 +29,15 @@ void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
 
 // Iterative (Belos + Ifpack2) and direct (Amesos2) solves of A x = b; x holds the
 // initial guess on entry. They fill method, iterations and solver_status.
+// near_null_space: the rigid-body modes, used by MueLu.
 void solve_iterative(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>& x,
-                     const Teuchos::RCP<const MV>& b, const SolverSpec& spec, SolveReport& report);
+                     const Teuchos::RCP<const MV>& b, const Teuchos::RCP<MV>& near_null_space,
+                     const SolverSpec& spec, SolveReport& report);
+
+// MueLu smoothed aggregation for A (src/linalg/precond_muelu.cpp: MueLu's headers
+// are slow to compile, so they live in one file).
+Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
+                                  const Teuchos::RCP<MV>& near_null_space, const YAML::Node& params);
 void solve_direct(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>& x,
                   const Teuchos::RCP<const MV>& b, const SolverSpec& spec, SolveReport& report);
 

@@ -70,13 +70,13 @@ enum class JobType { ImposedDisplacement, Static };
 struct SolverSpec {
   enum class Kind { Iterative, Direct } kind = Kind::Iterative;
   std::string method = "GMRES";        // Belos solver name
-  std::string preconditioner = "RILUK";  // Ifpack2 name or "none"
+  std::string preconditioner = "RILUK";  // Ifpack2 name, "MueLu" or "none"
   std::string direct = "KLU2";         // Amesos2 solver name
   double tolerance = 1e-10;
   int max_iterations = 5000;
   int restart = 200;
   double residual_check = 0;           // accepted true relative residual
-  YAML::Node belos, ifpack2, amesos2;  // passed through to Trilinos
+  YAML::Node belos, ifpack2, amesos2, muelu;  // passed through to Trilinos
 };
 
 struct OutputSpec {

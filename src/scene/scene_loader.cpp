@@ -402,9 +402,10 @@ SolverSpec read_solver(const SceneNode& root) {
   if (node->has("belos")) s.belos = node->passthrough("belos");
   if (node->has("ifpack2")) s.ifpack2 = node->passthrough("ifpack2");
   if (node->has("amesos2")) s.amesos2 = node->passthrough("amesos2");
-  for (const auto* sub : {&s.belos, &s.ifpack2, &s.amesos2})
+  if (node->has("muelu")) s.muelu = node->passthrough("muelu");
+  for (const auto* sub : {&s.belos, &s.ifpack2, &s.amesos2, &s.muelu})
     if (sub->IsDefined() && !sub->IsNull() && !sub->IsMap())
-      throw Error("scene key 'solver': the belos, ifpack2 and amesos2 entries must be maps");
+      throw Error("scene key 'solver': the belos, ifpack2, amesos2 and muelu entries must be maps");
   return s;
 }
 

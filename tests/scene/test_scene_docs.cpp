@@ -70,7 +70,7 @@ job:
   loads: [{point: [2, 2], fx: 1, fy: 1}]
   tractions: [{segment: [[0, 2], [4, 2]], tx: 1, ty: 1}]
 solver: {type: direct, method: GMRES, preconditioner: none, tolerance: 1e-9, max_iterations: 10,
-         restart: 5, direct: KLU2, residual_check: 1e-8, belos: {}, ifpack2: {}, amesos2: {}}
+         restart: 5, direct: KLU2, residual_check: 1e-8, belos: {}, ifpack2: {}, amesos2: {}, muelu: {}}
 output: {csv: false, vtu: false}
 )");
   scenes.push_back(R"(

@@ -1,0 +1,33 @@
+// MueLu smoothed aggregation (the scalable default for 2D plates). fempd's
+// defaults below; `solver.muelu` entries override them.
+#include <MueLu_CreateTpetraPreconditioner.hpp>
+
+#include "core/error.hpp"
+#include "linalg/tpetra_types.hpp"
+
+namespace fempd::tpetra {
+
+Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
+                                  const Teuchos::RCP<MV>& near_null_space, const YAML::Node& params) {
+  Teuchos::ParameterList pl;
+  pl.set("verbosity", std::string("none"));
+  pl.set("multigrid algorithm", std::string("sa"));
+  pl.set("number of equations", int(near_null_space->getNumVectors() == 1 ? 1 : 2));
+  pl.set("smoother: type", std::string("RELAXATION"));
+  pl.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
+  pl.sublist("smoother: params").set("relaxation: sweeps", 1);
+  // Amesos2 on several ranks is unreliable in this Trilinos build (docs/theory.md):
+  // the coarsest level is smoothed, not factored.
+  pl.set("coarse: type", std::string("RELAXATION"));
+  pl.sublist("coarse: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
+  pl.sublist("coarse: params").set("relaxation: sweeps", 4);
+  pl.set("coarse: max size", 200);
+  pl.set("aggregation: drop tol", 0.0);
+  yaml_to_parameters(params, pl, "solver.muelu");
+  pl.sublist("user data").set("Nullspace", near_null_space);
+  auto op = Teuchos::rcp_const_cast<Matrix>(A);
+  return MueLu::CreateTpetraPreconditioner<Scalar, LO, GO, Tpetra::Map<>::node_type>(
+      Teuchos::rcp_implicit_cast<Operator>(op), pl);
+}
+
+}  // namespace fempd::tpetra
