@@ -5,6 +5,7 @@
 
 #include "bc/boundary_conditions.hpp"
 #include "core/error.hpp"
+#include "core/memory.hpp"
 #include "core/mpi_utils.hpp"
 #include "model/model.hpp"
 #include "output/console_report.hpp"
@@ -61,6 +62,10 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   res.bonds = assembled.bonds;
   const LinearSystem system(comm, model.dim(), model.num_nodes(), assembled.rows);
   res.nnz = system.global_nnz();
+  const LocalCsr& csr = assembled.rows.csr;
+  res.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
+                                                csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
+                                    comm);
   res.timing.neighbors = assembled.neighbors_s;
   res.timing.assembly =
       assembled.rows_s + max_over_ranks(system.construction_seconds(), comm);
@@ -112,6 +117,11 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   if (!cuts.empty())
     res.transitions = transition_forces(model, assembled.rows, u_columns, cuts, comm);
   res.timing.total = max_over_ranks(seconds_since(t_start), comm);
+  {
+    const double mine = peak_rss_mb();
+    res.peak_rss_mb.resize(mpi_size(comm));
+    MPI_Allgather(&mine, 1, MPI_DOUBLE, res.peak_rss_mb.data(), 1, MPI_DOUBLE, comm);
+  }
 
   res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, bc.fixed, comm);
   if (!options.out_dir.empty()) {

@@ -39,6 +39,8 @@ struct RunResult {
   std::vector<TransitionReport> transitions;
   std::optional<SolveReport> solve;
   Timings timing;
+  std::vector<double> peak_rss_mb;  // per rank, at the end of the run
+  long long matrix_bytes = 0;       // global: row pointers + column indices + values
   NodeTable nodes_table;  // rank 0 only
 };
 

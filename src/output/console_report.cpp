@@ -45,6 +45,10 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 t.pd_flux);
   std::printf("time: neighbours %.3g s, assembly %.3g s, solve %.3g s, total %.3g s\n",
               res.timing.neighbors, res.timing.assembly, res.timing.solve, res.timing.total);
+  double peak = 0;
+  for (double m : res.peak_rss_mb) peak = m > peak ? m : peak;
+  std::printf("memory: peak %.1f MB per rank (max), matrix %.1f MB, %.1f bytes per nonzero\n", peak,
+              res.matrix_bytes / 1e6, res.nnz > 0 ? double(res.matrix_bytes) / res.nnz : 0.0);
   if (!out_dir.empty())
     std::printf("wrote %s/summary.json%s\n", out_dir.c_str(),
                 scene.output.csv ? (" and " + out_dir + "/nodes.csv").c_str() : "");

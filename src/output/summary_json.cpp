@@ -58,6 +58,9 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                    {"status", res.solve->solver_status}};
   else
     j["solver"] = nullptr;
+  j["memory"] = {{"peak_rss_mb", res.peak_rss_mb},
+                 {"matrix_bytes", res.matrix_bytes},
+                 {"bytes_per_nonzero", res.nnz > 0 ? json(double(res.matrix_bytes) / double(res.nnz)) : json(nullptr)}};
   j["timing_s"] = {{"neighbors", res.timing.neighbors},
                    {"assembly", res.timing.assembly},
                    {"solve", res.timing.solve},

@@ -70,7 +70,7 @@ enum class JobType { ImposedDisplacement, Static };
 struct SolverSpec {
   enum class Kind { Iterative, Direct } kind = Kind::Iterative;
   std::string method = "GMRES";        // Belos solver name
-  std::string preconditioner = "RILUK";  // Ifpack2 name, "MueLu" or "none"
+  std::string preconditioner;            // Ifpack2 name, "MueLu" or "none" (default by dimension)
   std::string direct = "KLU2";         // Amesos2 solver name
   double tolerance = 1e-10;
   int max_iterations = 5000;

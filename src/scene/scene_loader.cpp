@@ -370,8 +370,10 @@ void read_job(const SceneNode& root, Scene& scene) {
   }
 }
 
-SolverSpec read_solver(const SceneNode& root) {
+SolverSpec read_solver(const SceneNode& root, int dim) {
   SolverSpec s;
+  // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale.
+  s.preconditioner = dim == 1 ? "RILUK" : "MueLu";
   const auto node = root.optional_child("solver");
   if (!node) {
     s.residual_check = 10.0 * s.tolerance;
@@ -439,7 +441,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
     scene.peridynamics = read_peridynamics(top, scene.domain);
   }
   read_job(top, scene);
-  scene.solver = read_solver(top);
+  scene.solver = read_solver(top, scene.domain.dim);
   if (const auto out = top.optional_child("output")) {
     scene.output.csv = out->flag_or("csv", true);
     scene.output.vtu = out->flag_or("vtu", true);

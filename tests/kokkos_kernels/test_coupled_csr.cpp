@@ -96,3 +96,45 @@ TEST(OrderedApply, AgreesWithTpetraAndIsBitwiseRankIndependent) {
   const auto alone = f_of(MPI_COMM_SELF);
   for (const auto& [g, value] : distributed) EXPECT_EQ(value, alone.at(g)) << "node " << g;
 }
+
+TEST(CoupledCsr, ValuesOnlyRefillReusesTheGraph) {
+  // Refilling with the same input reproduces the values bit for bit; with E and the
+  // micromodulus doubled every entry doubles (both are linear in them).
+  // A real copy: on a host build a "mirror" of a host View is the View itself.
+  auto copy_of = [](const auto& v) {
+    auto h = Kokkos::create_mirror(Kokkos::HostSpace(), v);
+    Kokkos::deep_copy(h, v);
+    return h;
+  };
+  const Scene scene = testkit::scene_from(kBar);
+  Model model = build_model(scene, testkit::world());
+  AssembledRows rows = assemble_rows(model, testkit::world());
+  const auto before = copy_of(rows.rows.csr.val);
+  const auto col_before = copy_of(rows.rows.csr.col);
+  CoupledRowsInput in;
+  in.grid = model.grid;
+  in.n0 = model.owned.first;
+  in.n_owned = model.owned.count;
+  in.owned_is_pd = model.owned_is_pd;
+  in.families = rows.families;
+  in.stencil = pd::make_stencil(1, model.m, model.rule);
+  in.micromodulus = model.micromodulus;
+  in.node_volume = model.node_volume;
+  in.horizon_ratio = model.m;
+  in.element = model.element;
+  in.regions = model.regions;
+  const double* data = rows.rows.csr.val.data();
+  fill_coupled_rows(in, rows.rows, true);
+  EXPECT_EQ(rows.rows.csr.val.data(), data) << "same storage";
+  auto same = copy_of(rows.rows.csr.val);
+  for (size_t q = 0; q < same.extent(0); ++q) EXPECT_EQ(same(q), before(q));
+  in.micromodulus *= 2;
+  in.element = fem::bar_element(2.0, 1.0, model.grid.dx);
+  fill_coupled_rows(in, rows.rows, true);
+  auto doubled = copy_of(rows.rows.csr.val);
+  const auto col_after = copy_of(rows.rows.csr.col);
+  for (size_t q = 0; q < doubled.extent(0); ++q) {
+    EXPECT_DOUBLE_EQ(doubled(q), 2 * before(q));
+    EXPECT_EQ(col_after(q), col_before(q));
+  }
+}
