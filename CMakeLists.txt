@@ -66,6 +66,8 @@ target_link_libraries(fempd_lib PUBLIC fempd_kernels yaml-cpp nlohmann_json::nlo
 add_executable(fempd src/app/main.cpp)
 target_link_libraries(fempd PRIVATE fempd_lib CLI11::CLI11)
 
+add_subdirectory(benchmarks)
+
 if(FEMPD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

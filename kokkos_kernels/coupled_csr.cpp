@@ -1,6 +1,7 @@
 #include "coupled_csr.hpp"
 
 #include "bond_law.hpp"
+#include "streaming_alloc.hpp"
 
 namespace fempd {
 
@@ -105,7 +106,7 @@ struct RowRules {
 
 }  // namespace
 
-CoupledRows build_coupled_graph(const CoupledRowsInput& in) {
+CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle) {
   const RowRules rules(in);
   const GridDesc grid = in.grid;
   const int dim = grid.dim;
@@ -150,14 +151,16 @@ CoupledRows build_coupled_graph(const CoupledRowsInput& in) {
   size_t node_entries = 0;
   Kokkos::deep_copy(node_entries, Kokkos::subview(node_ptr, n_owned));
   const size_t nnz = node_entries * size_t(dim * dim);
-  out.csr.row_ptr = DeviceView<size_t*>("fempd::csr_row_ptr", n_owned * dim + 1);
-  out.csr.col = DeviceView<LO*>(Kokkos::view_alloc("fempd::csr_col", Kokkos::WithoutInitializing), nnz);
-  out.csr.val = DeviceView<double*>(Kokkos::view_alloc("fempd::csr_val", Kokkos::WithoutInitializing), nnz);
+  const LocalCsr old = recycle ? recycle->csr : LocalCsr{};
+  out.csr.row_ptr = streaming_alloc<size_t>("fempd::csr_row_ptr", n_owned * dim + 1, old.row_ptr);
+  out.csr.col = streaming_alloc<LO>("fempd::csr_col", nnz, old.col);
+  out.csr.val = streaming_alloc<double>("fempd::csr_val", nnz, old.val);
   // Row pointers: node n's dim rows, each with dim entries per column node.
   auto row_ptr = out.csr.row_ptr;
   Kokkos::parallel_for(
       "fempd::coupled::row_ptr", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const size_t begin = node_ptr(n), ncols = node_ptr(n + 1) - begin;
+        if (n == 0) row_ptr(0) = 0;
         for (int r = 0; r < dim; ++r)
           row_ptr(n * dim + r + 1) = size_t(dim) * (size_t(dim) * begin + size_t(r + 1) * ncols);
       });
@@ -169,9 +172,7 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
   const GridDesc grid = in.grid;
   const int dim = grid.dim;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
-  const auto stencil = in.stencil;
   const fem::ElementMatrix Ke = in.element;
-  const double c = in.micromodulus, V = in.node_volume, dx = grid.dx;
   const bool complement = in.complement;
   const RegionMap regions = in.regions;
   const ColumnLayout local_col = rows.columns;
@@ -179,47 +180,75 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
   const auto colv = rows.csr.col;
   const auto valv = rows.csr.val;
 
+  // Bond blocks per stencil entry, k e (x) e with k = c beta V^2 / r (bond_law.hpp),
+  // computed once: the fill then only copies and sums them.
+  const auto stencil = in.stencil;
+  const int n_stencil = int(stencil.extent(0));
+  DeviceView<double* [3]> coef("fempd::coupled::bond_blocks", n_stencil);
+  {
+    const double c = in.micromodulus, V = in.node_volume, dx = grid.dx;
+    Kokkos::parallel_for(
+        "fempd::coupled::bond_block_table", RangePolicy(0, n_stencil), KOKKOS_LAMBDA(const int s) {
+          const pd::StencilEntry& e = stencil(s);
+          const double r = e.s * dx;
+          double blk[kMaxDim][kMaxDim];
+          pd::bond_block(dim, pd::bond_stiffness(c, e.beta, V, V, r), e.di * dx, e.dj * dx, r, blk);
+          coef(s, 0) = blk[0][0];
+          coef(s, 1) = dim == 2 ? blk[0][1] : 0.0;
+          coef(s, 2) = dim == 2 ? blk[1][1] : 0.0;
+        });
+  }
+
   Kokkos::parallel_for(
       "fempd::coupled::fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
         const size_t begin = node_ptr(n);
         const int ncols = int(node_ptr(n + 1) - begin);
-        auto write_block = [&](int slot, GO col_node, const double blk[kMaxDim][kMaxDim]) {
-          const LO lc = values_only ? 0 : local_col.local(col_node);
+        auto write_block = [&](int slot, GO col_node, double b00, double b01, double b10, double b11) {
+          const double blk[2][2] = {{b00, b01}, {b10, b11}};
+          LO lc = 0;
+          if (!values_only) lc = col_node >= n0 && col_node < n1 ? LO(col_node - n0) : local_col.local(col_node);
           for (int r = 0; r < dim; ++r) {
-            const size_t base = size_t(dim) * (size_t(dim) * begin + size_t(r) * ncols);
+            const size_t base = size_t(dim) * (size_t(dim) * begin + size_t(r) * ncols) + size_t(slot) * dim;
             for (int cc = 0; cc < dim; ++cc) {
-              if (!values_only) colv(base + size_t(slot) * dim + cc) = lc * dim + cc;
-              valv(base + size_t(slot) * dim + cc) = blk[r][cc];
+              if (!values_only) colv(base + cc) = lc * dim + cc;
+              valv(base + cc) = blk[r][cc];
             }
           }
         };
         if (rules.bond_row(n)) {
-          // Columns in global order: bond partners below g, g itself, partners above.
-          int n_left = 0, n_mine = 1, self_q = 0;
+          // Columns in global order are: partners below g, g, partners above. Local
+          // order puts owned columns first; rows whose partners are all owned (the
+          // bulk) keep global order and need no count.
+          int n_left = 0, n_mine = 0;
+          bool all_owned = true;
           rules.for_each_bond(n, [&](GO col, int) {
-            if (col < n0) ++n_left;
+            if (col < n0) ++n_left, all_owned = false;
             else if (col < n1) ++n_mine;
-            if (col < g) ++self_q;
+            else all_owned = false;
           });
-          double self_blk[kMaxDim][kMaxDim] = {};
+          ++n_mine;  // g itself
+          double s00 = 0, s01 = 0, s11 = 0;
           int q = 0;
+          bool self_placed = false;
+          int self_q = 0;
+          auto slot_of = [&](int qq, GO col) {
+            return all_owned ? qq : sorted_slot(qq, col, n0, n1, n_left, n_mine);
+          };
           rules.for_each_bond(n, [&](GO col, int st) {
-            if (q == self_q) ++q;  // leave the diagonal's slot
-            const pd::StencilEntry& s = stencil(st);
-            const double r = s.s * dx;
-            const double k = pd::bond_stiffness(c, s.beta, V, V, r);
-            double blk[kMaxDim][kMaxDim];
-            pd::bond_block(dim, k, s.di * dx, s.dj * dx, r, blk);
-            for (int a = 0; a < dim; ++a)
-              for (int e = 0; e < dim; ++e) {
-                self_blk[a][e] += blk[a][e];
-                blk[a][e] = -blk[a][e];
-              }
-            write_block(sorted_slot(q, col, n0, n1, n_left, n_mine), col, blk);
+            if (!self_placed && col > g) {
+              self_q = q++;  // the diagonal's slot
+              self_placed = true;
+            }
+            const double b00 = coef(st, 0), b01 = coef(st, 1), b11 = coef(st, 2);
+            s00 += b00;
+            s01 += b01;
+            s11 += b11;
+            write_block(slot_of(q, col), col, -b00, -b01, -b01, -b11);
             ++q;
           });
-          write_block(sorted_slot(self_q, g, n0, n1, n_left, n_mine), g, self_blk);
+          if (!self_placed) self_q = q;
+          write_block(slot_of(self_q, g), g, s00, s01, s01, s11);
         } else {
           double acc[9][kMaxDim][kMaxDim];
           const GO i = grid.ix(g), j = grid.iy(g);
@@ -231,7 +260,9 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
           });
           int q = 0;
           for_each_box_node(grid, i, j, [&](int p, GO col) {
-            write_block(sorted_slot(q, col, n0, n1, n_left, n_mine), col, acc[p]);
+            write_block(sorted_slot(q, col, n0, n1, n_left, n_mine), col, acc[p][0][0],
+                        dim == 2 ? acc[p][0][1] : 0.0, dim == 2 ? acc[p][1][0] : 0.0,
+                        dim == 2 ? acc[p][1][1] : 0.0);
             ++q;
           });
         }

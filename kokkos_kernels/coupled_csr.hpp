@@ -58,7 +58,9 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in);
 // The two phases apart (timed apart by the benchmarks): the graph - column layout,
 // row pointers, storage - and the fill of columns and values. values_only refills
 // the values of an existing graph in place (same pattern, e.g. a new material).
-CoupledRows build_coupled_graph(const CoupledRowsInput& in);
+// recycle: storage of an earlier assembly of the same problem to write into (its
+// matrix must be gone); arrays of another length are allocated afresh.
+CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only);
 
 // Farthest global-id distance between a row node and any of its columns.

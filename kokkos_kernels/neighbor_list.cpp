@@ -1,6 +1,10 @@
 #include "neighbor_list.hpp"
 
+#include "streaming_alloc.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 namespace fempd::pd {
@@ -32,11 +36,20 @@ size_t NeighborList::num_bonds() const {
 
 NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
                                  const DeviceView<std::uint8_t*>& owned_is_pd,
-                                 const DeviceView<StencilEntry*>& stencil) {
+                                 const DeviceView<StencilEntry*>& stencil, const NeighborList* recycle) {
   NeighborList list;
   list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
   auto offsets = list.offsets;
   const int nst = int(stencil.extent(0));
+  // Nodes at least the stencil radius from every edge keep the whole stencil.
+  int R = 0;
+  {
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
+    for (size_t k = 0; k < h.extent(0); ++k) R = std::max({R, std::abs(h(k).di), std::abs(h(k).dj)});
+  }
+  auto interior = KOKKOS_LAMBDA(GO i, GO j) {
+    return i >= R && i < grid.nx - R && (grid.dim == 1 || (j >= R && j < grid.ny - R));
+  };
 
   // Count: stencil offsets that land inside the grid.
   Kokkos::parallel_for(
@@ -44,8 +57,12 @@ NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
         size_t count = 0;
         if (owned_is_pd(n)) {
           const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
-          for (int s = 0; s < nst; ++s)
-            if (grid.inside(i + stencil(s).di, j + stencil(s).dj)) ++count;
+          if (interior(i, j)) {
+            count = size_t(nst);
+          } else {
+            for (int s = 0; s < nst; ++s)
+              if (grid.inside(i + stencil(s).di, j + stencil(s).dj)) ++count;
+          }
         }
         offsets(n + 1) = count;
       });
@@ -59,10 +76,8 @@ NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
   size_t total = 0;
   Kokkos::deep_copy(total, Kokkos::subview(offsets, n_owned));
 
-  list.neighbor = DeviceView<GO*>(Kokkos::view_alloc("fempd::pd::neighbors",
-                                                     Kokkos::WithoutInitializing), total);
-  list.stencil = DeviceView<int*>(Kokkos::view_alloc("fempd::pd::neighbor_stencil",
-                                                     Kokkos::WithoutInitializing), total);
+  list.neighbor = streaming_alloc<GO>("fempd::pd::neighbors", total, recycle ? recycle->neighbor : DeviceView<GO*>());
+  list.stencil = streaming_alloc<int>("fempd::pd::neighbor_stencil", total, recycle ? recycle->stencil : DeviceView<int*>());
   auto neighbor = list.neighbor;
   auto which = list.stencil;
   // Fill, in stencil order (increasing global id).
@@ -71,6 +86,13 @@ NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
         if (!owned_is_pd(n)) return;
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
         size_t q = offsets(n);
+        if (interior(i, j)) {
+          for (int s = 0; s < nst; ++s) {
+            neighbor(q + s) = g + stencil(s).di + grid.nx * stencil(s).dj;
+            which(q + s) = s;
+          }
+          return;
+        }
         for (int s = 0; s < nst; ++s) {
           const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
           if (!grid.inside(ii, jj)) continue;

@@ -27,8 +27,10 @@ struct NeighborList {
   size_t num_bonds() const;
 };
 
+// recycle: arrays of an earlier list of the same size to write into.
 NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
                                  const DeviceView<std::uint8_t*>& owned_is_pd,
-                                 const DeviceView<StencilEntry*>& stencil);
+                                 const DeviceView<StencilEntry*>& stencil,
+                                 const NeighborList* recycle = nullptr);
 
 }  // namespace fempd::pd

@@ -78,6 +78,7 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fempd::use_huge_pages(argv);
   fempd::Runtime runtime(&argc, &argv);
   const MPI_Comm comm = runtime.comm();
   const int rank = fempd::mpi_rank(comm);

@@ -1,0 +1,4 @@
+# Benchmarks: whole-phase timings as executables (run by benchmarks/*.sh).
+add_executable(fempd_bench_assembly bench_assembly.cpp naive_assembly.cpp)
+target_link_libraries(fempd_bench_assembly PRIVATE fempd_lib)
+target_include_directories(fempd_bench_assembly PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
