@@ -59,3 +59,15 @@ fempd_add_cli_test(NAME cli.not_converged RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set solver.max_iterations=1 --set solver.restart=1
        --set solver.preconditioner=none
   EXPECT_FAIL "the solve failed: GMRES reached a true relative residual")
+
+# Smoke runs of every benchmark at a tiny size (no timing is asserted anywhere).
+fempd_mpi_command(mpi2 2)
+add_test(NAME bench.assembly_smoke
+         COMMAND ${mpi2} $<TARGET_FILE:fempd_bench_assembly> --dim 2 --nodes 2500 --m 1,3 --repeats 2
+                 --naive-m 3 --csv ${CMAKE_BINARY_DIR}/bench_smoke/assembly.csv
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME bench.sweeps_smoke COMMAND /usr/bin/python3 benchmarks/sweep.py smoke
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/bench_smoke)
+set_tests_properties(bench.assembly_smoke bench.sweeps_smoke PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS quick
+  ENVIRONMENT "${FEMPD_TEST_ENV};FEMPD_BENCH_RESULTS=${CMAKE_BINARY_DIR}/bench_smoke")

@@ -1,0 +1,224 @@
+#!/usr/bin/python3
+"""Turns benchmarks/results/*.csv into docs/benchmarks.md and docs/figures/*.png.
+Each section appears when its CSV exists; the commands that make them are named."""
+import csv
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RES = os.path.join(ROOT, "benchmarks", "results")
+FIG = os.path.join(ROOT, "docs", "figures")
+
+
+def load(name):
+    path = os.path.join(RES, name + ".csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def machine(name):
+    path = os.path.join(RES, name + ".machine")
+    return open(path).read().strip().splitlines() if os.path.exists(path) else []
+
+
+def machine_lines(out, name):
+    lines = machine(name)
+    if lines:
+        out.append("Machine: " + "; ".join(lines) + "\n")
+
+
+def f(x, fmt="%.3g"):
+    try:
+        return fmt % float(x)
+    except (TypeError, ValueError):
+        return str(x)
+
+
+def assembly_section(rows, out):
+    out.append("## Assembly against the horizon ratio m\n")
+    out.append("Command: `benchmarks/run_assembly.sh` (all-PD grids of 1e6 nodes, medians of 5; the "
+               "STREAM write of the same bytes is measured in the same run; naive = `insertGlobalValues` "
+               "row by row + `fillComplete`, timed once at m = 3).\n")
+    machine_lines(out, "assembly")
+    out.append("| dim | ranks | m | bonds | nonzeros | matrix MB | neighbours s | graph s | values s | Tpetra s "
+               "| assembly s | GB/s | x STREAM | neighbours x STREAM | refill x STREAM | cold assembly s | naive s | naive / fempd |")
+    out.append("|" + "---|" * 18)
+    for r in rows:
+        naive = float(r["naive_s"])
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["dim"], r["ranks"], f(r["m"]), r["bonds"], r["nnz"], f(float(r["matrix_bytes"]) / 1e6, "%.0f"),
+            f(r["neighbors_s"]), f(r["graph_s"]), f(r["values_s"]), f(r["tpetra_s"]), f(r["assembly_s"]),
+            f(r["assembly_gbps"], "%.2f"), f(r["assembly_over_stream"], "%.2f"), f(r["neighbors_over_stream"], "%.2f"),
+            f(r["refill_over_stream"], "%.2f"), f(r["cold_assembly_s"]), f(naive) if naive > 0 else "",
+            f(r["naive_over_assembly"], "%.0f") if naive > 0 else ""))
+    out.append("")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for ax, dim in zip(axes, ["1", "2"]):
+        for ranks, style in [("1", "-"), ("2", "--")]:
+            sel = [r for r in rows if r["dim"] == dim and r["ranks"] == ranks]
+            if not sel:
+                continue
+            m = [float(r["m"]) for r in sel]
+            ax.plot(m, [float(r["assembly_s"]) for r in sel], "o" + style, label="assembly, %s rank(s)" % ranks)
+            ax.plot(m, [float(r["stream_matrix_s"]) for r in sel], "s" + style, label="STREAM write, %s rank(s)" % ranks)
+            ax.plot(m, [float(r["neighbors_s"]) for r in sel], "^" + style, label="neighbours, %s rank(s)" % ranks)
+        ax.set_xlabel("horizon ratio m")
+        ax.set_ylabel("seconds (median)")
+        ax.set_yscale("log")
+        ax.set_title("%sD, all-PD grid, 1e6 nodes" % dim)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(FIG, "assembly_vs_m.png"), dpi=110)
+    out.append("![assembly against m](figures/assembly_vs_m.png)\n")
+
+
+def solver_section(rows, out):
+    out.append("## Solver: iterations and time against problem size\n")
+    out.append("Command: `benchmarks/run_solver.sh` (the coupled Table 1 plate refined at m = 3, "
+               "GMRES to 1e-8, one rank, medians of 3; one-level preconditioners only up to 1.2e5 dofs).\n")
+    machine_lines(out, "solver")
+    out.append("| spacing | dofs | preconditioner | iterations | solve s | total s | peak RSS MB | note |")
+    out.append("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (r["spacing"], r["dofs"], r["preconditioner"],
+                   r["iterations"], r["solve_s"], r["total_s"], r["peak_rss_mb"], r["note"]))
+    out.append("")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for prec in ["MueLu", "RILUK", "CHEBYSHEV"]:
+        sel = [r for r in rows if r["preconditioner"] == prec and r["dofs"]]
+        if sel:
+            ax.loglog([float(r["dofs"]) for r in sel], [float(r["iterations"]) for r in sel], "o-", label=prec)
+    ax.set_xlabel("dofs")
+    ax.set_ylabel("GMRES iterations to 1e-8")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(FIG, "solver_iterations.png"), dpi=110)
+    out.append("![iterations against size](figures/solver_iterations.png)\n")
+
+
+def models_section(rows, out):
+    out.append("## Coupled versus PD only versus FEM only\n")
+    out.append("Command: `benchmarks/run_models.sh` (the Table 1 plate at dx = 0.125, "
+               "GMRES + MueLu to 1e-8, one rank, medians of 3).\n")
+    machine_lines(out, "models")
+    out.append("| model | dofs | bonds | nonzeros | assembly s | iterations | solve s | total s | peak RSS MB |")
+    out.append("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (r["model"], r["dofs"], r.get("bonds", ""),
+                   r.get("nnz", ""), r.get("assembly_s", ""), r["iterations"], r["solve_s"], r["total_s"],
+                   r["peak_rss_mb"]))
+    by = {r["model"]: r for r in rows if r["total_s"]}
+    if "pd" in by and "coupled" in by:
+        out.append("\nThe coupled model takes %.2fx the time and %.2fx the memory of PD everywhere "
+                   "(%s of %s nonzeros)." % (
+                       float(by["coupled"]["total_s"]) / float(by["pd"]["total_s"]),
+                       float(by["coupled"]["peak_rss_mb"]) / float(by["pd"]["peak_rss_mb"]),
+                       by["coupled"].get("nnz", "?"), by["pd"].get("nnz", "?")))
+    out.append("")
+
+
+def scaling_section(rows, out):
+    out.append("## Scaling from 1 to 2 ranks\n")
+    out.append("Command: `benchmarks/run_scaling.sh` (the coupled plate at dx = 0.08, "
+               "about 1e6 dofs; weak: a plate twice as long on 2 ranks; medians of 3).\n")
+    machine_lines(out, "scaling")
+    out.append("| kind | ranks | dofs | iterations | assembly s | solve s | total s | peak RSS MB per rank |")
+    out.append("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (r["kind"], r["ranks"], r["dofs"], r["iterations"],
+                   r.get("assembly_s", ""), r["solve_s"], r["total_s"], r["peak_rss_mb"]))
+    strong = {r["ranks"]: r for r in rows if r["kind"] == "strong" and r["total_s"]}
+    if "1" in strong and "2" in strong:
+        a1, a2 = float(strong["1"]["assembly_s"]), float(strong["2"]["assembly_s"])
+        t1, t2 = float(strong["1"]["total_s"]), float(strong["2"]["total_s"])
+        out.append("\nStrong scaling 1 -> 2 ranks: assembly %.2fx, end to end %.2fx." % (a1 / a2, t1 / t2))
+    out.append("")
+    # What the ghost counts predict for many ranks: rows are split in bands by node id.
+    out.append("### Ghost nodes and messages at scale (prediction)\n")
+    out.append("fempd splits nodes in contiguous bands of node ids (rows of the grid). For an n x n PD "
+               "grid with stencil radius R = 4 (m = 3), a band rank owns n^2/P nodes and imports 2 R n ghost "
+               "nodes from at most 2 neighbours (more once a band is thinner than R rows). A 2D block split "
+               "would import about 4 R n / sqrt(P) from 8 neighbours.\n")
+    out.append("| grid | P | owned per rank | band ghosts | band ghosts / owned | band messages | block ghosts | block ghosts / owned |")
+    out.append("|---|---|---|---|---|---|---|---|")
+    R = 4
+    for n in [1000, 10000]:
+        for P in [64, 1024]:
+            owned = n * n / P
+            rows_per_rank = n / P
+            band_ghosts = 2 * R * n
+            band_msgs = 2 * max(1, math.ceil(R / rows_per_rank)) if rows_per_rank < R else 2
+            block_ghosts = 4 * R * n / math.sqrt(P) + 4 * R * R
+            out.append("| %d x %d | %d | %.0f | %.0f | %.2f | %d | %.0f | %.3f |" % (
+                n, n, P, owned, band_ghosts, band_ghosts / owned, band_msgs, block_ghosts, block_ghosts / owned))
+    out.append("\nBands stop paying off once n / P approaches R (1000 x 1000 on 1024 ranks: under one row per "
+               "rank, more ghosts than owned nodes); a 2D block decomposition is the next step for that regime.\n")
+
+
+def accuracy_section(rows, out):
+    out.append("## Run time against error\n")
+    out.append("Command: `benchmarks/run_accuracy.sh` (1D: case (c) of Table 3, delta = 0.06 / 2^k "
+               "at m = 3; 2D: the coupled Table 1 plate refined at m = 3 and the FEM-only plate, error of the "
+               "vertical displacement at the load point (30, 40) against a FEM-only reference at dx = 0.125).\n")
+    machine_lines(out, "accuracy")
+    out.append("| case | spacing | horizon | total s | e_r | displacement error |")
+    out.append("|---|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s |" % (r["case"], f(r["spacing"]), f(r["horizon"]), r["total_s"],
+                   f(r["e_r"]), f(r["displacement_error"])))
+    out.append("")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    bar = [r for r in rows if r["case"] == "bar1d_c"]
+    if bar:
+        axes[0].loglog([float(r["total_s"]) for r in bar], [abs(float(r["e_r"])) for r in bar], "o-")
+        for r in bar:
+            axes[0].annotate("delta=%s" % f(r["horizon"]), (float(r["total_s"]), abs(float(r["e_r"]))), fontsize=7)
+        axes[0].set_xlabel("run time s")
+        axes[0].set_ylabel("|e_r|")
+        axes[0].set_title("1D case (c): delta refinement at m = 3")
+        axes[0].grid(True, which="both", alpha=0.3)
+    for case, style in [("plate2d_coupled", "o-"), ("plate2d_fem", "s--")]:
+        sel = [r for r in rows if r["case"] == case]
+        if sel:
+            axes[1].loglog([float(r["total_s"]) for r in sel], [float(r["displacement_error"]) for r in sel], style,
+                           label=case)
+    axes[1].set_xlabel("run time s")
+    axes[1].set_ylabel("relative error of v at the load point")
+    axes[1].set_title("2D plate: dx refinement")
+    axes[1].grid(True, which="both", alpha=0.3)
+    axes[1].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(FIG, "time_vs_error.png"), dpi=110)
+    out.append("![run time against error](figures/time_vs_error.png)\n")
+
+
+def main():
+    os.makedirs(FIG, exist_ok=True)
+    out = ["# Benchmarks", "",
+           "Generated by `python3 benchmarks/report.py` from `benchmarks/results/*.csv`; each section names "
+           "the command that measured it. Times are medians of repeated runs on a shared 2-core virtual "
+           "machine; ratios are measured in the same run.", ""]
+    extra = os.path.join(ROOT, "benchmarks", "notes.md")
+    if os.path.exists(extra):
+        out += [open(extra).read().strip(), ""]
+    for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
+                          ("scaling", scaling_section), ("accuracy", accuracy_section)]:
+        rows = load(name)
+        if rows:
+            section(rows, out)
+    with open(os.path.join(ROOT, "docs", "benchmarks.md"), "w") as fh:
+        fh.write("\n".join(out) + "\n")
+    print("wrote docs/benchmarks.md")
+
+
+if __name__ == "__main__":
+    main()

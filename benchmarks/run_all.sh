@@ -1,0 +1,5 @@
+#!/usr/bin/env bash
+# Every benchmark study in turn (about 20 minutes here), then docs/benchmarks.md.
+set -euo pipefail
+cd "$(dirname "$0")"
+for study in assembly solver models scaling accuracy; do bash "run_$study.sh"; done

@@ -1,0 +1,192 @@
+#!/usr/bin/python3
+"""Whole-run benchmark sweeps: runs fempd as a process (under mpirun) and collects
+summary.json into CSV files in benchmarks/results/. Timings are medians of
+--repeats runs. Studies:
+
+  solver    GMRES iterations and time versus problem size for MueLu, RILUK, Chebyshev
+  models    coupled versus PD-only versus FEM-only on the same plate and grid
+  scaling   strong (same plate, 1 -> 2 ranks) and weak (2x the plate on 2 ranks)
+  accuracy  run time against error: horizon refinement in 1D (case c) and 2D
+  smoke     every study at a tiny size (a ctest)
+"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FEMPD = os.path.join(ROOT, "build", "bin", "fempd")
+RESULTS = os.environ.get("FEMPD_BENCH_RESULTS", os.path.join(ROOT, "benchmarks", "results"))
+PLATE = os.path.join(ROOT, "inputs", "plate2d_table1.yaml")
+BAR4 = os.path.join(ROOT, "inputs", "bar1d_table4.yaml")
+
+
+def run(scene, sets, ranks=1, repeats=1):
+    """Runs fempd; returns (summary of the last run, median total time, median solve time)."""
+    totals, solves, summary = [], [], None
+    for _ in range(repeats):
+        with tempfile.TemporaryDirectory() as out:
+            cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", scene, "--quiet", "--out", out]
+            for s in sets + ["output.csv=false", "output.vtu=false"]:
+                cmd += ["--set", s]
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            if p.returncode != 0:
+                return {"error": (p.stderr.strip().splitlines() or ["?"])[-1]}, None, None
+            with open(os.path.join(out, "summary.json")) as f:
+                summary = json.load(f)
+        totals.append(summary["timing_s"]["total"])
+        solves.append(summary["timing_s"]["solve"])
+    return summary, statistics.median(totals), statistics.median(solves)
+
+
+def write(name, rows):
+    path = os.path.join(RESULTS, name + ".csv")
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    print("wrote", path)
+
+
+def plate_row(s, total, solve, **extra):
+    row = dict(extra)
+    if "error" in s:
+        row.update(dofs="", iterations="", solve_s="", total_s="", peak_rss_mb="", e_r_y="", note=s["error"])
+        return row
+    row.update(dofs=s["model"]["dofs"], iterations=s["solver"]["iterations"] if s["solver"] else 0,
+               solve_s=round(solve, 4), total_s=round(total, 4),
+               peak_rss_mb=round(max(s["memory"]["peak_rss_mb"]), 1),
+               e_r_y=s["equilibrium"]["e_r"][1], note="")
+    return row
+
+
+def study_solver(args):
+    rows = []
+    for dx in args.spacings:
+        for prec in ["MueLu", "RILUK", "CHEBYSHEV"]:
+            dofs = 2 * (80 / dx + 1) * (40 / dx + 1)
+            if prec != "MueLu" and dofs > args.one_level_max_dofs:
+                continue
+            sets = ["parameters.model=coupled", "solver.type=iterative", "solver.preconditioner=" + prec,
+                    "solver.tolerance=1e-8", "solver.max_iterations=3000", "domain.spacing=%g" % dx]
+            s, total, solve = run(PLATE, sets, 1, args.repeats)
+            rows.append(plate_row(s, total, solve, spacing=dx, preconditioner=prec, ranks=1))
+            print(rows[-1], flush=True)
+    write("solver" + args.suffix, rows)
+
+
+def study_models(args):
+    rows = []
+    for model in ["fem", "coupled", "pd"]:
+        sets = ["parameters.model=" + model, "solver.type=iterative", "solver.preconditioner=MueLu",
+                "solver.tolerance=1e-8", "domain.spacing=%g" % args.models_spacing]
+        s, total, solve = run(PLATE, sets, 1, args.repeats)
+        rows.append(plate_row(s, total, solve, model=model, spacing=args.models_spacing))
+        if "error" not in s:
+            rows[-1].update(nnz=s["model"]["nnz"], bonds=s["model"]["bonds"],
+                            assembly_s=round(s["timing_s"]["assembly"] + s["timing_s"]["neighbors"], 4))
+        print(rows[-1], flush=True)
+    write("models" + args.suffix, rows)
+
+
+def study_scaling(args):
+    rows = []
+    base = ["parameters.model=coupled", "solver.type=iterative", "solver.preconditioner=MueLu",
+            "solver.tolerance=1e-8"]
+    dx = args.scaling_spacing
+    for ranks in [1, 2]:
+        s, total, solve = run(PLATE, base + ["domain.spacing=%g" % dx], ranks, args.repeats)
+        rows.append(plate_row(s, total, solve, kind="strong", ranks=ranks, spacing=dx))
+        if "error" not in s:
+            rows[-1]["assembly_s"] = round(s["timing_s"]["assembly"] + s["timing_s"]["neighbors"], 4)
+        print(rows[-1], flush=True)
+    # Weak: twice the plate length (and loads, supports, PD box scaled) on 2 ranks.
+    weak = base + ["domain.spacing=%g" % dx, "domain.x=[0, 160]", "regions.pd=[{x: [60, 100], y: [10, 30]}]",
+                   "job.constraints=[{point: [20, 0], v: 0}, {point: [140, 0], v: 0}, {point: [80, 0], u: 0}]",
+                   "job.loads=[{point: [60, 40], fy: -0.5}, {point: [100, 40], fy: -0.5}]"]
+    s, total, solve = run(PLATE, weak, 2, args.repeats)
+    rows.append(plate_row(s, total, solve, kind="weak", ranks=2, spacing=dx))
+    if "error" not in s:
+        rows[-1]["assembly_s"] = round(s["timing_s"]["assembly"] + s["timing_s"]["neighbors"], 4)
+    print(rows[-1], flush=True)
+    write("scaling" + args.suffix, rows)
+
+
+def study_accuracy(args):
+    rows = []
+    # 1D case (c): delta = 0.06 / 2^k at m = 3.
+    for k in range(args.bar_levels):
+        dx = 0.02 / 2 ** k
+        s, total, _ = run(BAR4, ["domain.spacing=%.12g" % dx], 1, args.repeats)
+        rows.append(dict(case="bar1d_c", spacing=dx, horizon=3 * dx, m=3, total_s=round(total, 4),
+                         e_r=s["equilibrium"]["e_r"][0], displacement_error=""))
+        print(rows[-1], flush=True)
+    # 2D coupled plate: dx refinement at m = 3, against a fine FEM reference of the
+    # vertical displacement at the load point (30, 40).
+    def load_point_v(summary_dir):
+        with open(os.path.join(summary_dir, "nodes.csv")) as f:
+            for r in csv.DictReader(f):
+                if abs(float(r["x"]) - 30) < 1e-9 and abs(float(r["y"]) - 40) < 1e-9:
+                    return float(r["v"])
+        raise RuntimeError("no node at the load point")
+
+    def run_plate(sets, ranks):
+        with tempfile.TemporaryDirectory() as out:
+            cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
+            for s in sets + ["output.vtu=false"]:
+                cmd += ["--set", s]
+            subprocess.run(cmd, check=True, capture_output=True)
+            with open(os.path.join(out, "summary.json")) as f:
+                summary = json.load(f)
+            return summary, load_point_v(out)
+
+    it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-10"]
+    _, v_ref = run_plate(["parameters.model=fem", "domain.spacing=%g" % args.reference_spacing] + it, 2)
+    for dx in args.plate_spacings:
+        for m in [3]:
+            s, v = run_plate(["parameters.model=coupled", "domain.spacing=%g" % dx, "peridynamics.m=%g" % m] + it, 1)
+            rows.append(dict(case="plate2d_coupled", spacing=dx, horizon=m * dx, m=m,
+                             total_s=round(s["timing_s"]["total"], 4), e_r=s["equilibrium"]["e_r"][1],
+                             displacement_error=abs(v - v_ref) / abs(v_ref)))
+            print(rows[-1], flush=True)
+        s, v = run_plate(["parameters.model=fem", "domain.spacing=%g" % dx] + it, 1)
+        rows.append(dict(case="plate2d_fem", spacing=dx, horizon="", m="", total_s=round(s["timing_s"]["total"], 4),
+                         e_r=s["equilibrium"]["e_r"][1], displacement_error=abs(v - v_ref) / abs(v_ref)))
+        print(rows[-1], flush=True)
+    write("accuracy" + args.suffix, rows)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "smoke"])
+    p.add_argument("--repeats", type=int, default=3)
+    args = p.parse_args()
+    args.suffix = ""
+    # Full sizes (docs/benchmarks.md); the smoke study shrinks every one.
+    args.spacings = [1, 0.5, 0.25, 0.125, 0.08]
+    args.one_level_max_dofs = 120000
+    args.models_spacing = 0.125
+    args.scaling_spacing = 0.08
+    args.bar_levels = 7
+    args.plate_spacings = [1, 0.5, 0.25]
+    args.reference_spacing = 0.125
+    os.makedirs(RESULTS, exist_ok=True)
+    if args.study == "smoke":
+        args.suffix, args.repeats = "_smoke", 1
+        args.spacings, args.one_level_max_dofs = [2], 1e9
+        args.models_spacing = args.scaling_spacing = 2
+        args.bar_levels, args.plate_spacings, args.reference_spacing = 2, [2], 1
+        for study in (study_solver, study_models, study_scaling, study_accuracy):
+            study(args)
+        return 0
+    {"solver": study_solver, "models": study_models, "scaling": study_scaling,
+     "accuracy": study_accuracy}[args.study](args)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
