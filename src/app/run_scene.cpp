@@ -1,6 +1,9 @@
 #include "app/run_scene.hpp"
 
 #include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "bc/boundary_conditions.hpp"
@@ -12,6 +15,9 @@
 #include "output/node_table.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
+#include "equilibrium_kernels.hpp"
+#include "linalg/linear_system.hpp"
+#include "matrix_free.hpp"
 #include "ordered_apply.hpp"
 #include "scene/expression.hpp"
 
@@ -40,6 +46,18 @@ DeviceView<double*> imposed_displacement(const Scene& scene, const Model& model)
   return u;
 }
 
+// A solve that misses its true-residual check is an error, not a result.
+void require_converged(const SolveReport& report, const SolverSpec& spec) {
+  if (report.converged) return;
+  std::ostringstream os;
+  os.precision(3);
+  os << "the solve failed: " << report.method << " reached a true relative residual of "
+     << report.relative_residual << " after " << report.iterations << " iteration(s), above the accepted "
+     << spec.residual_check << " (" << report.solver_status << "). Try another solver or preconditioner, "
+     << "more solver.max_iterations, or check the constraints.";
+  throw Error(os.str());
+}
+
 }  // namespace
 
 RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options) {
@@ -58,64 +76,81 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   res.m = model.m;
   res.micromodulus = model.micromodulus;
 
-  const AssembledRows assembled = assemble_rows(model, comm);
-  res.bonds = assembled.bonds;
-  const LinearSystem system(comm, model.dim(), model.num_nodes(), assembled.rows);
-  res.nnz = system.global_nnz();
-  const LocalCsr& csr = assembled.rows.csr;
-  res.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
-                                                csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
-                                    comm);
-  res.timing.neighbors = assembled.neighbors_s;
-  res.timing.assembly =
-      assembled.rows_s + max_over_ranks(system.construction_seconds(), comm);
+  const Families families = build_families(model, comm);
+  res.bonds = families.bonds;
+  res.timing.neighbors = families.seconds;
 
   const GO n_dofs = model.owned_dofs();
-  DeviceView<double*> u, f("fempd::f", n_dofs), reactions("fempd::reactions", n_dofs);
+  DeviceView<double*> u, u_columns, f("fempd::f", n_dofs), reactions("fempd::reactions", n_dofs);
   BoundaryConditions bc;
-  if (scene.job == JobType::ImposedDisplacement) {
+  // The force across a cut, from the stored matrix or from bonds and elements.
+  std::function<DoubleDouble(bool, double)> crossing;
+  std::optional<MatrixFreeRows> matrix_free;
+  CoupledRows rows;
+  std::unique_ptr<LinearSystem> system;
+
+  if (scene.job == JobType::ImposedDisplacement && scene.matrix_free) {
+    // f = K u once, no solve: no matrix is stored.
+    auto t0 = std::chrono::steady_clock::now();
+    matrix_free = make_matrix_free_rows(rows_input(model, families, false));
+    const ColumnImporter importer(comm, model.dim(), model.num_nodes(), matrix_free->columns);
+    res.timing.assembly = max_over_ranks(seconds_since(t0), comm);
+    res.nnz = -1;
     u = imposed_displacement(scene, model);
+    u_columns = importer.to_columns(u);
+    matrix_free_apply(*matrix_free, u_columns, f);
+    crossing = [&](bool pd_rows, double cut) {
+      return matrix_free_crossing_force(*matrix_free, pd_rows, u_columns, cut, 0);
+    };
   } else {
-    bc = build_boundary_conditions(scene, model);
-    u = DeviceView<double*>("fempd::u", n_dofs);
-    const auto t0 = std::chrono::steady_clock::now();
-    const SolveReport report = system.solve(scene.solver, bc.fixed, bc.value, bc.loads, u);
-    res.timing.solve = max_over_ranks(seconds_since(t0), comm);
-    if (!report.converged) {
-      std::ostringstream os;
-      os.precision(3);
-      os << "the solve failed: " << report.method << " reached a true relative residual of "
-         << report.relative_residual << " after " << report.iterations
-         << " iteration(s), above the accepted " << scene.solver.residual_check << " ("
-         << report.solver_status << "). Try another solver or preconditioner, more "
-         << "solver.max_iterations, or check the constraints.";
-      throw Error(os.str());
+    auto t0 = std::chrono::steady_clock::now();
+    rows = assemble_coupled_rows(rows_input(model, families, false));
+    system = std::make_unique<LinearSystem>(comm, model.dim(), model.num_nodes(), rows);
+    res.timing.assembly = max_over_ranks(seconds_since(t0), comm);
+    res.nnz = system->global_nnz();
+    const LocalCsr& csr = rows.csr;
+    res.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
+                                                  csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
+                                      comm);
+    if (scene.job == JobType::ImposedDisplacement) {
+      u = imposed_displacement(scene, model);
+    } else {
+      bc = build_boundary_conditions(scene, model);
+      u = DeviceView<double*>("fempd::u", n_dofs);
+      t0 = std::chrono::steady_clock::now();
+      res.solve = system->solve(scene.solver, bc.fixed, bc.value, bc.loads, u);
+      res.timing.solve = max_over_ranks(seconds_since(t0), comm);
+      require_converged(*res.solve, scene.solver);
     }
-    res.solve = report;
+    // f = K u in global column order: bitwise the same on any number of ranks.
+    u_columns = system->to_columns(u);
+    ordered_apply(rows, model.dim(), u_columns, f);
+    crossing = [&](bool pd_rows, double cut) {
+      return crossing_force(model.grid, rows, model.owned_is_pd, pd_rows, u_columns, cut, 0);
+    };
   }
-  // f = K u in global column order: bitwise the same on any number of ranks.
-  const DeviceView<double*> u_columns = system.to_columns(u);
-  ordered_apply(assembled.rows, model.dim(), u_columns, f);
-  if (scene.job == JobType::ImposedDisplacement) {
-    res.equilibrium = imposed_equilibrium(f, model.dim(), comm);
-  } else {
-    res.equilibrium = static_equilibrium(f, bc, model, comm, reactions);
-  }
+  res.equilibrium = scene.job == JobType::ImposedDisplacement
+                        ? imposed_equilibrium(f, model.dim(), comm)
+                        : static_equilibrium(f, bc, model, comm, reactions);
 
   // Where the imbalance sits: o = -K_c u (zero unless both FEM and PD are present).
   DeviceView<double*> out_of_balance("fempd::out_of_balance", n_dofs);
   if (model.pd_nodes > 0 && model.fem_nodes > 0) {
-    const CoupledRows complement = assemble_complement_rows(model);
-    const LinearSystem complement_system(comm, model.dim(), model.num_nodes(), complement);
-    ordered_apply(complement, model.dim(), complement_system.to_columns(u), out_of_balance);
+    const MatrixFreeRows complement = make_matrix_free_rows(rows_input(model, families, true));
+    const ColumnImporter importer(comm, model.dim(), model.num_nodes(), complement.columns);
+    matrix_free_apply(complement, importer.to_columns(u), out_of_balance);
     auto o = out_of_balance;
     Kokkos::parallel_for("fempd::negate", RangePolicy(0, n_dofs), KOKKOS_LAMBDA(const GO d) { o(d) = -o(d); });
   }
   res.out_of_balance = out_of_balance_sums(out_of_balance, model.owned_is_pd, model.dim(), comm);
 
-  const std::vector<double> cuts = transition_cuts(scene, model);
-  if (!cuts.empty())
-    res.transitions = transition_forces(model, assembled.rows, u_columns, cuts, comm);
+  for (double cut : transition_cuts(scene, model)) {
+    TransitionReport t;
+    t.x = cut;
+    t.fem_force = compensated_sum_over_ranks(crossing(false, cut), comm);
+    t.pd_flux = compensated_sum_over_ranks(crossing(true, cut), comm);
+    res.transitions.push_back(t);
+  }
   res.timing.total = max_over_ranks(seconds_since(t_start), comm);
   {
     const double mine = peak_rss_mb();

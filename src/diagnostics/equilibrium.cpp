@@ -138,20 +138,4 @@ std::vector<double> transition_cuts(const Scene& scene, const Model& model) {
   return cuts;
 }
 
-std::vector<TransitionReport> transition_forces(const Model& model, const CoupledRows& rows,
-                                                const DeviceView<const double*>& u_columns,
-                                                const std::vector<double>& cuts, MPI_Comm comm) {
-  std::vector<TransitionReport> out;
-  for (double cut : cuts) {
-    TransitionReport t;
-    t.x = cut;
-    t.fem_force = compensated_sum_over_ranks(
-        crossing_force(model.grid, rows, model.owned_is_pd, false, u_columns, cut, 0), comm);
-    t.pd_flux = compensated_sum_over_ranks(
-        crossing_force(model.grid, rows, model.owned_is_pd, true, u_columns, cut, 0), comm);
-    out.push_back(t);
-  }
-  return out;
-}
-
 }  // namespace fempd

@@ -59,8 +59,6 @@ struct TransitionReport {
 // Positions of the FEM/PD transitions along the bar (1D; empty in 2D).
 std::vector<double> transition_cuts(const Scene& scene, const Model& model);
 
-std::vector<TransitionReport> transition_forces(const Model& model, const CoupledRows& rows,
-                                                const DeviceView<const double*>& u_columns,
-                                                const std::vector<double>& cuts, MPI_Comm comm);
+
 
 }  // namespace fempd

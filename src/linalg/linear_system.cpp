@@ -18,7 +18,6 @@ struct LinearSystem::Impl {
   MPI_Comm comm;
   int dim;
   CoupledRows rows;  // shares its Views with the matrix (no copy of the values)
-  RCP<const Teuchos::Comm<int>> tcomm;
   RCP<const Map> row_map, col_map;
   RCP<Matrix> K;
   double construct_s = 0;
@@ -65,21 +64,9 @@ LinearSystem::LinearSystem(MPI_Comm comm, int dim, long long num_nodes, const Co
   I.comm = comm;
   I.dim = dim;
   I.rows = rows;
-  I.tcomm = rcp(new Teuchos::MpiComm<int>(comm));
-  const ColumnLayout& cols = rows.columns;
-  const GO n_dofs = GO(num_nodes) * dim;
-  I.row_map = rcp(new Map(n_dofs, size_t(cols.n_owned * dim), 0, I.tcomm));
-
-  // Column map: owned dofs then ghost dofs, node-major.
-  auto ghosts = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cols.ghosts);
-  std::vector<GO> col_ids;
-  col_ids.reserve(size_t(cols.num_columns()) * dim);
-  for (GO n = 0; n < cols.n_owned; ++n)
-    for (int c = 0; c < dim; ++c) col_ids.push_back((cols.n0 + n) * dim + c);
-  for (size_t k = 0; k < ghosts.extent(0); ++k)
-    for (int c = 0; c < dim; ++c) col_ids.push_back(ghosts(k) * dim + c);
-  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  I.col_map = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(col_ids), 0, I.tcomm));
+  const DofMaps maps = make_dof_maps(comm, dim, num_nodes, rows.columns);
+  I.row_map = maps.rows;
+  I.col_map = maps.columns;
 
   I.K = rcp(new Matrix(I.row_map, I.col_map, rows.csr.row_ptr, rows.csr.col, rows.csr.val));
   I.K->expertStaticFillComplete(I.row_map, I.row_map);
@@ -101,13 +88,61 @@ void LinearSystem::apply(const DeviceView<const double*>& x, const DeviceView<do
 
 DeviceView<double*> LinearSystem::to_columns(const DeviceView<const double*>& x) const {
   const Impl& I = *impl_;
-  auto X = I.wrap(x);
-  Vector Xc(I.col_map, false);
-  auto importer = I.K->getGraph()->getImporter();
-  if (importer.is_null()) Xc.doImport(*X, Tpetra::Import<LO, GO>(I.row_map, I.col_map), Tpetra::INSERT);
-  else Xc.doImport(*X, *importer, Tpetra::INSERT);
   DeviceView<double*> out("fempd::columns_vector", I.col_map->getNodeNumElements());
-  Impl::unwrap(Xc, out);
+  import_vector(*I.wrap(x), I.col_map, I.K->getGraph()->getImporter(), out);
+  return out;
+}
+
+namespace tpetra {
+
+DofMaps make_dof_maps(MPI_Comm comm, int dim, long long num_nodes, const ColumnLayout& cols) {
+  auto tcomm = rcp(new Teuchos::MpiComm<int>(comm));
+  DofMaps maps;
+  maps.rows = rcp(new Map(GO(num_nodes) * dim, size_t(cols.n_owned * dim), 0, tcomm));
+  auto ghosts = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cols.ghosts);
+  std::vector<GO> ids;
+  ids.reserve(size_t(cols.num_columns()) * dim);
+  for (GO n = 0; n < cols.n_owned; ++n)
+    for (int c = 0; c < dim; ++c) ids.push_back((cols.n0 + n) * dim + c);
+  for (size_t k = 0; k < ghosts.extent(0); ++k)
+    for (int c = 0; c < dim; ++c) ids.push_back(ghosts(k) * dim + c);
+  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  maps.columns = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(ids), 0, tcomm));
+  return maps;
+}
+
+void import_vector(const Vector& x, const RCP<const Map>& target,
+                   const RCP<const Tpetra::Import<LO, GO>>& importer, const DeviceView<double*>& out) {
+  Vector xc(target, false);
+  if (importer.is_null()) xc.doImport(x, Tpetra::Import<LO, GO>(x.getMap(), target), Tpetra::INSERT);
+  else xc.doImport(x, *importer, Tpetra::INSERT);
+  auto view = xc.getLocalViewDevice(Tpetra::Access::ReadOnly);
+  Kokkos::deep_copy(out, Kokkos::subview(view, Kokkos::ALL(), 0));
+}
+
+}  // namespace tpetra
+
+struct ColumnImporter::Impl {
+  DofMaps maps;
+  RCP<const Tpetra::Import<LO, GO>> importer;
+};
+
+ColumnImporter::ColumnImporter(MPI_Comm comm, int dim, long long num_nodes, const ColumnLayout& layout)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->maps = make_dof_maps(comm, dim, num_nodes, layout);
+  impl_->importer = rcp(new Tpetra::Import<LO, GO>(impl_->maps.rows, impl_->maps.columns));
+}
+
+ColumnImporter::~ColumnImporter() = default;
+
+DeviceView<double*> ColumnImporter::to_columns(const DeviceView<const double*>& x) const {
+  Vector X(impl_->maps.rows, false);
+  {
+    auto view = X.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+    Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
+  }
+  DeviceView<double*> out("fempd::columns_vector", impl_->maps.columns->getNodeNumElements());
+  import_vector(X, impl_->maps.columns, impl_->importer, out);
   return out;
 }
 

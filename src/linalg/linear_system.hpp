@@ -21,6 +21,18 @@ struct SolveReport {
   std::string solver_status;     // what the Trilinos solver itself said
 };
 
+// Ghost exchange alone (no matrix): owned dofs -> the rows' column layout.
+class ColumnImporter {
+ public:
+  ColumnImporter(MPI_Comm comm, int dim, long long num_nodes, const ColumnLayout& layout);
+  ~ColumnImporter();
+  DeviceView<double*> to_columns(const DeviceView<const double*>& x) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 class LinearSystem {
  public:
   LinearSystem(MPI_Comm comm, int dim, long long num_nodes, const CoupledRows& rows);

@@ -4,6 +4,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
 #include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <Tpetra_Operator.hpp>
@@ -21,6 +22,17 @@ using MV = Tpetra::MultiVector<Scalar, LO, GO>;
 using Vector = Tpetra::Vector<Scalar, LO, GO>;
 using Operator = Tpetra::Operator<Scalar, LO, GO>;
 using RowMatrix = Tpetra::RowMatrix<Scalar, LO, GO>;
+
+// Row map (owned dofs, contiguous) and column map (owned dofs, then ghost dofs,
+// node-major) of a rank's rows.
+struct DofMaps {
+  Teuchos::RCP<const Map> rows, columns;
+};
+DofMaps make_dof_maps(MPI_Comm comm, int dim, long long num_nodes, const ColumnLayout& layout);
+
+// Vector on `target` (a column map) from a vector on `source`; importer may be null.
+void import_vector(const Vector& x, const Teuchos::RCP<const Map>& target,
+                   const Teuchos::RCP<const Tpetra::Import<LO, GO>>& importer, const DeviceView<double*>& out);
 
 // YAML map -> ParameterList: integers stay int, other numbers double, true/false
 // bool, everything else string; nested maps become sublists.

@@ -84,15 +84,14 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   return model;
 }
 
-static CoupledRowsInput rows_input(const Model& model, const pd::NeighborList& families,
-                            const DeviceView<pd::StencilEntry*>& stencil, bool complement) {
+CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement) {
   CoupledRowsInput in;
   in.grid = model.grid;
   in.n0 = model.owned.first;
   in.n_owned = model.owned.count;
   in.owned_is_pd = model.owned_is_pd;
-  in.families = families;
-  in.stencil = stencil;
+  if (!complement) in.families = families.list;
+  in.stencil = families.stencil;
   in.micromodulus = model.micromodulus;
   in.node_volume = model.node_volume;
   in.horizon_ratio = model.m;
@@ -102,32 +101,31 @@ static CoupledRowsInput rows_input(const Model& model, const pd::NeighborList& f
   return in;
 }
 
-AssembledRows assemble_rows(const Model& model, MPI_Comm comm) {
-  AssembledRows out;
+Families build_families(const Model& model, MPI_Comm comm) {
+  Families fam;
   const GO n_owned = model.owned.count;
-  auto t0 = std::chrono::steady_clock::now();
-  DeviceView<pd::StencilEntry*> stencil;
+  const auto t0 = std::chrono::steady_clock::now();
   if (model.pd_nodes > 0) {
-    stencil = pd::make_stencil(model.dim(), model.m, model.rule);
-    out.families = pd::build_neighbor_list(model.grid, model.owned.first, n_owned,
-                                           model.owned_is_pd, stencil);
+    fam.stencil = pd::make_stencil(model.dim(), model.m, model.rule);
+    fam.list = pd::build_neighbor_list(model.grid, model.owned.first, n_owned, model.owned_is_pd, fam.stencil);
   } else {
-    // No PD node: no search, empty families.
-    out.families.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
+    fam.list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
   }
-  out.bonds = sum_over_ranks((long long)out.families.num_bonds(), comm);
-  out.neighbors_s = max_over_ranks(seconds_since(t0), comm);
-
-  t0 = std::chrono::steady_clock::now();
-  out.rows = assemble_coupled_rows(rows_input(model, out.families, stencil, false));
-  out.rows_s = max_over_ranks(seconds_since(t0), comm);
-  return out;
+  fam.bonds = sum_over_ranks((long long)fam.list.num_bonds(), comm);
+  fam.seconds = max_over_ranks(seconds_since(t0), comm);
+  return fam;
 }
 
-CoupledRows assemble_complement_rows(const Model& model) {
-  const auto stencil = pd::make_stencil(model.dim(), model.m, model.rule);
-  pd::NeighborList none;
-  return assemble_coupled_rows(rows_input(model, none, stencil, true));
+AssembledRows assemble_rows(const Model& model, MPI_Comm comm) {
+  AssembledRows out;
+  const Families fam = build_families(model, comm);
+  out.families = fam.list;
+  out.bonds = fam.bonds;
+  out.neighbors_s = fam.seconds;
+  const auto t0 = std::chrono::steady_clock::now();
+  out.rows = assemble_coupled_rows(rows_input(model, fam, false));
+  out.rows_s = max_over_ranks(seconds_since(t0), comm);
+  return out;
 }
 
 }  // namespace fempd

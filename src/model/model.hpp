@@ -33,6 +33,18 @@ struct Model {
 
 Model build_model(const Scene& scene, MPI_Comm comm);
 
+// PD families of the owned nodes (empty, and no search, without PD nodes).
+struct Families {
+  pd::NeighborList list;
+  DeviceView<pd::StencilEntry*> stencil;
+  long long bonds = 0;  // global number of (PD node, family member) pairs
+  double seconds = 0;
+};
+Families build_families(const Model& model, MPI_Comm comm);
+
+// The kernel input for the model's coupled rows, or its complement rows.
+CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement);
+
 struct AssembledRows {
   pd::NeighborList families;
   CoupledRows rows;
@@ -43,8 +55,6 @@ struct AssembledRows {
 // Families (only when the model has PD nodes) and the coupled local CSR.
 AssembledRows assemble_rows(const Model& model, MPI_Comm comm);
 
-// The complement rows K_c (terms the coupling drops; see coupled_csr.hpp). Only
-// meaningful for a model with both FEM and PD nodes.
-CoupledRows assemble_complement_rows(const Model& model);
+
 
 }  // namespace fempd

@@ -20,10 +20,10 @@ void print_vector(const char* label, const std::vector<double>& v) {
 void print_report(const Scene& scene, const RunResult& res, const std::string& out_dir) {
   std::printf("fempd: %s%s%s on %d rank(s)\n", scene.path.c_str(),
               scene.variants.empty() ? "" : ", ", scene.variant_label().c_str(), res.ranks);
-  std::printf("model: %dD, %lld nodes (%lld FEM, %lld PD), %lld dofs, %lld elements, %lld bonds, "
-              "%lld nonzeros\n",
-              res.dim, res.nodes, res.fem_nodes, res.pd_nodes, res.dofs, res.elements, res.bonds,
-              res.nnz);
+  std::printf("model: %dD, %lld nodes (%lld FEM, %lld PD), %lld dofs, %lld elements, %lld bonds, ",
+              res.dim, res.nodes, res.fem_nodes, res.pd_nodes, res.dofs, res.elements, res.bonds);
+  if (res.nnz >= 0) std::printf("%lld nonzeros\n", res.nnz);
+  else std::printf("matrix-free\n");
   if (res.pd_nodes > 0)
     std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s\n", res.horizon,
                 res.m, res.micromodulus, to_string(scene.peridynamics->rule).c_str());
@@ -47,8 +47,11 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
               res.timing.neighbors, res.timing.assembly, res.timing.solve, res.timing.total);
   double peak = 0;
   for (double m : res.peak_rss_mb) peak = m > peak ? m : peak;
-  std::printf("memory: peak %.1f MB per rank (max), matrix %.1f MB, %.1f bytes per nonzero\n", peak,
-              res.matrix_bytes / 1e6, res.nnz > 0 ? double(res.matrix_bytes) / res.nnz : 0.0);
+  if (res.nnz > 0)
+    std::printf("memory: peak %.1f MB per rank (max), matrix %.1f MB, %.1f bytes per nonzero\n", peak,
+                res.matrix_bytes / 1e6, double(res.matrix_bytes) / res.nnz);
+  else
+    std::printf("memory: peak %.1f MB per rank (max), no matrix stored\n", peak);
   if (!out_dir.empty())
     std::printf("wrote %s/summary.json%s\n", out_dir.c_str(),
                 scene.output.csv ? (" and " + out_dir + "/nodes.csv").c_str() : "");

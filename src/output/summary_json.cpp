@@ -29,7 +29,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
   j["model"] = {{"dimension", res.dim},     {"nodes", res.nodes},
                 {"fem_nodes", res.fem_nodes}, {"pd_nodes", res.pd_nodes},
                 {"dofs", res.dofs},          {"elements", res.elements},
-                {"bonds", res.bonds},        {"nnz", res.nnz}};
+                {"bonds", res.bonds},        {"nnz", res.nnz >= 0 ? json(res.nnz) : json(nullptr)}};
   if (res.pd_nodes > 0 || scene.peridynamics)
     j["model"]["peridynamics"] = {{"horizon", res.horizon},
                                   {"m", res.m},
@@ -60,6 +60,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
     j["solver"] = nullptr;
   j["memory"] = {{"peak_rss_mb", res.peak_rss_mb},
                  {"matrix_bytes", res.matrix_bytes},
+                 {"matrix_free", res.nnz < 0},
                  {"bytes_per_nonzero", res.nnz > 0 ? json(double(res.matrix_bytes) / double(res.nnz)) : json(nullptr)}};
   j["timing_s"] = {{"neighbors", res.timing.neighbors},
                    {"assembly", res.timing.assembly},

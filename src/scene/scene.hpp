@@ -95,6 +95,7 @@ struct Scene {
   std::optional<PeridynamicsSpec> peridynamics;  // present when any PD region
   JobType job = JobType::ImposedDisplacement;
   std::vector<std::string> displacement;  // imposed: one expression per component
+  bool matrix_free = true;                // imposed: f = K u without storing K
   std::vector<Constraint> constraints;
   std::vector<PointLoad> loads;
   std::vector<Traction> tractions;

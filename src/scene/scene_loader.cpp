@@ -301,6 +301,7 @@ void read_job(const SceneNode& root, Scene& scene) {
   const char* force_names[2] = {"fx", "fy"};
   if (type == "imposed_displacement" || type == "imposed") {
     scene.job = JobType::ImposedDisplacement;
+    scene.matrix_free = job.flag_or("matrix_free", true);
     const SceneNode disp = job.child("displacement");
     for (int c = 0; c < dim; ++c) {
       const std::string text = disp.has(comp_names[c]) ? disp.text(comp_names[c]) : "0";

@@ -1,0 +1,104 @@
+// Internals shared by the CSR assembly (coupled_csr.cpp) and the matrix-free
+// operator (matrix_free.cpp): which columns a row has and what its blocks are.
+#pragma once
+
+#include "coupled_csr.hpp"
+
+namespace fempd::detail {
+
+// The 3 (1D) or 3x3 (2D) box of nodes around a FEM node: box position
+// p = (ox + 1) + 3 (oy + 1). Visits in increasing global id.
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, F&& f) {
+  const int oy_lo = grid.dim == 1 ? 0 : -1, oy_hi = grid.dim == 1 ? 0 : 1;
+  for (int oy = oy_lo; oy <= oy_hi; ++oy)
+    for (int ox = -1; ox <= 1; ++ox)
+      if (grid.inside(i + ox, j + oy)) f((ox + 1) + 3 * (oy + 1), grid.node(i + ox, j + oy));
+}
+
+// Sum of the element blocks of every element around node (i, j), per box node.
+// An element is a cell with at least one FEM node: around a FEM node every cell is
+// one (check_cells = false); around a PD node each cell is checked.
+KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
+                                           GO i, GO j, bool check_cells, const RegionMap& regions,
+                                           double acc[9][kMaxDim][kMaxDim]) {
+  const int dim = grid.dim;
+  for (int p = 0; p < 9; ++p)
+    for (int a = 0; a < kMaxDim; ++a)
+      for (int b = 0; b < kMaxDim; ++b) acc[p][a][b] = 0.0;
+  const int cy_lo = dim == 1 ? 0 : -1;
+  const int nbx = 2, nby = dim == 1 ? 1 : 2;  // nodes per element along each axis
+  for (int cy = cy_lo; cy <= 0; ++cy)
+    for (int cx = -1; cx <= 0; ++cx) {
+      const GO ci = i + cx, cj = j + cy;  // element's lower-left node
+      if (ci < 0 || ci >= grid.nx - 1) continue;
+      if (dim == 2 && (cj < 0 || cj >= grid.ny - 1)) continue;
+      if (check_cells) {
+        bool all_pd = regions.is_pd(grid.node(ci, cj)) && regions.is_pd(grid.node(ci + 1, cj));
+        if (dim == 2)
+          all_pd = all_pd && regions.is_pd(grid.node(ci, cj + 1)) && regions.is_pd(grid.node(ci + 1, cj + 1));
+        if (all_pd) continue;
+      }
+      const int a = int(i - ci) + 2 * int(j - cj);  // this node inside the element
+      for (int by = 0; by < nby; ++by)
+        for (int bx = 0; bx < nbx; ++bx) {
+          const int b = bx + 2 * by;
+          const int p = (cx + bx + 1) + 3 * (cy + by + 1);
+          for (int r = 0; r < dim; ++r)
+            for (int c = 0; c < dim; ++c) acc[p][r][c] += Ke.k[dim * a + r][dim * b + c];
+        }
+    }
+}
+
+// Position of a column inside a row whose columns, in global order, split into
+// left ghosts (gid < n0), owned, and right ghosts: local order is owned, left, right.
+KOKKOS_INLINE_FUNCTION int sorted_slot(int q, GO gid, GO n0, GO n1, int n_left, int n_owned) {
+  if (gid < n0) return n_owned + q;
+  if (gid < n1) return q - n_left;
+  return q;
+}
+
+// Which columns a row has, shared by the graph and the fill kernels.
+struct RowRules {
+  GridDesc grid;
+  GO n0, n1;
+  DeviceView<std::uint8_t*> is_pd;
+  DeviceView<size_t*> fam_off;
+  DeviceView<GO*> fam_nbr;
+  DeviceView<int*> fam_st;
+  DeviceView<pd::StencilEntry*> stencil;
+  bool complement;
+  RegionMap regions;
+
+  explicit RowRules(const CoupledRowsInput& in)
+      : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
+        fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
+        stencil(in.stencil), complement(in.complement), regions(in.regions) {}
+
+  // Rows with bonds: PD rows (coupled) or FEM rows (complement).
+  KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return (is_pd(n) != 0) != complement; }
+
+  // Bond partners of owned node n in increasing global id, as (node, stencil entry):
+  // the PD family (coupled), or the PD nodes whose horizon holds n (complement).
+  template <class F>
+  KOKKOS_INLINE_FUNCTION void for_each_bond(GO n, F&& f) const {
+    if (!complement) {
+      for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) f(fam_nbr(q), fam_st(q));
+      return;
+    }
+    const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+    for (int s = 0; s < int(stencil.extent(0)); ++s) {
+      const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
+      if (grid.inside(ii, jj) && regions.is_pd(grid.node(ii, jj))) f(grid.node(ii, jj), s);
+    }
+  }
+};
+
+// Bond blocks k e (x) e per stencil offset (xx, xy, yy), k = c beta V^2 / r.
+DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in);
+
+// Marks the columns of every owned row in a new column layout (and, when node_ptr
+// is given, stores each row node's column count at node_ptr(n + 1)).
+ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr);
+
+}  // namespace fempd::detail

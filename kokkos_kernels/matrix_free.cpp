@@ -1,0 +1,107 @@
+#include "matrix_free.hpp"
+
+#include "coupled_rows_detail.hpp"
+
+namespace fempd {
+
+using namespace detail;
+
+MatrixFreeRows make_matrix_free_rows(const CoupledRowsInput& in) {
+  MatrixFreeRows op;
+  op.input = in;
+  op.columns = mark_columns(in, DeviceView<size_t*>());
+  op.bond_blocks = bond_block_table(in);
+  return op;
+}
+
+namespace {
+
+// Visits the blocks of row node n with their column nodes, in the fixed order of
+// matrix_free_apply: visit(col_node, K_block_00, 01, 10, 11).
+template <class Visit>
+KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const DeviceView<double* [3]>& coef,
+                                             const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
+  const GridDesc& grid = rules.grid;
+  const GO g = rules.n0 + n;
+  if (rules.bond_row(n)) {
+    double s00 = 0, s01 = 0, s11 = 0;
+    rules.for_each_bond(n, [&](GO col, int st) {
+      const double b00 = coef(st, 0), b01 = coef(st, 1), b11 = coef(st, 2);
+      s00 += b00;
+      s01 += b01;
+      s11 += b11;
+      visit(col, -b00, -b01, -b01, -b11);
+    });
+    visit(g, s00, s01, s01, s11);
+    return;
+  }
+  double acc[9][kMaxDim][kMaxDim];
+  const GO i = grid.ix(g), j = grid.iy(g);
+  fem_row_blocks(grid, Ke, i, j, rules.complement, rules.regions, acc);
+  const bool two = grid.dim == 2;
+  for_each_box_node(grid, i, j, [&](int p, GO col) {
+    visit(col, acc[p][0][0], two ? acc[p][0][1] : 0.0, two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
+  });
+}
+
+struct CrossingFunctor : DoubleDoubleReduceBase {
+  RowRules rules;
+  DeviceView<double* [3]> coef;
+  fem::ElementMatrix Ke;
+  ColumnLayout cols;
+  DeviceView<const double*> u;
+  bool pd_rows;
+  double cut;
+  int comp;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const GO n, value_type& acc) const {
+    if ((rules.is_pd(n) != 0) != pd_rows) return;
+    const GridDesc& grid = rules.grid;
+    const int dim = grid.dim;
+    const GO g = rules.n0 + n;
+    const bool right = grid.x(g) > cut;
+    const double side = right ? 1.0 : -1.0;
+    visit_row_blocks(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+      if ((grid.x(col) > cut) == right) return;
+      const LO lc = cols.local(col);
+      const double blk[2][2] = {{b00, b01}, {b10, b11}};
+      double f = 0;
+      for (int c = 0; c < dim; ++c) f += blk[comp][c] * (u(n * dim + c) - u(lc * dim + c));
+      acc.add(-side * f);  // the force col exerts on g, tension positive
+    });
+  }
+};
+
+}  // namespace
+
+void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
+                       const DeviceView<double*>& f) {
+  const RowRules rules(op.input);
+  const auto coef = op.bond_blocks;
+  const fem::ElementMatrix Ke = op.input.element;
+  const ColumnLayout cols = op.columns;
+  const int dim = op.input.grid.dim;
+  Kokkos::parallel_for(
+      "fempd::matrix_free::apply", RangePolicy(0, op.input.n_owned), KOKKOS_LAMBDA(const GO n) {
+        double f0 = 0, f1 = 0;
+        visit_row_blocks(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+          const LO lc = cols.local(col);
+          const double ux = u_col(lc * dim), uy = dim == 2 ? u_col(lc * dim + 1) : 0.0;
+          f0 += b00 * ux + b01 * uy;
+          f1 += b10 * ux + b11 * uy;
+        });
+        f(n * dim) = f0;
+        if (dim == 2) f(n * dim + 1) = f1;
+      });
+}
+
+DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
+                                        const DeviceView<const double*>& u_col, double cut, int comp) {
+  CrossingFunctor functor{{}, RowRules(op.input), op.bond_blocks, op.input.element, op.columns, u_col,
+                          pd_rows, cut, comp};
+  DoubleDouble out;
+  Kokkos::parallel_reduce("fempd::matrix_free::crossing_force", RangePolicy(0, op.input.n_owned), functor, out);
+  return out;
+}
+
+}  // namespace fempd
