@@ -31,6 +31,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Device-side physics and loops (no Tpetra, MPI or YAML here).
 add_library(fempd_kernels STATIC
+  kokkos_kernels/cell_list.cpp
   kokkos_kernels/column_layout.cpp
   kokkos_kernels/coupled_csr.cpp
   kokkos_kernels/equilibrium_kernels.cpp

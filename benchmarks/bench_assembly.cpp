@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cell_list.hpp"
 #include "core/mpi_utils.hpp"
 #include "core/runtime.hpp"
 #include "linalg/linear_system.hpp"
@@ -118,7 +119,7 @@ int main(int argc, char** argv) {
       csv << "dim,ranks,nodes,m,bonds,nnz,matrix_bytes,neighbor_bytes,neighbors_s,graph_s,values_s,"
              "tpetra_s,assembly_s,refill_s,naive_s,stream_matrix_s,stream_neighbors_s,"
              "cold_assembly_s,cold_stream_s,assembly_gbps,assembly_over_stream,"
-             "neighbors_over_stream,refill_over_stream,naive_over_assembly\n";
+             "neighbors_over_stream,refill_over_stream,naive_over_assembly,cell_list_s,cell_list_over_stencil\n";
   }
 
   for (double m : opt.m) {
@@ -127,7 +128,16 @@ int main(int argc, char** argv) {
     const Scene scene = load_scene_from_string(scene_yaml(opt.dim, opt.nodes), "<bench>", so);
     const Model model = build_model(scene, comm);
     const auto stencil = pd::make_stencil(model.dim(), model.m, model.rule);
-    std::vector<double> t_nbr, t_graph, t_values, t_tpetra, t_refill, t_stream, t_stream_nbr;
+    std::vector<double> t_nbr, t_graph, t_values, t_tpetra, t_refill, t_stream, t_stream_nbr, t_cells;
+    // The general point-set path (cell list) on the same points, for comparison.
+    DeviceView<double* [2]> points("bench::points", model.num_nodes());
+    {
+      const GridDesc grid = model.grid;
+      Kokkos::parallel_for("bench::points", RangePolicy(0, model.num_nodes()), KOKKOS_LAMBDA(const GO g) {
+        points(g, 0) = grid.x(g);
+        points(g, 1) = grid.y(g);
+      });
+    }
     double cold_assembly = 0, cold_stream = 0, naive = 0;
     long long nnz = 0, bonds = 0, matrix_bytes = 0, nbr_bytes = 0;
     DeviceView<double*> stream_buffer, stream_nbr_buffer;
@@ -178,6 +188,10 @@ int main(int argc, char** argv) {
           naive = bench::naive_insert_assembly(comm, rows, model.dim(), model.num_nodes());
         continue;
       }
+      t_cells.push_back(timed(comm, [&] {
+        pd::build_neighbor_list_cells(model.dim(), points, model.owned.first, model.owned.count,
+                                      model.owned_is_pd, model.grid.dx, model.m, model.rule);
+      }));
       t_nbr.push_back(tn);
       t_graph.push_back(tg);
       t_values.push_back(tv);
@@ -190,17 +204,18 @@ int main(int argc, char** argv) {
     const double stream = median(t_stream), stream_nbr = median(t_stream_nbr);
     if (rank == 0) {
       std::printf("dim %d ranks %d nodes %lld m %.3g: bonds %lld nnz %lld | nbr %.4f graph %.4f values %.4f "
-                  "tpetra %.4f = assembly %.4f s (%.2f x stream %.4f) refill %.4f | cold %.3f (stream %.3f) | naive %.3f\n",
+                  "tpetra %.4f = assembly %.4f s (%.2f x stream %.4f) refill %.4f | cold %.3f (stream %.3f) | naive %.3f | cell list %.4f\n",
                   opt.dim, mpi_size(comm), model.num_nodes(), m, bonds, nnz, median(t_nbr), median(t_graph),
                   median(t_values), median(t_tpetra), asm_s, asm_s / stream, stream, median(t_refill),
-                  cold_assembly, cold_stream, naive);
+                  cold_assembly, cold_stream, naive, median(t_cells));
       if (csv.is_open())
         csv << opt.dim << "," << mpi_size(comm) << "," << model.num_nodes() << "," << m << "," << bonds << ","
             << nnz << "," << matrix_bytes << "," << nbr_bytes << "," << median(t_nbr) << "," << median(t_graph)
             << "," << median(t_values) << "," << median(t_tpetra) << "," << asm_s << "," << median(t_refill)
             << "," << naive << "," << stream << "," << stream_nbr << "," << cold_assembly << "," << cold_stream
             << "," << matrix_bytes / asm_s / 1e9 << "," << asm_s / stream << "," << median(t_nbr) / stream_nbr
-            << "," << median(t_refill) / stream << "," << (naive > 0 ? naive / asm_s : 0.0) << "\n";
+            << "," << median(t_refill) / stream << "," << (naive > 0 ? naive / asm_s : 0.0) << ","
+            << median(t_cells) << "," << median(t_cells) / median(t_nbr) << "\n";
     }
   }
   return 0;

@@ -78,6 +78,15 @@ def assembly_section(rows, out):
     fig.tight_layout()
     fig.savefig(os.path.join(FIG, "assembly_vs_m.png"), dpi=110)
     out.append("![assembly against m](figures/assembly_vs_m.png)\n")
+    if rows and "cell_list_s" in rows[0]:
+        out.append("Neighbour search for general point sets (cell list, `kokkos_kernels/cell_list.cpp`) against the "
+                   "grid stencil on the same points:\n")
+        out.append("| dim | ranks | m | stencil s | cell list s | cell list / stencil |")
+        out.append("|---|---|---|---|---|---|")
+        for r in rows:
+            out.append("| %s | %s | %s | %s | %s | %s |" % (r["dim"], r["ranks"], f(r["m"]), f(r["neighbors_s"]),
+                       f(r["cell_list_s"]), f(r["cell_list_over_stencil"], "%.1f")))
+        out.append("")
 
 
 def solver_section(rows, out):
@@ -168,7 +177,7 @@ def accuracy_section(rows, out):
     out.append("## Run time against error\n")
     out.append("Command: `benchmarks/run_accuracy.sh` (1D: case (c) of Table 3, delta = 0.06 / 2^k "
                "at m = 3; 2D: the coupled Table 1 plate refined at m = 3 and the FEM-only plate, error of the "
-               "vertical displacement at the load point (30, 40) against a FEM-only reference at dx = 0.125).\n")
+               "mid-span deflection, v at the bottom centre (40, 0), against a FEM-only reference at dx = 0.0625).\n")
     machine_lines(out, "accuracy")
     out.append("| case | spacing | horizon | total s | e_r | displacement error |")
     out.append("|---|---|---|---|---|---|")
@@ -192,13 +201,51 @@ def accuracy_section(rows, out):
             axes[1].loglog([float(r["total_s"]) for r in sel], [float(r["displacement_error"]) for r in sel], style,
                            label=case)
     axes[1].set_xlabel("run time s")
-    axes[1].set_ylabel("relative error of v at the load point")
+    axes[1].set_ylabel("relative error of v at (40, 0)")
     axes[1].set_title("2D plate: dx refinement")
     axes[1].grid(True, which="both", alpha=0.3)
     axes[1].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(FIG, "time_vs_error.png"), dpi=110)
     out.append("![run time against error](figures/time_vs_error.png)\n")
+
+
+def memory_section(rows, out):
+    out.append("## Matrix-free imposed-displacement runs\n")
+    out.append("Command: `benchmarks/run_memory.sh` (the quadratic patch test on a 20 x 10 coupled plate at "
+               "dx = 0.02, about 1e6 dofs, one rank; `job.matrix_free` true against false).\n")
+    machine_lines(out, "memory")
+    out.append("| matrix-free | dofs | bonds | nonzeros | total s | peak RSS MB | e_r x |")
+    out.append("|---|---|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s | %s |" % (r["matrix_free"], r["dofs"], r["bonds"], r["nnz"],
+                   r["total_s"], r["peak_rss_mb"], f(r["e_r_x"])))
+    by = {r["matrix_free"]: r for r in rows}
+    if "true" in by and "false" in by:
+        out.append("\nMatrix-free: %.2fx the peak memory and %.2fx the time of the assembled path." % (
+            float(by["true"]["peak_rss_mb"]) / float(by["false"]["peak_rss_mb"]),
+            float(by["true"]["total_s"]) / float(by["false"]["total_s"])))
+    out.append("")
+
+
+def micro_section(out):
+    import json
+    path = os.path.join(RES, "micro.json")
+    if not os.path.exists(path):
+        return
+    data = json.load(open(path))
+    out.append("## Kernel microbenchmarks\n")
+    out.append("Command: `benchmarks/run_micro.sh` (Google Benchmark, one rank, all-PD plates of 1e4 and 2.5e5 "
+               "nodes at m = 3; medians of 5 repetitions).\n")
+    machine_lines(out, "micro")
+    out.append("| kernel | median time ms |")
+    out.append("|---|---|")
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name") != "median":
+            continue
+        t = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0}[b["time_unit"]]
+        out.append("| %s | %s |" % (b["run_name"], f(t, "%.4g")))
+    out.append("")
 
 
 def main():
@@ -211,10 +258,11 @@ def main():
     if os.path.exists(extra):
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
-                          ("scaling", scaling_section), ("accuracy", accuracy_section)]:
+                          ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section)]:
         rows = load(name)
         if rows:
             section(rows, out)
+    micro_section(out)
     with open(os.path.join(ROOT, "docs", "benchmarks.md"), "w") as fh:
         fh.write("\n".join(out) + "\n")
     print("wrote docs/benchmarks.md")

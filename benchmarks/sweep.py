@@ -7,6 +7,7 @@ summary.json into CSV files in benchmarks/results/. Timings are medians of
   models    coupled versus PD-only versus FEM-only on the same plate and grid
   scaling   strong (same plate, 1 -> 2 ranks) and weak (2x the plate on 2 ranks)
   accuracy  run time against error: horizon refinement in 1D (case c) and 2D
+  memory    imposed-displacement runs, matrix-free against assembled: peak memory
   smoke     every study at a tiny size (a ctest)
 """
 import argparse
@@ -35,7 +36,8 @@ def run(scene, sets, ranks=1, repeats=1):
                 cmd += ["--set", s]
             p = subprocess.run(cmd, capture_output=True, text=True)
             if p.returncode != 0:
-                return {"error": (p.stderr.strip().splitlines() or ["?"])[-1]}, None, None
+                lines = [l for l in (p.stderr + p.stdout).splitlines() if "fempd: error" in l]
+                return {"error": (lines[0].replace("fempd: error: ", "") if lines else "exit %d" % p.returncode)[:160]}, None, None
             with open(os.path.join(out, "summary.json")) as f:
                 summary = json.load(f)
         totals.append(summary["timing_s"]["total"])
@@ -126,13 +128,14 @@ def study_accuracy(args):
                          e_r=s["equilibrium"]["e_r"][0], displacement_error=""))
         print(rows[-1], flush=True)
     # 2D coupled plate: dx refinement at m = 3, against a fine FEM reference of the
-    # vertical displacement at the load point (30, 40).
+    # mid-span deflection: v at the bottom centre (40, 0), away from the point loads
+    # (whose own displacement is singular) and the supports.
     def load_point_v(summary_dir):
         with open(os.path.join(summary_dir, "nodes.csv")) as f:
             for r in csv.DictReader(f):
-                if abs(float(r["x"]) - 30) < 1e-9 and abs(float(r["y"]) - 40) < 1e-9:
+                if abs(float(r["x"]) - 40) < 1e-9 and abs(float(r["y"]) - 0) < 1e-9:
                     return float(r["v"])
-        raise RuntimeError("no node at the load point")
+        raise RuntimeError("no node at the bottom centre")
 
     def run_plate(sets, ranks):
         with tempfile.TemporaryDirectory() as out:
@@ -160,9 +163,22 @@ def study_accuracy(args):
     write("accuracy" + args.suffix, rows)
 
 
+def study_memory(args):
+    rows = []
+    patch = os.path.join(ROOT, "inputs", "plate2d_patch.yaml")
+    for mf in ["true", "false"]:
+        sets = ["parameters.field=quadratic", "domain.spacing=%g" % args.memory_spacing, "job.matrix_free=" + mf]
+        s, total, _ = run(patch, sets, 1, args.repeats)
+        rows.append(dict(matrix_free=mf, dofs=s["model"]["dofs"], bonds=s["model"]["bonds"],
+                         nnz=s["model"]["nnz"], total_s=round(total, 4),
+                         peak_rss_mb=round(max(s["memory"]["peak_rss_mb"]), 1), e_r_x=s["equilibrium"]["e_r"][0]))
+        print(rows[-1], flush=True)
+    write("memory" + args.suffix, rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "smoke"])
+    p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "smoke"])
     p.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
     args.suffix = ""
@@ -172,19 +188,21 @@ def main():
     args.models_spacing = 0.125
     args.scaling_spacing = 0.08
     args.bar_levels = 7
-    args.plate_spacings = [1, 0.5, 0.25]
-    args.reference_spacing = 0.125
+    args.memory_spacing = 0.02
+    args.plate_spacings = [1, 0.5, 0.25, 0.125]
+    args.reference_spacing = 0.0625
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
         args.suffix, args.repeats = "_smoke", 1
         args.spacings, args.one_level_max_dofs = [2], 1e9
         args.models_spacing = args.scaling_spacing = 2
         args.bar_levels, args.plate_spacings, args.reference_spacing = 2, [2], 1
-        for study in (study_solver, study_models, study_scaling, study_accuracy):
+        args.memory_spacing = 1
+        for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory):
             study(args)
         return 0
     {"solver": study_solver, "models": study_models, "scaling": study_scaling,
-     "accuracy": study_accuracy}[args.study](args)
+     "accuracy": study_accuracy, "memory": study_memory}[args.study](args)
     return 0
 
 

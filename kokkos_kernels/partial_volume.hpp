@@ -54,12 +54,14 @@ KOKKOS_INLINE_FUNCTION double cell_disk_area(double cx, double cy, double R) {
          signed_corner_area(x2, y1, R) + signed_corner_area(x1, y1, R);
 }
 
-// beta for a bond with integer grid offset (di, dj) and horizon ratio m = delta/dx.
-// dim = 1 ignores dj. Returns 0 for the source node itself.
-KOKKOS_INLINE_FUNCTION double partial_volume(PartialVolumeRule rule, int dim, int di, int dj,
-                                             double m) {
-  if (di == 0 && dj == 0) return 0.0;
-  const double s = Kokkos::Experimental::sqrt(double(di) * di + double(dim == 1 ? 0 : dj * dj));
+// beta for a bond with offset (sx, sy) in units of dx (any real offset: grids and
+// general point sets alike) and horizon ratio m = delta/dx. dim = 1 ignores sy.
+// Returns 0 for the source node itself.
+KOKKOS_INLINE_FUNCTION double partial_volume_at(PartialVolumeRule rule, int dim, double sx, double sy,
+                                                double m) {
+  if (dim == 1) sy = 0.0;
+  const double s = Kokkos::Experimental::sqrt(sx * sx + sy * sy);
+  if (s < kDistanceTol) return 0.0;
   if (dim == 1) {
     // In 1D the HHB ramp is exact interval overlap, so FA/HHB/PDLAMMPS/AC coincide
     // except at the cut-off; AC and HHB are the same rule on a line.
@@ -81,11 +83,17 @@ KOKKOS_INLINE_FUNCTION double partial_volume(PartialVolumeRule rule, int dim, in
       if (s <= m + kDistanceTol) return m + 0.5 - s;
       return 0.0;
     case PartialVolumeRule::AnalyticArea: {
-      const double a = cell_disk_area(double(di), double(dj), m);
+      const double a = cell_disk_area(sx, sy, m);
       return a > 1e-14 ? (a < 1.0 ? a : 1.0) : 0.0;
     }
   }
   return 0.0;
+}
+
+// beta for a bond with integer grid offset (di, dj).
+KOKKOS_INLINE_FUNCTION double partial_volume(PartialVolumeRule rule, int dim, int di, int dj,
+                                             double m) {
+  return partial_volume_at(rule, dim, double(di), double(dj), m);
 }
 
 // Largest integer offset (per axis) that can have beta > 0.

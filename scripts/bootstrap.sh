@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 packages=(g++ cmake make pkg-config
           trilinos-all-dev libptscotch-dev libscotch-dev
           libopenmpi-dev openmpi-bin
-          libyaml-cpp-dev libgtest-dev libmuparser-dev nlohmann-json3-dev libcli11-dev
+          libyaml-cpp-dev libgtest-dev libbenchmark-dev libmuparser-dev nlohmann-json3-dev libcli11-dev
           python3)  # python3: benchmark sweeps (their smoke runs are tests)
 missing=()
 for p in "${packages[@]}"; do

@@ -67,8 +67,21 @@ add_test(NAME bench.assembly_smoke
          COMMAND ${mpi2} $<TARGET_FILE:fempd_bench_assembly> --dim 2 --nodes 2500 --m 1,3 --repeats 2
                  --naive-m 3 --csv ${CMAKE_BINARY_DIR}/bench_smoke/assembly.csv
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME bench.micro_smoke
+         COMMAND $<TARGET_FILE:fempd_micro_kernels> --benchmark_filter=/10000 --benchmark_min_time=0.01
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME bench.sweeps_smoke COMMAND /usr/bin/python3 benchmarks/sweep.py smoke
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/bench_smoke)
-set_tests_properties(bench.assembly_smoke bench.sweeps_smoke PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS quick
+set_tests_properties(bench.assembly_smoke bench.sweeps_smoke bench.micro_smoke PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS quick
   ENVIRONMENT "${FEMPD_TEST_ENV};FEMPD_BENCH_RESULTS=${CMAKE_BINARY_DIR}/bench_smoke")
+
+# The plot script on a fresh run (only where python3-matplotlib is installed).
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE FEMPD_NO_MATPLOTLIB
+                OUTPUT_QUIET ERROR_QUIET)
+if(FEMPD_NO_MATPLOTLIB EQUAL 0)
+  add_test(NAME plot.run_and_plot COMMAND ${CMAKE_COMMAND} -E env ${FEMPD_TEST_ENV} sh -c
+           "$<TARGET_FILE:fempd> run inputs/plate2d_patch.yaml --quiet --out ${CMAKE_BINARY_DIR}/plot_test && /usr/bin/python3 scripts/fempd_plot.py ${CMAKE_BINARY_DIR}/plot_test && test -s ${CMAKE_BINARY_DIR}/plot_test/deformed.png && test -s ${CMAKE_BINARY_DIR}/plot_test/out_of_balance.png"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(plot.run_and_plot PROPERTIES LABELS quick TIMEOUT 120)
+endif()

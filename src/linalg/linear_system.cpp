@@ -154,14 +154,22 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   const LocalCsr& csr = I.rows.csr;
   const LO n_rows = LO(csr.row_ptr.extent(0) - 1);
 
-  // Copy of K with constrained rows replaced by d_i e_i (d_i = K_ii, or 1 where
-  // the row has no diagonal stiffness), and the matching right-hand side.
-  DeviceView<double*> vals(Kokkos::view_alloc("fempd::bc_values", Kokkos::WithoutInitializing),
-                           csr.nnz());
-  Kokkos::deep_copy(vals, csr.val);
-  DeviceView<double*> b("fempd::bc_rhs", n_rows), x0("fempd::bc_guess", n_rows);
+  // Constrained rows of K become d_i e_i (d_i = K_ii, or 1 where the row has no
+  // diagonal stiffness) in place for the solve; only those rows' values are saved
+  // and put back afterwards, so one copy of the matrix values exists at any time.
   const auto row_ptr = csr.row_ptr;
   const auto col = csr.col;
+  const auto vals = csr.val;
+  DeviceView<size_t*> saved_ptr("fempd::bc_saved_ptr", n_rows + 1);
+  Kokkos::parallel_scan(
+      "fempd::bc::saved_offsets", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r, size_t& partial, const bool final) {
+        partial += fixed(r) ? row_ptr(r + 1) - row_ptr(r) : 0;
+        if (final) saved_ptr(r + 1) = partial;
+      });
+  size_t n_saved = 0;
+  Kokkos::deep_copy(n_saved, Kokkos::subview(saved_ptr, n_rows));
+  DeviceView<double*> saved("fempd::bc_saved_rows", n_saved);
+  DeviceView<double*> b("fempd::bc_rhs", n_rows), x0("fempd::bc_guess", n_rows);
   Kokkos::parallel_for(
       "fempd::bc::constrain_rows", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r) {
         if (!fixed(r)) {
@@ -169,15 +177,34 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
           return;
         }
         double d = 0.0;
-        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q)
+        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) {
+          saved(saved_ptr(r) + q - row_ptr(r)) = vals(q);
           if (col(q) == r) d = vals(q);
+        }
         if (!(d > 0.0)) d = 1.0;
         for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) vals(q) = col(q) == r ? d : 0.0;
         b(r) = d * fixed_value(r);
         x0(r) = fixed_value(r);
       });
-  auto A = rcp(new Matrix(I.K->getCrsGraph(), vals));
-  A->fillComplete(I.row_map, I.row_map);
+  struct RestoreRows {  // runs however the solve ends
+    DeviceView<size_t*> row_ptr, saved_ptr;
+    DeviceView<const std::uint8_t*> fixed;
+    DeviceView<double*> vals, saved;
+    LO n_rows;
+    ~RestoreRows() {
+      auto rp = row_ptr;
+      auto sp = saved_ptr;
+      auto fx = fixed;
+      auto v = vals;
+      auto sv = saved;
+      Kokkos::parallel_for(
+          "fempd::bc::restore_rows", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r) {
+            if (!fx(r)) return;
+            for (size_t q = rp(r); q < rp(r + 1); ++q) v(q) = sv(sp(r) + q - rp(r));
+          });
+    }
+  } restore{row_ptr, saved_ptr, fixed, vals, saved, n_rows};
+  const RCP<const Matrix> A = I.K;
 
   RCP<MV> X = I.wrap(x0);
   RCP<const MV> B = I.wrap(b);

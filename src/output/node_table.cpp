@@ -101,7 +101,7 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
     if (!out) {
       ok = 0;
     } else {
-      std::fprintf(out, dim == 1 ? "node,x,region,u,fx,rx\n" : "node,x,y,region,u,v,fx,fy,rx,ry\n");
+      std::fprintf(out, dim == 1 ? "node,x,region,u,fx,rx,ox\n" : "node,x,y,region,u,v,fx,fy,rx,ry,ox,oy\n");
       for (size_t n = 0; n < t.x.size(); ++n) {
         std::fprintf(out, "%zu,%.17g", n, t.x[n]);
         if (dim == 2) std::fprintf(out, ",%.17g", t.y[n]);
@@ -112,6 +112,7 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
           if (t.fixed[n * dim + c]) std::fprintf(out, ",%.17g", t.reaction[n * dim + c]);
           else std::fprintf(out, ",");
         }
+        for (int c = 0; c < dim; ++c) std::fprintf(out, ",%.17g", t.out_of_balance[n * dim + c]);
         std::fprintf(out, "\n");
       }
       ok = std::fclose(out) == 0;

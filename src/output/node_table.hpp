@@ -19,7 +19,7 @@ NodeTable gather_node_table(const Model& model, const DeviceView<const double*>&
                             const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm);
 
 // nodes.csv: node, x[, y], region, u[, v], fx[, fy], rx[, ry] (reaction blank
-// where the dof is free).
+// where the dof is free), ox[, oy] (out-of-balance force, docs/theory.md).
 void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm);
 
 // Creates dir (and parents) on rank 0; throws Error on failure, on every rank.

@@ -117,3 +117,48 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{2, 11, 9, 3.0, PartialVolumeRule::FullArea},
                       Case{2, 12, 7, 2.7, PartialVolumeRule::AnalyticArea},
                       Case{2, 10, 10, 3.015, PartialVolumeRule::HHB}));
+
+// The cell-list search for general point sets gives the stencil's families on a grid.
+#include "cell_list.hpp"
+
+TEST_P(NeighborList, CellListAgreesWithTheStencil) {
+  const Case c = GetParam();
+  GridDesc grid;
+  grid.dim = c.dim;
+  grid.nx = c.nx;
+  grid.ny = c.ny;
+  grid.dx = 0.1;
+  grid.x0 = -0.3;
+  grid.y0 = 0.7;
+  const BlockRange own = block_partition(grid.num_nodes(), mpi_rank(MPI_COMM_WORLD), mpi_size(MPI_COMM_WORLD));
+  DeviceView<std::uint8_t*> is_pd("is_pd", own.count);
+  Kokkos::deep_copy(is_pd, 1);
+  DeviceView<double* [2]> points("points", grid.num_nodes());
+  Kokkos::parallel_for("points", RangePolicy(0, grid.num_nodes()), KOKKOS_LAMBDA(const GO g) {
+    points(g, 0) = grid.x(g);
+    points(g, 1) = grid.y(g);
+  });
+  const auto stencil = pd::make_stencil(c.dim, c.m, c.rule);
+  const pd::NeighborList a = pd::build_neighbor_list(grid, own.first, own.count, is_pd, stencil);
+  const pd::PointFamilies b =
+      pd::build_neighbor_list_cells(c.dim, points, own.first, own.count, is_pd, grid.dx, c.m, c.rule);
+  auto copy = [](const auto& v) {
+    auto h = Kokkos::create_mirror(Kokkos::HostSpace(), v);
+    Kokkos::deep_copy(h, v);
+    return h;
+  };
+  const auto ao = copy(a.offsets), bo = copy(b.offsets);
+  const auto an = copy(a.neighbor);
+  const auto bn = copy(b.neighbor);
+  const auto as = copy(a.stencil);
+  const auto bb = copy(b.beta);
+  const auto st = copy(stencil);
+  ASSERT_EQ(ao.extent(0), bo.extent(0));
+  for (size_t n = 0; n + 1 < ao.extent(0); ++n) {
+    ASSERT_EQ(ao(n), bo(n)) << "node " << own.first + n;
+    for (size_t q = ao(n); q < ao(n + 1); ++q) {
+      EXPECT_EQ(an(q), bn(q));
+      EXPECT_NEAR(st(as(q)).beta, bb(q), 1e-9);  // beta from coordinates vs from offsets
+    }
+  }
+}
