@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "offsets.hpp"
+
 namespace fempd::pd {
 
 PointFamilies build_neighbor_list_cells(int dim, const DeviceView<double* [2]>& points, GO n0, GO n_owned,
@@ -77,14 +79,7 @@ PointFamilies build_neighbor_list_cells(int dim, const DeviceView<double* [2]>& 
         if (owned_is_pd(n)) search(n, [&](GO, double) { ++count; });
         offsets(n + 1) = count;
       });
-  Kokkos::parallel_scan(
-      "fempd::cells::family_scan", RangePolicy(0, n_owned + 1),
-      KOKKOS_LAMBDA(const GO n, size_t& partial, const bool final) {
-        partial += offsets(n);
-        if (final) offsets(n) = partial;
-      });
-  size_t total = 0;
-  Kokkos::deep_copy(total, Kokkos::subview(offsets, n_owned));
+  const size_t total = counts_to_offsets(offsets, "fempd::cells::family_scan");
   fam.neighbor = DeviceView<GO*>(Kokkos::view_alloc("fempd::cells::neighbors", Kokkos::WithoutInitializing), total);
   fam.beta = DeviceView<double*>(Kokkos::view_alloc("fempd::cells::beta", Kokkos::WithoutInitializing), total);
   auto neighbor = fam.neighbor;

@@ -2,6 +2,7 @@
 
 #include "bond_law.hpp"
 #include "coupled_rows_detail.hpp"
+#include "offsets.hpp"
 #include "streaming_alloc.hpp"
 
 namespace fempd {
@@ -76,15 +77,7 @@ CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* r
   out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", n_owned + 1);
   auto node_ptr = out.node_ptr;
   out.columns = mark_columns(in, node_ptr);
-  Kokkos::parallel_scan(
-      "fempd::coupled::scan_columns", RangePolicy(0, n_owned + 1),
-      KOKKOS_LAMBDA(const GO n, size_t& partial, const bool final) {
-        partial += node_ptr(n);
-        if (final) node_ptr(n) = partial;
-      });
-
-  size_t node_entries = 0;
-  Kokkos::deep_copy(node_entries, Kokkos::subview(node_ptr, n_owned));
+  const size_t node_entries = counts_to_offsets(node_ptr, "fempd::coupled::scan_columns");
   const size_t nnz = node_entries * size_t(dim * dim);
   const LocalCsr old = recycle ? recycle->csr : LocalCsr{};
   out.csr.row_ptr = streaming_alloc<size_t>("fempd::csr_row_ptr", n_owned * dim + 1, old.row_ptr);

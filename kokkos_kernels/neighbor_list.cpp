@@ -1,5 +1,6 @@
 #include "neighbor_list.hpp"
 
+#include "offsets.hpp"
 #include "streaming_alloc.hpp"
 
 #include <algorithm>
@@ -66,15 +67,7 @@ NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
         }
         offsets(n + 1) = count;
       });
-  // Scan: offsets(n) = sum of counts before n.
-  Kokkos::parallel_scan(
-      "fempd::pd::neighbor_scan", RangePolicy(0, n_owned + 1),
-      KOKKOS_LAMBDA(const GO n, size_t& partial, const bool final) {
-        partial += offsets(n);
-        if (final) offsets(n) = partial;
-      });
-  size_t total = 0;
-  Kokkos::deep_copy(total, Kokkos::subview(offsets, n_owned));
+  const size_t total = counts_to_offsets(offsets, "fempd::pd::neighbor_scan");
 
   list.neighbor = streaming_alloc<GO>("fempd::pd::neighbors", total, recycle ? recycle->neighbor : DeviceView<GO*>());
   list.stencil = streaming_alloc<int>("fempd::pd::neighbor_stencil", total, recycle ? recycle->stencil : DeviceView<int*>());

@@ -52,10 +52,9 @@ struct Case {
 
 class NeighborList : public ::testing::TestWithParam<Case> {};
 
-}  // namespace
-
-TEST_P(NeighborList, MatchesBruteForce) {
-  const Case c = GetParam();
+// The case's grid (offset from the origin so coordinates are not integers) and this
+// rank's owned range.
+GridDesc grid_of(const Case& c) {
   GridDesc grid;
   grid.dim = c.dim;
   grid.nx = c.nx;
@@ -63,7 +62,19 @@ TEST_P(NeighborList, MatchesBruteForce) {
   grid.dx = 0.1;
   grid.x0 = -0.3;
   grid.y0 = 0.7;
-  const BlockRange own = block_partition(grid.num_nodes(), mpi_rank(MPI_COMM_WORLD), mpi_size(MPI_COMM_WORLD));
+  return grid;
+}
+
+BlockRange owned_range(const GridDesc& grid) {
+  return block_partition(grid.num_nodes(), mpi_rank(MPI_COMM_WORLD), mpi_size(MPI_COMM_WORLD));
+}
+
+}  // namespace
+
+TEST_P(NeighborList, MatchesBruteForce) {
+  const Case c = GetParam();
+  const GridDesc grid = grid_of(c);
+  const BlockRange own = owned_range(grid);
   // Every other node is PD, to check that FEM rows get no family.
   DeviceView<std::uint8_t*> is_pd("is_pd", own.count);
   auto h_pd = Kokkos::create_mirror_view(is_pd);
@@ -123,14 +134,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST_P(NeighborList, CellListAgreesWithTheStencil) {
   const Case c = GetParam();
-  GridDesc grid;
-  grid.dim = c.dim;
-  grid.nx = c.nx;
-  grid.ny = c.ny;
-  grid.dx = 0.1;
-  grid.x0 = -0.3;
-  grid.y0 = 0.7;
-  const BlockRange own = block_partition(grid.num_nodes(), mpi_rank(MPI_COMM_WORLD), mpi_size(MPI_COMM_WORLD));
+  const GridDesc grid = grid_of(c);
+  const BlockRange own = owned_range(grid);
   DeviceView<std::uint8_t*> is_pd("is_pd", own.count);
   Kokkos::deep_copy(is_pd, 1);
   DeviceView<double* [2]> points("points", grid.num_nodes());
