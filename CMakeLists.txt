@@ -36,6 +36,7 @@ add_library(fempd_kernels STATIC
   kokkos_kernels/coupled_csr.cpp
   kokkos_kernels/equilibrium_kernels.cpp
   kokkos_kernels/matrix_free.cpp
+  kokkos_kernels/moment_weights.cpp
   kokkos_kernels/neighbor_list.cpp
   kokkos_kernels/ordered_apply.cpp)
 target_include_directories(fempd_kernels PUBLIC ${CMAKE_SOURCE_DIR}/kokkos_kernels)

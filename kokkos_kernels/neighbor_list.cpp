@@ -1,5 +1,6 @@
 #include "neighbor_list.hpp"
 
+#include "moment_weights.hpp"
 #include "offsets.hpp"
 #include "streaming_alloc.hpp"
 
@@ -10,17 +11,19 @@
 
 namespace fempd::pd {
 
-DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule) {
+DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule, bool moment) {
   const int R = stencil_radius(m);
   const int Rj = dim == 1 ? 0 : R;
-  std::vector<StencilEntry> entries;
+  std::vector<Offset> offsets;
   for (int dj = -Rj; dj <= Rj; ++dj)
     for (int di = -R; di <= R; ++di) {
       const double beta = partial_volume(rule, dim, di, dj, m);
-      if (beta <= 0.0) continue;
-      const double s = std::sqrt(double(di) * di + double(dj) * dj);
-      entries.push_back({di, dj, s, beta});
+      if (beta > 0.0) offsets.push_back({di, dj, beta});
     }
+  if (moment) apply_moment_weights(dim, m, offsets, "peridynamics.partial_volume");
+  std::vector<StencilEntry> entries;
+  for (const Offset& o : offsets)
+    entries.push_back({o.di, o.dj, std::sqrt(double(o.di) * o.di + double(o.dj) * o.dj), o.beta});
   DeviceView<StencilEntry*> view("fempd::pd::stencil", entries.size());
   auto host = Kokkos::create_mirror_view(view);
   for (size_t k = 0; k < entries.size(); ++k) host(k) = entries[k];

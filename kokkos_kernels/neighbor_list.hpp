@@ -15,8 +15,9 @@ struct StencilEntry {
 };
 
 // All offsets with beta > 0 (self excluded), ordered by (dj, di) so that the
-// neighbours of a node come out in increasing global id.
-DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule);
+// neighbours of a node come out in increasing global id. moment: rescale the
+// rule's factors to match the continuum moments (moment_weights.hpp).
+DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule, bool moment = false);
 
 // Families of the owned nodes [n0, n0 + n_owned). Only PD nodes have bonds; FEM
 // nodes have empty families. offsets has n_owned + 1 entries.

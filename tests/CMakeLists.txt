@@ -20,7 +20,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 LABELS quick
           app/test_static_bar.cpp
           app/test_rank_invariance.cpp
           app/test_plate2d.cpp
-          app/test_matrix_free.cpp)
+          app/test_matrix_free.cpp
+          app/test_balanced_coupling.cpp)
 
 # Every shipped scene runs, alone and on two ranks.
 file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)

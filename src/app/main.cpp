@@ -71,6 +71,7 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
   fempd::RunOptions run_options;
   run_options.out_dir = out_dir.empty() ? default_out_dir(scene) : out_dir;
   run_options.quiet = quiet;
+  run_options.progress = !quiet;
   fempd::run_scene(scene, comm, run_options);
   return 0;
 }

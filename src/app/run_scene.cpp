@@ -1,6 +1,7 @@
 #include "app/run_scene.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -60,8 +61,25 @@ void require_converged(const SolveReport& report, const SolverSpec& spec) {
 
 }  // namespace
 
+// "[  0.12 s] phase" lines on rank 0, for long runs.
+class Progress {
+ public:
+  Progress(bool on, MPI_Comm comm) : on_(on && mpi_rank(comm) == 0), t0_(std::chrono::steady_clock::now()) {}
+  void operator()(const std::string& what) const {
+    if (!on_) return;
+    std::printf("[%8.2f s] %s\n", seconds_since(t0_), what.c_str());
+    std::fflush(stdout);
+  }
+  bool on() const { return on_; }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
+  const Progress progress(options.progress, comm);
   RunResult res;
   res.ranks = mpi_size(comm);
 
@@ -76,7 +94,9 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   res.m = model.m;
   res.micromodulus = model.micromodulus;
 
+  progress("model: " + std::to_string(model.num_nodes()) + " nodes (" + std::to_string(model.pd_nodes) + " PD)");
   const Families families = build_families(model, comm);
+  progress("neighbours: " + std::to_string(families.bonds) + " bonds");
   res.bonds = families.bonds;
   res.timing.neighbors = families.seconds;
 
@@ -99,6 +119,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     u = imposed_displacement(scene, model);
     u_columns = importer.to_columns(u);
     matrix_free_apply(*matrix_free, u_columns, f);
+    progress("f = K u, matrix-free");
     crossing = [&](bool pd_rows, double cut) {
       return matrix_free_crossing_force(*matrix_free, pd_rows, u_columns, cut, 0);
     };
@@ -108,6 +129,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     system = std::make_unique<LinearSystem>(comm, model.dim(), model.num_nodes(), rows);
     res.timing.assembly = max_over_ranks(seconds_since(t0), comm);
     res.nnz = system->global_nnz();
+    progress("assembly: " + std::to_string(res.nnz) + " nonzeros");
     const LocalCsr& csr = rows.csr;
     res.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
                                                   csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
@@ -118,7 +140,11 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       bc = build_boundary_conditions(scene, model);
       u = DeviceView<double*>("fempd::u", n_dofs);
       t0 = std::chrono::steady_clock::now();
-      res.solve = system->solve(scene.solver, bc.fixed, bc.value, bc.loads, u);
+      SolverSpec spec = scene.solver;
+      if (progress.on()) spec.progress_every = 10;
+      progress("solve: " + (spec.kind == SolverSpec::Kind::Direct ? spec.direct : spec.method + " + " + spec.preconditioner));
+      res.solve = system->solve(spec, bc.fixed, bc.value, bc.loads, u);
+      progress("solve: " + std::to_string(res.solve->iterations) + " iteration(s)");
       res.timing.solve = max_over_ranks(seconds_since(t0), comm);
       require_converged(*res.solve, scene.solver);
     }
@@ -144,6 +170,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   }
   res.out_of_balance = out_of_balance_sums(out_of_balance, model.owned_is_pd, model.dim(), comm);
 
+  progress("diagnostics");
   for (double cut : transition_cuts(scene, model)) {
     TransitionReport t;
     t.x = cut;
@@ -164,6 +191,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     if (scene.output.csv) write_node_csv(res, options.out_dir, comm);
     if (scene.output.vtu) write_vtu(model, res, options.out_dir, comm);
   }
+  progress("done");
   if (!options.quiet && mpi_rank(comm) == 0) print_report(scene, res, options.out_dir);
   return res;
 }

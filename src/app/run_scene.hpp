@@ -17,6 +17,7 @@ namespace fempd {
 struct RunOptions {
   std::string out_dir;   // empty: write nothing
   bool quiet = false;    // no report on stdout
+  bool progress = false; // phase lines with elapsed time, solver iterations (rank 0)
 };
 
 struct Timings {

@@ -25,6 +25,11 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
   params->set("Maximum Restarts", spec.max_iterations / std::max(1, spec.restart) + 1);
   params->set("Implicit Residual Scaling", std::string("Norm of RHS"));
   params->set("Explicit Residual Scaling", std::string("Norm of RHS"));
+  if (spec.progress_every > 0) {  // Belos prints on rank 0 only
+    params->set("Verbosity", int(Belos::Errors + Belos::Warnings + Belos::StatusTestDetails));
+    params->set("Output Frequency", spec.progress_every);
+    params->set("Output Style", int(Belos::Brief));
+  }
   yaml_to_parameters(spec.belos, *params, "solver.belos");
 
   auto problem = rcp(new Belos::LinearProblem<Scalar, MV, Operator>(A, x, b));

@@ -77,6 +77,7 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
     model.m = p.m;
     model.delta = p.delta;
     model.rule = p.rule;
+    model.moment = p.moment;
     model.micromodulus = p.micromodulus ? *p.micromodulus
                          : d.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, p.delta)
                                         : pd::micromodulus_2d(mat.E, mat.thickness, p.delta, mat.plane);
@@ -106,7 +107,11 @@ Families build_families(const Model& model, MPI_Comm comm) {
   const GO n_owned = model.owned.count;
   const auto t0 = std::chrono::steady_clock::now();
   if (model.pd_nodes > 0) {
-    fam.stencil = pd::make_stencil(model.dim(), model.m, model.rule);
+    try {
+      fam.stencil = pd::make_stencil(model.dim(), model.m, model.rule, model.moment);
+    } catch (const std::runtime_error& e) {
+      throw Error(std::string("scene key ") + e.what());
+    }
     fam.list = pd::build_neighbor_list(model.grid, model.owned.first, n_owned, model.owned_is_pd, fam.stencil);
   } else {
     fam.list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);

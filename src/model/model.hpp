@@ -23,6 +23,7 @@ struct Model {
   // Peridynamics (meaningful when pd_nodes > 0).
   double m = 0, delta = 0, micromodulus = 0;
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
+  bool moment = false;  // moment-matched weights on top of `rule`
   fem::ElementMatrix element;
 
   int dim() const { return grid.dim; }

@@ -26,7 +26,8 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
   else std::printf("matrix-free\n");
   if (res.pd_nodes > 0)
     std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s\n", res.horizon,
-                res.m, res.micromodulus, to_string(scene.peridynamics->rule).c_str());
+                res.m, res.micromodulus,
+                ((scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule)).c_str());
   if (res.solve)
     std::printf("solve: %s, %d iteration(s), true relative residual %.3e\n",
                 res.solve->method.c_str(), res.solve->iterations, res.solve->relative_residual);

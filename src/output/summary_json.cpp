@@ -34,7 +34,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
     j["model"]["peridynamics"] = {{"horizon", res.horizon},
                                   {"m", res.m},
                                   {"micromodulus", res.micromodulus},
-                                  {"partial_volume", to_string(scene.peridynamics->rule)}};
+                                  {"partial_volume", (scene.peridynamics->moment ? "moment:" : "") + to_string(scene.peridynamics->rule)}};
   const EquilibriumReport& eq = res.equilibrium;
   j["equilibrium"] = {{"sum_f", numbers_or_null(eq.sum_f)},
                       {"sum_abs_f", numbers_or_null(eq.sum_abs_f)},

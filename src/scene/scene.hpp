@@ -34,7 +34,8 @@ struct PeridynamicsSpec {
   double m = 0;      // horizon ratio delta / dx
   double delta = 0;  // horizon
   std::optional<double> micromodulus;  // default: from E (CONVENTIONS.md)
-  pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
+  pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;  // the base rule with `moment`
+  bool moment = false;  // rescale beta to the continuum moments (docs/theory.md)
 };
 
 // Nodes picked by coordinate: the node at a point (within 1e-6 dx), the nodes on
@@ -76,6 +77,7 @@ struct SolverSpec {
   int max_iterations = 5000;
   int restart = 200;
   double residual_check = 0;           // accepted true relative residual
+  int progress_every = 0;              // print the residual every N iterations (0: silent)
   YAML::Node belos, ifpack2, amesos2, muelu;  // passed through to Trilinos
 };
 

@@ -220,7 +220,7 @@ pd::PartialVolumeRule parse_rule(const std::string& text, const std::string& whe
   if (t == "pdlammps" || t == "pa-pdlammps") return pd::PartialVolumeRule::PDLAMMPS;
   if (t == "ac" || t == "pa-ac") return pd::PartialVolumeRule::AnalyticArea;
   throw Error("scene key '" + where + "': unknown partial-volume rule '" + text +
-              "' (expected hhb, fa, pdlammps or ac)");
+              "' (expected hhb, fa, pdlammps, ac or moment)");
 }
 
 PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom) {
@@ -249,8 +249,17 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
       throw Error("scene key 'peridynamics.micromodulus': must be positive, got " + format_number(c));
     spec.micromodulus = c;
   }
-  if (p.has("partial_volume"))
-    spec.rule = parse_rule(p.text("partial_volume"), "peridynamics.partial_volume");
+  if (p.has("partial_volume")) {
+    const std::string rule = lower(p.text("partial_volume"));
+    if (rule == "moment") {
+      spec.moment = true;
+      spec.rule = parse_rule(p.text_or("moment_base", "hhb"), "peridynamics.moment_base");
+    } else {
+      spec.rule = parse_rule(rule, "peridynamics.partial_volume");
+    }
+  }
+  if (!spec.moment && p.has("moment_base"))
+    throw Error("scene key 'peridynamics.moment_base': only with partial_volume: moment");
   return spec;
 }
 

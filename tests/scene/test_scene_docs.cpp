@@ -63,7 +63,7 @@ parameters: {p: 1}
 domain: {dimension: 2, x: [0, 4], y: [0, 2], nodes: [5, 3]}
 material: {E: 1, nu: 0.3, thickness: 1, plane: strain}
 regions: {pd: [{x: [1, 3], y: [0, 2]}]}
-peridynamics: {delta: 2, micromodulus: 3, partial_volume: ac}
+peridynamics: {delta: 2, micromodulus: 3, partial_volume: moment, moment_base: ac}
 job:
   type: static
   constraints: [{point: [0, 0], u: 0, v: 0}, {segment: [[4, 0], [4, 2]], u: 0}, {box: {x: [0, 0], y: [0, 2]}, u: 0}]

@@ -1,0 +1,52 @@
+#include "moment_weights.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace fempd::pd {
+
+void apply_moment_weights(int dim, double m, std::vector<Offset>& offsets, const std::string& where) {
+  const double pi = 3.14159265358979323846;
+  auto fail = [&](const std::string& why) {
+    std::ostringstream os;
+    os << where << ": moment weights for m = " << m << ": " << why;
+    throw std::runtime_error(os.str());
+  };
+  if (dim == 1) {
+    double sum = 0;
+    for (const Offset& o : offsets) sum += o.beta * std::fabs(double(o.di));
+    if (!(sum > 0)) fail("no bonds");
+    const double a = m * m / sum;
+    for (Offset& o : offsets) o.beta *= a;
+    return;
+  }
+  // A [a, b]^T = r for the two conditions.
+  double A[2][2] = {{0, 0}, {0, 0}};
+  for (const Offset& o : offsets) {
+    const double x2 = double(o.di) * o.di, y2 = double(o.dj) * o.dj, s2 = x2 + y2, s3 = s2 * std::sqrt(s2);
+    const double q = x2 * y2 / (s2 * s2);
+    A[0][0] += o.beta * x2 * x2 / s3;
+    A[0][1] += o.beta * q * x2 * x2 / s3;
+    A[1][0] += o.beta * x2 * y2 / s3;
+    A[1][1] += o.beta * q * x2 * y2 / s3;
+  }
+  const double r0 = pi * m * m * m / 4, r1 = pi * m * m * m / 12;
+  const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+  if (!(std::fabs(det) > 1e-12 * std::fabs(A[0][0] * A[1][1]))) fail("the lattice sums are singular (m too small?)");
+  const double a = (r0 * A[1][1] - A[0][1] * r1) / det;
+  const double b = (A[0][0] * r1 - A[1][0] * r0) / det;
+  for (Offset& o : offsets) {
+    const double x2 = double(o.di) * o.di, y2 = double(o.dj) * o.dj, s2 = x2 + y2;
+    const double w = a + b * x2 * y2 / (s2 * s2);
+    if (!(w > 0)) {
+      std::ostringstream os;
+      os << "weight factor " << w << " at offset (" << o.di << ", " << o.dj << ") is not positive (a = " << a
+         << ", b = " << b << "); choose another m or base rule";
+      fail(os.str());
+    }
+    o.beta *= w;
+  }
+}
+
+}  // namespace fempd::pd

@@ -1,0 +1,27 @@
+// "Moment" partial volumes: weights w_j = beta_j (a + b q_j), q_j = xi_x^2 xi_y^2 / |xi|^4,
+// with a and b chosen so that the lattice sums of the bond-based micro-elastic tensor
+// equal their continuum integrals over the horizon (docs/theory.md, "Balanced
+// coupling"). On a square lattice the fourth-order tensor sum_j w_j xi (x) xi (x) xi (x) xi / |xi|^3
+// has two independent entries; in units of dx (cell area 1)
+//   S_xxxx = sum_j w_j xi_x^4 / |xi|^3        = pi m^3 / 4
+//   S_xxyy = sum_j w_j xi_x^2 xi_y^2 / |xi|^3 = pi m^3 / 12.
+// With both matched the discrete PD operator equals the continuum one on every
+// quadratic field (exact elastic force in the bulk). In 1D the one condition
+// sum_j w_j |xi| = m^2 gives w = a beta (a = 1 for PA-HHB at integer m).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fempd::pd {
+
+struct Offset {
+  int di, dj;
+  double beta;  // base rule's factor
+};
+
+// Rescales the offsets' beta in place; throws fempd::Error naming `where` when the
+// system is singular or a weight comes out non-positive.
+void apply_moment_weights(int dim, double m, std::vector<Offset>& offsets, const std::string& where);
+
+}  // namespace fempd::pd
