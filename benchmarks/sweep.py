@@ -8,6 +8,7 @@ summary.json into CSV files in benchmarks/results/. Timings are medians of
   scaling   strong (same plate, 1 -> 2 ranks) and weak (2x the plate on 2 ranks)
   accuracy  run time against error: horizon refinement in 1D (case c) and 2D
   memory    imposed-displacement runs, matrix-free against assembled: peak memory
+  balance   e_r of the coupled plate per partial-volume rule against dx and m
   smoke     every study at a tiny size (a ctest)
 """
 import argparse
@@ -176,9 +177,59 @@ def study_memory(args):
     write("memory" + args.suffix, rows)
 
 
+def study_balance(args):
+    """e_r of the coupled Table 1 plate against dx at fixed m, and against m at fixed
+    delta, per partial-volume rule; with run time and the mid-span deflection error
+    against a fine FEM-only reference."""
+    rules = [("fa", []), ("hhb", []), ("pdlammps", []), ("ac", []),
+             ("moment", ["peridynamics.partial_volume=moment"])]
+    it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-12",
+          "solver.max_iterations=2000"]
+
+    def plate(sets, ranks=2):
+        with tempfile.TemporaryDirectory() as out:
+            cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
+            for x in sets + it + ["output.vtu=false"]:
+                cmd += ["--set", x]
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            if p.returncode != 0:
+                lines = [l for l in (p.stderr + p.stdout).splitlines() if "fempd: error" in l]
+                return {"error": lines[0] if lines else "exit %d" % p.returncode}, None
+            summary = json.load(open(os.path.join(out, "summary.json")))
+            with open(os.path.join(out, "nodes.csv")) as f:
+                v = next(float(r["v"]) for r in csv.DictReader(f)
+                         if abs(float(r["x"]) - 40) < 1e-9 and abs(float(r["y"])) < 1e-9)
+            return summary, v
+
+    _, v_ref = plate(["parameters.model=fem", "domain.spacing=%g" % args.reference_spacing])
+    rows = []
+
+    def record(kind, rule, m, dx, sets):
+        s, v = plate(["parameters.model=coupled", "domain.spacing=%g" % dx, "peridynamics.m=%g" % m] + sets)
+        row = dict(kind=kind, rule=rule, m=m, spacing=dx, horizon=m * dx)
+        if "error" in s:
+            row.update(e_r="", total_s="", displacement_error="", note=s["error"][:120])
+        else:
+            row.update(e_r=s["equilibrium"]["e_r"][1], total_s=round(s["timing_s"]["total"], 4),
+                       displacement_error=abs(v - v_ref) / abs(v_ref), note="")
+        rows.append(row)
+        print(row, flush=True)
+
+    for m in args.balance_m:
+        for rule, extra in rules:
+            sets = extra if rule == "moment" else ["peridynamics.partial_volume=" + rule]
+            for dx in args.balance_spacings:
+                record("fixed_m", rule, m, dx, sets)
+    for rule, extra in rules:
+        sets = extra if rule == "moment" else ["peridynamics.partial_volume=" + rule]
+        for m, dx in args.fixed_delta:
+            record("fixed_delta", rule, m, dx, sets)
+    write("balance" + args.suffix, rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "smoke"])
+    p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "balance", "smoke"])
     p.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
     args.suffix = ""
@@ -189,6 +240,9 @@ def main():
     args.scaling_spacing = 0.08
     args.bar_levels = 7
     args.memory_spacing = 0.02
+    args.balance_m = [2, 3, 4]
+    args.balance_spacings = [1, 0.5, 0.25, 0.125]
+    args.fixed_delta = [(2, 1), (4, 0.5), (8, 0.25)]
     args.plate_spacings = [1, 0.5, 0.25, 0.125]
     args.reference_spacing = 0.0625
     os.makedirs(RESULTS, exist_ok=True)
@@ -198,11 +252,12 @@ def main():
         args.models_spacing = args.scaling_spacing = 2
         args.bar_levels, args.plate_spacings, args.reference_spacing = 2, [2], 1
         args.memory_spacing = 1
-        for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory):
+        args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]
+        for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance):
             study(args)
         return 0
     {"solver": study_solver, "models": study_models, "scaling": study_scaling,
-     "accuracy": study_accuracy, "memory": study_memory}[args.study](args)
+     "accuracy": study_accuracy, "memory": study_memory, "balance": study_balance}[args.study](args)
     return 0
 
 
