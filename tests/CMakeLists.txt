@@ -15,13 +15,14 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
 fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
   SOURCES scene/test_scene_loader.cpp
           scene/test_scene_docs.cpp)
-fempd_add_gtest(NAME test_app RANKS 1 2 3 LABELS quick
+fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
   SOURCES app/test_paper_tables.cpp
           app/test_static_bar.cpp
           app/test_rank_invariance.cpp
           app/test_plate2d.cpp
           app/test_matrix_free.cpp
-          app/test_balanced_coupling.cpp)
+          app/test_balanced_coupling.cpp
+          app/test_stability.cpp)
 
 # Every shipped scene runs, alone and on two ranks.
 file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)

@@ -56,6 +56,8 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
   options.overrides = overrides;
   options.case_name = case_name;
   const fempd::Scene scene = fempd::load_scene(scene_path, options);
+  if (rank == 0)
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "fempd: warning: %s\n", w.c_str());
 
   if (validate->parsed()) {
     const fempd::Model model = fempd::build_model(scene, comm);

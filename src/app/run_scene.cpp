@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -57,6 +58,28 @@ void require_converged(const SolveReport& report, const SolverSpec& spec) {
      << spec.residual_check << " (" << report.solver_status << "). Try another solver or preconditioner, "
      << "more solver.max_iterations, or check the constraints.";
   throw Error(os.str());
+}
+
+// NaN or Inf anywhere in a result is an error that says where (every rank throws).
+void require_finite(const DeviceView<const double*>& v, const std::string& what, const Model& model, MPI_Comm comm) {
+  long long first_bad = std::numeric_limits<long long>::max();
+  Kokkos::parallel_reduce(
+      "fempd::check_finite", RangePolicy(0, GO(v.extent(0))),
+      KOKKOS_LAMBDA(const GO d, long long& bad) {
+        if (!Kokkos::Experimental::isfinite(v(d)) && d < bad) bad = d;
+      },
+      Kokkos::Min<long long>(first_bad));
+  const long long mine = first_bad == std::numeric_limits<long long>::max()
+                             ? first_bad
+                             : model.owned.first * model.dim() + first_bad;
+  long long smallest = 0;
+  MPI_Allreduce(&mine, &smallest, 1, MPI_LONG_LONG, MPI_MIN, comm);
+  if (smallest == std::numeric_limits<long long>::max()) return;
+  const long long node = smallest / model.dim();
+  throw Error("the " + what + " is not finite (NaN or Inf) at node " + std::to_string(node) + " (x = " +
+              std::to_string(model.grid.x(node)) +
+              (model.dim() == 2 ? ", y = " + std::to_string(model.grid.y(node)) : std::string()) + "), component " +
+              std::to_string(smallest % model.dim()) + ": check the scene's magnitudes and constraints");
 }
 
 }  // namespace
@@ -155,6 +178,8 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       return crossing_force(model.grid, rows, model.owned_is_pd, pd_rows, u_columns, cut, 0);
     };
   }
+  require_finite(u, "displacement", model, comm);
+  require_finite(f, "nodal force K u", model, comm);
   res.equilibrium = scene.job == JobType::ImposedDisplacement
                         ? imposed_equilibrium(f, model.dim(), comm)
                         : static_equilibrium(f, bc, model, comm, reactions);

@@ -103,6 +103,7 @@ struct Scene {
   std::vector<Traction> tractions;
   SolverSpec solver;
   OutputSpec output;
+  std::vector<std::string> warnings;  // legal but doubtful choices, printed by the CLI
 };
 
 struct SceneOptions {

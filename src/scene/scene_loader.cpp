@@ -446,6 +446,9 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   scene.pd_regions = read_regions(top, scene.domain);
   if (!scene.pd_regions.empty()) {
     scene.peridynamics = read_peridynamics(top, scene.domain);
+    if (scene.peridynamics->m < 2.0 - 1e-12)
+      scene.warnings.push_back("peridynamics: horizon ratio m = " + format_number(scene.peridynamics->m) +
+                               " is below 2; legal, but families this small represent the PD operator poorly");
   } else if (top.has("peridynamics")) {
     // No PD region: the block is read (so its keys are checked) but unused.
     scene.peridynamics = read_peridynamics(top, scene.domain);
