@@ -83,10 +83,12 @@ void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>
   const int dim = op.input.grid.dim;
   Kokkos::parallel_for(
       "fempd::matrix_free::apply", RangePolicy(0, op.input.n_owned), KOKKOS_LAMBDA(const GO n) {
+        // Difference form, as ordered_apply: f_i = sum_j K_ij (u_j - u_i).
         double f0 = 0, f1 = 0;
+        const double ux_i = u_col(n * dim), uy_i = dim == 2 ? u_col(n * dim + 1) : 0.0;
         visit_row_blocks(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
           const LO lc = cols.local(col);
-          const double ux = u_col(lc * dim), uy = dim == 2 ? u_col(lc * dim + 1) : 0.0;
+          const double ux = u_col(lc * dim) - ux_i, uy = dim == 2 ? u_col(lc * dim + 1) - uy_i : 0.0;
           f0 += b00 * ux + b01 * uy;
           f1 += b10 * ux + b11 * uy;
         });

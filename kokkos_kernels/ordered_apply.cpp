@@ -19,10 +19,17 @@ void ordered_apply(const CoupledRows& rows, int dim, const DeviceView<const doub
         size_t right_begin = ghost_begin;
         while (right_begin < end && cols.ghosts(csr.col(right_begin) / dim - cols.n_owned) < n0)
           ++right_begin;
+        // Difference form y_i = sum_j K_ij (x_j - x_i) per component (the rows of a
+        // translation-invariant operator sum to zero): no cancellation of large x.
+        const LO node = r / dim;
+        auto term = [&](size_t q) {
+          const LO c = csr.col(q);
+          return csr.val(q) * (x_col(c) - x_col(node * dim + c % dim));
+        };
         double sum = 0.0;
-        for (size_t q = ghost_begin; q < right_begin; ++q) sum += csr.val(q) * x_col(csr.col(q));
-        for (size_t q = begin; q < ghost_begin; ++q) sum += csr.val(q) * x_col(csr.col(q));
-        for (size_t q = right_begin; q < end; ++q) sum += csr.val(q) * x_col(csr.col(q));
+        for (size_t q = ghost_begin; q < right_begin; ++q) sum += term(q);
+        for (size_t q = begin; q < ghost_begin; ++q) sum += term(q);
+        for (size_t q = right_begin; q < end; ++q) sum += term(q);
         y(r) = sum;
       });
 }

@@ -6,4 +6,5 @@ cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
 source scripts/mpi_env.sh
 cd build
-ctest --output-on-failure -j "$(nproc)" "$@"
+# The quick tier (everything but the stress tier, which tests/stress/run_stress.sh runs).
+ctest --output-on-failure -j "$(nproc)" -LE stress "$@"

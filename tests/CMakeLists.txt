@@ -24,6 +24,10 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_balanced_coupling.cpp
           app/test_stability.cpp)
 
+# Stress tier: not in the default run (`ctest -L stress`, or tests/stress/run_stress.sh).
+fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress SOURCES stress/test_stress_roundoff.cpp)
+file(MAKE_DIRECTORY ${PROJECT_SOURCE_DIR}/build/stress)
+
 # Every shipped scene runs, alone and on two ranks.
 file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
 foreach(scene ${scenes})
