@@ -138,7 +138,7 @@ def models_section(rows, out):
 def scaling_section(rows, out):
     out.append("## Scaling from 1 to 2 ranks\n")
     out.append("Command: `benchmarks/run_scaling.sh` (the coupled plate at dx = 0.08, "
-               "about 1e6 dofs; weak: a plate twice as long on 2 ranks; medians of 3).\n")
+               "about 1e6 dofs; weak: a plate twice as long on 2 ranks; medians of 5, assembly = neighbours + rows + Tpetra construction).\n")
     machine_lines(out, "scaling")
     out.append("| kind | ranks | dofs | iterations | assembly s | solve s | total s | peak RSS MB per rank |")
     out.append("|---|---|---|---|---|---|---|---|")
@@ -149,7 +149,9 @@ def scaling_section(rows, out):
     if "1" in strong and "2" in strong:
         a1, a2 = float(strong["1"]["assembly_s"]), float(strong["2"]["assembly_s"])
         t1, t2 = float(strong["1"]["total_s"]), float(strong["2"]["total_s"])
-        out.append("\nStrong scaling 1 -> 2 ranks: assembly %.2fx, end to end %.2fx." % (a1 / a2, t1 / t2))
+        out.append("\nStrong scaling 1 -> 2 ranks: assembly %.2fx, end to end %.2fx. (The assembly of this "
+                   "mostly-FEM plate is small beside its fixed costs - Tpetra's column map and import "
+                   "construction, which communicate; the all-PD assembly benchmark above scales 1.9x.)" % (a1 / a2, t1 / t2))
     out.append("")
     # What the ghost counts predict for many ranks: rows are split in bands by node id.
     out.append("### Ghost nodes and messages at scale (prediction)\n")

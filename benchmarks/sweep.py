@@ -29,7 +29,7 @@ BAR4 = os.path.join(ROOT, "inputs", "bar1d_table4.yaml")
 
 def run(scene, sets, ranks=1, repeats=1):
     """Runs fempd; returns (summary of the last run, median total time, median solve time)."""
-    totals, solves, summary = [], [], None
+    totals, solves, assemblies, summary = [], [], [], None
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as out:
             cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", scene, "--quiet", "--out", out]
@@ -43,6 +43,9 @@ def run(scene, sets, ranks=1, repeats=1):
                 summary = json.load(f)
         totals.append(summary["timing_s"]["total"])
         solves.append(summary["timing_s"]["solve"])
+        assemblies.append(summary["timing_s"]["assembly"] + summary["timing_s"]["neighbors"])
+    # The returned summary carries the median assembly time (neighbours included).
+    summary["timing_s"]["assembly_median"] = statistics.median(assemblies)
     return summary, statistics.median(totals), statistics.median(solves)
 
 
@@ -91,7 +94,7 @@ def study_models(args):
         rows.append(plate_row(s, total, solve, model=model, spacing=args.models_spacing))
         if "error" not in s:
             rows[-1].update(nnz=s["model"]["nnz"], bonds=s["model"]["bonds"],
-                            assembly_s=round(s["timing_s"]["assembly"] + s["timing_s"]["neighbors"], 4))
+                            assembly_s=round(s["timing_s"]["assembly_median"], 4))
         print(rows[-1], flush=True)
     write("models" + args.suffix, rows)
 
@@ -105,7 +108,7 @@ def study_scaling(args):
         s, total, solve = run(PLATE, base + ["domain.spacing=%g" % dx], ranks, args.repeats)
         rows.append(plate_row(s, total, solve, kind="strong", ranks=ranks, spacing=dx))
         if "error" not in s:
-            rows[-1]["assembly_s"] = round(s["timing_s"]["assembly"] + s["timing_s"]["neighbors"], 4)
+            rows[-1]["assembly_s"] = round(s["timing_s"]["assembly_median"], 4)
         print(rows[-1], flush=True)
     # Weak: twice the plate length (and loads, supports, PD box scaled) on 2 ranks.
     weak = base + ["domain.spacing=%g" % dx, "domain.x=[0, 160]", "regions.pd=[{x: [60, 100], y: [10, 30]}]",
@@ -114,7 +117,7 @@ def study_scaling(args):
     s, total, solve = run(PLATE, weak, 2, args.repeats)
     rows.append(plate_row(s, total, solve, kind="weak", ranks=2, spacing=dx))
     if "error" not in s:
-        rows[-1]["assembly_s"] = round(s["timing_s"]["assembly"] + s["timing_s"]["neighbors"], 4)
+        rows[-1]["assembly_s"] = round(s["timing_s"]["assembly_median"], 4)
     print(rows[-1], flush=True)
     write("scaling" + args.suffix, rows)
 
