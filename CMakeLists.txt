@@ -11,6 +11,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FEMPD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FEMPD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FEMPD_SANITIZE)
+  # Trilinos and MPI stay uninstrumented; fempd's own code is checked.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: Debian packages only (see DEVELOPERS.md for which ones).
 find_package(MPI REQUIRED COMPONENTS CXX)

@@ -62,7 +62,11 @@ void apply_variants(YAML::Node& root, Scene& scene) {
       throw Error("scene key 'variants." + param + "': expected a map of value: {key.path: value}");
     std::string names;
     for (const auto& c : choices) names += (names.empty() ? "" : ", ") + c.first.as<std::string>();
-    const YAML::Node chosen_value = root["parameters"][param];
+    const YAML::Node params = root["parameters"];
+    if (!params.IsDefined() || !params.IsMap())
+      throw Error("scene key 'parameters' must be a map: it holds the selector '" + param + "' of the variants (" +
+                  names + ")");
+    const YAML::Node chosen_value = params[param];
     if (!chosen_value.IsDefined() || !chosen_value.IsScalar())
       throw Error("scene key 'parameters." + param + "' is missing: it selects one of the variants (" +
                   names + ")");
@@ -474,7 +478,12 @@ Scene load_scene_from_string(const std::string& yaml, const std::string& name,
   } catch (const YAML::Exception& e) {
     throw Error("scene '" + name + "' is not valid YAML: " + e.what());
   }
-  return read_scene(root, name, options);
+  try {
+    return read_scene(root, name, options);
+  } catch (const YAML::Exception& e) {
+    // Anything yaml-cpp objects to that the reader did not name already.
+    throw Error("scene '" + name + "': " + e.what());
+  }
 }
 
 std::set<std::string> scene_keys_read(const std::string& yaml, const SceneOptions& options) {

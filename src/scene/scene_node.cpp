@@ -238,7 +238,7 @@ void set_path(YAML::Node& root, const std::string& path, const YAML::Node& value
     const bool last = k + 1 == parts.size();
     YAML::Node next;
     if (cur.IsSequence()) {
-      const bool digits = std::all_of(part.begin(), part.end(), ::isdigit);
+      const bool digits = !part.empty() && part.size() < 10 && std::all_of(part.begin(), part.end(), ::isdigit);
       if (!digits || std::stoul(part) >= cur.size())
         throw Error(context + ": '" + part + "' is not an index of the list '" +
                     parts[k - 1] + "'");

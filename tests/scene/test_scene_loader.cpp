@@ -157,6 +157,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"reserved_parameter", kGood, {"parameters.x=1"}, "reserved for coordinates"},
         BadScene{"bad_parameter_name", kGood, {"parameters.2a=1"}, "not a valid parameter name"},
         BadScene{"unknown_variant", kGood + "variants: {gamma: {a: {material.E: 2}}}\n", {}, "scene key 'parameters.gamma': unknown variant '3' (the scene has: a)"},
+        BadScene{"parameters_not_a_map_with_variants", replace(kGood, "parameters: {a0: 0.01, gamma: 3, half: gamma / 2}", "parameters: 5") + "variants: {model: {fem: {}}}\n", {}, "scene key 'parameters' must be a map"},
+        BadScene{"huge_list_index", kStatic, {"job.loads.99999999999999999999.fx=1"}, "is not an index of the list"},
         BadScene{"variant_without_selector", kGood + "variants: {model: {fem: {}}}\n", {}, "scene key 'parameters.model' is missing: it selects one of the variants (fem)"},
         BadScene{"variant_bad_override", replace(kGood, "parameters: {", "parameters: {grid: g, ") + "variants: {grid: {g: {material.Ee: 2}}}\n", {}, "unknown scene key 'material.Ee'"},
         BadScene{"v_in_1d", kGood, {"job.displacement.v=0"}, "unknown scene key 'job.displacement.v'"},

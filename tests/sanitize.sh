@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The quick test tier under AddressSanitizer + UndefinedBehaviorSanitizer (fempd's
+# own code instrumented; Trilinos and MPI are not), in build-asan/. Leak checking is
+# off: Open MPI keeps allocations alive until exit by design.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/bootstrap.sh >/dev/null   # packages (and the normal build)
+source scripts/mpi_env.sh
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFEMPD_SANITIZE=ON >/dev/null
+cmake --build build-asan -j "$(nproc)"
+cd build-asan
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j "$(nproc)" -LE stress
