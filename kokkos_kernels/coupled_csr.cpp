@@ -56,7 +56,7 @@ DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in) {
       "fempd::coupled::bond_block_table", RangePolicy(0, n_stencil), KOKKOS_LAMBDA(const int s) {
         const pd::StencilEntry& e = stencil(s);
         const double r = e.s * dx;
-        double blk[kMaxDim][kMaxDim];
+        double blk[kMaxDim][kMaxDim] = {};
         pd::bond_block(dim, pd::bond_stiffness(c, e.beta, V, V, r), e.di * dx, e.dj * dx, r, blk);
         coef(s, 0) = blk[0][0];
         coef(s, 1) = dim == 2 ? blk[0][1] : 0.0;
