@@ -24,6 +24,9 @@ mkdir -p build/stress
   sed -n '1,/^$/p' build/stress/roundoff.md
   echo "## Horizon refinement at fixed m = 3"
   echo
-  sed -n '/| case | delta/,$p' build/stress/roundoff.md
+  sed -n '/| case | delta/,/^$/p' build/stress/roundoff.md
+  echo "## Horizon ratio m from 1 to 10 (coupled Table 1 plate, dx = 1)"
+  echo
+  sed -n '/| m | partial volume/,$p' build/stress/roundoff.md
 } > docs/stability.md
 echo "wrote docs/stability.md"

@@ -119,3 +119,32 @@ TEST(StressRefinement, HorizonFarPastThePaper) {
   }
   if (root) table().flush();
 }
+
+TEST(StressHorizonRatio, FromOneToTenAndOnGridDistances) {
+  // The coupled Table 1 plate at dx = 1 for m from 1 (legal, warned) to 10, non-integer
+  // m, and horizons landing exactly on grid distances (sqrt(5), 2 sqrt(2), 5 = |(3, 4)|):
+  // e_r and GMRES + MueLu iterations.
+  const bool root = mpi_rank(MPI_COMM_WORLD) == 0;
+  if (root)
+    table() << "\n| m | partial volume | bonds | e_r | GMRES + MueLu iterations |\n|---|---|---|---|---|\n";
+  const char* ms[] = {"1", "1.5", "2", "sqrt(5)", "2.5", "2*sqrt(2)", "3", "3.015", "4", "5", "6", "8", "10"};
+  for (const char* rule : {"hhb", "moment"}) {
+    for (const char* m : ms) {
+      if (std::string(rule) == "moment" && std::string(m) == "1") continue;  // refused: see the quick tier
+      SceneOptions o;
+      o.overrides = {std::string("peridynamics.m=") + m, std::string("peridynamics.partial_volume=") + rule,
+                     "solver.type=iterative", "solver.tolerance=1e-10", "output.csv=false", "output.vtu=false"};
+      const RunResult r = testkit::run_file_quiet("inputs/plate2d_table1.yaml", o);
+      ASSERT_TRUE(r.solve && r.solve->converged) << m;
+      // A sanity bound only: m = 1 leaves a fifth of the load unbalanced (the table shows it).
+      EXPECT_LT(std::fabs(r.equilibrium.e_r[1]), 1.0) << m;
+      if (root) {
+        char line[200];
+        std::snprintf(line, sizeof line, "| %s | %s | %lld | %.3e | %d |\n", m, rule, r.bonds, r.equilibrium.e_r[1],
+                      r.solve->iterations);
+        table() << line;
+      }
+    }
+  }
+  if (root) table().flush();
+}
