@@ -27,6 +27,12 @@ PLATE = os.path.join(ROOT, "inputs", "plate2d_table1.yaml")
 BAR4 = os.path.join(ROOT, "inputs", "bar1d_table4.yaml")
 
 
+def error_line(p):
+    """fempd's own error message from a failed run (or its exit code)."""
+    lines = [l for l in (p.stderr + p.stdout).splitlines() if "fempd: error" in l]
+    return (lines[0].replace("fempd: error: ", "") if lines else "exit %d" % p.returncode)[:160]
+
+
 def run(scene, sets, ranks=1, repeats=1):
     """Runs fempd; returns (summary of the last run, median total time, median solve time)."""
     totals, solves, assemblies, summary = [], [], [], None
@@ -37,8 +43,7 @@ def run(scene, sets, ranks=1, repeats=1):
                 cmd += ["--set", s]
             p = subprocess.run(cmd, capture_output=True, text=True)
             if p.returncode != 0:
-                lines = [l for l in (p.stderr + p.stdout).splitlines() if "fempd: error" in l]
-                return {"error": (lines[0].replace("fempd: error: ", "") if lines else "exit %d" % p.returncode)[:160]}, None, None
+                return {"error": error_line(p)}, None, None
             with open(os.path.join(out, "summary.json")) as f:
                 summary = json.load(f)
         totals.append(summary["timing_s"]["total"])
@@ -196,8 +201,7 @@ def study_balance(args):
                 cmd += ["--set", x]
             p = subprocess.run(cmd, capture_output=True, text=True)
             if p.returncode != 0:
-                lines = [l for l in (p.stderr + p.stdout).splitlines() if "fempd: error" in l]
-                return {"error": lines[0] if lines else "exit %d" % p.returncode}, None
+                return {"error": error_line(p)}, None
             summary = json.load(open(os.path.join(out, "summary.json")))
             with open(os.path.join(out, "nodes.csv")) as f:
                 v = next(float(r["v"]) for r in csv.DictReader(f)

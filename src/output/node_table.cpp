@@ -90,17 +90,21 @@ void ensure_output_dir(const std::string& dir, MPI_Comm comm) {
   if (!ok) throw Error("cannot create the output folder '" + dir + "'" + (why.empty() ? "" : ": " + why));
 }
 
+void write_on_root(MPI_Comm comm, const std::function<bool()>& write, const std::string& failure) {
+  int ok = mpi_rank(comm) == 0 ? int(write()) : 1;
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) throw Error(failure);
+}
+
 void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm) {
   ensure_output_dir(dir, comm);
-  int ok = 1;
   const std::string path = dir + "/nodes.csv";
-  if (mpi_rank(comm) == 0) {
+  write_on_root(comm, [&] {
     const NodeTable& t = res.nodes_table;
     const int dim = res.dim;
     std::FILE* out = std::fopen(path.c_str(), "w");
-    if (!out) {
-      ok = 0;
-    } else {
+    if (!out) return false;
+    {
       std::fprintf(out, dim == 1 ? "node,x,region,u,fx,rx,ox\n" : "node,x,y,region,u,v,fx,fy,rx,ry,ox,oy\n");
       for (size_t n = 0; n < t.x.size(); ++n) {
         std::fprintf(out, "%zu,%.17g", n, t.x[n]);
@@ -115,11 +119,9 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
         for (int c = 0; c < dim; ++c) std::fprintf(out, ",%.17g", t.out_of_balance[n * dim + c]);
         std::fprintf(out, "\n");
       }
-      ok = std::fclose(out) == 0;
     }
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-  if (!ok) throw Error("cannot write '" + path + "'");
+    return std::fclose(out) == 0;
+  }, "cannot write '" + path + "'");
 }
 
 }  // namespace fempd

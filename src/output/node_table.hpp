@@ -3,6 +3,7 @@
 
 #include <mpi.h>
 
+#include <functional>
 #include <string>
 
 #include "app/run_scene.hpp"
@@ -24,5 +25,9 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
 
 // Creates dir (and parents) on rank 0; throws Error on failure, on every rank.
 void ensure_output_dir(const std::string& dir, MPI_Comm comm);
+
+// Runs write() on rank 0 only and shares whether it succeeded: on failure every
+// rank throws Error(failure), so no rank carries on alone.
+void write_on_root(MPI_Comm comm, const std::function<bool()>& write, const std::string& failure);
 
 }  // namespace fempd

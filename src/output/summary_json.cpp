@@ -72,15 +72,12 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
 void write_summary_json(const Scene& scene, const RunResult& res, const std::string& dir,
                         MPI_Comm comm) {
   ensure_output_dir(dir, comm);
-  int ok = 1;
   const std::string path = dir + "/summary.json";
-  if (mpi_rank(comm) == 0) {
+  write_on_root(comm, [&] {
     std::ofstream out(path);
     out << summary_json(scene, res).dump(2) << "\n";
-    ok = bool(out);
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-  if (!ok) throw Error("cannot write '" + path + "'");
+    return bool(out);
+  }, "cannot write '" + path + "'");
 }
 
 }  // namespace fempd

@@ -70,8 +70,8 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodeTable&
 void write_vtu(const Model& model, const RunResult& res, const std::string& dir, MPI_Comm comm) {
   ensure_output_dir(dir, comm);
   const int size = mpi_size(comm);
-  int ok = 1;
-  if (mpi_rank(comm) == 0) {
+  write_on_root(comm, [&] {
+    bool ok = true;
     const GridDesc& grid = model.grid;
     const GO reach = grid.dim == 1 ? 1 : grid.nx + 1;
     for (int r = 0; r < size && ok; ++r) {
@@ -81,9 +81,8 @@ void write_vtu(const Model& model, const RunResult& res, const std::string& dir,
                        own.first, own.first + own.count, last);
     }
     std::FILE* out = ok ? std::fopen((dir + "/fempd.pvtu").c_str(), "w") : nullptr;
-    if (!out) {
-      ok = 0;
-    } else {
+    if (!out) return false;
+    {
       std::fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PUnstructuredGrid GhostLevel=\"0\">\n");
       std::fprintf(out, "<PPointData Scalars=\"region\" Vectors=\"displacement\">\n<PDataArray type=\"Int32\" Name=\"region\"/>\n");
       for (const char* name : kVectors)
@@ -92,11 +91,9 @@ void write_vtu(const Model& model, const RunResult& res, const std::string& dir,
       std::fprintf(out, "<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n");
       for (int r = 0; r < size; ++r) std::fprintf(out, "<Piece Source=\"fempd_%d.vtu\"/>\n", r);
       std::fprintf(out, "</PUnstructuredGrid>\n</VTKFile>\n");
-      ok = std::fclose(out) == 0;
     }
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-  if (!ok) throw Error("cannot write the VTU files in '" + dir + "'");
+    return std::fclose(out) == 0;
+  }, "cannot write the VTU files in '" + dir + "'");
 }
 
 }  // namespace fempd
