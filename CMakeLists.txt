@@ -60,6 +60,7 @@ add_library(fempd_lib STATIC
   src/linalg/precond_muelu.cpp
   src/linalg/solve_direct.cpp
   src/linalg/solve_iterative.cpp
+  src/model/finite_checks.cpp
   src/model/model.cpp
   src/output/console_report.cpp
   src/output/node_table.cpp

@@ -15,6 +15,8 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
 fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
   SOURCES scene/test_scene_loader.cpp
           scene/test_scene_docs.cpp)
+fempd_add_gtest(NAME test_model RANKS 1 2 3 LABELS quick
+  SOURCES model/test_finite_checks.cpp)
 fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
   SOURCES app/test_paper_tables.cpp
           app/test_static_bar.cpp
@@ -62,6 +64,9 @@ fempd_add_cli_test(NAME cli.unconstrained RANKS 1 2
 fempd_add_cli_test(NAME cli.horizon_below_spacing RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set peridynamics.m=0.5
   EXPECT_FAIL "below the grid spacing")
+fempd_add_cli_test(NAME cli.matrix_not_finite RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set material.E=1e308 --set domain.spacing=0.001
+  EXPECT_FAIL "stiffness matrix is not finite \\(NaN or Inf\\) in the row of node 0")
 fempd_add_cli_test(NAME cli.not_converged RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set solver.max_iterations=1 --set solver.restart=1
        --set solver.preconditioner=none

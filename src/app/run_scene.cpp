@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/memory.hpp"
 #include "core/mpi_utils.hpp"
+#include "model/finite_checks.hpp"
 #include "model/model.hpp"
 #include "output/console_report.hpp"
 #include "output/node_table.hpp"
@@ -58,28 +59,6 @@ void require_converged(const SolveReport& report, const SolverSpec& spec) {
      << spec.residual_check << " (" << report.solver_status << "). Try another solver or preconditioner, "
      << "more solver.max_iterations, or check the constraints.";
   throw Error(os.str());
-}
-
-// NaN or Inf anywhere in a result is an error that says where (every rank throws).
-void require_finite(const DeviceView<const double*>& v, const std::string& what, const Model& model, MPI_Comm comm) {
-  long long first_bad = std::numeric_limits<long long>::max();
-  Kokkos::parallel_reduce(
-      "fempd::check_finite", RangePolicy(0, GO(v.extent(0))),
-      KOKKOS_LAMBDA(const GO d, long long& bad) {
-        if (!Kokkos::Experimental::isfinite(v(d)) && d < bad) bad = d;
-      },
-      Kokkos::Min<long long>(first_bad));
-  const long long mine = first_bad == std::numeric_limits<long long>::max()
-                             ? first_bad
-                             : model.owned.first * model.dim() + first_bad;
-  long long smallest = 0;
-  MPI_Allreduce(&mine, &smallest, 1, MPI_LONG_LONG, MPI_MIN, comm);
-  if (smallest == std::numeric_limits<long long>::max()) return;
-  const long long node = smallest / model.dim();
-  throw Error("the " + what + " is not finite (NaN or Inf) at node " + std::to_string(node) + " (x = " +
-              std::to_string(model.grid.x(node)) +
-              (model.dim() == 2 ? ", y = " + std::to_string(model.grid.y(node)) : std::string()) + "), component " +
-              std::to_string(smallest % model.dim()) + ": check the scene's magnitudes and constraints");
 }
 
 }  // namespace
@@ -152,6 +131,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     system = std::make_unique<LinearSystem>(comm, model.dim(), model.num_nodes(), rows);
     res.timing.assembly = max_over_ranks(seconds_since(t0), comm);
     res.nnz = system->global_nnz();
+    require_finite_matrix(rows.csr, rows, model, comm);
     progress("assembly: " + std::to_string(res.nnz) + " nonzeros");
     const LocalCsr& csr = rows.csr;
     res.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
@@ -161,6 +141,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       u = imposed_displacement(scene, model);
     } else {
       bc = build_boundary_conditions(scene, model);
+      require_finite(bc.loads, "applied nodal load", model, comm);
       u = DeviceView<double*>("fempd::u", n_dofs);
       t0 = std::chrono::steady_clock::now();
       SolverSpec spec = scene.solver;
