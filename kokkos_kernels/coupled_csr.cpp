@@ -152,7 +152,8 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
               self_q = q++;  // the diagonal's slot
               self_placed = true;
             }
-            const double b00 = coef(st, 0), b01 = coef(st, 1), b11 = coef(st, 2);
+            const double s = rules.bond_scale(g, col);
+            const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
             s00 += b00;
             s01 += b01;
             s11 += b11;
@@ -164,7 +165,7 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
         } else {
           double acc[9][kMaxDim][kMaxDim];
           const GO i = grid.ix(g), j = grid.iy(g);
-          fem_row_blocks(grid, Ke, i, j, complement, regions, acc);
+          fem_row_blocks(grid, Ke, rules.zones, i, j, complement, regions, acc);
           int n_left = 0, n_mine = 0;
           for_each_box_node(grid, i, j, [&](int, GO col) {
             if (col < n0) ++n_left;

@@ -17,6 +17,7 @@
 #include "column_layout.hpp"
 #include "fem_elements.hpp"
 #include "grid.hpp"
+#include "material_zones.hpp"
 #include "neighbor_list.hpp"
 
 namespace fempd {
@@ -40,6 +41,8 @@ struct CoupledRowsInput {
   double horizon_ratio = 0.0;                // m = delta / dx (sets the window reach)
   // Finite elements (used by FEM rows only).
   fem::ElementMatrix element;
+  // Zones of another modulus (empty: one material). Scale elements and bonds.
+  MaterialZones zones;
   // Complement rows instead of coupled rows (needs the regions of all nodes).
   bool complement = false;
   RegionMap regions;

@@ -19,9 +19,10 @@ KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, 
 // Sum of the element blocks of every element around node (i, j), per box node.
 // An element is a cell with at least one FEM node: around a FEM node every cell is
 // one (check_cells = false); around a PD node each cell is checked.
+// Elements inside a material zone are scaled by its modulus ratio.
 KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
-                                           GO i, GO j, bool check_cells, const RegionMap& regions,
-                                           double acc[9][kMaxDim][kMaxDim]) {
+                                           const MaterialZones& zones, GO i, GO j, bool check_cells,
+                                           const RegionMap& regions, double acc[9][kMaxDim][kMaxDim]) {
   const int dim = grid.dim;
   for (int p = 0; p < 9; ++p)
     for (int a = 0; a < kMaxDim; ++a)
@@ -40,12 +41,13 @@ KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::Elem
         if (all_pd) continue;
       }
       const int a = int(i - ci) + 2 * int(j - cj);  // this node inside the element
+      const double s = zones.empty() ? 1.0 : zones.element_scale(grid, ci, cj);
       for (int by = 0; by < nby; ++by)
         for (int bx = 0; bx < nbx; ++bx) {
           const int b = bx + 2 * by;
           const int p = (cx + bx + 1) + 3 * (cy + by + 1);
           for (int r = 0; r < dim; ++r)
-            for (int c = 0; c < dim; ++c) acc[p][r][c] += Ke.k[dim * a + r][dim * b + c];
+            for (int c = 0; c < dim; ++c) acc[p][r][c] += s * Ke.k[dim * a + r][dim * b + c];
         }
     }
 }
@@ -69,14 +71,20 @@ struct RowRules {
   DeviceView<pd::StencilEntry*> stencil;
   bool complement;
   RegionMap regions;
+  MaterialZones zones;
 
   explicit RowRules(const CoupledRowsInput& in)
       : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
         fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
-        stencil(in.stencil), complement(in.complement), regions(in.regions) {}
+        stencil(in.stencil), complement(in.complement), regions(in.regions), zones(in.zones) {}
 
   // Rows with bonds: PD rows (coupled) or FEM rows (complement).
   KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return (is_pd(n) != 0) != complement; }
+
+  // Bond stiffness factor between owned node n's global id g and col (1: one material).
+  KOKKOS_INLINE_FUNCTION double bond_scale(GO g, GO col) const {
+    return zones.empty() ? 1.0 : zones.bond_scale(grid, g, col);
+  }
 
   // Bond partners of owned node n in increasing global id, as (node, stencil entry):
   // the PD family (coupled), or the PD nodes whose horizon holds n (complement).

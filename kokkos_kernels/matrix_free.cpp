@@ -26,7 +26,8 @@ KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const Device
   if (rules.bond_row(n)) {
     double s00 = 0, s01 = 0, s11 = 0;
     rules.for_each_bond(n, [&](GO col, int st) {
-      const double b00 = coef(st, 0), b01 = coef(st, 1), b11 = coef(st, 2);
+      const double s = rules.bond_scale(g, col);
+      const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
       s00 += b00;
       s01 += b01;
       s11 += b11;
@@ -37,7 +38,7 @@ KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const Device
   }
   double acc[9][kMaxDim][kMaxDim];
   const GO i = grid.ix(g), j = grid.iy(g);
-  fem_row_blocks(grid, Ke, i, j, rules.complement, rules.regions, acc);
+  fem_row_blocks(grid, Ke, rules.zones, i, j, rules.complement, rules.regions, acc);
   const bool two = grid.dim == 2;
   for_each_box_node(grid, i, j, [&](int p, GO col) {
     visit(col, acc[p][0][0], two ? acc[p][0][1] : 0.0, two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);

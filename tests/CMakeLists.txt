@@ -11,7 +11,8 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
   SOURCES kokkos_kernels/test_partial_volume.cpp
           kokkos_kernels/test_bond_law_and_elements.cpp
           kokkos_kernels/test_neighbor_list.cpp
-          kokkos_kernels/test_coupled_csr.cpp)
+          kokkos_kernels/test_coupled_csr.cpp
+          kokkos_kernels/test_material_zones.cpp)
 fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
   SOURCES scene/test_scene_loader.cpp
           scene/test_scene_docs.cpp)
@@ -24,7 +25,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_plate2d.cpp
           app/test_matrix_free.cpp
           app/test_balanced_coupling.cpp
-          app/test_stability.cpp)
+          app/test_stability.cpp
+          app/test_material_zones.cpp)
 
 # Stress tier: not in the default run (`ctest -L stress`, or tests/stress/run_stress.sh).
 fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress SOURCES stress/test_stress_roundoff.cpp)

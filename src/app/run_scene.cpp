@@ -55,7 +55,7 @@ void require_converged(const SolveReport& report, const SolverSpec& spec) {
   std::ostringstream os;
   os.precision(3);
   os << "the solve failed: " << report.method << " reached a true relative residual of "
-     << report.relative_residual << " after " << report.iterations << " iteration(s), above the accepted "
+     << report.relative_residual << " (backward error " << report.backward_error << ") after " << report.iterations << " iteration(s), above the accepted "
      << spec.residual_check << " (" << report.solver_status << "). Try another solver or preconditioner, "
      << "more solver.max_iterations, or check the constraints.";
   throw Error(os.str());

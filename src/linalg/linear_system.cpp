@@ -3,6 +3,7 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <chrono>
+#include <limits>
 #include <vector>
 
 #include "core/error.hpp"
@@ -218,8 +219,25 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   R.update(1.0, *B, -1.0);
   const double rnorm = R.norm2(), bnorm = B->getVector(0)->norm2();
   report.relative_residual = bnorm > 0 ? rnorm / bnorm : rnorm;
-  report.converged = std::isfinite(report.relative_residual) &&
-                     report.relative_residual <= spec.residual_check;
+  double a_norm = 0;  // max row sum of the constrained matrix
+  Kokkos::parallel_reduce(
+      "fempd::bc::norm_inf", RangePolicy(0, n_rows),
+      KOKKOS_LAMBDA(const LO r, double& mx) {
+        double s = 0;
+        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) s += Kokkos::Experimental::fabs(vals(q));
+        if (s > mx) mx = s;
+      },
+      Kokkos::Max<double>(a_norm));
+  double a_norm_global = 0;
+  MPI_Allreduce(&a_norm, &a_norm_global, 1, MPI_DOUBLE, MPI_MAX, I.comm);
+  const double ax = a_norm_global * X->getVector(0)->normInf(), b_inf = B->getVector(0)->normInf();
+  const double scale = ax + b_inf;
+  report.round_off_floor = b_inf > 0 ? std::numeric_limits<double>::epsilon() * ax / b_inf : 0.0;
+  report.backward_error = scale > 0 ? R.normInf() / scale : R.normInf();
+  const bool finite = std::isfinite(report.relative_residual) && std::isfinite(report.backward_error);
+  const bool by_residual = report.relative_residual <= spec.residual_check;
+  report.converged = finite && (by_residual || report.backward_error <= kBackwardStable);
+  report.at_round_off = report.converged && !by_residual;
   Impl::unwrap(*X, u);
   return report;
 }

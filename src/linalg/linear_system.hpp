@@ -17,9 +17,22 @@ struct SolveReport {
   std::string method;       // e.g. "GMRES + RILUK", "Amesos2 KLU2"
   int iterations = 0;
   double relative_residual = 0;  // true residual ||b - A x|| / ||b||, recomputed
-  bool converged = false;        // relative_residual <= the scene's residual_check
+  // Normwise backward error ||b - A x|| / (||A|| ||x|| + ||b||) (infinity norms):
+  // the relative change of A and b that x solves exactly. A stiff part under a soft
+  // one (a large modulus contrast) puts a floor of ~eps ||A|| ||x|| under the
+  // residual that no double-precision x goes below; there this is ~eps.
+  double backward_error = 0;
+  // relative_residual <= the scene's residual_check, or x is backward stable
+  // (backward_error <= kBackwardStable): as exact as double precision allows.
+  bool converged = false;
+  bool at_round_off = false;     // accepted on the backward error alone
+  // eps ||A|| ||x|| / ||b||: the relative force resolution of a double-precision x,
+  // so the order of magnitude below which e_r is round-off, not coupling error.
+  double round_off_floor = 0;
   std::string solver_status;     // what the Trilinos solver itself said
 };
+
+inline constexpr double kBackwardStable = 1e-14;  // ~45 eps
 
 // Ghost exchange alone (no matrix): owned dofs -> the rows' column layout.
 class ColumnImporter {

@@ -68,6 +68,15 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   model.elements = sum_over_ranks(local_cells, comm);
 
   const MaterialSpec& mat = scene.material;
+  model.zones.boxes = DeviceView<Box*>("fempd::zone_boxes", mat.zones.size());
+  model.zones.scale = DeviceView<double*>("fempd::zone_scales", mat.zones.size());
+  {
+    auto boxes = Kokkos::create_mirror_view(model.zones.boxes);
+    auto scale = Kokkos::create_mirror_view(model.zones.scale);
+    for (size_t z = 0; z < mat.zones.size(); ++z) boxes(z) = mat.zones[z].box, scale(z) = mat.zones[z].E / mat.E;
+    Kokkos::deep_copy(model.zones.boxes, boxes);
+    Kokkos::deep_copy(model.zones.scale, scale);
+  }
   model.node_volume = d.dim == 1 ? mat.area * grid.dx : mat.thickness * grid.dx * grid.dx;
   if (model.fem_nodes > 0)
     model.element = d.dim == 1 ? fem::bar_element(mat.E, mat.area, grid.dx)
@@ -97,6 +106,7 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, bool c
   in.node_volume = model.node_volume;
   in.horizon_ratio = model.m;
   in.element = model.element;
+  in.zones = model.zones;
   in.complement = complement;
   in.regions = model.regions;
   return in;

@@ -24,7 +24,8 @@ struct Model {
   double m = 0, delta = 0, micromodulus = 0;
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
   bool moment = false;  // moment-matched weights on top of `rule`
-  fem::ElementMatrix element;
+  fem::ElementMatrix element;               // of the base material
+  MaterialZones zones;                      // other moduli, as scales of element and bonds
 
   int dim() const { return grid.dim; }
   long long num_nodes() const { return grid.num_nodes(); }

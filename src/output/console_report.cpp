@@ -29,8 +29,10 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 res.m, res.micromodulus,
                 ((scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule)).c_str());
   if (res.solve)
-    std::printf("solve: %s, %d iteration(s), true relative residual %.3e\n",
-                res.solve->method.c_str(), res.solve->iterations, res.solve->relative_residual);
+    std::printf("solve: %s, %d iteration(s), true relative residual %.3e, backward error %.1e%s\n",
+                res.solve->method.c_str(), res.solve->iterations, res.solve->relative_residual,
+                res.solve->backward_error,
+                res.solve->at_round_off ? " (accepted: at the round-off floor, see docs/stability.md)" : "");
   const EquilibriumReport& eq = res.equilibrium;
   std::printf("equilibrium (%s):\n", eq.is_static ? "static: e_r = (sum F_ext + sum R) / |sum F_ext|"
                                                   : "imposed u: e_r = sum f / (0.5 sum |f|)");
@@ -41,6 +43,9 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
     print_vector("sum R", eq.sum_reactions);
   }
   print_vector("e_r", eq.e_r);
+  if (res.solve)
+    std::printf("  (e_r below ~%.0e is round-off: eps ||K|| ||u|| / ||F||, docs/stability.md)\n",
+                res.solve->round_off_floor);
   for (const TransitionReport& t : res.transitions)
     std::printf("transition at x = %.6g: FEM force % .7f, PD force flux % .7f\n", t.x, t.fem_force,
                 t.pd_flux);

@@ -54,6 +54,9 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
     j["solver"] = {{"method", res.solve->method},
                    {"iterations", res.solve->iterations},
                    {"relative_residual", res.solve->relative_residual},
+                   {"backward_error", res.solve->backward_error},
+                   {"at_round_off", res.solve->at_round_off},
+                   {"round_off_floor", res.solve->round_off_floor},
                    {"converged", res.solve->converged},
                    {"status", res.solve->solver_status}};
   else

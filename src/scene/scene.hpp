@@ -22,12 +22,20 @@ struct DomainSpec {
   long long nx = 0, ny = 1;
 };
 
+// A box of another Young's modulus inside the base material (same nu, area,
+// thickness): docs/theory.md, "Material zones".
+struct MaterialZone {
+  Box box{};
+  double E = 0;
+};
+
 struct MaterialSpec {
   double E = 0;
   double area = 1;       // 1D cross-section
   double thickness = 1;  // 2D
   double nu = 1.0 / 3.0;
   pd::PlaneModel plane = pd::PlaneModel::Stress;
+  std::vector<MaterialZone> zones;  // non-overlapping
 };
 
 struct PeridynamicsSpec {

@@ -158,7 +158,63 @@ DomainSpec read_domain(const SceneNode& root) {
   return dom;
 }
 
-MaterialSpec read_material(const SceneNode& root, int dim) {
+// A box read from `node` (x, and y in 2D), checked to lie inside the domain.
+Box read_box_inside(const SceneNode& node, const DomainSpec& dom, const std::string& what) {
+  const double big = 1e300, tol = 1e-9 * dom.spacing;
+  Box box{};
+  std::tie(box.xmin, box.xmax) = read_range(node, "x");
+  if (dom.dim == 2) std::tie(box.ymin, box.ymax) = read_range(node, "y");
+  else box.ymin = -big, box.ymax = big;
+  const bool inside = box.xmin >= dom.xmin - tol && box.xmax <= dom.xmax + tol &&
+                      (dom.dim == 1 || (box.ymin >= dom.ymin - tol && box.ymax <= dom.ymax + tol));
+  if (!inside)
+    throw Error("scene key '" + node.path() + "': the " + what + " x in [" + format_number(box.xmin) + ", " +
+                format_number(box.xmax) + "]" +
+                (dom.dim == 2 ? ", y in [" + format_number(box.ymin) + ", " + format_number(box.ymax) + "]" : "") +
+                " lies outside the domain");
+  return box;
+}
+
+bool boxes_overlap(const Box& a, const Box& b, int dim, double tol) {
+  const bool x = a.xmin < b.xmax - tol && b.xmin < a.xmax - tol;
+  return x && (dim == 1 || (a.ymin < b.ymax - tol && b.ymin < a.ymax - tol));
+}
+
+// material.zones: boxes of another modulus. An edge off the grid lines is legal
+// (elements take the modulus at their centre, bonds the fraction they cross) but
+// warned about: the FEM interface then moves to the nearest cell boundary.
+std::vector<MaterialZone> read_material_zones(const SceneNode& m, const DomainSpec& dom,
+                                              std::vector<std::string>& warnings) {
+  std::vector<MaterialZone> zones;
+  const auto list = m.optional_child("zones");
+  if (!list) return zones;
+  if (!list->is_sequence()) throw Error("scene key 'material.zones': expected a list of boxes with E");
+  const double tol = 1e-9 * dom.spacing;
+  for (size_t i = 0; i < list->size(); ++i) {
+    const SceneNode z = list->element(i);
+    MaterialZone zone;
+    zone.box = read_box_inside(z, dom, "material zone");
+    zone.E = z.number("E");
+    if (!(zone.E > 0)) throw Error("scene key '" + z.key_path("E") + "': must be positive, got " + format_number(zone.E));
+    for (size_t k = 0; k < zones.size(); ++k)
+      if (boxes_overlap(zone.box, zones[k].box, dom.dim, tol))
+        throw Error("scene key '" + z.path() + "': overlaps material.zones[" + std::to_string(k) +
+                    "]; zones must not overlap");
+    auto off_grid = [&](double v, double origin) {
+      const double k = (v - origin) / dom.spacing;
+      return std::fabs(k - std::round(k)) > 1e-9 * std::max(1.0, std::fabs(k));
+    };
+    bool off = off_grid(zone.box.xmin, dom.xmin) || off_grid(zone.box.xmax, dom.xmin);
+    if (dom.dim == 2) off = off || off_grid(zone.box.ymin, dom.ymin) || off_grid(zone.box.ymax, dom.ymin);
+    if (off)
+      warnings.push_back(z.path() + ": an edge lies between grid lines; elements take the modulus at their centre");
+    zones.push_back(zone);
+  }
+  return zones;
+}
+
+MaterialSpec read_material(const SceneNode& root, const DomainSpec& dom, std::vector<std::string>& warnings) {
+  const int dim = dom.dim;
   const SceneNode m = root.child("material");
   MaterialSpec mat;
   mat.E = m.number("E");
@@ -180,6 +236,7 @@ MaterialSpec read_material(const SceneNode& root, int dim) {
     else if (plane == "strain") mat.plane = pd::PlaneModel::Strain;
     else throw Error("scene key 'material.plane': must be 'stress' or 'strain', got '" + plane + "'");
   }
+  mat.zones = read_material_zones(m, dom, warnings);
   return mat;
 }
 
@@ -198,22 +255,7 @@ std::vector<Box> read_regions(const SceneNode& root, const DomainSpec& dom) {
     return boxes;
   }
   if (!pd->is_sequence()) throw Error("scene key 'regions.pd': expected a list of boxes or 'all'");
-  const double tol = 1e-9 * dom.spacing;
-  for (size_t i = 0; i < pd->size(); ++i) {
-    const SceneNode b = pd->element(i);
-    Box box{};
-    std::tie(box.xmin, box.xmax) = read_range(b, "x");
-    if (dom.dim == 2) std::tie(box.ymin, box.ymax) = read_range(b, "y");
-    else box.ymin = -big, box.ymax = big;
-    const bool inside = box.xmin >= dom.xmin - tol && box.xmax <= dom.xmax + tol &&
-                        (dom.dim == 1 || (box.ymin >= dom.ymin - tol && box.ymax <= dom.ymax + tol));
-    if (!inside)
-      throw Error("scene key '" + b.path() + "': the PD region x in [" + format_number(box.xmin) +
-                  ", " + format_number(box.xmax) + "]" +
-                  (dom.dim == 2 ? ", y in [" + format_number(box.ymin) + ", " + format_number(box.ymax) + "]" : "") +
-                  " lies outside the domain");
-    boxes.push_back(box);
-  }
+  for (size_t i = 0; i < pd->size(); ++i) boxes.push_back(read_box_inside(pd->element(i), dom, "PD region"));
   return boxes;
 }
 
@@ -446,7 +488,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   if (top.has("variants")) top.passthrough("variants");
   read_parameters(top, scene);
   scene.domain = read_domain(top);
-  scene.material = read_material(top, scene.domain.dim);
+  scene.material = read_material(top, scene.domain, scene.warnings);
   scene.pd_regions = read_regions(top, scene.domain);
   if (!scene.pd_regions.empty()) {
     scene.peridynamics = read_peridynamics(top, scene.domain);

@@ -61,7 +61,7 @@ TEST(SceneDocs, ReferenceTableMatchesTheReader) {
   scenes.push_back(R"(
 parameters: {p: 1}
 domain: {dimension: 2, x: [0, 4], y: [0, 2], nodes: [5, 3]}
-material: {E: 1, nu: 0.3, thickness: 1, plane: strain}
+material: {E: 1, nu: 0.3, thickness: 1, plane: strain, zones: [{x: [0, 1], y: [0, 2], E: 2}]}
 regions: {pd: [{x: [1, 3], y: [0, 2]}]}
 peridynamics: {delta: 2, micromodulus: 3, partial_volume: moment, moment_base: ac}
 job:

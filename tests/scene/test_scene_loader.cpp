@@ -37,6 +37,18 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 
 }  // namespace
 
+TEST(SceneLoader, MaterialZonesTouchingAndOffTheGrid) {
+  SceneOptions o;
+  o.overrides = {"material.zones=[{x: [0, 0.5], E: 1e6}, {x: [0.5, 0.73], E: 2}]"};
+  const Scene s = testkit::scene_from(kGood, o);
+  ASSERT_EQ(s.material.zones.size(), 2u);  // sharing an edge is not overlapping
+  EXPECT_DOUBLE_EQ(s.material.zones[0].E, 1e6);
+  EXPECT_DOUBLE_EQ(s.material.zones[1].box.xmax, 0.73);
+  ASSERT_EQ(s.warnings.size(), 1u);  // 0.73 is not a multiple of dx = 0.02
+  EXPECT_NE(s.warnings[0].find("material.zones[1]: an edge lies between grid lines"), std::string::npos)
+      << s.warnings[0];
+}
+
 TEST(SceneLoader, ReadsAGoodScene) {
   const Scene s = testkit::scene_from(kGood);
   EXPECT_EQ(s.domain.dim, 1);
@@ -148,6 +160,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"bad_rule", kGood, {"peridynamics.partial_volume=magic"}, "unknown partial-volume rule 'magic'"},
         BadScene{"negative_micromodulus", kGood, {"peridynamics.micromodulus=-3"}, "'peridynamics.micromodulus': must be positive"},
         BadScene{"pd_outside_bar", replace(kGood, "[0.5, 1.0]", "[0.5, 1.2]"), {}, "regions.pd[0]': the PD region x in [0.5, 1.2] lies outside the domain"},
+        BadScene{"zone_outside", kGood, {"material.zones=[{x: [0.5, 1.5], E: 2}]"}, "'material.zones[0]': the material zone x in [0.5, 1.5] lies outside the domain"},
+        BadScene{"zones_overlap", kGood, {"material.zones=[{x: [0.2, 0.6], E: 2}, {x: [0.5, 0.8], E: 3}]"}, "'material.zones[1]': overlaps material.zones[0]; zones must not overlap"},
+        BadScene{"zone_negative_E", kGood, {"material.zones=[{x: [0.2, 0.6], E: -2}]"}, "'material.zones[0].E': must be positive"},
+        BadScene{"zone_without_E", kGood, {"material.zones=[{x: [0.2, 0.6]}]"}, "material.zones[0].E"},
+        BadScene{"zones_not_list", kGood, {"material.zones=3"}, "'material.zones': expected a list of boxes with E"},
         BadScene{"pd_reversed", replace(kGood, "[0.5, 1.0]", "[0.8, 0.6]"), {}, "regions.pd[0].x': max"},
         BadScene{"pd_not_list", replace(kGood, "[{x: [0.5, 1.0]}]", "everything"), {}, "expected a list of boxes or 'all'"},
         BadScene{"expression_does_not_parse", kGood, {"job.displacement.u=a0 * (x"}, "job.displacement.u': cannot parse expression"},

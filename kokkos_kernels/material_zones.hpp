@@ -1,0 +1,77 @@
+// Zones of another Young's modulus inside the base material (same Poisson ratio):
+// a stiffness scale s = E_zone / E_base per axis-aligned box. Both the element
+// stiffness and the PD micromodulus are proportional to E, so one scale serves both.
+//
+// An element takes the scale of the zone holding its centre. A bond takes the
+// series mean of the scales along its segment, 1 / s_bond = sum_z f_z / s_z + f_0
+// (f_z: the fraction of the bond inside zone z, f_0 the rest): the bond is springs
+// in series. In a layered bar under uniform stress every bond then carries the same
+// force, so the PD equilibrium of a piecewise-linear field is exact as it is for a
+// homogeneous bar; a bond-averaged modulus would leave the interfaces unbalanced.
+#pragma once
+
+#include "grid.hpp"
+
+namespace fempd {
+
+struct MaterialZones {
+  DeviceView<Box*> boxes;      // non-overlapping (checked by the scene reader)
+  DeviceView<double*> scale;   // E_zone / E_base, one per box
+
+  bool empty() const { return boxes.extent(0) == 0; }
+
+  KOKKOS_INLINE_FUNCTION double element_scale(const GridDesc& grid, GO ci, GO cj) const {
+    const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
+    const double yc = grid.y0 + grid.dx * (double(cj) + 0.5);
+    for (size_t z = 0; z < boxes.extent(0); ++z)
+      if (box_contains(boxes(z), grid.dim, xc, yc, 0.0)) return scale(z);
+    return 1.0;
+  }
+
+  // Series mean along the segment between nodes a and b. In 2D a bond may run
+  // along a zone's edge (an interface on a grid line): the mean is taken on both
+  // sides of the bond, a hair (1e-6 dx) off its line, and averaged - the two
+  // materials then act side by side, as the elements on both sides of that line do.
+  KOKKOS_INLINE_FUNCTION double bond_scale(const GridDesc& grid, GO a, GO b) const {
+    if (boxes.extent(0) == 0) return 1.0;
+    const double xa = grid.x(a), ya = grid.y(a), ex = grid.x(b) - xa, ey = grid.y(b) - ya;
+    if (grid.dim == 1) return series_mean(1, xa, ya, ex, ey);
+    const double len = Kokkos::Experimental::sqrt(ex * ex + ey * ey), h = 1e-6 * grid.dx;
+    const double nx = -ey / len * h, ny = ex / len * h;
+    return 0.5 * (series_mean(2, xa + nx, ya + ny, ex, ey) + series_mean(2, xa - nx, ya - ny, ex, ey));
+  }
+
+  KOKKOS_INLINE_FUNCTION double series_mean(int dim, double xa, double ya, double ex, double ey) const {
+    double compliance = 1.0;  // sum of fractions / scales, starting from all-base
+    for (size_t z = 0; z < boxes.extent(0); ++z) {
+      const double f = segment_fraction_inside(boxes(z), dim, xa, ya, ex, ey);
+      compliance += f * (1.0 / scale(z) - 1.0);
+    }
+    return 1.0 / compliance;
+  }
+
+  // Length of {t in [0, 1] : (xa, ya) + t (ex, ey) inside the box} (Liang-Barsky).
+  KOKKOS_INLINE_FUNCTION static double segment_fraction_inside(const Box& B, int dim, double xa, double ya,
+                                                               double ex, double ey) {
+    double t0 = 0.0, t1 = 1.0;
+    auto clip = [&](double start, double step, double lo, double hi) {
+      if (step == 0.0) {
+        if (start < lo || start > hi) t1 = -1.0;  // parallel and outside: empty
+        return;
+      }
+      double ta = (lo - start) / step, tb = (hi - start) / step;
+      if (ta > tb) {
+        const double t = ta;
+        ta = tb;
+        tb = t;
+      }
+      if (ta > t0) t0 = ta;
+      if (tb < t1) t1 = tb;
+    };
+    clip(xa, ex, B.xmin, B.xmax);
+    if (dim == 2) clip(ya, ey, B.ymin, B.ymax);
+    return t1 > t0 ? t1 - t0 : 0.0;
+  }
+};
+
+}  // namespace fempd
