@@ -1,8 +1,8 @@
 // Assembly benchmark: time per phase against the horizon ratio m, beside a STREAM
 // write of the same bytes measured in the same run, and the naive Tpetra fill.
 //
-//   mpirun -np 2 build/bin/fempd_bench_assembly --dim 2 --nodes 1000000 --m 1,2,3 \
-//       --repeats 5 --naive-m 3 --csv out.csv
+//   mpirun -np 2 build/bin/fempd_bench_assembly --dim 2 --nodes 1000000 --m 1,2,3 --repeats 5
+//     --naive-m 3 --csv out.csv          (one command line)
 //
 // All-PD grids (the heaviest rows). Phases (each a median over repeats, max over
 // ranks): neighbours (families), graph (column layout + row pointers + storage),

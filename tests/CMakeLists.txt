@@ -29,7 +29,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_material_zones.cpp)
 
 # Stress tier: not in the default run (`ctest -L stress`, or tests/stress/run_stress.sh).
-fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress SOURCES stress/test_stress_roundoff.cpp)
+fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress
+  SOURCES stress/test_stress_roundoff.cpp stress/test_stress_conditioning.cpp stress/dense_spectrum.cpp)
 file(MAKE_DIRECTORY ${PROJECT_SOURCE_DIR}/build/stress)
 
 # Every shipped scene runs, alone and on two ranks.
@@ -69,6 +70,9 @@ fempd_add_cli_test(NAME cli.horizon_below_spacing RANKS 1 2
 fempd_add_cli_test(NAME cli.matrix_not_finite RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set material.E=1e308 --set domain.spacing=0.001
   EXPECT_FAIL "stiffness matrix is not finite \\(NaN or Inf\\) in the row of node 0")
+fempd_add_cli_test(NAME cli.numerically_singular RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set "material.zones=[{x: [0.2, 0.3], E: 1e-12}]"
+  EXPECT_FAIL "the system is numerically singular")
 fempd_add_cli_test(NAME cli.not_converged RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set solver.max_iterations=1 --set solver.restart=1
        --set solver.preconditioner=none

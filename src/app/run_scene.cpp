@@ -1,6 +1,7 @@
 #include "app/run_scene.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -54,6 +55,14 @@ void require_converged(const SolveReport& report, const SolverSpec& spec) {
   if (report.converged) return;
   std::ostringstream os;
   os.precision(3);
+  if (std::isfinite(report.round_off_floor) && report.round_off_floor > kRoundOffLimit) {
+    os << "the system is numerically singular: the force resolution of double-precision displacements, "
+       << "eps ||K|| ||u|| / ||F|| = " << report.round_off_floor << ", exceeds " << kRoundOffLimit
+       << " (" << report.method << ", backward error " << report.backward_error << "). A part of the model "
+       << "is nearly free (too few constraints, or a zone far softer than the rest) or the modulus contrast "
+       << "is beyond double precision (docs/stability.md).";
+    throw Error(os.str());
+  }
   os << "the solve failed: " << report.method << " reached a true relative residual of "
      << report.relative_residual << " (backward error " << report.backward_error << ") after " << report.iterations << " iteration(s), above the accepted "
      << spec.residual_check << " (" << report.solver_status << "). Try another solver or preconditioner, "

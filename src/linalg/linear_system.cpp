@@ -236,7 +236,8 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   report.backward_error = scale > 0 ? R.normInf() / scale : R.normInf();
   const bool finite = std::isfinite(report.relative_residual) && std::isfinite(report.backward_error);
   const bool by_residual = report.relative_residual <= spec.residual_check;
-  report.converged = finite && (by_residual || report.backward_error <= kBackwardStable);
+  report.converged = finite && report.round_off_floor <= kRoundOffLimit &&
+                     (by_residual || report.backward_error <= kBackwardStable);
   report.at_round_off = report.converged && !by_residual;
   Impl::unwrap(*X, u);
   return report;

@@ -23,7 +23,8 @@ struct SolveReport {
   // residual that no double-precision x goes below; there this is ~eps.
   double backward_error = 0;
   // relative_residual <= the scene's residual_check, or x is backward stable
-  // (backward_error <= kBackwardStable): as exact as double precision allows.
+  // (backward_error <= kBackwardStable): as exact as double precision allows;
+  // and round_off_floor <= kRoundOffLimit.
   bool converged = false;
   bool at_round_off = false;     // accepted on the backward error alone
   // eps ||A|| ||x|| / ||b||: the relative force resolution of a double-precision x,
@@ -33,6 +34,9 @@ struct SolveReport {
 };
 
 inline constexpr double kBackwardStable = 1e-14;  // ~45 eps
+// A round-off floor above this leaves e_r (and u) without a significant digit at
+// the level the coupling error lives (1e-3 and below): numerically singular.
+inline constexpr double kRoundOffLimit = 1e-3;
 
 // Ghost exchange alone (no matrix): owned dofs -> the rows' column layout.
 class ColumnImporter {

@@ -34,9 +34,10 @@ void expect_same(const RunResult& a, const RunResult& b) {
     EXPECT_NEAR(a.transitions[t].fem_force, b.transitions[t].fem_force, 1e-15);
     EXPECT_NEAR(a.transitions[t].pd_flux, b.transitions[t].pd_flux, 1e-15);
   }
-  if (mpi_rank(MPI_COMM_WORLD) == 0)
+  if (mpi_rank(MPI_COMM_WORLD) == 0) {
     for (size_t d = 0; d < a.nodes_table.f.size(); ++d)
       EXPECT_NEAR(a.nodes_table.f[d], b.nodes_table.f[d], 1e-14 * (1 + std::fabs(b.nodes_table.f[d])));
+  }
 }
 
 }  // namespace
@@ -66,6 +67,8 @@ TEST(OutOfBalance, AddsUpToSumFAndSitsInTheCouplingZone) {
   const NodeTable& t = r.nodes_table;
   for (size_t n = 0; n < t.x.size(); ++n) {
     const double distance = std::fabs(t.x[n] - 0.49);
-    if (distance > 0.06 + 0.01 + 1e-9) EXPECT_EQ(t.out_of_balance[n], 0.0) << "node " << n;
+    if (distance > 0.06 + 0.01 + 1e-9) {
+      EXPECT_EQ(t.out_of_balance[n], 0.0) << "node " << n;
+    }
   }
 }

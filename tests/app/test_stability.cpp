@@ -59,3 +59,28 @@ TEST(Warnings, HorizonRatioBelowTwo) {
   EXPECT_NE(s.warnings[0].find("m = 1.5 is below 2"), std::string::npos);
   EXPECT_TRUE(load_scene("inputs/bar1d_static.yaml").warnings.empty());
 }
+
+TEST(Singular, NearlyFreePartIsRefusedAsNumericallySingular) {
+  // A link of E = 1e-12 cuts the bar: the part beyond it is held by nothing a
+  // double-precision u can resolve (eps ||K|| ||u|| / ||F|| ~ 1e-2), although the
+  // solver's backward error is ~eps. A stiffer link (1e-6) is solved and reported.
+  for (const char* solver : {"direct", "iterative"}) {
+    SceneOptions o;
+    o.overrides = {"material.zones=[{x: [0.2, 0.3], E: 1e-12}]", std::string("solver.type=") + solver};
+    try {
+      testkit::run_file_quiet("inputs/bar1d_static.yaml", o);
+      FAIL() << "a nearly free part went unnoticed (" << solver << ")";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("the system is numerically singular"), std::string::npos) << e.what();
+    }
+    o.overrides[0] = "material.zones=[{x: [0.2, 0.3], E: 1e-6}]";
+    const RunResult r = testkit::run_file_quiet("inputs/bar1d_static.yaml", o);
+    ASSERT_TRUE(r.solve);
+    EXPECT_TRUE(r.solve->converged);
+    // u(1) = 0.9 + 0.1 / 1e-6 exactly (FEM elements in series); within the reported floor.
+    if (mpi_rank(MPI_COMM_WORLD) == 0) {
+      EXPECT_NEAR(r.nodes_table.u.back(), 0.9 + 1e5, 4 * r.solve->round_off_floor * 1e5);
+    }
+    EXPECT_GT(r.solve->round_off_floor, 1e-12);  // ~eps * 1e8: reported, and below the limit
+  }
+}

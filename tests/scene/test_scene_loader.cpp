@@ -190,6 +190,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"bad_tolerance", kStatic, {"solver.tolerance=2"}, "'solver.tolerance': must lie in (0, 1)"},
         BadScene{"bad_max_iterations", kStatic, {"solver.max_iterations=0.5"}, "'solver.max_iterations'"},
         BadScene{"belos_not_map", kStatic, {"solver.belos=3"}, "must be maps"},
+        BadScene{"zero_area_plate", R"(
+domain: {dimension: 2, x: [0, 4], y: [0, 0], spacing: 1}
+material: {E: 1}
+job: {type: imposed_displacement, displacement: {u: x}}
+)", {}, "'domain.y': max 0 must exceed min 0"},
         BadScene{"nu_out_of_range_2d", R"(
 domain: {dimension: 2, x: [0, 4], y: [0, 2], spacing: 1}
 material: {E: 1, nu: 0.5}
