@@ -28,5 +28,36 @@ mkdir -p build/stress
   echo "## Horizon ratio m from 1 to 10 (coupled Table 1 plate, dx = 1)"
   echo
   sed -n '/| m | partial volume/,$p' build/stress/roundoff.md
+  echo
+  echo "## Condition numbers versus N at m = 3"
+  echo
+  echo "kappa_2 = sigma_max / sigma_min of the free-dof block K_ff (the constrained dofs' rows and columns"
+  echo "removed), from a dense LAPACK SVD. 1D: the static bar, fixed at x = 0 (coupled: PD on [0.4, 0.6]);"
+  echo "2D: the Table 1 plate on its three point supports. The 1D FEM values match the closed form"
+  echo "sin^2((2n - 1) t) / sin^2(t), t = pi / (2 (2n + 1)), to 1e-9 (asserted)."
+  echo
+  sed -n '/| model | nodes | free dofs/,/^$/p' build/stress/conditioning.md
+  echo "## Condition numbers versus the horizon ratio m"
+  echo
+  echo "Bar of 201 nodes; plate at dx = 2.5 (561 nodes); the ratio is to the FEM-only operator on the same grid."
+  echo
+  sed -n '/| model | m | free dofs/,/^$/p' build/stress/conditioning.md
+  echo "## A modulus contrast between two regions"
+  echo
+  echo "\`material.zones\`. 1D: \`inputs/bar1d_layered.yaml\`, E = 1 on [0, 0.5] and E = s on [0.5, 1], the"
+  echo "interface inside the PD region [0.4, 0.6]; exact u = x, then 0.5 + (x - 0.5) / s. Round-off floor ="
+  echo "eps ||K|| ||u|| / ||F||, which every static run reports; backward error = ||F - K u|| / (||K|| ||u|| + ||F||)."
+  echo
+  sed -n '/| contrast s | kappa_2/,/^$/p' build/stress/conditioning.md
+  echo "2D: the coupled Table 1 plate (dx = 1, 6642 dofs) with a zone of modulus s on [20, 40] x [0, 20],"
+  echo "straddling the PD box's lower-left corner; GMRES + MueLu (tolerance 1e-10) against KLU2."
+  echo
+  sed -n '/| contrast s | GMRES + MueLu/,/^$/p' build/stress/conditioning.md
+  echo "## GMRES iterations versus N for each preconditioner"
+  echo
+  echo "The coupled Table 1 plate, tolerance 1e-8, at most 3000 iterations (restart 200), 2 ranks (Ifpack2's"
+  echo "relaxations act within each rank). Up to 1e6 dofs for MueLu: docs/benchmarks.md (solver study)."
+  echo
+  sed -n '/| preconditioner | dofs/,/^$/p' build/stress/conditioning.md
 } > docs/stability.md
 echo "wrote docs/stability.md"
