@@ -95,7 +95,10 @@ CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* r
   return out;
 }
 
-void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+namespace {
+
+template <bool Zoned>
+void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
   const RowRules rules(in);
   const GridDesc grid = in.grid;
   const int dim = grid.dim;
@@ -152,7 +155,7 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
               self_q = q++;  // the diagonal's slot
               self_placed = true;
             }
-            const double s = rules.bond_scale(g, col);
+            const double s = rules.bond_scale<Zoned>(g, col);
             const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
             s00 += b00;
             s01 += b01;
@@ -165,7 +168,7 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
         } else {
           double acc[9][kMaxDim][kMaxDim];
           const GO i = grid.ix(g), j = grid.iy(g);
-          fem_row_blocks(grid, Ke, rules.zones, i, j, complement, regions, acc);
+          fem_row_blocks<Zoned>(grid, Ke, rules.zones, i, j, complement, regions, acc);
           int n_left = 0, n_mine = 0;
           for_each_box_node(grid, i, j, [&](int, GO col) {
             if (col < n0) ++n_left;
@@ -180,6 +183,13 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
           });
         }
       });
+}
+
+}  // namespace
+
+void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+  if (in.zones.empty()) fill_rows<false>(in, rows, values_only);
+  else fill_rows<true>(in, rows, values_only);
 }
 
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {

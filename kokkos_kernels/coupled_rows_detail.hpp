@@ -19,7 +19,10 @@ KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, 
 // Sum of the element blocks of every element around node (i, j), per box node.
 // An element is a cell with at least one FEM node: around a FEM node every cell is
 // one (check_cells = false); around a PD node each cell is checked.
-// Elements inside a material zone are scaled by its modulus ratio.
+// Elements inside a material zone are scaled by its modulus ratio. Zoned is a
+// template parameter so that scenes without zones pay nothing in the hot loops (a
+// run-time test there cost 45 % of the values phase: docs/benchmarks.md).
+template <bool Zoned>
 KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
                                            const MaterialZones& zones, GO i, GO j, bool check_cells,
                                            const RegionMap& regions, double acc[9][kMaxDim][kMaxDim]) {
@@ -41,7 +44,8 @@ KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::Elem
         if (all_pd) continue;
       }
       const int a = int(i - ci) + 2 * int(j - cj);  // this node inside the element
-      const double s = zones.empty() ? 1.0 : zones.element_scale(grid, ci, cj);
+      double s = 1.0;
+      if constexpr (Zoned) s = zones.element_scale(grid, ci, cj);
       for (int by = 0; by < nby; ++by)
         for (int bx = 0; bx < nbx; ++bx) {
           const int b = bx + 2 * by;
@@ -82,8 +86,10 @@ struct RowRules {
   KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return (is_pd(n) != 0) != complement; }
 
   // Bond stiffness factor between owned node n's global id g and col (1: one material).
+  template <bool Zoned>
   KOKKOS_INLINE_FUNCTION double bond_scale(GO g, GO col) const {
-    return zones.empty() ? 1.0 : zones.bond_scale(grid, g, col);
+    if constexpr (Zoned) return zones.bond_scale(grid, g, col);
+    return 1.0;
   }
 
   // Bond partners of owned node n in increasing global id, as (node, stencil entry):

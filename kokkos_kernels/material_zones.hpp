@@ -35,7 +35,8 @@ struct MaterialZones {
   KOKKOS_INLINE_FUNCTION double bond_scale(const GridDesc& grid, GO a, GO b) const {
     if (boxes.extent(0) == 0) return 1.0;
     const double xa = grid.x(a), ya = grid.y(a), ex = grid.x(b) - xa, ey = grid.y(b) - ya;
-    if (grid.dim == 1) return series_mean(1, xa, ya, ex, ey);
+    // Only an axis-parallel bond can lie along an edge: the others need one mean.
+    if (grid.dim == 1 || (ex != 0.0 && ey != 0.0)) return series_mean(grid.dim, xa, ya, ex, ey);
     const double len = Kokkos::Experimental::sqrt(ex * ex + ey * ey), h = 1e-6 * grid.dx;
     const double nx = -ey / len * h, ny = ex / len * h;
     return 0.5 * (series_mean(2, xa + nx, ya + ny, ex, ey) + series_mean(2, xa - nx, ya - ny, ex, ey));

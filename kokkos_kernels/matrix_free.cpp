@@ -18,7 +18,7 @@ namespace {
 
 // Visits the blocks of row node n with their column nodes, in the fixed order of
 // matrix_free_apply: visit(col_node, K_block_00, 01, 10, 11).
-template <class Visit>
+template <bool Zoned, class Visit>
 KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const DeviceView<double* [3]>& coef,
                                              const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
   const GridDesc& grid = rules.grid;
@@ -26,7 +26,7 @@ KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const Device
   if (rules.bond_row(n)) {
     double s00 = 0, s01 = 0, s11 = 0;
     rules.for_each_bond(n, [&](GO col, int st) {
-      const double s = rules.bond_scale(g, col);
+      const double s = rules.bond_scale<Zoned>(g, col);
       const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
       s00 += b00;
       s01 += b01;
@@ -38,13 +38,14 @@ KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const Device
   }
   double acc[9][kMaxDim][kMaxDim];
   const GO i = grid.ix(g), j = grid.iy(g);
-  fem_row_blocks(grid, Ke, rules.zones, i, j, rules.complement, rules.regions, acc);
+  fem_row_blocks<Zoned>(grid, Ke, rules.zones, i, j, rules.complement, rules.regions, acc);
   const bool two = grid.dim == 2;
   for_each_box_node(grid, i, j, [&](int p, GO col) {
     visit(col, acc[p][0][0], two ? acc[p][0][1] : 0.0, two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
   });
 }
 
+template <bool Zoned>
 struct CrossingFunctor : DoubleDoubleReduceBase {
   RowRules rules;
   DeviceView<double* [3]> coef;
@@ -62,7 +63,7 @@ struct CrossingFunctor : DoubleDoubleReduceBase {
     const GO g = rules.n0 + n;
     const bool right = grid.x(g) > cut;
     const double side = right ? 1.0 : -1.0;
-    visit_row_blocks(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+    visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
       if ((grid.x(col) > cut) == right) return;
       const LO lc = cols.local(col);
       const double blk[2][2] = {{b00, b01}, {b10, b11}};
@@ -73,10 +74,9 @@ struct CrossingFunctor : DoubleDoubleReduceBase {
   }
 };
 
-}  // namespace
 
-void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
-                       const DeviceView<double*>& f) {
+template <bool Zoned>
+void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col, const DeviceView<double*>& f) {
   const RowRules rules(op.input);
   const auto coef = op.bond_blocks;
   const fem::ElementMatrix Ke = op.input.element;
@@ -87,7 +87,7 @@ void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>
         // Difference form, as ordered_apply: f_i = sum_j K_ij (u_j - u_i).
         double f0 = 0, f1 = 0;
         const double ux_i = u_col(n * dim), uy_i = dim == 2 ? u_col(n * dim + 1) : 0.0;
-        visit_row_blocks(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+        visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
           const LO lc = cols.local(col);
           const double ux = u_col(lc * dim) - ux_i, uy = dim == 2 ? u_col(lc * dim + 1) - uy_i : 0.0;
           f0 += b00 * ux + b01 * uy;
@@ -98,13 +98,28 @@ void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>
       });
 }
 
-DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
-                                        const DeviceView<const double*>& u_col, double cut, int comp) {
-  CrossingFunctor functor{{}, RowRules(op.input), op.bond_blocks, op.input.element, op.columns, u_col,
-                          pd_rows, cut, comp};
+template <bool Zoned>
+DoubleDouble crossing_force(const MatrixFreeRows& op, bool pd_rows, const DeviceView<const double*>& u_col,
+                            double cut, int comp) {
+  CrossingFunctor<Zoned> functor{{}, RowRules(op.input), op.bond_blocks, op.input.element, op.columns, u_col,
+                                 pd_rows, cut, comp};
   DoubleDouble out;
   Kokkos::parallel_reduce("fempd::matrix_free::crossing_force", RangePolicy(0, op.input.n_owned), functor, out);
   return out;
+}
+
+}  // namespace
+
+void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
+                       const DeviceView<double*>& f) {
+  if (op.input.zones.empty()) apply_rows<false>(op, u_col, f);
+  else apply_rows<true>(op, u_col, f);
+}
+
+DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
+                                        const DeviceView<const double*>& u_col, double cut, int comp) {
+  return op.input.zones.empty() ? crossing_force<false>(op, pd_rows, u_col, cut, comp)
+                                : crossing_force<true>(op, pd_rows, u_col, cut, comp);
 }
 
 }  // namespace fempd

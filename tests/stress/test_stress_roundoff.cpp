@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
 
 #include "core/mpi_utils.hpp"
 #include "test_support.hpp"
@@ -49,6 +50,16 @@ job: {type: imposed_displacement, displacement: {u: "1e-3 * (x + 0.1)"}}
 output: {csv: false, vtu: false}
 )Y", 1});
   }
+  // The same bar with exactly representable data: dx = 2^-20, u = 2^-10 (x + 1/8).
+  // Rounded nodal values are what lifts the 1D floor above; exact ones keep it at eps.
+  cases.push_back({"1D bar, dyadic grid and field", R"Y(
+domain: {dimension: 1, x: [0, 1], spacing: 9.5367431640625e-07}
+material: {E: 1}
+regions: {pd: [{x: [0.3125, 0.6875]}]}
+peridynamics: {m: 3}
+job: {type: imposed_displacement, displacement: {u: "0.0009765625 * (x + 0.125)"}}
+output: {csv: false, vtu: false}
+)Y", 1});
   for (long long side : {11LL, 101LL, 1001LL}) {
     cases.push_back({"2D coupled plate", R"Y(
 domain: {dimension: 2, x: [0, 2], y: [0, 1], nodes: [)Y" + std::to_string(2 * side - 1) + ", " + std::to_string(side) + R"Y(]}
@@ -67,7 +78,8 @@ output: {csv: false, vtu: false}
       // 1D the element stiffness EA/dx grows with N and amplifies the rounding of the
       // imposed nodal values themselves (eps |u|): a floor of order eps N, whatever the
       // summation (compensated and naive agree there).
-      const double floor = c.dim == 2 ? 1e-13 : 1e-15 * double(r.nodes);
+      const bool exact_data = std::string(c.name).find("dyadic") != std::string::npos;
+      const double floor = c.dim == 2 || exact_data ? 1e-13 : 1e-15 * double(r.nodes);
       EXPECT_LT(std::fabs(e), floor) << c.name << " " << r.nodes << " nodes, component " << comp;
       if (root) {
         const double naive = naive_sum(r.nodes_table, c.dim, comp) / (0.5 * r.equilibrium.sum_abs_f[comp]);
@@ -92,7 +104,9 @@ TEST(StressRefinement, HorizonFarPastThePaper) {
     std::snprintf(set, sizeof set, "domain.spacing=%.12g", 0.02 / std::pow(2.0, k));
     o.overrides = {set, "output.csv=false", "output.vtu=false"};
     const double e = testkit::run_file_quiet("inputs/bar1d_table4.yaml", o).equilibrium.e_r[0];
-    if (k > 0) EXPECT_NEAR(prev / e, 4.0, 0.05) << "halving " << k;
+    if (k > 0) {
+      EXPECT_NEAR(prev / e, 4.0, 0.05) << "halving " << k;
+    }
     if (root) {
       char line[160];
       std::snprintf(line, sizeof line, "| 1D case (c) | %.6g | %.4e | %s |\n", 0.06 / std::pow(2.0, k), e,
