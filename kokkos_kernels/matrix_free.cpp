@@ -84,15 +84,65 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
   const int dim = op.input.grid.dim;
   Kokkos::parallel_for(
       "fempd::matrix_free::apply", RangePolicy(0, op.input.n_owned), KOKKOS_LAMBDA(const GO n) {
-        // Difference form, as ordered_apply: f_i = sum_j K_ij (u_j - u_i).
-        double f0 = 0, f1 = 0;
+        // Difference form, as ordered_apply: f_i = sum_j K_ij (u_j - u_i), and as
+        // there mirror pairs of columns first (a linear field cancels pair by pair).
+        const GO g = rules.n0 + n;
         const double ux_i = u_col(n * dim), uy_i = dim == 2 ? u_col(n * dim + 1) : 0.0;
-        visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+        auto term = [&](GO col, double b00, double b01, double b10, double b11, double& t0, double& t1) {
           const LO lc = cols.local(col);
           const double ux = u_col(lc * dim) - ux_i, uy = dim == 2 ? u_col(lc * dim + 1) - uy_i : 0.0;
-          f0 += b00 * ux + b01 * uy;
-          f1 += b10 * ux + b11 * uy;
-        });
+          t0 = b00 * ux + b01 * uy;
+          t1 = b10 * ux + b11 * uy;
+        };
+        double f0 = 0, f1 = 0;
+        if (rules.bond_row(n) && !rules.complement) {
+          // The family in global order: entry q mirrors entry count - 1 - q.
+          const size_t q0 = rules.fam_off(n), q1 = rules.fam_off(n + 1);
+          auto bond = [&](size_t q, double& t0, double& t1) {
+            const GO col = rules.fam_nbr(q);
+            const int st = rules.fam_st(q);
+            const double s = rules.bond_scale<Zoned>(g, col);
+            term(col, -s * coef(st, 0), -s * coef(st, 1), -s * coef(st, 1), -s * coef(st, 2), t0, t1);
+          };
+          const size_t count = q1 - q0;
+          for (size_t k = 0; k < count / 2; ++k) {
+            double a0, a1, b0, b1;
+            bond(q0 + k, a0, a1);
+            bond(q1 - 1 - k, b0, b1);
+            f0 += a0 + b0;
+            f1 += a1 + b1;
+          }
+          if (count % 2) {
+            double a0, a1;
+            bond(q0 + count / 2, a0, a1);
+            f0 += a0;
+            f1 += a1;
+          }
+        } else if (!rules.bond_row(n)) {
+          // Element rows: the 3 x 3 box, position p mirrors 8 - p.
+          double t0[9], t1[9];
+          bool present[9] = {};
+          visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+            const GO di = rules.grid.ix(col) - rules.grid.ix(g), dj = rules.grid.iy(col) - rules.grid.iy(g);
+            const int p = int(di + 1) + 3 * int(dj + 1);
+            present[p] = true;
+            term(col, b00, b01, b10, b11, t0[p], t1[p]);
+          });
+          for (int p = 0; p < 4; ++p) {
+            const double a0 = present[p] ? t0[p] : 0.0, a1 = present[p] ? t1[p] : 0.0;
+            const double b0 = present[8 - p] ? t0[8 - p] : 0.0, b1 = present[8 - p] ? t1[8 - p] : 0.0;
+            f0 += a0 + b0;
+            f1 += a1 + b1;
+          }
+        } else {
+          // Complement bond rows (out-of-balance forces): in visiting order.
+          visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+            double a0, a1;
+            term(col, b00, b01, b10, b11, a0, a1);
+            f0 += a0;
+            f1 += a1;
+          });
+        }
         f(n * dim) = f0;
         if (dim == 2) f(n * dim + 1) = f1;
       });

@@ -26,10 +26,26 @@ void ordered_apply(const CoupledRows& rows, int dim, const DeviceView<const doub
           const LO c = csr.col(q);
           return csr.val(q) * (x_col(c) - x_col(node * dim + c % dim));
         };
+        // Entry k of the row in global column order.
+        const size_t n_left = right_begin - ghost_begin, n_own = ghost_begin - begin;
+        const bool all_owned = ghost_begin == end;  // the bulk: storage order is global order
+        auto at = [&](size_t k) {
+          if (all_owned) return begin + k;
+          if (k < n_left) return ghost_begin + k;
+          if (k < n_left + n_own) return begin + (k - n_left);
+          return right_begin + (k - n_left - n_own);
+        };
+        // Mirror pairs first: column node k with column node count - 1 - k (same
+        // component). A bulk row's columns are symmetric about its node with equal
+        // coefficients, so on a linear field each pair cancels exactly; summed one by
+        // one in order, the terms left the same rounding in every bulk row - an
+        // equilibrium floor growing as N (docs/stability.md).
+        const size_t nodes = (end - begin) / dim;
         double sum = 0.0;
-        for (size_t q = ghost_begin; q < right_begin; ++q) sum += term(q);
-        for (size_t q = begin; q < ghost_begin; ++q) sum += term(q);
-        for (size_t q = right_begin; q < end; ++q) sum += term(q);
+        for (size_t k = 0; k < nodes / 2; ++k)
+          for (int c = 0; c < dim; ++c) sum += term(at(k * dim + c)) + term(at((nodes - 1 - k) * dim + c));
+        if (nodes % 2)
+          for (int c = 0; c < dim; ++c) sum += term(at((nodes / 2) * dim + c));
         y(r) = sum;
       });
 }

@@ -98,7 +98,9 @@ TEST(StressConditioning, VersusNAtFixedHorizonRatio) {
         EXPECT_NEAR(c.kappa / exact, 1.0, 1e-9) << nodes;
       }
       // kappa ~ N^2 at fixed m: 4 per doubling (the finest pairs).
-      if (prev > 0 && nodes >= 401) EXPECT_NEAR(c.kappa / prev, 4.0, 0.1) << model << " " << nodes;
+      if (prev > 0 && nodes >= 401) {
+        EXPECT_NEAR(c.kappa / prev, 4.0, 0.1) << model << " " << nodes;
+      }
       row("| 1D %s | %d | %lld | %.4e | %.4e | %.4e | %s |\n", model, nodes, c.free_dofs, c.smax, c.smin, c.kappa,
           prev > 0 ? std::to_string(c.kappa / prev).c_str() : "");
       prev = c.kappa;
@@ -111,11 +113,15 @@ TEST(StressConditioning, VersusNAtFixedHorizonRatio) {
     for (double dx : {10.0, 5.0, 2.5}) {
       const Conditioning c =
           condition_of(kPlate, {std::string("parameters.model=") + model, "domain.spacing=" + std::to_string(dx)});
-      if (prev > 0 && dx == 2.5) EXPECT_NEAR(c.kappa / prev, 4.0, 0.6) << model;  // kappa ~ 1 / h^2
+      if (prev > 0 && dx == 2.5) {
+        EXPECT_NEAR(c.kappa / prev, 4.0, 0.6) << model;  // kappa ~ 1 / h^2
+      }
       if (dx == 2.5 && std::string(model) == "fem") fem_kappa = c.kappa;
       if (dx == 2.5 && std::string(model) == "pd") pd_kappa = c.kappa;
       // The coupling costs nothing in conditioning: within 2x of the worse of FEM and PD.
-      if (dx == 2.5 && std::string(model) == "coupled") EXPECT_LT(c.kappa, 2 * std::max(fem_kappa, pd_kappa));
+      if (dx == 2.5 && std::string(model) == "coupled") {
+        EXPECT_LT(c.kappa, 2 * std::max(fem_kappa, pd_kappa));
+      }
       row("| 2D plate %s | %lld | %lld | %.4e | %.4e | %.4e | %s |\n", model, c.run.nodes, c.free_dofs, c.smax,
           c.smin, c.kappa, prev > 0 ? std::to_string(c.kappa / prev).c_str() : "");
       prev = c.kappa;
@@ -190,7 +196,9 @@ TEST(StressConditioning, ModulusContrastBetweenTwoRegions) {
           err = std::max(err, std::fabs(c.run.nodes_table.u[n] - (x <= 0.5 ? x : 0.5 + (x - 0.5) / s)) / u1);
         }
       // The error stays within a small multiple of the floor the run reports.
-      if (root()) EXPECT_LT(err, 4 * r.round_off_floor + 1e-14) << s << " " << solver;
+      if (root()) {
+        EXPECT_LT(err, 4 * r.round_off_floor + 1e-14) << s << " " << solver;
+      }
       EXPECT_LT(std::fabs(c.run.equilibrium.e_r[0]), 4 * r.round_off_floor + 1e-14) << s << " " << solver;
       row("| %.0e | %.3e | %s | %.2e | %.1e | %.1e | %.2e | %.2e |\n", s, kappa, r.method.c_str(),
           r.relative_residual, r.backward_error, r.round_off_floor, c.run.equilibrium.e_r[0], err);
@@ -224,7 +232,9 @@ TEST(StressConditioning, ModulusContrastBetweenTwoRegions) {
     const SolveReport& r = *gmres.solve;
     // The two solvers agree to what GMRES's residual allows (a soft zone amplifies
     // it: kappa x residual) or to the floor the run reports.
-    if (root()) EXPECT_LT(diff / umax, 1e3 * r.relative_residual + 100 * r.round_off_floor) << s;
+    if (root()) {
+      EXPECT_LT(diff / umax, 1e3 * r.relative_residual + 100 * r.round_off_floor) << s;
+    }
     row("| %.0e | %d | %.2e | %.1e | %.1e | %.4e | %.4e | %.2e |\n", s, r.iterations, r.relative_residual,
         r.backward_error, r.round_off_floor, gmres.equilibrium.e_r[1], direct.equilibrium.e_r[1], diff / umax);
   }
@@ -257,7 +267,9 @@ TEST(StressConditioning, GmresIterationsVersusNPerPreconditioner) {
                      "output.vtu=false"};
       const RunResult r = testkit::run_file_quiet(kPlate, o);
       const bool converged = r.solve->relative_residual <= 2e-8;
-      if (std::string(p.name) == "MueLu") EXPECT_TRUE(converged) << dx;
+      if (std::string(p.name) == "MueLu") {
+        EXPECT_TRUE(converged) << dx;
+      }
       row("| %s | %lld | %d | %.2e | %s |\n", p.label, r.dofs, r.solve->iterations, r.solve->relative_residual,
           converged ? "yes" : "no (3000 iterations)");
     }
