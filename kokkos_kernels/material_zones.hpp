@@ -71,7 +71,10 @@ struct MaterialZones {
     };
     clip(xa, ex, B.xmin, B.xmax);
     if (dim == 2) clip(ya, ey, B.ymin, B.ymax);
-    return t1 > t0 ? t1 - t0 : 0.0;
+    // Snap round-off slivers: the series mean is as sensitive to a soft fraction of
+    // 1e-16 as the contrast is large.
+    const double f = t1 > t0 ? t1 - t0 : 0.0;
+    return f < 1e-12 ? 0.0 : (f > 1.0 - 1e-12 ? 1.0 : f);
   }
 };
 

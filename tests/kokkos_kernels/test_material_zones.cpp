@@ -83,7 +83,9 @@ TEST(MaterialZones, BondScalesInTwoDimensions) {
                               {id(1, 1), id(3, 1)},    // along the edge y = 1
                               {id(0, 0), id(2, 2)},    // diagonal, half inside
                               {id(4, 4), id(0, 0)},    // diagonal through the zone
-                              {id(0, 4), id(4, 4)}});  // outside
+                              {id(0, 4), id(4, 4)},    // outside
+                              {id(1, 2), id(2, 3)},    // diagonal from the edge x = 1 inwards
+                              {id(1, 2), id(0, 3)}});  // diagonal from the edge x = 1 outwards
   EXPECT_NEAR(s[0], 1.0 / (0.5 + 0.5 / 4), 1e-12);
   EXPECT_NEAR(s[1], 4.0, 1e-12);
   // Along an edge the two sides act side by side: the mean of the two series means.
@@ -92,4 +94,8 @@ TEST(MaterialZones, BondScalesInTwoDimensions) {
   EXPECT_NEAR(s[4], 1.0 / (0.5 + 0.5 / 4), 1e-6);
   EXPECT_NEAR(s[5], 1.0 / (0.5 + 0.5 / 4), 1e-6);
   EXPECT_DOUBLE_EQ(s[6], 1.0);
+  // A bond that only touches an edge is wholly on one side: no sliver of the other
+  // material (a 1e-6 sliver of a 1e8-times softer base would cut it a hundredfold).
+  EXPECT_NEAR(s[7], 4.0, 1e-12);
+  EXPECT_NEAR(s[8], 1.0, 1e-12);
 }

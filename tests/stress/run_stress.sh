@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The stress tier: builds, runs `ctest -L stress` (2 ranks) and writes docs/stability.md
-# from the tables the stress tests print, with the machine.
+# from the tables the stress tests print, with the machine. About a minute here.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bash scripts/bootstrap.sh >/dev/null
 source scripts/mpi_env.sh
 mkdir -p build/stress
-(cd build && ctest -L stress --output-on-failure)
+# --docs-only: rewrite docs/stability.md from the tables of the last run.
+[[ "${1:-}" == "--docs-only" ]] || (cd build && ctest -L stress --output-on-failure)
 {
   echo "# Numerical stability"
   echo
