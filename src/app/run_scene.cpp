@@ -64,7 +64,8 @@ void require_converged(const SolveReport& report, const SolverSpec& spec) {
     throw Error(os.str());
   }
   os << "the solve failed: " << report.method << " reached a true relative residual of "
-     << report.relative_residual << " (backward error " << report.backward_error << ") after " << report.iterations << " iteration(s), above the accepted "
+     << report.relative_residual << " (backward error " << report.backward_error << ") after "
+     << report.iterations << " iteration(s), above the accepted "
      << spec.residual_check << " (" << report.solver_status << "). Try another solver or preconditioner, "
      << "more solver.max_iterations, or check the constraints.";
   throw Error(os.str());
