@@ -35,6 +35,21 @@ struct MaterialZones {
   KOKKOS_INLINE_FUNCTION double bond_scale(const GridDesc& grid, GO a, GO b) const {
     if (boxes.extent(0) == 0) return 1.0;
     const double xa = grid.x(a), ya = grid.y(a), ex = grid.x(b) - xa, ey = grid.y(b) - ya;
+    // Most bonds lie strictly inside one zone or strictly outside all: their
+    // bounding box says so without clipping (zones do not overlap).
+    {
+      const double x0 = ex < 0 ? xa + ex : xa, x1 = ex < 0 ? xa : xa + ex;
+      const double y0 = ey < 0 ? ya + ey : ya, y1 = ey < 0 ? ya : ya + ey;
+      bool near_an_edge = false;
+      for (size_t z = 0; z < boxes.extent(0); ++z) {
+        const Box& B = boxes(z);
+        const bool inside = x0 > B.xmin && x1 < B.xmax && (grid.dim == 1 || (y0 > B.ymin && y1 < B.ymax));
+        if (inside) return scale(z);
+        const bool apart = x1 < B.xmin || x0 > B.xmax || (grid.dim == 2 && (y1 < B.ymin || y0 > B.ymax));
+        near_an_edge = near_an_edge || !apart;
+      }
+      if (!near_an_edge) return 1.0;
+    }
     // Only an axis-parallel bond can lie along an edge: the others need one mean.
     if (grid.dim == 1 || (ex != 0.0 && ey != 0.0)) return series_mean(grid.dim, xa, ya, ex, ey);
     const double len = Kokkos::Experimental::sqrt(ex * ex + ey * ey), h = 1e-6 * grid.dx;
