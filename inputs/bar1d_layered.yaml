@@ -6,8 +6,9 @@
 # u(x) = 0.5 + (x - 0.5) / 1e6 beyond, so u(1) = 0.5000005; reaction -1, e_r at
 # round-off: bonds across the interface take the series mean of the two moduli,
 # under which every bond of the uniform-stress state carries the same force
-# (docs/theory.md, "Material zones"). The matrix's condition number is ~1e6 times
-# the homogeneous bar's (docs/stability.md); the direct solve keeps u to ~1e-10.
+# (docs/theory.md, "Material zones"). Round-off, not coupling error, is what is left:
+# the stiff half carries F through differences of u of 1e-8 stored to eps |u|, so
+# e_r and u / u(1) are off by ~4e-8, the floor the run prints (docs/stability.md).
 parameters:
   contrast: 1e6
 domain:
