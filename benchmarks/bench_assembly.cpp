@@ -10,6 +10,8 @@
 // refill (values only, in place). The first repetition writes fresh memory ("cold",
 // reported apart: on this VM first-touch runs at ~0.4 GB/s, faster with the huge
 // pages fempd asks for); later ones recycle the arrays of the one before.
+// --set key=value (repeatable) overrides the benchmark scene, e.g.
+//   --set "material.zones=[{x: [200, 600], y: [100, 500], E: 1e3}]"
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -36,6 +38,7 @@ struct Options {
   int repeats = 5;
   std::vector<double> naive_m;  // m values at which the naive fill is timed too
   std::string csv;
+  std::vector<std::string> sets;  // --set key=value on the benchmark scene (e.g. material.zones)
 };
 
 std::vector<double> parse_list(const std::string& s) {
@@ -107,6 +110,7 @@ int main(int argc, char** argv) {
     else if (k == "--repeats") opt.repeats = std::max(2, std::stoi(v));
     else if (k == "--naive-m") opt.naive_m = parse_list(v);
     else if (k == "--csv") opt.csv = v;
+    else if (k == "--set") opt.sets.push_back(v);
     else {
       if (rank == 0) std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -125,6 +129,7 @@ int main(int argc, char** argv) {
   for (double m : opt.m) {
     SceneOptions so;
     so.overrides = {"peridynamics.m=" + std::to_string(m)};
+    so.overrides.insert(so.overrides.end(), opt.sets.begin(), opt.sets.end());
     const Scene scene = load_scene_from_string(scene_yaml(opt.dim, opt.nodes), "<bench>", so);
     const Model model = build_model(scene, comm);
     const auto stencil = pd::make_stencil(model.dim(), model.m, model.rule);
@@ -152,18 +157,10 @@ int main(int argc, char** argv) {
         families = pd::build_neighbor_list(model.grid, model.owned.first, model.owned.count,
                                            model.owned_is_pd, stencil, &old_families);
       });
-      CoupledRowsInput in;
-      in.grid = model.grid;
-      in.n0 = model.owned.first;
-      in.n_owned = model.owned.count;
-      in.owned_is_pd = model.owned_is_pd;
-      in.families = families;
-      in.stencil = stencil;
-      in.micromodulus = model.micromodulus;
-      in.node_volume = model.node_volume;
-      in.horizon_ratio = model.m;
-      in.element = model.element;
-      in.regions = model.regions;
+      Families timed_families;  // the families just built, as a run has them
+      timed_families.list = families;
+      timed_families.stencil = stencil;
+      const CoupledRowsInput in = rows_input(model, timed_families, false);
       const CoupledRows old_rows = rows;
       const double tg = timed(comm, [&] { rows = build_coupled_graph(in, &old_rows); });
       const double tv = timed(comm, [&] { fill_coupled_rows(in, rows, false); });

@@ -144,25 +144,29 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) 
           });
           ++n_mine;  // g itself
           double s00 = 0, s01 = 0, s11 = 0;
+          const double row_s = rules.row_scale<Zoned>(g);
           int q = 0;
           bool self_placed = false;
           int self_q = 0;
           auto slot_of = [&](int qq, GO col) {
             return all_owned ? qq : sorted_slot(qq, col, n0, n1, n_left, n_mine);
           };
-          rules.for_each_bond(n, [&](GO col, int st) {
+          auto bond = [&](GO col, int st, double s) {
             if (!self_placed && col > g) {
               self_q = q++;  // the diagonal's slot
               self_placed = true;
             }
-            const double s = rules.bond_scale<Zoned>(g, col);
             const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
             s00 += b00;
             s01 += b01;
             s11 += b11;
             write_block(slot_of(q, col), col, -b00, -b01, -b01, -b11);
             ++q;
-          });
+          };
+          // Rows whose bonds share one scale (all rows without zones) keep the
+          // per-bond work out of their loop.
+          if (row_s >= 0.0) rules.for_each_bond(n, [&](GO col, int st) { bond(col, st, row_s); });
+          else rules.for_each_bond(n, [&](GO col, int st) { bond(col, st, rules.bond_scale<Zoned>(row_s, g, col)); });
           if (!self_placed) self_q = q;
           write_block(slot_of(self_q, g), g, s00, s01, s01, s11);
         } else {

@@ -76,19 +76,27 @@ struct RowRules {
   bool complement;
   RegionMap regions;
   MaterialZones zones;
+  double reach;  // farthest bond component (length): the stencil radius times dx
 
   explicit RowRules(const CoupledRowsInput& in)
       : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
         fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
-        stencil(in.stencil), complement(in.complement), regions(in.regions), zones(in.zones) {}
+        stencil(in.stencil), complement(in.complement), regions(in.regions), zones(in.zones),
+        reach(double(pd::stencil_radius(in.horizon_ratio)) * in.grid.dx) {}
 
   // Rows with bonds: PD rows (coupled) or FEM rows (complement).
   KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return (is_pd(n) != 0) != complement; }
 
-  // Bond stiffness factor between owned node n's global id g and col (1: one material).
+  // Bond stiffness factors (1: one material): the row's shared one, or -1 if its
+  // bonds differ; then per bond between the row's global id g and col.
   template <bool Zoned>
-  KOKKOS_INLINE_FUNCTION double bond_scale(GO g, GO col) const {
-    if constexpr (Zoned) return zones.bond_scale(grid, g, col);
+  KOKKOS_INLINE_FUNCTION double row_scale(GO g) const {
+    if constexpr (Zoned) return zones.row_scale(grid, g, reach);
+    return 1.0;
+  }
+  template <bool Zoned>
+  KOKKOS_INLINE_FUNCTION double bond_scale(double row_s, GO g, GO col) const {
+    if constexpr (Zoned) return row_s >= 0.0 ? row_s : zones.bond_scale(grid, g, col);
     return 1.0;
   }
 

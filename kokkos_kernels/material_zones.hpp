@@ -28,6 +28,24 @@ struct MaterialZones {
     return 1.0;
   }
 
+  // The scale every bond of node g shares when all of them (reach: the farthest
+  // bond component, in length) lie strictly inside one zone or strictly outside
+  // all; -1 when some bond may cross or touch a zone edge. One test per row
+  // spares the bulk rows any per-bond work.
+  KOKKOS_INLINE_FUNCTION double row_scale(const GridDesc& grid, GO g, double reach) const {
+    const double x = grid.x(g), y = grid.y(g);
+    for (size_t z = 0; z < boxes.extent(0); ++z) {
+      const Box& B = boxes(z);
+      const bool inside = x - reach > B.xmin && x + reach < B.xmax &&
+                          (grid.dim == 1 || (y - reach > B.ymin && y + reach < B.ymax));
+      if (inside) return scale(z);
+      const bool apart = x + reach < B.xmin || x - reach > B.xmax ||
+                         (grid.dim == 2 && (y + reach < B.ymin || y - reach > B.ymax));
+      if (!apart) return -1.0;
+    }
+    return 1.0;
+  }
+
   // Series mean along the segment between nodes a and b. In 2D a bond may run
   // along a zone's edge (an interface on a grid line): the mean is taken on both
   // sides of the bond, a hair (1e-6 dx) off its line, and averaged - the two

@@ -25,8 +25,9 @@ KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const Device
   const GO g = rules.n0 + n;
   if (rules.bond_row(n)) {
     double s00 = 0, s01 = 0, s11 = 0;
+    const double row_s = rules.row_scale<Zoned>(g);
     rules.for_each_bond(n, [&](GO col, int st) {
-      const double s = rules.bond_scale<Zoned>(g, col);
+      const double s = rules.bond_scale<Zoned>(row_s, g, col);
       const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
       s00 += b00;
       s01 += b01;
@@ -98,10 +99,11 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
         if (rules.bond_row(n) && !rules.complement) {
           // The family in global order: entry q mirrors entry count - 1 - q.
           const size_t q0 = rules.fam_off(n), q1 = rules.fam_off(n + 1);
+          const double row_s = rules.row_scale<Zoned>(g);
           auto bond = [&](size_t q, double& t0, double& t1) {
             const GO col = rules.fam_nbr(q);
             const int st = rules.fam_st(q);
-            const double s = rules.bond_scale<Zoned>(g, col);
+            const double s = rules.bond_scale<Zoned>(row_s, g, col);
             term(col, -s * coef(st, 0), -s * coef(st, 1), -s * coef(st, 1), -s * coef(st, 2), t0, t1);
           };
           const size_t count = q1 - q0;
