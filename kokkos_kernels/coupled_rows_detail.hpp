@@ -21,7 +21,8 @@ KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, 
 // one (check_cells = false); around a PD node each cell is checked.
 // Elements inside a material zone are scaled by its modulus ratio. Zoned is a
 // template parameter so that scenes without zones pay nothing in the hot loops (a
-// run-time test there cost 45 % of the values phase: docs/benchmarks.md).
+// run-time test there cost 45 % of the values phase, by fempd_bench_assembly on a
+// 1e6-node grid against the build before zones).
 template <bool Zoned>
 KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
                                            const MaterialZones& zones, GO i, GO j, bool check_cells,

@@ -1,6 +1,7 @@
 #include "matrix_free.hpp"
 
 #include "coupled_rows_detail.hpp"
+#include "mirror_pairs.hpp"
 
 namespace fempd {
 
@@ -86,7 +87,7 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
   Kokkos::parallel_for(
       "fempd::matrix_free::apply", RangePolicy(0, op.input.n_owned), KOKKOS_LAMBDA(const GO n) {
         // Difference form, as ordered_apply: f_i = sum_j K_ij (u_j - u_i), and as
-        // there mirror pairs of columns first (a linear field cancels pair by pair).
+        // there in mirror pairs of columns (mirror_pairs.hpp).
         const GO g = rules.n0 + n;
         const double ux_i = u_col(n * dim), uy_i = dim == 2 ? u_col(n * dim + 1) : 0.0;
         auto term = [&](GO col, double b00, double b01, double b10, double b11, double& t0, double& t1) {
@@ -106,36 +107,37 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
             const double s = rules.bond_scale<Zoned>(row_s, g, col);
             term(col, -s * coef(st, 0), -s * coef(st, 1), -s * coef(st, 1), -s * coef(st, 2), t0, t1);
           };
-          const size_t count = q1 - q0;
-          for (size_t k = 0; k < count / 2; ++k) {
-            double a0, a1, b0, b1;
-            bond(q0 + k, a0, a1);
-            bond(q1 - 1 - k, b0, b1);
-            f0 += a0 + b0;
-            f1 += a1 + b1;
-          }
-          if (count % 2) {
-            double a0, a1;
-            bond(q0 + count / 2, a0, a1);
-            f0 += a0;
-            f1 += a1;
-          }
+          for_mirror_pairs(
+              q1 - q0,
+              [&](size_t k, size_t m) {
+                double a0, a1, b0, b1;
+                bond(q0 + k, a0, a1);
+                bond(q0 + m, b0, b1);
+                f0 += a0 + b0;
+                f1 += a1 + b1;
+              },
+              [&](size_t k) {
+                double a0, a1;
+                bond(q0 + k, a0, a1);
+                f0 += a0;
+                f1 += a1;
+              });
         } else if (!rules.bond_row(n)) {
-          // Element rows: the 3 x 3 box, position p mirrors 8 - p.
-          double t0[9], t1[9];
-          bool present[9] = {};
+          // Element rows: the 3 x 3 box, position p (absent ones zero); the middle
+          // one is the node itself, whose difference term is zero and is left out.
+          double t0[9] = {}, t1[9] = {};
           visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
             const GO di = rules.grid.ix(col) - rules.grid.ix(g), dj = rules.grid.iy(col) - rules.grid.iy(g);
             const int p = int(di + 1) + 3 * int(dj + 1);
-            present[p] = true;
             term(col, b00, b01, b10, b11, t0[p], t1[p]);
           });
-          for (int p = 0; p < 4; ++p) {
-            const double a0 = present[p] ? t0[p] : 0.0, a1 = present[p] ? t1[p] : 0.0;
-            const double b0 = present[8 - p] ? t0[8 - p] : 0.0, b1 = present[8 - p] ? t1[8 - p] : 0.0;
-            f0 += a0 + b0;
-            f1 += a1 + b1;
-          }
+          for_mirror_pairs(
+              9,
+              [&](size_t p, size_t m) {
+                f0 += t0[p] + t0[m];
+                f1 += t1[p] + t1[m];
+              },
+              [&](size_t) {});
         } else {
           // Complement bond rows (out-of-balance forces): in visiting order.
           visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {

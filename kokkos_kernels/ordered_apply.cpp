@@ -1,5 +1,7 @@
 #include "ordered_apply.hpp"
 
+#include "mirror_pairs.hpp"
+
 namespace fempd {
 
 void ordered_apply(const CoupledRows& rows, int dim, const DeviceView<const double*>& x_col,
@@ -35,17 +37,16 @@ void ordered_apply(const CoupledRows& rows, int dim, const DeviceView<const doub
           if (k < n_left + n_own) return begin + (k - n_left);
           return right_begin + (k - n_left - n_own);
         };
-        // Mirror pairs first: column node k with column node count - 1 - k (same
-        // component). A bulk row's columns are symmetric about its node with equal
-        // coefficients, so on a linear field each pair cancels exactly; summed one by
-        // one in order, the terms left the same rounding in every bulk row - an
-        // equilibrium floor growing as N (docs/stability.md).
-        const size_t nodes = (end - begin) / dim;
+        // Mirror pairs of column nodes, component by component (mirror_pairs.hpp).
         double sum = 0.0;
-        for (size_t k = 0; k < nodes / 2; ++k)
-          for (int c = 0; c < dim; ++c) sum += term(at(k * dim + c)) + term(at((nodes - 1 - k) * dim + c));
-        if (nodes % 2)
-          for (int c = 0; c < dim; ++c) sum += term(at((nodes / 2) * dim + c));
+        for_mirror_pairs(
+            (end - begin) / dim,
+            [&](size_t k, size_t m) {
+              for (int c = 0; c < dim; ++c) sum += term(at(k * dim + c)) + term(at(m * dim + c));
+            },
+            [&](size_t k) {
+              for (int c = 0; c < dim; ++c) sum += term(at(k * dim + c));
+            });
         y(r) = sum;
       });
 }
