@@ -1,6 +1,8 @@
 #include "model/model.hpp"
 
 #include <chrono>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -9,6 +11,16 @@ namespace fempd {
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A small host array (boxes, scales) as a device View.
+template <class T>
+DeviceView<T*> to_device(const std::string& label, const std::vector<T>& values) {
+  DeviceView<T*> view(label, values.size());
+  auto host = Kokkos::create_mirror_view(view);
+  for (size_t k = 0; k < values.size(); ++k) host(k) = values[k];
+  Kokkos::deep_copy(view, host);
+  return view;
 }
 }  // namespace
 
@@ -30,12 +42,7 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   // Regions.
   model.regions.grid = grid;
   model.regions.tol = 1e-9 * grid.dx;
-  model.regions.boxes = DeviceView<Box*>("fempd::pd_boxes", scene.pd_regions.size());
-  {
-    auto host = Kokkos::create_mirror_view(model.regions.boxes);
-    for (size_t b = 0; b < scene.pd_regions.size(); ++b) host(b) = scene.pd_regions[b];
-    Kokkos::deep_copy(model.regions.boxes, host);
-  }
+  model.regions.boxes = to_device("fempd::pd_boxes", scene.pd_regions);
   const RegionMap regions = model.regions;
   const GO n0 = model.owned.first, n_owned = model.owned.count;
   model.owned_is_pd = DeviceView<std::uint8_t*>("fempd::owned_is_pd", n_owned);
@@ -68,14 +75,12 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   model.elements = sum_over_ranks(local_cells, comm);
 
   const MaterialSpec& mat = scene.material;
-  model.zones.boxes = DeviceView<Box*>("fempd::zone_boxes", mat.zones.size());
-  model.zones.scale = DeviceView<double*>("fempd::zone_scales", mat.zones.size());
   {
-    auto boxes = Kokkos::create_mirror_view(model.zones.boxes);
-    auto scale = Kokkos::create_mirror_view(model.zones.scale);
-    for (size_t z = 0; z < mat.zones.size(); ++z) boxes(z) = mat.zones[z].box, scale(z) = mat.zones[z].E / mat.E;
-    Kokkos::deep_copy(model.zones.boxes, boxes);
-    Kokkos::deep_copy(model.zones.scale, scale);
+    std::vector<Box> boxes;
+    std::vector<double> scales;  // E_zone / E_base
+    for (const MaterialZone& z : mat.zones) boxes.push_back(z.box), scales.push_back(z.E / mat.E);
+    model.zones.boxes = to_device("fempd::zone_boxes", boxes);
+    model.zones.scale = to_device("fempd::zone_scales", scales);
   }
   model.node_volume = d.dim == 1 ? mat.area * grid.dx : mat.thickness * grid.dx * grid.dx;
   if (model.fem_nodes > 0)

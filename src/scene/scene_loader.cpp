@@ -26,11 +26,17 @@ std::string format_number(double v) {
   return os.str();
 }
 
+// Whether (b - a) / dx is a whole number, within rel_tol of it.
+bool whole_spacings(double a, double b, double dx, double rel_tol) {
+  const double n = (b - a) / dx, r = std::round(n);
+  return std::fabs(n - r) <= rel_tol * std::max(1.0, std::fabs(r));
+}
+
 // A whole-number count of spacings in [a, b], tolerant of round-off.
 long long spacing_count(double a, double b, double dx, const std::string& where) {
   const double n = (b - a) / dx;
   const double r = std::round(n);
-  if (std::fabs(n - r) > 1e-6 * std::max(1.0, r))
+  if (!whole_spacings(a, b, dx, 1e-6))
     throw Error(where + ": the length " + format_number(b - a) + " is not a whole number of spacings " +
                 format_number(dx) + " (" + format_number(n) + ")");
   return static_cast<long long>(r);
@@ -200,10 +206,7 @@ std::vector<MaterialZone> read_material_zones(const SceneNode& m, const DomainSp
       if (boxes_overlap(zone.box, zones[k].box, dom.dim, tol))
         throw Error("scene key '" + z.path() + "': overlaps material.zones[" + std::to_string(k) +
                     "]; zones must not overlap");
-    auto off_grid = [&](double v, double origin) {
-      const double k = (v - origin) / dom.spacing;
-      return std::fabs(k - std::round(k)) > 1e-9 * std::max(1.0, std::fabs(k));
-    };
+    auto off_grid = [&](double v, double origin) { return !whole_spacings(origin, v, dom.spacing, 1e-9); };
     bool off = off_grid(zone.box.xmin, dom.xmin) || off_grid(zone.box.xmax, dom.xmin);
     if (dom.dim == 2) off = off || off_grid(zone.box.ymin, dom.ymin) || off_grid(zone.box.ymax, dom.ymin);
     if (off)
