@@ -53,22 +53,27 @@ add_library(fempd_lib STATIC
   src/app/run_scene.cpp
   src/bc/boundary_conditions.cpp
   src/bc/node_selection.cpp
+  src/core/collective.cpp
   src/core/runtime.cpp
   src/diagnostics/equilibrium.cpp
   src/linalg/linear_system.cpp
+  src/linalg/parameter_check.cpp
   src/linalg/parameter_list.cpp
   src/linalg/precond_muelu.cpp
   src/linalg/solve_direct.cpp
   src/linalg/solve_iterative.cpp
   src/model/finite_checks.cpp
   src/model/model.cpp
+  src/model/resource_estimate.cpp
   src/output/console_report.cpp
   src/output/node_table.cpp
+  src/output/output_set.cpp
   src/output/summary_json.cpp
   src/output/vtu_writer.cpp
   src/scene/expression.cpp
   src/scene/scene_loader.cpp
-  src/scene/scene_node.cpp)
+  src/scene/scene_node.cpp
+  src/scene/yaml_checks.cpp)
 target_include_directories(fempd_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(fempd_lib PUBLIC fempd_kernels yaml-cpp nlohmann_json::nlohmann_json
   PkgConfig::MUPARSER MPI::MPI_CXX)

@@ -2,6 +2,8 @@
 #
 #   fempd_add_gtest(NAME name SOURCES a.cpp b.cpp RANKS 1 2 3 [LABELS quick])
 #   fempd_add_cli_test(NAME name RANKS 1 2 ARGS run scene.yaml ... [EXPECT_FAIL regex])
+#   fempd_add_shell_test(NAME name RANKS 1 2 SCRIPT "sh commands" [EXPECT_FAIL regex])
+# EXPECT_FAIL means exit code 2 (every fempd error, on every rank) and the regex.
 
 execute_process(COMMAND id -u OUTPUT_VARIABLE FEMPD_UID OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(FEMPD_MPI_FLAGS --oversubscribe)
@@ -38,7 +40,7 @@ function(fempd_add_cli_test)
     set(expect_code 0)
     set(regex "${T_EXPECT_OUTPUT}")
     if(DEFINED T_EXPECT_FAIL)
-      set(expect_code nonzero)
+      set(expect_code 2)
       set(regex "${T_EXPECT_FAIL}")
     endif()
     string(REPLACE "@NP@" "${np}" cmd_escaped "${cmd_escaped}")
@@ -51,5 +53,32 @@ function(fempd_add_cli_test)
     if(T_FIXTURES_SETUP)
       set_tests_properties(${T_NAME}.np${np} PROPERTIES FIXTURES_SETUP "${T_FIXTURES_SETUP}")
     endif()
+  endforeach()
+endfunction()
+
+# A shell script, for what needs pipes or several runs: @MPIRUN@ (mpirun -np N with
+# fempd's flags), @FEMPD@ (the executable), @NP@ and @BUILD@ are substituted.
+function(fempd_add_shell_test)
+  cmake_parse_arguments(T "" "NAME;SCRIPT;EXPECT_FAIL;EXPECT_OUTPUT" "RANKS;LABELS" ${ARGN})
+  foreach(np ${T_RANKS})
+    fempd_mpi_command(mpi ${np})
+    string(REPLACE ";" " " mpi_text "${mpi}")
+    set(script "${T_SCRIPT}")
+    string(REPLACE "@MPIRUN@" "${mpi_text}" script "${script}")
+    string(REPLACE "@FEMPD@" "$<TARGET_FILE:fempd>" script "${script}")
+    string(REPLACE "@NP@" "${np}" script "${script}")
+    string(REPLACE "@BUILD@" "${CMAKE_BINARY_DIR}" script "${script}")
+    set(expect_code 0)
+    set(regex "${T_EXPECT_OUTPUT}")
+    if(DEFINED T_EXPECT_FAIL)
+      set(expect_code 2)
+      set(regex "${T_EXPECT_FAIL}")
+    endif()
+    add_test(NAME ${T_NAME}.np${np}
+             COMMAND ${CMAKE_COMMAND} "-DSHELL_SCRIPT=${script}" "-DEXPECT_CODE=${expect_code}"
+                     "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/cmake/run_expecting.cmake
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${T_NAME}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300
+                         ENVIRONMENT "${FEMPD_TEST_ENV}" LABELS "${T_LABELS}")
   endforeach()
 endfunction()

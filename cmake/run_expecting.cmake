@@ -1,12 +1,21 @@
-# ctest helper: run COMMAND, check its exit code (0 or "nonzero") and that its
+# ctest helper: run COMMAND, check its exit code (0, a number, or "nonzero") and that its
 # combined output matches EXPECT_REGEX (if given). Both conditions must hold,
 # which PASS_REGULAR_EXPRESSION alone would not check.
-string(REPLACE "|" ";" COMMAND "${COMMAND}")
-execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err
-                TIMEOUT 240)
+if(DEFINED SHELL_SCRIPT)
+  execute_process(COMMAND sh -c "${SHELL_SCRIPT}" RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 240)
+else()
+  string(REPLACE "|" ";" COMMAND "${COMMAND}")
+  execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 240)
+endif()
 set(all "${out}${err}")
 message("${all}")
-if(EXPECT_CODE STREQUAL "nonzero")
+if(EXPECT_CODE MATCHES "^[1-9][0-9]*$")
+  if(NOT code EQUAL EXPECT_CODE)
+    message(FATAL_ERROR "expected exit code ${EXPECT_CODE}, got ${code}")
+  endif()
+elseif(EXPECT_CODE STREQUAL "nonzero")
   if(code EQUAL 0)
     message(FATAL_ERROR "expected a non-zero exit, got 0")
   endif()

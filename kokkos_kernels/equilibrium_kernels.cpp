@@ -80,7 +80,7 @@ ComponentSums masked_component_sums(const DeviceView<const double*>& v,
 
 DoubleDouble crossing_force(const GridDesc& grid, const CoupledRows& rows,
                             const DeviceView<const std::uint8_t*>& owned_is_pd, bool pd_rows,
-                            const DeviceView<const double*>& u_col, double cut, int comp) {
+                            const DeviceView<const double*>& u_col, double cut, double reach, int comp) {
   CrossingFunctor f;
   f.grid = grid;
   f.csr = rows.csr;
@@ -91,8 +91,8 @@ DoubleDouble crossing_force(const GridDesc& grid, const CoupledRows& rows,
   f.cut = cut;
   f.comp = comp;
   DoubleDouble out;
-  Kokkos::parallel_reduce("fempd::diag::crossing_force", RangePolicy(0, rows.columns.n_owned), f,
-                          out);
+  const RowWindow w = rows_near_cut(grid, rows.columns.n0, rows.columns.n_owned, cut, reach);
+  Kokkos::parallel_reduce("fempd::diag::crossing_force", RangePolicy(w.first, w.last), f, out);
   return out;
 }
 

@@ -27,6 +27,27 @@ struct GridDesc {
   KOKKOS_INLINE_FUNCTION double y(GO g) const { return y0 + dx * double(iy(g)); }
 };
 
+// How coarsely double precision resolves this grid's coordinates: eps times the
+// largest coordinate magnitude (a node's x0 + dx i carries about that error).
+inline double coordinate_resolution(const GridDesc& g) {
+  const double xa = g.x0 < 0 ? -g.x0 : g.x0, ya = g.y0 < 0 ? -g.y0 : g.y0;
+  double x1 = g.x0 + g.dx * double(g.nx - 1), y1 = g.y0 + g.dx * double(g.ny - 1);
+  x1 = x1 < 0 ? -x1 : x1;
+  y1 = y1 < 0 ? -y1 : y1;
+  double m = xa > ya ? xa : ya;
+  m = m > x1 ? m : x1;
+  m = m > y1 ? m : y1;
+  return m * 2.220446049250313e-16;
+}
+
+// The tolerance of region membership: 1e-9 dx, or four times the coordinates'
+// resolution where that is coarser (domains far from the origin; the scene
+// loader refuses those where even this cannot place nodes, docs/stability.md).
+inline double region_tolerance(const GridDesc& g) {
+  const double t = 1e-9 * g.dx, r = 4.0 * coordinate_resolution(g);
+  return t > r ? t : r;
+}
+
 // Axis-aligned box; in 1D only [xmin, xmax] matters.
 struct Box {
   double xmin, xmax, ymin, ymax;

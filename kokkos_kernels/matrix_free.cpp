@@ -1,6 +1,7 @@
 #include "matrix_free.hpp"
 
 #include "coupled_rows_detail.hpp"
+#include "equilibrium_kernels.hpp"
 #include "mirror_pairs.hpp"
 
 namespace fempd {
@@ -154,11 +155,12 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
 
 template <bool Zoned>
 DoubleDouble crossing_force(const MatrixFreeRows& op, bool pd_rows, const DeviceView<const double*>& u_col,
-                            double cut, int comp) {
+                            double cut, double reach, int comp) {
   CrossingFunctor<Zoned> functor{{}, RowRules(op.input), op.bond_blocks, op.input.element, op.columns, u_col,
                                  pd_rows, cut, comp};
   DoubleDouble out;
-  Kokkos::parallel_reduce("fempd::matrix_free::crossing_force", RangePolicy(0, op.input.n_owned), functor, out);
+  const RowWindow w = rows_near_cut(op.input.grid, op.input.n0, op.input.n_owned, cut, reach);
+  Kokkos::parallel_reduce("fempd::matrix_free::crossing_force", RangePolicy(w.first, w.last), functor, out);
   return out;
 }
 
@@ -171,9 +173,10 @@ void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>
 }
 
 DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
-                                        const DeviceView<const double*>& u_col, double cut, int comp) {
-  return op.input.zones.empty() ? crossing_force<false>(op, pd_rows, u_col, cut, comp)
-                                : crossing_force<true>(op, pd_rows, u_col, cut, comp);
+                                        const DeviceView<const double*>& u_col, double cut, double reach,
+                                        int comp) {
+  return op.input.zones.empty() ? crossing_force<false>(op, pd_rows, u_col, cut, reach, comp)
+                                : crossing_force<true>(op, pd_rows, u_col, cut, reach, comp);
 }
 
 }  // namespace fempd

@@ -25,6 +25,7 @@ void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>
 
 // As crossing_force in equilibrium_kernels.hpp, from the bonds and elements directly.
 DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
-                                        const DeviceView<const double*>& u_col, double cut, int comp);
+                                        const DeviceView<const double*>& u_col, double cut, double reach,
+                                        int comp);
 
 }  // namespace fempd

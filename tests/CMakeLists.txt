@@ -17,7 +17,12 @@ fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
   SOURCES scene/test_scene_loader.cpp
           scene/test_scene_docs.cpp)
 fempd_add_gtest(NAME test_model RANKS 1 2 3 LABELS quick
-  SOURCES model/test_finite_checks.cpp)
+  SOURCES model/test_finite_checks.cpp
+          model/test_resource_estimate.cpp)
+fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
+  SOURCES core/test_collective.cpp
+          bc/test_node_selection.cpp
+          output/test_output_set.cpp)
 fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
   SOURCES app/test_paper_tables.cpp
           app/test_static_bar.cpp
@@ -26,7 +31,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_matrix_free.cpp
           app/test_balanced_coupling.cpp
           app/test_stability.cpp
-          app/test_material_zones.cpp)
+          app/test_material_zones.cpp
+          app/test_adversarial.cpp)
 
 # Stress tier: not in the default run (`ctest -L stress`, or tests/stress/run_stress.sh).
 fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress
@@ -102,3 +108,76 @@ if(FEMPD_NO_MATPLOTLIB EQUAL 0)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(plot.run_and_plot PROPERTIES LABELS quick TIMEOUT 120)
 endif()
+
+# Adversarial use (docs/stability.md): no hang, no crash, no silent wrong answer,
+# no output that looks complete from a run that failed.
+fempd_add_cli_test(NAME cli.more_ranks_than_nodes RANKS 4
+  ARGS run inputs/bar1d_table2.yaml --set domain.nodes=3 --set "regions.pd=[]" --out ${CMAKE_BINARY_DIR}/cli_runs/few
+  EXPECT_FAIL "the grid has 3 nodes, fewer than the 4 MPI ranks")
+fempd_add_cli_test(NAME cli.validate_more_ranks_than_nodes RANKS 4
+  ARGS validate inputs/bar1d_table2.yaml --set domain.nodes=3 --set "regions.pd=[]"
+  EXPECT_FAIL "fewer than the 4 MPI ranks")
+fempd_add_cli_test(NAME cli.imposed_not_finite_on_one_rank RANKS 2 3
+  ARGS run inputs/bar1d_table2.yaml --set "job.displacement.u=1/(x-0.9)" --out ${CMAKE_BINARY_DIR}/cli_runs/inf
+  EXPECT_FAIL "expression '1/\\(x-0.9\\)' is not finite at x = 0.9")
+fempd_add_shell_test(NAME cli.scene_on_stdin RANKS 2
+  SCRIPT "cat inputs/bar1d_static.yaml | @MPIRUN@ @FEMPD@ run /dev/stdin --out @BUILD@/cli_runs/stdin"
+  EXPECT_OUTPUT "verdict: balanced")
+fempd_add_cli_test(NAME cli.validate_prints_estimate RANKS 1 2 ARGS validate inputs/bar1d_static.yaml
+  EXPECT_OUTPUT "estimate: 101 nodes \\(21 PD\\), 101 dofs, up to 126 bonds")
+fempd_add_cli_test(NAME cli.beyond_memory RANKS 1 2
+  ARGS validate inputs/bar1d_static.yaml --set domain.spacing=2.5e-9
+  EXPECT_FAIL "the run would need more memory than this machine has: 4e\\+08 nodes")
+fempd_add_cli_test(NAME cli.alias_bomb RANKS 1 2 ARGS validate tests/data/alias_bomb.yaml
+  EXPECT_FAIL "more than 100000 YAML nodes once aliases are expanded")
+fempd_add_cli_test(NAME cli.duplicate_key RANKS 1 2 ARGS validate tests/data/duplicate_key.yaml
+  EXPECT_FAIL "key 'material.E' is given twice \\(line 8\\)")
+fempd_add_cli_test(NAME cli.two_documents RANKS 1 ARGS validate tests/data/two_documents.yaml
+  EXPECT_FAIL "holds 2 YAML documents")
+fempd_add_shell_test(NAME cli.file_name_not_utf8 RANKS 1
+  SCRIPT "f=$(printf '@BUILD@/caf\\351.yaml') && cp inputs/bar1d_static.yaml \"$f\" && @FEMPD@ run \"$f\" --out @BUILD@/cli_runs/latin1"
+  EXPECT_FAIL "the scene file name is not valid UTF-8 text")
+fempd_add_cli_test(NAME cli.decimal_comma RANKS 1 2 ARGS validate inputs/bar1d_static.yaml --set "job.loads.0.fx=0,5"
+  EXPECT_FAIL "'job.loads\\[0\\].fx': '0,5' holds 2 comma-separated values")
+fempd_add_cli_test(NAME cli.pd_box_without_node RANKS 1 2
+  ARGS validate inputs/bar1d_static.yaml --set "regions.pd=[{x: [0.401, 0.409]}]"
+  EXPECT_FAIL "'regions.pd\\[0\\]': the PD region contains no node of the grid")
+fempd_add_cli_test(NAME cli.far_from_origin RANKS 1
+  ARGS validate inputs/bar1d_static.yaml --set "domain.x=[1e15, 1.000000000000001e15]" --set "regions.pd=[]"
+       --set "job.constraints=[]" --set "job.loads=[]"
+  EXPECT_FAIL "move the domain nearer the origin")
+fempd_add_cli_test(NAME cli.tiny_load RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set job.loads.0.fx=1e-200 --out ${CMAKE_BINARY_DIR}/cli_runs/tiny
+  EXPECT_OUTPUT "sum F_ext +x:  1.000000e-200.*verdict: balanced")
+fempd_add_cli_test(NAME cli.tolerance_below_round_off RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set solver.tolerance=1e-300 --set solver.max_iterations=1e8
+       --out ${CMAKE_BINARY_DIR}/cli_runs/tol
+  EXPECT_OUTPUT "stagnated.*below what double-precision residuals reach")
+fempd_add_cli_test(NAME cli.unknown_option RANKS 1 2 ARGS run inputs/bar1d_static.yaml --bogus
+  EXPECT_FAIL "--bogus")
+fempd_add_cli_test(NAME cli.case_without_cases RANKS 1 2 ARGS validate inputs/bar1d_static.yaml --case c
+  EXPECT_FAIL "--case c: scene 'inputs/bar1d_static.yaml' has no case variants")
+fempd_add_cli_test(NAME cli.belos_misspelt RANKS 1 2
+  ARGS validate inputs/bar1d_static.yaml --set "solver.belos={Convergence Tolerence: 1e-3}"
+  EXPECT_FAIL "unknown scene key 'solver.belos.Convergence Tolerence': not a parameter of Belos GMRES \\(did you mean 'Convergence Tolerance'\\?\\)")
+fempd_add_cli_test(NAME cli.ifpack2_misspelt RANKS 1
+  ARGS validate inputs/bar1d_static.yaml --set "solver.ifpack2={'fact: iluk level-of-fil': 1}"
+  EXPECT_FAIL "not a parameter of Ifpack2 \\(did you mean 'fact: iluk level-of-fill'\\?\\)")
+fempd_add_shell_test(NAME cli.out_empty RANKS 1
+  SCRIPT "@FEMPD@ run inputs/bar1d_static.yaml --out ''"
+  EXPECT_FAIL "--out: the output folder name is empty")
+fempd_add_cli_test(NAME cli.out_is_a_file RANKS 1 2 ARGS run inputs/bar1d_static.yaml --out inputs/bar1d_static.yaml
+  EXPECT_FAIL "the output folder 'inputs/bar1d_static.yaml' exists and is not a folder")
+fempd_add_shell_test(NAME cli.variant_stays_in_out RANKS 1
+  SCRIPT "rm -rf out/variant_escape-.._escape && @FEMPD@ run tests/data/variant_escape.yaml --quiet && test -s out/variant_escape-.._escape/summary.json && echo inside-out"
+  EXPECT_OUTPUT "inside-out")
+fempd_add_shell_test(NAME cli.no_stale_pieces RANKS 2
+  SCRIPT "d=@BUILD@/cli_runs/stale && @MPIRUN@ @FEMPD@ run inputs/plate2d_patch.yaml --quiet --out $d && test -e $d/fempd_1.vtu && @FEMPD@ run inputs/bar1d_static.yaml --quiet --out $d && test ! -e $d/fempd_1.vtu && grep -q bar1d_static $d/summary.json && echo one-set"
+  EXPECT_OUTPUT "one-set")
+fempd_add_cli_test(NAME cli.micromodulus_mismatch RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set peridynamics.micromodulus=1000 --out ${CMAKE_BINARY_DIR}/cli_runs/c1000
+  EXPECT_OUTPUT "verdict: out of balance at the transitions.*is 0.45 times the value that matches material.E")
+add_test(NAME cli.kill_during_writes
+         COMMAND /usr/bin/python3 tests/output/kill_during_writes.py $<TARGET_FILE:fempd> ${CMAKE_BINARY_DIR}/cli_runs/killed
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.kill_during_writes PROPERTIES LABELS quick TIMEOUT 300 ENVIRONMENT "${FEMPD_TEST_ENV}")

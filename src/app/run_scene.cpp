@@ -1,5 +1,6 @@
 #include "app/run_scene.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,13 +11,16 @@
 #include <sstream>
 
 #include "bc/boundary_conditions.hpp"
+#include "core/collective.hpp"
 #include "core/error.hpp"
 #include "core/memory.hpp"
 #include "core/mpi_utils.hpp"
 #include "model/finite_checks.hpp"
 #include "model/model.hpp"
+#include "model/resource_estimate.hpp"
 #include "output/console_report.hpp"
 #include "output/node_table.hpp"
+#include "output/output_set.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
 #include "equilibrium_kernels.hpp"
@@ -94,6 +98,12 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   const Progress progress(options.progress, comm);
   RunResult res;
   res.ranks = mpi_size(comm);
+  // The output folder is checked (and a previous run's files removed) before any work.
+  check_solver_parameters(scene.solver);
+  const bool writes_nodes = !options.out_dir.empty() && (scene.output.csv || scene.output.vtu);
+  require_resources(estimate_resources(scene, comm, options.gather_nodes || writes_nodes), comm);
+  std::optional<OutputSet> output;
+  if (!options.out_dir.empty()) output.emplace(options.out_dir, comm);
 
   const Model model = build_model(scene, comm);
   res.dim = model.dim();
@@ -115,7 +125,10 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   const GO n_dofs = model.owned_dofs();
   DeviceView<double*> u, u_columns, f("fempd::f", n_dofs), reactions("fempd::reactions", n_dofs);
   BoundaryConditions bc;
-  // The force across a cut, from the stored matrix or from bonds and elements.
+  // The force across a cut, from the stored matrix or from bonds and elements; rows
+  // farther from the cut than the longest bond (half a cell past the horizon) or
+  // element have no columns across it.
+  const double reach = (std::max(model.m, 1.0) + 1.0) * model.grid.dx;
   std::function<DoubleDouble(bool, double)> crossing;
   std::optional<MatrixFreeRows> matrix_free;
   CoupledRows rows;
@@ -128,12 +141,12 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     const ColumnImporter importer(comm, model.dim(), model.num_nodes(), matrix_free->columns);
     res.timing.assembly = max_over_ranks(seconds_since(t0), comm);
     res.nnz = -1;
-    u = imposed_displacement(scene, model);
+    u = collectively(comm, [&] { return imposed_displacement(scene, model); });
     u_columns = importer.to_columns(u);
     matrix_free_apply(*matrix_free, u_columns, f);
     progress("f = K u, matrix-free");
     crossing = [&](bool pd_rows, double cut) {
-      return matrix_free_crossing_force(*matrix_free, pd_rows, u_columns, cut, 0);
+      return matrix_free_crossing_force(*matrix_free, pd_rows, u_columns, cut, reach, 0);
     };
   } else {
     auto t0 = std::chrono::steady_clock::now();
@@ -148,14 +161,14 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
                                                   csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
                                       comm);
     if (scene.job == JobType::ImposedDisplacement) {
-      u = imposed_displacement(scene, model);
+      u = collectively(comm, [&] { return imposed_displacement(scene, model); });
     } else {
       bc = build_boundary_conditions(scene, model);
       require_finite(bc.loads, "applied nodal load", model, comm);
       u = DeviceView<double*>("fempd::u", n_dofs);
       t0 = std::chrono::steady_clock::now();
       SolverSpec spec = scene.solver;
-      if (progress.on()) spec.progress_every = 10;
+      if (progress.on()) spec.progress = [&progress](const std::string& line) { progress(line); };
       progress("solve: " + (spec.kind == SolverSpec::Kind::Direct ? spec.direct : spec.method + " + " + spec.preconditioner));
       res.solve = system->solve(spec, bc.fixed, bc.value, bc.loads, u);
       progress("solve: " + std::to_string(res.solve->iterations) + " iteration(s)");
@@ -166,7 +179,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     u_columns = system->to_columns(u);
     ordered_apply(rows, model.dim(), u_columns, f);
     crossing = [&](bool pd_rows, double cut) {
-      return crossing_force(model.grid, rows, model.owned_is_pd, pd_rows, u_columns, cut, 0);
+      return crossing_force(model.grid, rows, model.owned_is_pd, pd_rows, u_columns, cut, reach, 0);
     };
   }
   require_finite(u, "displacement", model, comm);
@@ -194,6 +207,11 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     t.pd_flux = compensated_sum_over_ranks(crossing(true, cut), comm);
     res.transitions.push_back(t);
   }
+  // A static run's sums are as exact as its solve: the round-off floor, or the
+  // residual the solver stopped at where that is larger.
+  const double solve_accuracy =
+      res.solve ? std::max(res.solve->round_off_floor, res.solve->relative_residual) : 0.0;
+  res.verdict = equilibrium_verdict(res.equilibrium, res.transitions, solve_accuracy);
   res.timing.total = max_over_ranks(seconds_since(t_start), comm);
   {
     const double mine = peak_rss_mb();
@@ -201,11 +219,20 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     MPI_Allgather(&mine, 1, MPI_DOUBLE, res.peak_rss_mb.data(), 1, MPI_DOUBLE, comm);
   }
 
-  res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, bc.fixed, comm);
-  if (!options.out_dir.empty()) {
-    write_summary_json(scene, res, options.out_dir, comm);
-    if (scene.output.csv) write_node_csv(res, options.out_dir, comm);
-    if (scene.output.vtu) write_vtu(model, res, options.out_dir, comm);
+  if (options.gather_nodes || writes_nodes)
+    res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, bc.fixed, comm);
+  if (output) {
+    // Into the staging folder; moved in as a set, summary.json last (output_set.hpp).
+    std::vector<std::string> files;
+    if (scene.output.csv) write_node_csv(res, output->staging(), comm), files.push_back("nodes.csv");
+    if (scene.output.vtu) {
+      write_vtu(model, res, output->staging(), comm);
+      files.push_back("fempd.pvtu");
+      for (int r = 0; r < mpi_size(comm); ++r) files.push_back("fempd_" + std::to_string(r) + ".vtu");
+    }
+    write_summary_json(scene, res, output->staging(), comm);
+    files.push_back("summary.json");
+    output->commit(files);
   }
   progress("done");
   if (!options.quiet && mpi_rank(comm) == 0) print_report(scene, res, options.out_dir);

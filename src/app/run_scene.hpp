@@ -18,6 +18,9 @@ struct RunOptions {
   std::string out_dir;   // empty: write nothing
   bool quiet = false;    // no report on stdout
   bool progress = false; // phase lines with elapsed time, solver iterations (rank 0)
+  // Gather every node's results to rank 0 (RunResult::nodes_table) even when no
+  // file needs them (tests read them; the command line turns this off).
+  bool gather_nodes = true;
 };
 
 struct Timings {
@@ -38,6 +41,7 @@ struct RunResult {
   EquilibriumReport equilibrium;
   OutOfBalanceReport out_of_balance;  // where the imbalance sits (per region)
   std::vector<TransitionReport> transitions;
+  Verdict verdict;  // overall equilibrium, from e_r and the transitions
   std::optional<SolveReport> solve;
   Timings timing;
   std::vector<double> peak_rss_mb;  // per rank, at the end of the run

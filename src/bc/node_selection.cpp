@@ -17,6 +17,15 @@ std::string point_text(const GridDesc& g, double x, double y) {
   os << ")";
   return os.str();
 }
+// Grid indices from coordinates, clamped to [0, n - 1] while still doubles: a
+// selector reaching 1e20 must not overflow the integer conversion.
+GO first_index(double coordinate, double origin, double dx, double tol, GO n) {
+  return GO(std::clamp(std::ceil((coordinate - origin - tol) / dx), 0.0, double(n - 1)));
+}
+GO last_index(double coordinate, double origin, double dx, double tol, GO n) {
+  return GO(std::clamp(std::floor((coordinate - origin + tol) / dx), 0.0, double(n - 1)));
+}
+
 }  // namespace
 
 std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
@@ -46,10 +55,10 @@ std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
     const double ex = sel.x2 - sel.x, ey = sel.y2 - sel.y, len2 = ex * ex + ey * ey;
     const double xlo = std::min(sel.x, sel.x2), xhi = std::max(sel.x, sel.x2);
     const double ylo = std::min(sel.y, sel.y2), yhi = std::max(sel.y, sel.y2);
-    const GO i0 = std::max<GO>(0, GO(std::ceil((xlo - grid.x0 - tol) / grid.dx)));
-    const GO i1 = std::min<GO>(grid.nx - 1, GO(std::floor((xhi - grid.x0 + tol) / grid.dx)));
-    const GO j0 = grid.dim == 2 ? std::max<GO>(0, GO(std::ceil((ylo - grid.y0 - tol) / grid.dx))) : 0;
-    const GO j1 = grid.dim == 2 ? std::min<GO>(grid.ny - 1, GO(std::floor((yhi - grid.y0 + tol) / grid.dx))) : 0;
+    const GO i0 = first_index(xlo, grid.x0, grid.dx, tol, grid.nx);
+    const GO i1 = last_index(xhi, grid.x0, grid.dx, tol, grid.nx);
+    const GO j0 = grid.dim == 2 ? first_index(ylo, grid.y0, grid.dx, tol, grid.ny) : 0;
+    const GO j1 = grid.dim == 2 ? last_index(yhi, grid.y0, grid.dx, tol, grid.ny) : 0;
     std::vector<std::pair<double, GO>> along;
     for (GO j = j0; j <= j1; ++j)
       for (GO i = i0; i <= i1; ++i) {
@@ -69,12 +78,12 @@ std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
   if (b.xmax < grid.x0 - tol || b.xmin > x1 + tol ||
       (grid.dim == 2 && (b.ymax < grid.y0 - tol || b.ymin > y1 + tol)))
     throw Error("scene key '" + sel.where + "': the box lies outside the domain");
-  const GO i0 = std::max<GO>(0, GO(std::ceil((b.xmin - grid.x0 - tol) / grid.dx)));
-  const GO i1 = std::min<GO>(grid.nx - 1, GO(std::floor((b.xmax - grid.x0 + tol) / grid.dx)));
+  const GO i0 = first_index(b.xmin, grid.x0, grid.dx, tol, grid.nx);
+  const GO i1 = last_index(b.xmax, grid.x0, grid.dx, tol, grid.nx);
   GO j0 = 0, j1 = 0;
   if (grid.dim == 2) {
-    j0 = std::max<GO>(0, GO(std::ceil((b.ymin - grid.y0 - tol) / grid.dx)));
-    j1 = std::min<GO>(grid.ny - 1, GO(std::floor((b.ymax - grid.y0 + tol) / grid.dx)));
+    j0 = first_index(b.ymin, grid.y0, grid.dx, tol, grid.ny);
+    j1 = last_index(b.ymax, grid.y0, grid.dx, tol, grid.ny);
   }
   for (GO j = j0; j <= j1; ++j)
     for (GO i = i0; i <= i1; ++i) nodes.push_back(grid.node(i, j));

@@ -21,10 +21,17 @@ void use_huge_pages(char** argv) {
 
 struct Runtime::Impl {
   Tpetra::ScopeGuard guard;
-  Impl(int* argc, char*** argv) : guard(argc, argv) {}
+  MPI_Comm error_comm = MPI_COMM_NULL;
+  Impl(int* argc, char*** argv) : guard(argc, argv) { MPI_Comm_dup(MPI_COMM_WORLD, &error_comm); }
+  ~Impl() {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized && error_comm != MPI_COMM_NULL) MPI_Comm_free(&error_comm);
+  }
 };
 
 Runtime::Runtime(int* argc, char*** argv) : impl_(std::make_unique<Impl>(argc, argv)) {}
 Runtime::~Runtime() = default;
+MPI_Comm Runtime::error_comm() const { return impl_->error_comm; }
 
 }  // namespace fempd

@@ -19,6 +19,8 @@ class Runtime {
   Runtime(int* argc, char*** argv);
   ~Runtime();
   MPI_Comm comm() const { return MPI_COMM_WORLD; }
+  // A duplicate of comm() used only to agree on errors at exit (core/collective.hpp).
+  MPI_Comm error_comm() const;
 
  private:
   struct Impl;

@@ -1,5 +1,6 @@
 #include "diagnostics/equilibrium.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,9 +42,13 @@ EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
     const double ext = compensated_sum_over_ranks(component_sums(loads, dim, c).sum, comm);
     const double react =
         compensated_sum_over_ranks(masked_component_sums(reactions, fixed, dim, c).sum, comm);
+    const double ext_abs = compensated_sum_over_ranks(component_sums(loads, dim, c).sum_abs, comm);
+    const double react_abs =
+        compensated_sum_over_ranks(masked_component_sums(reactions, fixed, dim, c).sum_abs, comm);
     rep.sum_external.push_back(ext);
     rep.sum_reactions.push_back(react);
     rep.e_r[c] = ext != 0.0 ? (ext + react) / std::fabs(ext) : kNull;
+    rep.imbalance.push_back(ext_abs + react_abs > 0 ? (ext + react) / (ext_abs + react_abs) : kNull);
   }
   if (dim == 2) {
     const GridDesc& g = model.grid;
@@ -120,20 +125,78 @@ OutOfBalanceReport out_of_balance_sums(const DeviceView<const double*>& o,
   return rep;
 }
 
+double TransitionReport::mismatch() const {
+  const double scale = std::max(std::fabs(fem_force), std::fabs(pd_flux));
+  return scale > 0 ? std::fabs(fem_force - pd_flux) / scale : kNull;
+}
+
+Verdict equilibrium_verdict(const EquilibriumReport& eq, const std::vector<TransitionReport>& transitions,
+                            double solve_accuracy) {
+  Verdict v;
+  const std::vector<double>& measure = eq.is_static ? eq.imbalance : eq.e_r;
+  const double eps = std::numeric_limits<double>::epsilon();
+  // Static: a hundred times the solve's accuracy (its round-off floor, or the
+  // residual it stopped at); imposed displacements: 1e-10 (f = K u in difference
+  // form, docs/theory.md, leaves ~1e-14).
+  v.threshold = eq.is_static ? 100.0 * std::max(solve_accuracy, eps) : 1e-10;
+  for (double e : measure)
+    if (std::isfinite(e)) v.worst_e_r = std::max(v.worst_e_r, std::fabs(e));
+  for (const TransitionReport& t : transitions)
+    if (std::isfinite(t.mismatch())) v.worst_mismatch = std::max(v.worst_mismatch, t.mismatch());
+  const bool sums_ok = v.worst_e_r <= v.threshold, transitions_ok = v.worst_mismatch <= kMismatchTolerance;
+  v.balanced = sums_ok && transitions_ok;
+  char line[256];
+  const char* name = eq.is_static ? "imbalance" : "e_r";
+  if (v.balanced)
+    std::snprintf(line, sizeof line, "balanced: |%s| %.1e %s%s", name, v.worst_e_r,
+                  eq.is_static ? "within round-off and solver accuracy" : "at round-off",
+                  transitions.empty() ? "" : ", FEM force = PD flux at every transition");
+  else if (sums_ok)
+    std::snprintf(line, sizeof line,
+                  "out of balance at the transitions: |%s| %.1e is at round-off, but the FEM force and the PD "
+                  "flux differ by up to %.2g %% (the FEM and PD regions are not the same material?)",
+                  name, v.worst_e_r, 100.0 * v.worst_mismatch);
+  else
+    std::snprintf(line, sizeof line, "out of balance: |%s| up to %.3e (round-off and solver accuracy: below %.0e)%s", name,
+                  v.worst_e_r, v.threshold, transitions_ok ? "" : ", transitions differ");
+  v.text = line;
+  if (!sums_ok && !transitions_ok) {
+    char more[64];
+    std::snprintf(more, sizeof more, " by up to %.2g %%", 100.0 * v.worst_mismatch);
+    v.text += more;
+  }
+  return v;
+}
+
 std::vector<double> transition_cuts(const Scene& scene, const Model& model) {
   std::vector<double> cuts;
   const GridDesc& g = model.grid;
   if (g.dim != 1 || model.pd_nodes == 0 || model.fem_nodes == 0) return cuts;
-  auto is_pd = [&](GO i) {
-    for (const Box& b : scene.pd_regions)
-      if (box_contains(b, 1, g.x(i), 0.0, model.regions.tol)) return true;
-    return false;
-  };
-  bool prev = is_pd(0);
-  for (GO i = 1; i < g.nx; ++i) {
-    const bool cur = is_pd(i);
-    if (cur != prev) cuts.push_back(0.5 * (g.x(i - 1) + g.x(i)));
-    prev = cur;
+  // Each box is a run of node indices [first, last] (found from its edges and then
+  // checked node by node, with the regions' own test); the union of the runs, in
+  // order, gives the transitions. O(boxes log boxes), not O(nodes x boxes).
+  const double tol = model.regions.tol;
+  auto inside = [&](const Box& b, GO i) { return box_contains(b, 1, g.x(i), 0.0, tol); };
+  std::vector<std::pair<GO, GO>> runs;
+  for (const Box& b : scene.pd_regions) {
+    const double lo = std::clamp(std::ceil((b.xmin - g.x0) / g.dx), 0.0, double(g.nx - 1));
+    const double hi = std::clamp(std::floor((b.xmax - g.x0) / g.dx), 0.0, double(g.nx - 1));
+    GO first = GO(lo), last = GO(hi);
+    while (first > 0 && inside(b, first - 1)) --first;
+    while (first < g.nx && !inside(b, first)) ++first;
+    while (last + 1 < g.nx && inside(b, last + 1)) ++last;
+    while (last >= 0 && !inside(b, last)) --last;
+    if (first <= last) runs.emplace_back(first, last);
+  }
+  std::sort(runs.begin(), runs.end());
+  std::vector<std::pair<GO, GO>> merged;
+  for (const auto& r : runs) {
+    if (!merged.empty() && r.first <= merged.back().second + 1) merged.back().second = std::max(merged.back().second, r.second);
+    else merged.push_back(r);
+  }
+  for (const auto& [first, last] : merged) {
+    if (first > 0) cuts.push_back(0.5 * (g.x(first - 1) + g.x(first)));
+    if (last + 1 < g.nx) cuts.push_back(0.5 * (g.x(last) + g.x(last + 1)));
   }
   return cuts;
 }

@@ -5,6 +5,7 @@
 
 #include <mpi.h>
 
+#include <string>
 #include <vector>
 
 #include "bc/boundary_conditions.hpp"
@@ -16,6 +17,10 @@ struct EquilibriumReport {
   bool is_static = false;
   std::vector<double> sum_f, sum_abs_f, e_r;      // e_r is NaN where undefined (null)
   std::vector<double> sum_external, sum_reactions;  // static runs only
+  // Static runs: (sum F + sum R) / (sum |F| + sum |R|) per component: defined
+  // whenever any force acts, also where sum F is zero or the reactions to imposed
+  // displacements dominate it (where Eq. 6's e_r is undefined or meaningless).
+  std::vector<double> imbalance;
   // 2D static runs: moments of loads and reactions about the domain centre and
   // (external + reactions) / (sum of |moment| of the loads), NaN if no load moment.
   double moment_external = 0, moment_reactions = 0, moment_e_r = 0;
@@ -54,7 +59,26 @@ struct TransitionReport {
   double x = 0;          // cut between the last FEM and the first PD node
   double fem_force = 0;  // element force across the cut (tension positive)
   double pd_flux = 0;    // bond forces across the cut acting on PD nodes
+  // |fem_force - pd_flux| / max(|fem_force|, |pd_flux|); NaN when both are zero.
+  double mismatch() const;
 };
+
+// Whether the coupled model is in overall equilibrium, from every measure it has:
+// e_r (imposed) or the imbalance (static) at round-off, and FEM force = PD flux at
+// every transition. A model can have e_r at round-off and still be two materials
+// (a micromodulus that does not match E): only the transitions show that.
+struct Verdict {
+  bool balanced = true;
+  double worst_e_r = 0;       // largest |e_r| (imposed) or |imbalance| (static)
+  double worst_mismatch = 0;  // largest transition mismatch
+  double threshold = 0;       // what counted as round-off (or solver tolerance) for worst_e_r
+  std::string text;           // one line for the report
+};
+inline constexpr double kMismatchTolerance = 1e-6;
+// solve_accuracy: a static run's round-off floor or its solver's relative
+// residual, the larger; unused for imposed displacements.
+Verdict equilibrium_verdict(const EquilibriumReport& eq, const std::vector<TransitionReport>& transitions,
+                            double solve_accuracy);
 
 // Positions of the FEM/PD transitions along the bar (1D; empty in 2D).
 std::vector<double> transition_cuts(const Scene& scene, const Model& model);

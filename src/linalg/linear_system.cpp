@@ -2,7 +2,9 @@
 
 #include <Teuchos_DefaultMpiComm.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -10,6 +12,37 @@
 #include "linalg/tpetra_types.hpp"
 
 namespace fempd {
+
+namespace {
+
+double global_max_abs(const DeviceView<double*>& v, MPI_Comm comm) {
+  double mx = 0;
+  Kokkos::parallel_reduce(
+      "fempd::solve::max_abs", RangePolicy(0, GO(v.extent(0))),
+      KOKKOS_LAMBDA(const GO k, double& m) {
+        const double a = Kokkos::Experimental::fabs(v(k));
+        if (a > m) m = a;
+      },
+      Kokkos::Max<double>(mx));
+  double out = 0;
+  MPI_Allreduce(&mx, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return out;
+}
+
+// 2^-e with 2^(e-1) <= v < 2^e: multiplying by it is exact and brings v into [0.5, 1).
+double power_of_two_near_inverse(double v) {
+  int e = 0;
+  std::frexp(v, &e);
+  return std::ldexp(1.0, -std::clamp(e, -1000, 1000));  // the inverse stays finite
+}
+
+void scale_values(const DeviceView<double*>& v, double factor) {
+  if (factor == 1.0) return;
+  Kokkos::parallel_for(
+      "fempd::solve::scale", RangePolicy(0, GO(v.extent(0))), KOKKOS_LAMBDA(const GO k) { v(k) *= factor; });
+}
+
+}  // namespace
 
 using namespace tpetra;
 using Teuchos::RCP;
@@ -205,11 +238,35 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
           });
     }
   } restore{row_ptr, saved_ptr, fixed, vals, saved, n_rows};
+
+  // Equilibration by powers of two: K by 2^-k and the right-hand side by 2^-l, so
+  // that both are of order one. Exact in binary floating point (every result is the
+  // unscaled one times a power of two), so the solution is bitwise the same; but
+  // norms no longer underflow or overflow (loads of 1e-162 had given u = 0 after
+  // "0 iterations"; loads of 1e154 gave NaN inside Belos).
+  const double k_max = global_max_abs(vals, I.comm), b_max = global_max_abs(b, I.comm);
+  SolveReport report;
+  if (b_max == 0.0) {
+    // No load and no prescribed displacement: u = 0 exactly, nothing to iterate.
+    Kokkos::deep_copy(u, 0.0);
+    report.method = spec.kind == SolverSpec::Kind::Direct ? "Amesos2 " + spec.direct : spec.method;
+    report.converged = true;
+    report.solver_status = "zero right-hand side: u = 0";
+    return report;
+  }
+  const double k_scale = power_of_two_near_inverse(k_max), b_scale = power_of_two_near_inverse(b_max);
+  scale_values(vals, k_scale);
+  scale_values(b, b_scale);
+  scale_values(x0, b_scale / k_scale);
+  struct UnscaleMatrix {  // runs before RestoreRows (declared after it)
+    DeviceView<double*> vals;
+    double factor;
+    ~UnscaleMatrix() { scale_values(vals, factor); }
+  } unscale{vals, 1.0 / k_scale};
   const RCP<const Matrix> A = I.K;
 
   RCP<MV> X = I.wrap(x0);
   RCP<const MV> B = I.wrap(b);
-  SolveReport report;
   if (spec.kind == SolverSpec::Kind::Direct) solve_direct(A, X, B, spec, report);
   else solve_iterative(A, X, B, I.near_null_space(), spec, report);
 
@@ -240,6 +297,7 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
                      (by_residual || report.backward_error <= kBackwardStable);
   report.at_round_off = report.converged && !by_residual;
   Impl::unwrap(*X, u);
+  scale_values(u, k_scale / b_scale);
   return report;
 }
 

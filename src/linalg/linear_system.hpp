@@ -38,6 +38,11 @@ inline constexpr double kBackwardStable = 1e-14;  // ~45 eps
 // the level the coupling error lives (1e-3 and below): numerically singular.
 inline constexpr double kRoundOffLimit = 1e-3;
 
+// Throws Error for a name in solver.belos / ifpack2 / muelu / amesos2 that the
+// package does not know (Trilinos itself would ignore it). Local: every rank
+// checks the same scene.
+void check_solver_parameters(const SolverSpec& spec);
+
 // Ghost exchange alone (no matrix): owned dofs -> the rows' column layout.
 class ColumnImporter {
  public:

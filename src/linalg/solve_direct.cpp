@@ -28,8 +28,13 @@ void amesos2_solve(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const
       yaml_to_parameters(spec.amesos2, pl->sublist(spec.direct), "solver.amesos2");
       solver->setParameters(pl);
     }
+    // A direct factorisation can take minutes on a wide PD operator: say so first.
+    if (spec.progress)
+      spec.progress("solve: " + spec.direct + " factorising " + std::to_string(A->getGlobalNumRows()) + " rows, " +
+                    std::to_string(A->getGlobalNumEntries()) + " nonzeros");
     solver->symbolicFactorization();
     solver->numericFactorization();
+    if (spec.progress) spec.progress("solve: " + spec.direct + " factorised");
     solver->solve();
     // Two steps of iterative refinement with the same factors: the out-of-balance
     // sums of a static run are as small as the residual at the free dofs.
@@ -41,7 +46,7 @@ void amesos2_solve(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const
       x->update(1.0, d, 1.0);
     }
   } catch (const std::exception& e) {
-    throw Error("Amesos2 " + spec.direct + " failed (singular or unsupported matrix?): " + e.what());
+    throw Error("Amesos2 " + spec.direct + " failed (singular or unsupported matrix?): " + brief(e.what(), 200));
   }
 }
 

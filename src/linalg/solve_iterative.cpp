@@ -1,11 +1,21 @@
-// Belos Krylov solve with an Ifpack2 preconditioner (right-preconditioned, so the
-// residual Belos tests is the unpreconditioned one).
+// Belos Krylov solve with an Ifpack2 or MueLu preconditioner (right-preconditioned,
+// so the residual Belos tests is the unpreconditioned one).
+//
+// The solve runs in chunks of whole restart cycles (about kChunkIterations
+// iterations). Between chunks fempd prints its own progress line and checks the
+// true residual: a chunk that does not lower it by kStagnation stops the solve
+// (a tolerance below round-off, or a preconditioner that no longer helps, would
+// otherwise iterate up to max_iterations: hours at 1e8). The caller judges the
+// result by its true residual and backward error (linalg/linear_system.cpp).
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <Ifpack2_Factory.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "linalg/tpetra_types.hpp"
@@ -15,22 +25,55 @@ namespace fempd::tpetra {
 using Teuchos::RCP;
 using Teuchos::rcp;
 
+namespace {
+
+constexpr int kChunkIterations = 1000;
+constexpr double kStagnation = 0.9;  // a chunk must reach below 0.9x the residual before it
+
+double relative_residual(const Matrix& A, const MV& x, const MV& b) {
+  MV r(b.getMap(), 1);
+  A.apply(x, r);
+  r.update(1.0, b, -1.0);
+  const double bn = b.getVector(0)->norm2(), rn = r.getVector(0)->norm2();
+  return bn > 0 ? rn / bn : rn;
+}
+
+std::string sci(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", v);
+  return text;
+}
+
+// Belos' messages carry file names and line numbers of its sources; a user needs
+// what happened. NaN means the residual was lost (a singular preconditioner, or
+// entries beyond double precision, which the finite checks before the solve
+// rule out for K and F).
+std::string belos_failure(const std::string& method, const std::string& what) {
+  if (what.find("NaN") != std::string::npos || what.find("nan") != std::string::npos)
+    return method + " stopped: its residual became NaN (not a number). The preconditioner broke down "
+                    "(a zero or tiny pivot) or the system is singular; try another solver.preconditioner "
+                    "or solver.type: direct";
+  return method + " failed inside Belos: " + brief(what, 200);
+}
+
+}  // namespace
+
 void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const MV>& b,
                      const RCP<MV>& near_null_space, const SolverSpec& spec, SolveReport& report) {
+  const int restart = std::max(1, std::min(spec.restart, spec.max_iterations));
+  const int chunk = std::min(spec.max_iterations, std::max(restart, (kChunkIterations / restart) * restart));
   auto params = rcp(new Teuchos::ParameterList("belos"));
   params->set("Convergence Tolerance", spec.tolerance);
-  params->set("Maximum Iterations", spec.max_iterations);
-  params->set("Num Blocks", std::min(spec.restart, spec.max_iterations));
+  params->set("Num Blocks", restart);
   // Belos' default restart cap (20) would stop GMRES early without saying so.
-  params->set("Maximum Restarts", spec.max_iterations / std::max(1, spec.restart) + 1);
+  params->set("Maximum Restarts", chunk / restart + 1);
   params->set("Implicit Residual Scaling", std::string("Norm of RHS"));
   params->set("Explicit Residual Scaling", std::string("Norm of RHS"));
-  if (spec.progress_every > 0) {  // Belos prints on rank 0 only
-    params->set("Verbosity", int(Belos::Errors + Belos::Warnings + Belos::StatusTestDetails));
-    params->set("Output Frequency", spec.progress_every);
-    params->set("Output Style", int(Belos::Brief));
-  }
+  // Only errors from Belos itself: progress is fempd's (spec.progress).
+  params->set("Verbosity", int(Belos::Errors));
   yaml_to_parameters(spec.belos, *params, "solver.belos");
+  const int user_max = params->isType<int>("Maximum Iterations") ? params->get<int>("Maximum Iterations") : 0;
+  const int max_iterations = user_max > 0 ? user_max : spec.max_iterations;
 
   auto problem = rcp(new Belos::LinearProblem<Scalar, MV, Operator>(A, x, b));
   std::string prec_name = spec.preconditioner;
@@ -42,7 +85,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
     } catch (const Error&) {
       throw;
     } catch (const std::exception& e) {
-      throw Error("MueLu setup failed: " + std::string(e.what()));
+      throw Error("MueLu setup failed: " + brief(e.what(), 200));
     }
     report.method += " + MueLu";
   } else if (prec_name != "NONE") {
@@ -51,7 +94,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
       prec = Ifpack2::Factory::create<RowMatrix>(prec_name, A);
     } catch (const std::exception& e) {
       throw Error("scene key 'solver.preconditioner': Ifpack2 has no preconditioner '" +
-                  spec.preconditioner + "' (" + e.what() + ")");
+                  brief(spec.preconditioner) + "'");
     }
     Teuchos::ParameterList pl;
     yaml_to_parameters(spec.ifpack2, pl, "solver.ifpack2");
@@ -60,30 +103,59 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
       prec->initialize();
       prec->compute();
     } catch (const std::exception& e) {
-      throw Error("Ifpack2 " + prec_name + " setup failed: " + e.what());
+      throw Error("Ifpack2 " + prec_name + " setup failed: " + brief(e.what(), 200));
     }
     problem->setRightPrec(prec);
     report.method += " + " + prec_name;
   }
-  if (!problem->setProblem()) throw Error("Belos could not set up the linear problem");
 
   Belos::SolverFactory<Scalar, MV, Operator> factory;
   RCP<Belos::SolverManager<Scalar, MV, Operator>> solver;
   try {
+    params->set("Maximum Iterations", std::min(chunk, max_iterations));
     solver = factory.create(spec.method, params);
   } catch (const std::exception& e) {
-    throw Error("scene key 'solver.method' or 'solver.belos': Belos refused '" + spec.method +
-                "': " + e.what());
+    throw Error("scene key 'solver.method': Belos has no solver '" + brief(spec.method) + "'");
   }
-  solver->setProblem(problem);
-  Belos::ReturnType ret = Belos::Unconverged;
-  try {
-    ret = solver->solve();
-  } catch (const std::exception& e) {
-    throw Error("Belos " + spec.method + " failed: " + e.what());
+
+  double previous = relative_residual(*A, *x, *b);
+  int done = 0;
+  bool converged = false;
+  std::string stop;
+  while (true) {
+    if (!problem->setProblem()) throw Error("Belos could not set up the linear problem");
+    solver->setProblem(problem);
+    Belos::ReturnType ret = Belos::Unconverged;
+    try {
+      ret = solver->solve();
+    } catch (const std::exception& e) {
+      throw Error(belos_failure(report.method, e.what()));
+    }
+    done += solver->getNumIters();
+    if (ret == Belos::Converged) {
+      converged = true;
+      break;
+    }
+    const double now = relative_residual(*A, *x, *b);
+    if (spec.progress)
+      spec.progress("solve: " + std::to_string(done) + " iterations, relative residual " + sci(now));
+    if (!std::isfinite(now)) throw Error(belos_failure(report.method, "NaN"));
+    if (done >= max_iterations) {
+      stop = "reached solver.max_iterations = " + std::to_string(max_iterations);
+      break;
+    }
+    if (now > kStagnation * previous) {
+      stop = "stagnated: " + std::to_string(done) + " iterations left the relative residual at " + sci(now) +
+             " (it fell by less than " + std::to_string(int(std::lround(100 * (1 - kStagnation)))) +
+             " % over the last " + std::to_string(solver->getNumIters()) + ")";
+      break;
+    }
+    previous = now;
+    params->set("Maximum Iterations", std::min(chunk, max_iterations - done));
+    solver->setParameters(params);
   }
-  report.iterations = solver->getNumIters();
-  report.solver_status = ret == Belos::Converged ? "Belos: converged" : "Belos: not converged";
+  report.iterations = done;
+  report.solver_status = converged ? "Belos: converged" : "Belos: not converged, " + stop;
 }
 
 }  // namespace fempd::tpetra

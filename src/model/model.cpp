@@ -34,14 +34,15 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   model.grid.y0 = d.dim == 2 ? d.ymin : 0.0;
   model.grid.dx = d.spacing;
   const GridDesc grid = model.grid;
-  model.owned = block_partition(grid.num_nodes(), mpi_rank(comm), mpi_size(comm));
-  if (model.owned.count == 0)
+  // Decided from global numbers, so every rank throws it alike.
+  if (grid.num_nodes() < mpi_size(comm))
     throw Error("the grid has " + std::to_string(grid.num_nodes()) + " nodes, fewer than the " +
-                std::to_string(mpi_size(comm)) + " MPI ranks");
+                std::to_string(mpi_size(comm)) + " MPI ranks: run on fewer ranks or refine the grid");
+  model.owned = block_partition(grid.num_nodes(), mpi_rank(comm), mpi_size(comm));
 
   // Regions.
   model.regions.grid = grid;
-  model.regions.tol = 1e-9 * grid.dx;
+  model.regions.tol = region_tolerance(grid);
   model.regions.boxes = to_device("fempd::pd_boxes", scene.pd_regions);
   const RegionMap regions = model.regions;
   const GO n0 = model.owned.first, n_owned = model.owned.count;

@@ -29,10 +29,12 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 res.m, res.micromodulus,
                 ((scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule)).c_str());
   if (res.solve)
-    std::printf("solve: %s, %d iteration(s), true relative residual %.3e, backward error %.1e%s\n",
+    std::printf("solve: %s, %d iteration(s), true relative residual %.3e, backward error %.1e%s%s%s\n",
                 res.solve->method.c_str(), res.solve->iterations, res.solve->relative_residual,
                 res.solve->backward_error,
-                res.solve->at_round_off ? " (accepted: at the round-off floor, see docs/stability.md)" : "");
+                res.solve->at_round_off ? " (accepted: at the round-off floor, see docs/stability.md)" : "",
+                res.solve->at_round_off ? "; " : "",
+                res.solve->at_round_off ? res.solve->solver_status.c_str() : "");
   const EquilibriumReport& eq = res.equilibrium;
   std::printf("equilibrium (%s):\n", eq.is_static ? "static: e_r = (sum F_ext + sum R) / |sum F_ext|"
                                                   : "imposed u: e_r = sum f / (0.5 sum |f|)");
@@ -43,12 +45,22 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
     print_vector("sum R", eq.sum_reactions);
   }
   print_vector("e_r", eq.e_r);
-  if (res.solve)
-    std::printf("  (e_r below ~%.0e is round-off: eps ||K|| ||u|| / ||F||, docs/stability.md)\n",
-                res.solve->round_off_floor);
-  for (const TransitionReport& t : res.transitions)
-    std::printf("transition at x = %.6g: FEM force % .7f, PD force flux % .7f\n", t.x, t.fem_force,
-                t.pd_flux);
+  if (eq.is_static) {
+    print_vector("imbalance", eq.imbalance);
+    std::printf("  (imbalance = (sum F_ext + sum R) / (sum |F_ext| + sum |R|); below ~%.0e it is round-off: "
+                "eps ||K|| ||u|| / ||F||, docs/stability.md)\n",
+                res.solve ? res.solve->round_off_floor : 0.0);
+  }
+  // A model with thousands of PD boxes has thousands of transitions: summary.json
+  // holds them all, the console the first few.
+  constexpr size_t kShown = 10;
+  for (size_t k = 0; k < res.transitions.size() && k < kShown; ++k) {
+    const TransitionReport& t = res.transitions[k];
+    std::printf("transition at x = %.6g: FEM force % .7f, PD force flux % .7f\n", t.x, t.fem_force, t.pd_flux);
+  }
+  if (res.transitions.size() > kShown)
+    std::printf("  ... and %zu more transitions in summary.json\n", res.transitions.size() - kShown);
+  std::printf("verdict: %s\n", res.verdict.text.c_str());
   std::printf("time: neighbours %.3g s, assembly %.3g s, solve %.3g s, total %.3g s\n",
               res.timing.neighbors, res.timing.assembly, res.timing.solve, res.timing.total);
   double peak = 0;

@@ -120,7 +120,8 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
         std::fprintf(out, "\n");
       }
     }
-    return std::fclose(out) == 0;
+    const bool ok = !std::ferror(out);
+    return std::fclose(out) == 0 && ok;
   }, "cannot write '" + path + "'");
 }
 

@@ -45,11 +45,17 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
     j["equilibrium"]["moment"] = {{"external", eq.moment_external},
                                   {"reactions", eq.moment_reactions},
                                   {"e_r", std::isfinite(eq.moment_e_r) ? json(eq.moment_e_r) : json(nullptr)}};
+  if (eq.is_static) j["equilibrium"]["imbalance"] = numbers_or_null(eq.imbalance);
+  j["equilibrium"]["balanced"] = res.verdict.balanced;
+  j["equilibrium"]["verdict"] = res.verdict.text;
   j["equilibrium"]["out_of_balance"] = {{"fem_nodes", numbers_or_null(res.out_of_balance.fem)},
                                         {"pd_nodes", numbers_or_null(res.out_of_balance.pd)}};
   j["transitions"] = json::array();
   for (const TransitionReport& t : res.transitions)
-    j["transitions"].push_back({{"x", t.x}, {"fem_force", t.fem_force}, {"pd_flux", t.pd_flux}});
+    j["transitions"].push_back({{"x", t.x},
+                                {"fem_force", t.fem_force},
+                                {"pd_flux", t.pd_flux},
+                                {"mismatch", std::isfinite(t.mismatch()) ? json(t.mismatch()) : json(nullptr)}});
   if (res.solve)
     j["solver"] = {{"method", res.solve->method},
                    {"iterations", res.solve->iterations},
@@ -78,7 +84,9 @@ void write_summary_json(const Scene& scene, const RunResult& res, const std::str
   const std::string path = dir + "/summary.json";
   write_on_root(comm, [&] {
     std::ofstream out(path);
-    out << summary_json(scene, res).dump(2) << "\n";
+    // Text that is not UTF-8 (refused in scenes, but file names come from the
+    // system) is replaced, never a reason to lose the record of the run.
+    out << summary_json(scene, res).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     return bool(out);
   }, "cannot write '" + path + "'");
 }

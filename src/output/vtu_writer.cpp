@@ -32,6 +32,12 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodeTable&
   std::fprintf(out, "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n");
   for (GO g = first; g < last; ++g) std::fprintf(out, "%d\n", t.is_pd[g]);
   std::fprintf(out, "</DataArray>\n");
+  // Nodes past the owned range repeat the next piece's first nodes (the cells of
+  // the last owned row need them): marked as duplicates (vtkGhostType bit 1), so
+  // that ParaView's statistics and integrals count each node once.
+  std::fprintf(out, "<DataArray type=\"UInt8\" Name=\"vtkGhostType\" format=\"ascii\">\n");
+  for (GO g = first; g < last; ++g) std::fprintf(out, "%d\n", g < owned_end ? 0 : 1);
+  std::fprintf(out, "</DataArray>\n");
   const std::vector<double>* arrays[] = {&t.u, &t.f, &t.external, &t.reaction, &t.out_of_balance};
   for (int a = 0; a < 5; ++a) {
     std::fprintf(out, "<DataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\" format=\"ascii\">\n", kVectors[a]);
@@ -62,7 +68,8 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodeTable&
   std::fprintf(out, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
   for (size_t c = 0; c < cells.size(); ++c) std::fprintf(out, "%d\n", dim == 1 ? 3 : 9);  // VTK_LINE, VTK_QUAD
   std::fprintf(out, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
-  return std::fclose(out) == 0;
+  const bool ok = !std::ferror(out);
+  return std::fclose(out) == 0 && ok;
 }
 
 }  // namespace
@@ -85,6 +92,7 @@ void write_vtu(const Model& model, const RunResult& res, const std::string& dir,
     {
       std::fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PUnstructuredGrid GhostLevel=\"0\">\n");
       std::fprintf(out, "<PPointData Scalars=\"region\" Vectors=\"displacement\">\n<PDataArray type=\"Int32\" Name=\"region\"/>\n");
+      std::fprintf(out, "<PDataArray type=\"UInt8\" Name=\"vtkGhostType\"/>\n");
       for (const char* name : kVectors)
         std::fprintf(out, "<PDataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\"/>\n", name);
       std::fprintf(out, "</PPointData>\n<PCellData>\n<PDataArray type=\"Int32\" Name=\"fem_element\"/>\n</PCellData>\n");

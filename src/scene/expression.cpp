@@ -8,6 +8,19 @@
 
 namespace fempd {
 
+namespace {
+
+// muparser reads "2,5" as two results and keeps the last (5): a decimal comma
+// would silently become another number. One value per expression, or an error.
+void require_one_value(mu::Parser& parser, const std::string& text, const std::string& where) {
+  if (parser.GetNumResults() > 1)
+    throw Error(where + ": '" + brief(text) + "' holds " + std::to_string(parser.GetNumResults()) +
+                " comma-separated values where one number is expected (write decimals with a point: "
+                "2.5, not 2,5)");
+}
+
+}  // namespace
+
 struct Expression::Impl {
   mu::Parser parser;
   mutable double x = 0.0, y = 0.0;
@@ -23,8 +36,9 @@ Expression::Expression(const std::string& text, const ParameterTable& params,
     impl_->parser.SetExpr(text);
     impl_->parser.Eval();  // forces parsing now, so errors surface at load time
   } catch (const mu::Parser::exception_type& e) {
-    throw Error(where + ": cannot parse expression '" + text + "': " + e.GetMsg());
+    throw Error(where + ": cannot parse expression '" + brief(text) + "': " + brief(e.GetMsg()));
   }
+  require_one_value(impl_->parser, text, where);
 }
 
 Expression::~Expression() = default;
@@ -38,10 +52,10 @@ double Expression::operator()(double x, double y) const {
   try {
     v = impl_->parser.Eval();
   } catch (const mu::Parser::exception_type& e) {
-    throw Error(where_ + ": evaluating '" + text_ + "': " + e.GetMsg());
+    throw Error(where_ + ": evaluating '" + brief(text_) + "': " + brief(e.GetMsg()));
   }
   if (!std::isfinite(v))
-    throw Error(where_ + ": expression '" + text_ + "' is not finite at x = " +
+    throw Error(where_ + ": expression '" + brief(text_) + "' is not finite at x = " +
                 std::to_string(x) + ", y = " + std::to_string(y));
   return v;
 }
@@ -49,16 +63,18 @@ double Expression::operator()(double x, double y) const {
 double evaluate_constant(const std::string& text, const ParameterTable& params,
                          const std::string& where) {
   mu::Parser parser;
+  double v = 0.0;
   try {
     for (const auto& [name, value] : params) parser.DefineConst(name, value);
     parser.SetExpr(text);
-    const double v = parser.Eval();
-    if (!std::isfinite(v)) throw Error(where + ": '" + text + "' is not a finite number");
-    return v;
+    v = parser.Eval();
   } catch (const mu::Parser::exception_type& e) {
-    throw Error(where + ": expected a number or an expression of parameters, got '" + text +
-                "' (" + e.GetMsg() + ")");
+    throw Error(where + ": expected a number or an expression of parameters, got '" + brief(text) +
+                "' (" + brief(e.GetMsg()) + ")");
   }
+  require_one_value(parser, text, where);
+  if (!std::isfinite(v)) throw Error(where + ": '" + brief(text) + "' is not a finite number");
+  return v;
 }
 
 }  // namespace fempd

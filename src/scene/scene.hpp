@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -14,6 +15,9 @@
 #include "scene/expression.hpp"
 
 namespace fempd {
+
+// Coordinates must be resolved to this fraction of the spacing (scene loader).
+inline constexpr double kCoordinateResolution = 1e-6;
 
 struct DomainSpec {
   int dim = 1;
@@ -76,6 +80,9 @@ struct Traction {
 
 enum class JobType { ImposedDisplacement, Static };
 
+// Relative residuals below this are not reached in double precision in general.
+inline constexpr double kRoundOffTolerance = 1e-15;
+
 struct SolverSpec {
   enum class Kind { Iterative, Direct } kind = Kind::Iterative;
   std::string method = "GMRES";        // Belos solver name
@@ -85,7 +92,8 @@ struct SolverSpec {
   int max_iterations = 5000;
   int restart = 200;
   double residual_check = 0;           // accepted true relative residual
-  int progress_every = 0;              // print the residual every N iterations (0: silent)
+  // Called on every rank with a progress line during long solves (rank 0 prints).
+  std::function<void(const std::string&)> progress;
   YAML::Node belos, ifpack2, amesos2, muelu;  // passed through to Trilinos
 };
 
@@ -118,6 +126,10 @@ struct SceneOptions {
   std::vector<std::string> overrides;  // --set key=value, applied in order
   std::string case_name;               // --case X: shorthand for --set parameters.case=X
 };
+
+// The text of a scene file (at most kMaxSceneBytes, scene/yaml_checks.hpp); throws
+// Error naming the file. Under MPI only rank 0 calls it (app/main.cpp).
+std::string read_scene_file(const std::string& path);
 
 // Reads, overrides and validates a scene; throws Error naming the key at fault.
 Scene load_scene(const std::string& path, const SceneOptions& options = {});

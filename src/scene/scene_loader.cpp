@@ -2,6 +2,7 @@
 // -> parameters -> sections -> unknown-key check. Every message names the key.
 #include <algorithm>
 #include <cctype>
+#include <cfloat>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "core/error.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_node.hpp"
+#include "scene/yaml_checks.hpp"
 
 namespace fempd {
 
@@ -24,6 +26,17 @@ std::string format_number(double v) {
   os.precision(10);
   os << v;
   return os.str();
+}
+
+// A modulus or stiffness: positive and a normal double (a subnormal one has lost
+// its digits, and every stiffness built from it underflows).
+double positive_modulus(const SceneNode& node, const std::string& key) {
+  const double v = node.number(key);
+  if (!(v > 0)) throw Error("scene key '" + node.key_path(key) + "': must be positive, got " + format_number(v));
+  if (v < DBL_MIN)
+    throw Error("scene key '" + node.key_path(key) + "': " + format_number(v) +
+                " is below the smallest normal double (" + format_number(DBL_MIN) + "); rescale the units");
+  return v;
 }
 
 // Whether (b - a) / dx is a whole number, within rel_tol of it.
@@ -161,6 +174,18 @@ DomainSpec read_domain(const SceneNode& root) {
       throw Error("scene key 'domain.nodes': the grid must be square (dx = dy); got dx = " +
                   format_number(dom.spacing) + ", dy = " + format_number(dy));
   }
+  // Regions and selectors are matched to nodes within 1e-9 dx (regions) and 1e-6 dx
+  // (points): coordinates must resolve a small fraction of the spacing. Far from the
+  // origin they do not (x near 1e15 is resolved to 0.125), and nodes would be
+  // assigned to the wrong region without a sign.
+  const double extent = std::max({std::fabs(dom.xmin), std::fabs(dom.xmax), std::fabs(dom.ymin), std::fabs(dom.ymax)});
+  const double resolution = extent * DBL_EPSILON;
+  if (resolution > kCoordinateResolution * dom.spacing)
+    throw Error("scene key 'domain.x': coordinates reach " + format_number(extent) +
+                ", where double precision resolves only " + format_number(resolution) + ", " +
+                format_number(resolution / dom.spacing) + " of the spacing " + format_number(dom.spacing) +
+                " (at most " + format_number(kCoordinateResolution) +
+                " is needed to place nodes in regions); move the domain nearer the origin");
   return dom;
 }
 
@@ -179,6 +204,19 @@ Box read_box_inside(const SceneNode& node, const DomainSpec& dom, const std::str
                 (dom.dim == 2 ? ", y in [" + format_number(box.ymin) + ", " + format_number(box.ymax) + "]" : "") +
                 " lies outside the domain");
   return box;
+}
+
+// Grid nodes inside a box (edges included, with the regions' tolerance), counted
+// from index ranges; clamped in double precision before any integer conversion.
+long long nodes_in_box(const Box& b, const DomainSpec& dom) {
+  const double tol = 1e-9;
+  auto count = [&](double lo, double hi, double origin, long long n) {
+    const double first = std::max(0.0, std::ceil((lo - origin) / dom.spacing - tol));
+    const double last = std::min(double(n - 1), std::floor((hi - origin) / dom.spacing + tol));
+    return last >= first ? (long long)(last - first) + 1 : 0LL;
+  };
+  const long long nx = count(b.xmin, b.xmax, dom.xmin, dom.nx);
+  return dom.dim == 1 ? nx : nx * count(b.ymin, b.ymax, dom.ymin, dom.ny);
 }
 
 bool boxes_overlap(const Box& a, const Box& b, int dim, double tol) {
@@ -200,8 +238,7 @@ std::vector<MaterialZone> read_material_zones(const SceneNode& m, const DomainSp
     const SceneNode z = list->element(i);
     MaterialZone zone;
     zone.box = read_box_inside(z, dom, "material zone");
-    zone.E = z.number("E");
-    if (!(zone.E > 0)) throw Error("scene key '" + z.key_path("E") + "': must be positive, got " + format_number(zone.E));
+    zone.E = positive_modulus(z, "E");
     for (size_t k = 0; k < zones.size(); ++k)
       if (boxes_overlap(zone.box, zones[k].box, dom.dim, tol))
         throw Error("scene key '" + z.path() + "': overlaps material.zones[" + std::to_string(k) +
@@ -220,8 +257,7 @@ MaterialSpec read_material(const SceneNode& root, const DomainSpec& dom, std::ve
   const int dim = dom.dim;
   const SceneNode m = root.child("material");
   MaterialSpec mat;
-  mat.E = m.number("E");
-  if (!(mat.E > 0)) throw Error("scene key 'material.E': must be positive, got " + format_number(mat.E));
+  mat.E = positive_modulus(m, "E");
   if (dim == 1) {
     mat.area = m.number_or("area", 1.0);
     if (!(mat.area > 0))
@@ -258,7 +294,13 @@ std::vector<Box> read_regions(const SceneNode& root, const DomainSpec& dom) {
     return boxes;
   }
   if (!pd->is_sequence()) throw Error("scene key 'regions.pd': expected a list of boxes or 'all'");
-  for (size_t i = 0; i < pd->size(); ++i) boxes.push_back(read_box_inside(pd->element(i), dom, "PD region"));
+  for (size_t i = 0; i < pd->size(); ++i) {
+    const SceneNode item = pd->element(i);
+    boxes.push_back(read_box_inside(item, dom, "PD region"));
+    if (nodes_in_box(boxes.back(), dom) == 0)
+      throw Error("scene key '" + item.path() + "': the PD region contains no node of the grid (spacing " +
+                  format_number(dom.spacing) + "); widen it to hold at least one grid line");
+  }
   return boxes;
 }
 
@@ -293,10 +335,7 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
     throw Error("scene key 'peridynamics': horizon ratio m = " + format_number(spec.m) +
                 " exceeds the supported maximum of 50");
   if (p.has("micromodulus")) {
-    const double c = p.number("micromodulus");
-    if (!(c > 0))
-      throw Error("scene key 'peridynamics.micromodulus': must be positive, got " + format_number(c));
-    spec.micromodulus = c;
+    spec.micromodulus = positive_modulus(p, "micromodulus");
   }
   if (p.has("partial_volume")) {
     const std::string rule = lower(p.text("partial_volume"));
@@ -470,6 +509,49 @@ SolverSpec read_solver(const SceneNode& root, int dim) {
   return s;
 }
 
+// Legal choices under which the coupled model is not one material, or the PD
+// region cannot do its job; the equilibrium sums alone would not show them.
+void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
+  if (scene.pd_regions.empty() || !scene.peridynamics) return;
+  const DomainSpec& dom = scene.domain;
+  const PeridynamicsSpec& pd = *scene.peridynamics;
+  const MaterialSpec& mat = scene.material;
+  long long pd_nodes = 0;
+  for (const Box& b : scene.pd_regions) pd_nodes += nodes_in_box(b, dom);
+  const bool coupled = pd_nodes < dom.nx * (dom.dim == 2 ? dom.ny : 1);
+  if (pd.micromodulus && coupled) {
+    const double from_E = dom.dim == 1 ? pd::micromodulus_1d(mat.E, mat.area, pd.delta)
+                                       : pd::micromodulus_2d(mat.E, mat.thickness, pd.delta, mat.plane);
+    if (std::fabs(*pd.micromodulus / from_E - 1.0) > 1e-6)
+      warnings.push_back("peridynamics.micromodulus = " + format_number(*pd.micromodulus) + " is " +
+                         format_number(*pd.micromodulus / from_E) + " times the value that matches material.E (" +
+                         format_number(from_E) + "): the PD region is a different material from the FEM region, "
+                         "which the sums of forces do not show; compare the transitions' FEM force and PD flux");
+  }
+  if (dom.dim == 2) {
+    const double nu_pd = mat.plane == pd::PlaneModel::Stress ? 1.0 / 3.0 : 0.25;
+    if (std::fabs(mat.nu - nu_pd) > 1e-9)
+      warnings.push_back("material.nu = " + format_number(mat.nu) + ", but bond-based PD in plane " +
+                         (mat.plane == pd::PlaneModel::Stress ? "stress has nu = 1/3" : "strain has nu = 1/4") +
+                         (coupled ? ": the FEM and PD regions are different materials and the coupled model is "
+                                    "out of balance by the difference"
+                                  : ": the PD model ignores material.nu"));
+  }
+  if (!coupled) return;
+  for (size_t i = 0; i < scene.pd_regions.size(); ++i) {
+    const Box& b = scene.pd_regions[i];
+    const double wx = b.xmax - b.xmin, wy = dom.dim == 2 ? b.ymax - b.ymin : wx;
+    const bool full_x = b.xmin <= dom.xmin && b.xmax >= dom.xmax;
+    const bool full_y = dom.dim == 1 || (b.ymin <= dom.ymin && b.ymax >= dom.ymax);
+    const double narrow = std::min(full_x ? 1e300 : wx, full_y ? 1e300 : wy);
+    if (narrow < 2.0 * pd.delta * (1 - 1e-9))
+      warnings.push_back("regions.pd[" + std::to_string(i) + "] is " + format_number(narrow) +
+                         " wide, less than two horizons (2 delta = " + format_number(2 * pd.delta) +
+                         "): no PD node in it has a family clear of the FEM region, and the FEM force and the PD "
+                         "flux at its transitions differ");
+  }
+}
+
 Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& options,
                  KeyTracker* keys_out = nullptr) {
   if (!root.IsDefined() || root.IsNull())
@@ -479,6 +561,18 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   Scene scene;
   scene.path = name;
   std::vector<std::string> overrides = options.overrides;
+  if (!options.case_name.empty()) {
+    const YAML::Node variants = root["variants"];
+    const bool has_cases = variants.IsMap() && variants["case"].IsDefined();
+    if (!has_cases) {
+      std::string names;
+      if (variants.IsMap())
+        for (const auto& kv : variants) names += (names.empty() ? "" : ", ") + kv.first.Scalar();
+      throw Error("--case " + brief(options.case_name) + ": scene '" + brief(name) + "' has no case variants" +
+                  (names.empty() ? std::string(" (it has no variants)")
+                                 : " (its variants are chosen by: " + names + "; use --set parameters.NAME=VALUE)"));
+    }
+  }
   if (!options.case_name.empty()) overrides.insert(overrides.begin(), "parameters.case=" + options.case_name);
   // --set first, so that it can choose variants; variant overrides next; --set
   // again, so that the user's values win over the variant's.
@@ -504,6 +598,12 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   }
   read_job(top, scene);
   scene.solver = read_solver(top, scene.domain.dim);
+  coupling_warnings(scene, scene.warnings);
+  if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative &&
+      scene.solver.tolerance < kRoundOffTolerance)
+    scene.warnings.push_back("solver.tolerance = " + format_number(scene.solver.tolerance) +
+                             " is below what double-precision residuals reach; the solve stops where the "
+                             "residual stops falling (docs/stability.md)");
   if (const auto out = top.optional_child("output")) {
     scene.output.csv = out->flag_or("csv", true);
     scene.output.vtu = out->flag_or("vtu", true);
@@ -515,34 +615,70 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
 
 }  // namespace
 
-Scene load_scene_from_string(const std::string& yaml, const std::string& name,
-                             const SceneOptions& options) {
+namespace {
+
+// One YAML document, checked (scene/yaml_checks.hpp) before any reader walks it.
+YAML::Node parse_scene_yaml(const std::string& yaml, const std::string& name) {
+  if (yaml.size() > kMaxSceneBytes)
+    throw Error("scene '" + brief(name) + "' is " + std::to_string(yaml.size()) + " bytes, more than the " +
+                std::to_string(kMaxSceneBytes) + " a scene may have");
+  if (flow_nesting_depth(yaml) > kMaxSceneDepth)
+    throw Error("scene '" + brief(name) + "': brackets nested deeper than " + std::to_string(kMaxSceneDepth) +
+                " levels");
   YAML::Node root;
+  int documents = 0;
   try {
+    documents = count_yaml_documents(yaml);
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw Error("scene '" + name + "' is not valid YAML: " + e.what());
+    std::string why = e.what();
+    if (e.msg == "bad file") why += " (yaml-cpp's word for input nested deeper than it can read, among others)";
+    throw Error("scene '" + brief(name) + "' is not valid YAML: " + why);
   }
+  if (documents > 1)
+    throw Error("scene '" + brief(name) + "' holds " + (documents > 2 ? "3 or more" : std::string("2")) +
+                " YAML documents (separated by '---'); a scene is one document");
+  check_scene_tree(root, "scene '" + brief(name) + "'");
+  return root;
+}
+
+}  // namespace
+
+Scene load_scene_from_string(const std::string& yaml, const std::string& name,
+                             const SceneOptions& options) {
+  if (!is_utf8(name)) throw Error("the scene file name is not valid UTF-8 text");
+  const YAML::Node root = parse_scene_yaml(yaml, name);
   try {
     return read_scene(root, name, options);
   } catch (const YAML::Exception& e) {
     // Anything yaml-cpp objects to that the reader did not name already.
-    throw Error("scene '" + name + "': " + e.what());
+    throw Error("scene '" + brief(name) + "': " + e.what());
   }
 }
 
 std::set<std::string> scene_keys_read(const std::string& yaml, const SceneOptions& options) {
   KeyTracker keys;
-  read_scene(YAML::Load(yaml), "<keys>", options, &keys);
+  read_scene(parse_scene_yaml(yaml, "<keys>"), "<keys>", options, &keys);
   return keys.known;
 }
 
+std::string read_scene_file(const std::string& path) {
+  if (!is_utf8(path)) throw Error("the scene file name is not valid UTF-8 text");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open scene file '" + brief(path) + "'");
+  // Read at most one byte past the limit: a scene on a pipe has no size to ask.
+  std::string text(kMaxSceneBytes + 1, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(size_t(in.gcount()));
+  if (in.bad()) throw Error("cannot read scene file '" + brief(path) + "'");
+  if (text.size() > kMaxSceneBytes)
+    throw Error("scene file '" + brief(path) + "' is larger than the " + std::to_string(kMaxSceneBytes) +
+                " bytes a scene may have");
+  return text;
+}
+
 Scene load_scene(const std::string& path, const SceneOptions& options) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open scene file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_scene_from_string(ss.str(), path, options);
+  return load_scene_from_string(read_scene_file(path), path, options);
 }
 
 std::string Scene::variant_label() const {

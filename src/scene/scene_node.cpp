@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 
 #include "core/error.hpp"
+#include "scene/yaml_checks.hpp"
 
 namespace fempd {
 
@@ -12,7 +14,7 @@ namespace {
 
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) return "'" + brief(n.Scalar()) + "'";
   if (n.IsSequence()) return "a list";
   return "a map";
 }
@@ -96,12 +98,16 @@ double SceneNode::as_number() const {
     size_t used = 0;
     const double v = std::stod(s, &used);
     if (used == s.size()) {
-      if (!std::isfinite(v)) throw Error("scene key '" + path_ + "': '" + s + "' is not finite");
+      if (!std::isfinite(v)) throw Error("scene key '" + path_ + "': '" + brief(s) + "' is not finite");
       return v;
     }
   } catch (const std::invalid_argument&) {
   } catch (const std::out_of_range&) {
-    throw Error("scene key '" + path_ + "': '" + s + "' is out of the range of a double");
+    const double magnitude = std::fabs(std::strtod(s.c_str(), nullptr));
+    if (magnitude < 1.0)
+      throw Error("scene key '" + path_ + "': '" + brief(s) +
+                  "' is below the smallest normal double (2.2e-308); rescale the units");
+    throw Error("scene key '" + path_ + "': '" + brief(s) + "' is out of the range of a double");
   }
   static const ParameterTable none;
   return evaluate_constant(s, params_ ? *params_ : none, "scene key '" + path_ + "'");
@@ -175,6 +181,16 @@ YAML::Node SceneNode::passthrough(const std::string& key) const {
   return n;
 }
 
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(3, name.size() / 4) + 1;
+  for (const std::string& c : candidates) {
+    const size_t d = edit_distance(c, name);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
 void check_unknown_keys(const YAML::Node& root, const KeyTracker& tracker) {
   std::function<void(const YAML::Node&, const std::string&)> walk =
       [&](const YAML::Node& n, const std::string& path) {
@@ -211,14 +227,15 @@ void check_unknown_keys(const YAML::Node& root, const KeyTracker& tracker) {
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw Error("--set '" + assignment + "': expected key.path=value");
+    throw Error("--set '" + brief(assignment) + "': expected key.path=value");
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw Error("--set '" + assignment + "': value is not valid YAML: " + e.msg);
+    throw Error("--set '" + brief(assignment) + "': value is not valid YAML: " + e.msg);
   }
-  set_path(root, assignment.substr(0, eq), value, "--set '" + assignment + "'");
+  check_scene_tree(value, "--set '" + brief(assignment) + "'");
+  set_path(root, assignment.substr(0, eq), value, "--set '" + brief(assignment) + "'");
 }
 
 void set_path(YAML::Node& root, const std::string& path, const YAML::Node& value,

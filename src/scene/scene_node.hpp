@@ -65,6 +65,10 @@ class SceneNode {
 // closest known key ("did you mean ...").
 void check_unknown_keys(const YAML::Node& root, const KeyTracker& tracker);
 
+// The candidate nearest to a misspelt name (edit distance at most about a quarter
+// of its length, and at least 3), or "" if none is near.
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);
+
 // Applies "a.b.c=value" to a scene tree (value parsed as YAML). Sequence
 // elements are addressed by index: "job.loads.0.fx=2".
 void apply_override(YAML::Node& root, const std::string& assignment);

@@ -29,6 +29,17 @@ job:
   loads: [{point: [1], fx: 1}]
 )";
 
+// A YAML "billion laughs": nine levels of nine aliases expand to 9^9 scalars.
+std::string alias_bomb() {
+  std::string y = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k < 9; ++k) {
+    std::string prev = "*a" + std::to_string(k - 1), list;
+    for (int j = 0; j < 9; ++j) list += (j ? ", " : "") + prev;
+    y += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [" + list + "]\n";
+  }
+  return y;
+}
+
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
   if (at == std::string::npos) throw std::logic_error("test setup: '" + from + "' not in scene");
@@ -95,6 +106,72 @@ TEST(SceneLoader, VariantsApplyTheirOverridesAndSetWins) {
   EXPECT_DOUBLE_EQ(testkit::scene_from(cased, c).material.E, 7.0);
 }
 
+TEST(SceneLoader, MessagesQuoteLongTextBriefly) {
+  // A 1 MB expression must not put 1 MB on stderr.
+  SceneOptions o;
+  o.overrides = {"job.displacement.u=" + std::string(1000000, 'x') + "+"};
+  try {
+    testkit::scene_from(kGood, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_LT(std::string(e.what()).size(), 1000u) << std::string(e.what()).substr(0, 200);
+  }
+}
+
+TEST(SceneLoader, CaseOnASceneWithoutCases) {
+  SceneOptions o;
+  o.case_name = "c";
+  try {
+    testkit::scene_from(kGood, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--case c: scene '<test>' has no case variants (it has no variants)"),
+              std::string::npos) << e.what();
+  }
+  try {
+    testkit::scene_from(kGood + "variants: {model: {fem: {}}}\n", o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("its variants are chosen by: model"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneLoader, FileNameThatIsNotUtf8) {
+  EXPECT_THROW(load_scene_from_string(kGood, "caf\xe9.yaml"), Error);
+  EXPECT_THROW(read_scene_file("caf\xe9.yaml"), Error);
+}
+
+TEST(SceneLoader, WarnsWhereTheCoupledModelIsTwoMaterials) {
+  auto warnings_of = [](const std::string& yaml, std::vector<std::string> sets) {
+    SceneOptions o;
+    o.overrides = sets;
+    return testkit::scene_from(yaml, o).warnings;
+  };
+  auto has = [](const std::vector<std::string>& w, const std::string& text) {
+    for (const auto& line : w)
+      if (line.find(text) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(warnings_of(kStatic, {}).empty());
+  // A micromodulus other than the E-consistent 2 E / (A delta^2) = 50 (delta = 0.2).
+  EXPECT_TRUE(has(warnings_of(kStatic, {"peridynamics.micromodulus=100"}), "is 2 times the value that matches material.E (50)"));
+  EXPECT_TRUE(warnings_of(kStatic, {"peridynamics.micromodulus=50"}).empty());
+  // A PD region narrower than two horizons.
+  EXPECT_TRUE(has(warnings_of(kStatic, {"regions.pd=[{x: [0.4, 0.7]}]"}), "less than two horizons"));
+  // The FEM Poisson ratio against bond-based PD's 1/3 (plane stress).
+  const std::string plate = R"(
+domain: {dimension: 2, x: [0, 4], y: [0, 4], spacing: 0.5}
+material: {E: 1, nu: 0.3}
+regions: {pd: [{x: [1, 3], y: [1, 3]}]}
+peridynamics: {m: 2}
+job: {type: imposed_displacement, displacement: {u: x}}
+)";
+  EXPECT_TRUE(has(warnings_of(plate, {}), "material.nu = 0.3, but bond-based PD in plane stress has nu = 1/3"));
+  EXPECT_TRUE(warnings_of(plate, {"material.nu=0.3333333333333333"}).empty());
+  // A tolerance no double-precision residual reaches.
+  EXPECT_TRUE(has(warnings_of(kStatic, {"solver.tolerance=1e-300"}), "below what double-precision residuals reach"));
+}
+
 TEST(SceneLoader, HorizonAsDelta) {
   const Scene s = testkit::scene_from(replace(kGood, "{m: 3}", "{delta: 0.05}"));
   EXPECT_NEAR(s.peridynamics->m, 2.5, 1e-12);
@@ -129,6 +206,28 @@ INSTANTIATE_TEST_SUITE_P(
     Table, MalformedScene,
     ::testing::Values(
         BadScene{"empty", "", {}, "is empty"},
+        BadScene{"loadall_hang", ",#", {}, "is empty"},  // yaml-cpp's LoadAll loops forever on it (fuzzing)
+        BadScene{"decimal_comma", kGood, {"material.E=2,5"}, "scene key 'material.E': '2,5' holds 2 comma-separated values"},
+        BadScene{"decimal_comma_load", kStatic, {"job.loads.0.fx=0,5"}, "'job.loads[0].fx': '0,5' holds 2 comma-separated values"},
+        BadScene{"decimal_comma_field", kGood, {"job.displacement.u=0,01*x"}, "'job.displacement.u': '0,01*x' holds 2"},
+        BadScene{"duplicate_key", replace(kGood, "material: {E: 1, area: 1}", "material: {E: 1, area: 1, E: 5}"), {}, "key 'material.E' is given twice"},
+        BadScene{"duplicate_section", kGood + "material: {E: 2}\n", {}, "key 'material' is given twice"},
+        BadScene{"two_documents", kGood + "---\nmaterial: {E: 2}\n", {}, "holds 2 YAML documents"},
+        BadScene{"alias_bomb_in_belos", kStatic + "solver:\n  belos:\n" + [] {
+          std::string b, y = alias_bomb();
+          for (size_t at = 0, nl; at < y.size(); at = nl + 1) nl = y.find('\n', at), b += "    " + y.substr(at, nl - at + 1);
+          return b; }(), {}, "YAML nodes once aliases are expanded"},
+        BadScene{"alias_bomb_top", kGood + alias_bomb(), {}, "YAML nodes once aliases are expanded"},
+        BadScene{"deep_brackets", kGood + "deep: " + std::string(200, '[') + std::string(200, ']') + "\n", {}, "brackets nested deeper than 64 levels"},
+        BadScene{"not_utf8_value", kGood, {"parameters.label=caf\xe9"}, "is not valid UTF-8 text"},
+        BadScene{"not_utf8_key", kGood + "caf\xe9: 1\n", {}, "is not a plain UTF-8 name"},
+        BadScene{"pd_box_without_node", replace(kGood, "[{x: [0.5, 1.0]}]", "[{x: [0.505, 0.515]}]"), {}, "'regions.pd[0]': the PD region contains no node of the grid"},
+        BadScene{"far_from_origin", replace(kGood, "x: [0, 1], nodes: 51", "x: [1e15, 1.00000000000001e15], spacing: 0.25"), {"regions.pd=[]"}, "move the domain nearer the origin"},
+        BadScene{"subnormal_E", kGood, {"material.E=1e-320"}, "below the smallest normal double"},
+        BadScene{"subnormal_E_expression", kGood, {"material.E=1e-300 * 1e-20"}, "below the smallest normal double"},
+        BadScene{"subnormal_zone", kGood, {"material.zones=[{x: [0.1, 0.2], E: 1e-310}]"}, "'material.zones[0].E'"},
+        BadScene{"long_expression", kGood, {"job.displacement.u=" + std::string(100000, '(')}, "(100000 characters)"},
+
         BadScene{"broken_yaml", "domain: [1, 2\n", {}, "not valid YAML"},
         BadScene{"top_level_list", "- 1\n- 2\n", {}, "top level must be a map"},
         BadScene{"missing_domain", replace(kGood, "domain:", "domainx:"), {}, "'domain' is missing"},

@@ -1,0 +1,148 @@
+#include "model/resource_estimate.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/collective.hpp"
+#include "core/error.hpp"
+#include "core/mpi_utils.hpp"
+
+namespace fempd {
+
+namespace {
+
+// Stencil offsets within reach of a node: |offset| <= m + 1/2 cells (partial
+// volumes reach half a cell past the horizon).
+long long stencil_size(int dim, double m) {
+  const double reach = m + 0.5 + 1e-9;
+  const long long R = (long long)std::floor(reach);
+  if (dim == 1) return 2 * R;
+  long long count = 0;
+  for (long long i = -R; i <= R; ++i)
+    for (long long j = -R; j <= R; ++j)
+      if ((i != 0 || j != 0) && double(i * i + j * j) <= reach * reach) ++count;
+  return count;
+}
+
+// Grid nodes of a box (the loader's rule, scene_loader.cpp, without its tolerance).
+long long box_nodes(const Box& b, const DomainSpec& d) {
+  auto count = [&](double lo, double hi, double origin, long long n) {
+    const double first = std::max(0.0, std::ceil((lo - origin) / d.spacing - 1e-9));
+    const double last = std::min(double(n - 1), std::floor((hi - origin) / d.spacing + 1e-9));
+    return last >= first ? (long long)(last - first) + 1 : 0LL;
+  };
+  const long long nx = count(b.xmin, b.xmax, d.xmin, d.nx);
+  return d.dim == 1 ? nx : nx * count(b.ymin, b.ymax, d.ymin, d.ny);
+}
+
+double cgroup_limit_bytes() {
+  std::ifstream in("/sys/fs/cgroup/memory.max");
+  std::string text;
+  if (!(in >> text) || text == "max") return INFINITY;
+  return std::strtod(text.c_str(), nullptr);
+}
+
+std::string gigabytes(double bytes) {
+  char out[32];
+  std::snprintf(out, sizeof out, bytes < 1e9 ? "%.0f MB" : "%.1f GB", bytes < 1e9 ? bytes / 1e6 : bytes / 1e9);
+  return out;
+}
+
+std::string count(long long n) {
+  char out[32];
+  std::snprintf(out, sizeof out, n < 100000 ? "%.0f" : "%.2g", double(n));
+  return out;
+}
+
+}  // namespace
+
+double available_memory_bytes() {
+  if (const char* limit = std::getenv("FEMPD_MEMORY_LIMIT_MB")) return std::strtod(limit, nullptr) * 1e6;
+  double available = INFINITY;
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit)
+    if (key == "MemAvailable:") available = kb * 1024.0;
+  if (!std::isfinite(available)) available = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+  return std::min(available, cgroup_limit_bytes());
+}
+
+ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writes_nodes) {
+  const DomainSpec& d = scene.domain;
+  const int dim = d.dim, ranks = mpi_size(comm);
+  ResourceEstimate e;
+  e.nodes = d.nx * (dim == 2 ? d.ny : 1);
+  e.dofs = e.nodes * dim;
+  for (const Box& b : scene.pd_regions) e.pd_nodes += box_nodes(b, d);
+  e.pd_nodes = std::min(e.pd_nodes, e.nodes);
+  const long long stencil = scene.peridynamics ? stencil_size(dim, scene.peridynamics->m) : 0;
+  e.bonds = e.pd_nodes * stencil;
+  const long long fem_blocks = dim == 1 ? 3 : 9;  // a node and its element neighbours
+  const long long fem_nodes = e.nodes - e.pd_nodes;
+  e.nnz = (e.pd_nodes * (stencil + 1) + fem_nodes * fem_blocks) * dim * dim;
+
+  // Per rank (the block partition: at most ceil(N / ranks) nodes).
+  const double share = 1.0 / ranks;
+  const double nodes_r = std::ceil(double(e.nodes) * share), dofs_r = nodes_r * dim;
+  const double bonds_r = double(e.bonds) * share, nnz_r = double(e.nnz) * share;
+  const bool stored = !(scene.job == JobType::ImposedDisplacement && scene.matrix_free);
+  const double csr = stored ? 8.0 * dofs_r + 12.0 * nnz_r : 0.0;
+  double bytes = nodes_r                       // region flags
+                 + 8.0 * nodes_r + 12.0 * bonds_r  // families
+                 + csr + 8.0 * dofs_r           // matrix and its column map
+                 + 160.0 * dofs_r;              // ~20 vectors of dofs (u, f, loads, ghosts, Tpetra copies)
+  double rank0_extra = 0;
+  if (scene.job == JobType::Static) {
+    const SolverSpec& s = scene.solver;
+    if (s.kind == SolverSpec::Kind::Iterative) {
+      bytes += 8.0 * (std::min(s.restart, s.max_iterations) + 2) * dofs_r;  // Krylov basis
+      bytes += csr;  // preconditioner: MueLu's transfer and coarse operators, or ILU factors
+    } else {
+      // Gathered to rank 0 and factored there (linalg/solve_direct.cpp): the matrix
+      // again, and factors of ~nnz in 1D (banded), ~nnz log2(n) in 2D, at most dense.
+      const double n = double(e.dofs), fill = dim == 1 ? 2.0 * double(e.nnz) : double(e.nnz) * std::log2(n + 1);
+      rank0_extra += 12.0 * double(e.nnz) + 8.0 * std::min(fill, n * n) + 64.0 * n;
+    }
+  }
+  if (writes_nodes) rank0_extra += double(e.nodes) * (28.0 + 44.0 * dim);  // the gathered node table
+  e.bytes_per_rank = bytes;
+  e.bytes_rank0 = bytes + rank0_extra;
+
+  // The ranks on this machine share its memory.
+  MPI_Comm host;
+  MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &host);
+  const double mine = mpi_rank(comm) == 0 ? e.bytes_rank0 : e.bytes_per_rank;
+  MPI_Allreduce(&mine, &e.bytes_host, 1, MPI_DOUBLE, MPI_SUM, host);
+  MPI_Comm_free(&host);
+  e.available = available_memory_bytes();
+  return e;
+}
+
+std::string ResourceEstimate::summary() const {
+  std::ostringstream os;
+  os << count(nodes) << " nodes (" << count(pd_nodes) << " PD), " << count(dofs) << " dofs, up to " << count(bonds)
+     << " bonds and " << count(nnz) << " nonzeros; memory about " << gigabytes(bytes_per_rank) << " per rank";
+  if (bytes_rank0 > 1.05 * bytes_per_rank) os << " (rank 0: " << gigabytes(bytes_rank0) << ")";
+  os << ", " << gigabytes(bytes_host) << " on this machine of " << gigabytes(available) << " available";
+  return os.str();
+}
+
+void require_resources(const ResourceEstimate& e, MPI_Comm comm) {
+  std::string failure;
+  if (e.bytes_host > kMemoryFraction * e.available)
+    failure = "the run would need more memory than this machine has: " + e.summary() +
+              ". Use a coarser grid, a smaller horizon or PD region, or more machines "
+              "(FEMPD_MEMORY_LIMIT_MB sets the limit if the estimate is wrong)";
+  raise_if_any(comm, failure);
+}
+
+}  // namespace fempd

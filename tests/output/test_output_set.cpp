@@ -1,0 +1,141 @@
+// Output folders hold one run's files or none (src/output/output_set.hpp): stale
+// files of an earlier run are gone before the new one works, nothing is visible
+// until commit, summary.json arrives last, and VTU pieces mark their ghost nodes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/mpi_utils.hpp"
+#include "output/output_set.hpp"
+#include "test_support.hpp"
+
+using namespace fempd;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder per test and rank count (the same path on every rank).
+std::string folder(const std::string& name) {
+  const std::string dir = "build/test_output/" + name + "-np" + std::to_string(mpi_size(testkit::world()));
+  if (mpi_rank(testkit::world()) == 0) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  MPI_Barrier(testkit::world());
+  return dir;
+}
+
+void touch(const std::string& path, const std::string& text = "old\n") {
+  if (mpi_rank(testkit::world()) == 0) std::ofstream(path) << text;
+  MPI_Barrier(testkit::world());
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+RunResult run_into(const std::string& scene, const std::string& dir, std::vector<std::string> sets = {}) {
+  SceneOptions o;
+  o.overrides = sets;
+  RunOptions run;
+  run.quiet = true;
+  run.out_dir = dir;
+  return run_scene(load_scene(scene, o), testkit::world(), run);
+}
+
+}  // namespace
+
+TEST(OutputSet, StartRemovesAnEarlierRunsFilesOnly) {
+  const std::string dir = folder("stale");
+  for (const char* name : {"summary.json", "nodes.csv", "fempd.pvtu", "fempd_0.vtu", "fempd_7.vtu", "notes.txt"})
+    touch(dir + "/" + name);
+  {
+    OutputSet set(dir, testkit::world());
+    MPI_Barrier(testkit::world());
+    EXPECT_FALSE(fs::exists(dir + "/summary.json"));
+    EXPECT_FALSE(fs::exists(dir + "/fempd_7.vtu"));
+    EXPECT_FALSE(fs::exists(dir + "/nodes.csv"));
+    EXPECT_TRUE(fs::exists(dir + "/notes.txt"));  // not fempd's
+    EXPECT_TRUE(fs::is_directory(set.staging()));
+    MPI_Barrier(testkit::world());  // before rank 0's destructor removes it
+  }
+  MPI_Barrier(testkit::world());
+  // Destroyed without commit (a failed run): nothing staged is left behind.
+  EXPECT_FALSE(fs::exists(dir + "/.fempd-staging"));
+}
+
+TEST(OutputSet, CommitMovesTheSetInWithSummaryLast) {
+  const std::string dir = folder("commit");
+  OutputSet set(dir, testkit::world());
+  touch(set.staging() + "/summary.json", "{}\n");
+  touch(set.staging() + "/nodes.csv", "node\n");
+  EXPECT_FALSE(fs::exists(dir + "/nodes.csv"));  // staged, not yet a result
+  MPI_Barrier(testkit::world());
+  set.commit({"summary.json", "nodes.csv"});
+  MPI_Barrier(testkit::world());
+  EXPECT_EQ(read(dir + "/summary.json"), "{}\n");
+  EXPECT_EQ(read(dir + "/nodes.csv"), "node\n");
+  EXPECT_FALSE(fs::exists(set.staging()));
+}
+
+TEST(OutputSet, BadFoldersAreRefusedBeforeAnyWork) {
+  const std::string dir = folder("bad");
+  touch(dir + "/a_file");
+  EXPECT_THROW(OutputSet(dir + "/a_file", testkit::world()), Error);
+  EXPECT_THROW(OutputSet("", testkit::world()), Error);
+  try {
+    OutputSet(dir + "/a_file/below", testkit::world());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create the output folder"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OutputSet, FailedRerunLeavesNoResults) {
+  const std::string dir = folder("rerun");
+  run_into("inputs/bar1d_static.yaml", dir);
+  EXPECT_TRUE(fs::exists(dir + "/summary.json"));
+  EXPECT_TRUE(fs::exists(dir + "/nodes.csv"));
+  // The same folder, a run that fails in its solve: the old results are gone.
+  EXPECT_THROW(run_into("inputs/bar1d_static.yaml", dir,
+                        {"solver.max_iterations=1", "solver.restart=1", "solver.preconditioner=none"}),
+               Error);
+  MPI_Barrier(testkit::world());
+  EXPECT_FALSE(fs::exists(dir + "/summary.json"));
+  EXPECT_FALSE(fs::exists(dir + "/nodes.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/.fempd-staging"));
+}
+
+TEST(OutputSet, VtuPiecesMarkRepeatedNodesAsGhosts) {
+  // Each piece repeats the first row of the next; vtkGhostType marks them so the
+  // pieces together count every node once.
+  const std::string dir = folder("ghosts");
+  const RunResult r = run_into("inputs/plate2d_patch.yaml", dir);
+  const int size = mpi_size(testkit::world());
+  long long owned_points = 0, all_points = 0;
+  for (int p = 0; p < size; ++p) {
+    const std::string piece = read(dir + "/fempd_" + std::to_string(p) + ".vtu");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(piece, m, std::regex("NumberOfPoints=\"([0-9]+)\"")));
+    all_points += std::stoll(m[1]);
+    const auto at = piece.find("Name=\"vtkGhostType\"");
+    ASSERT_NE(at, std::string::npos);
+    std::istringstream values(piece.substr(piece.find('>', at) + 1));
+    for (long long k = 0, n = std::stoll(m[1]); k < n; ++k) {
+      int ghost = -1;
+      values >> ghost;
+      ASSERT_TRUE(ghost == 0 || ghost == 1);
+      owned_points += ghost == 0;
+    }
+  }
+  EXPECT_EQ(owned_points, r.nodes);
+  if (size > 1) EXPECT_GT(all_points, r.nodes);
+  EXPECT_NE(read(dir + "/fempd.pvtu").find("Name=\"vtkGhostType\""), std::string::npos);
+}
