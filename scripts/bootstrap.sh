@@ -2,6 +2,7 @@
 # Installs the Debian packages fempd needs (only those missing) and builds it in
 # build/. Safe to run again: it does nothing that is already done.
 # Usage: scripts/bootstrap.sh [extra cmake -D options]
+# FEMPD_TARGETS="fempd" builds only those targets (scripts/run.sh); default: all.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,4 +26,9 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build build -j "$(nproc)"
+if [ -n "${FEMPD_TARGETS:-}" ]; then
+  # shellcheck disable=SC2086
+  cmake --build build -j "$(nproc)" --target ${FEMPD_TARGETS}
+else
+  cmake --build build -j "$(nproc)"
+fi

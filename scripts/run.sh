@@ -3,7 +3,7 @@
 # FEM | PD | FEM bar) on two MPI ranks. Any other scene: scripts/run.sh SCENE [fempd options]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/bootstrap.sh
+FEMPD_TARGETS=fempd bash scripts/bootstrap.sh   # the program only; tests: scripts/test.sh
 source scripts/mpi_env.sh
 scene="${1:-inputs/bar1d_static.yaml}"
 [ $# -gt 0 ] && shift

@@ -22,7 +22,8 @@ fempd_add_gtest(NAME test_model RANKS 1 2 3 LABELS quick
 fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
   SOURCES core/test_collective.cpp
           bc/test_node_selection.cpp
-          output/test_output_set.cpp)
+          output/test_output_set.cpp
+          linalg/test_write_system.cpp)
 fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
   SOURCES app/test_paper_tables.cpp
           app/test_static_bar.cpp
@@ -49,7 +50,15 @@ foreach(scene ${scenes})
 endforeach()
 
 # The command line and bad input: a clear message and a non-zero exit on every rank.
-fempd_add_cli_test(NAME cli.help RANKS 1 ARGS --help EXPECT_OUTPUT "run.*validate")
+# fempd's help first and alone (Kokkos' under --kokkos-help); --version names the stack.
+fempd_add_cli_test(NAME cli.help RANKS 1 2 ARGS --help EXPECT_OUTPUT "^fempd: FEM-peridynamics.*run.*validate.*--kokkos-help")
+fempd_add_cli_test(NAME cli.run_help RANKS 1 ARGS run --help EXPECT_OUTPUT "^run a scene")
+fempd_add_cli_test(NAME cli.kokkos_help RANKS 1 ARGS --kokkos-help EXPECT_OUTPUT "Kokkos command line arguments")
+fempd_add_cli_test(NAME cli.version RANKS 1 ARGS --version
+  EXPECT_OUTPUT "^fempd [0-9.]+ \\(Trilinos 13[.0-9]*, Kokkos [0-9.]+ [A-Za-z]+, [A-Za-z]")
+fempd_add_shell_test(NAME cli.no_belos_chatter RANKS 2
+  SCRIPT "mkdir -p @BUILD@/cli_runs && @MPIRUN@ @FEMPD@ run inputs/plate2d_table1.yaml --set parameters.model=coupled --set solver.type=iterative --out @BUILD@/cli_runs/quiet > @BUILD@/cli_runs/quiet.log 2>&1 && ! grep -qi belos @BUILD@/cli_runs/quiet.log && grep -q 'solve: GMRES + MueLu' @BUILD@/cli_runs/quiet.log && echo no-chatter"
+  EXPECT_OUTPUT "no-chatter")
 fempd_add_cli_test(NAME cli.validate RANKS 1 2 ARGS validate inputs/bar1d_table2.yaml
   EXPECT_OUTPUT "scene OK")
 fempd_add_cli_test(NAME cli.table2_gamma3 RANKS 2

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <new>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "app/run_scene.hpp"
 #include "bc/boundary_conditions.hpp"
@@ -42,7 +44,8 @@ std::string default_out_dir(const fempd::Scene& scene) {
 int cli_main(int argc, char** argv, MPI_Comm comm) {
   const int rank = fempd::mpi_rank(comm);
   CLI::App app{"fempd: FEM-peridynamics coupled statics and their out-of-balance forces"};
-  app.set_version_flag("--version", kVersion);
+  app.set_version_flag("--version", fempd::build_description(kVersion));
+  app.footer("Kokkos options (--kokkos-threads=N, ...) pass through; --kokkos-help lists them.");
   app.require_subcommand(1);
 
   std::string scene_path, case_name, out_dir;
@@ -108,11 +111,24 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
 
 int main(int argc, char** argv) {
   fempd::use_huge_pages(argv);
-  fempd::Runtime runtime(&argc, &argv);
+  // Kokkos sees no --help (it would print its own options first); fempd sees no
+  // --kokkos-* option (Kokkos takes those).
+  std::vector<char*> kokkos_args = fempd::arguments_for_kokkos(argc, argv);
+  int kokkos_argc = int(kokkos_args.size()) - 1;
+  char** kokkos_argv = kokkos_args.data();
+  fempd::Runtime runtime(&kokkos_argc, &kokkos_argv);
   const MPI_Comm comm = runtime.comm();
   const int rank = fempd::mpi_rank(comm);
+  std::vector<char*> args;
+  bool kokkos_help = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--kokkos-help") kokkos_help = true;
+    if (i == 0 || a.rfind("--kokkos-", 0) != 0) args.push_back(argv[i]);
+  }
+  if (kokkos_help) return 0;  // Kokkos has printed its options
   try {
-    return cli_main(argc, argv, comm);
+    return cli_main(int(args.size()), args.data(), comm);
   } catch (const fempd::Error& e) {
     // Errors are collective by contract (core/collective.hpp): every rank threw
     // the same one and rank 0 reports it. Should one slip through on some ranks

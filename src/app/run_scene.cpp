@@ -230,6 +230,10 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       files.push_back("fempd.pvtu");
       for (int r = 0; r < mpi_size(comm); ++r) files.push_back("fempd_" + std::to_string(r) + ".vtu");
     }
+    if (scene.output.matrix && system && scene.job == JobType::Static) {
+      system->write_system(output->staging(), bc.fixed, bc.value, bc.loads, u);
+      for (const char* name : {"matrix.mtx", "rhs.mtx", "solution.mtx", "near_null_space.mtx"}) files.push_back(name);
+    }
     write_summary_json(scene, res, output->staging(), comm);
     files.push_back("summary.json");
     output->commit(files);

@@ -1,6 +1,8 @@
 #include "core/runtime.hpp"
 
+#include <Kokkos_Core.hpp>
 #include <Tpetra_Core.hpp>
+#include <Trilinos_version.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -17,6 +19,26 @@ void use_huge_pages(char** argv) {
   setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
   setenv("FEMPD_MALLOC_TUNED", "1", 1);
   execv("/proc/self/exe", argv);  // returns only if it failed
+}
+
+std::string build_description(const std::string& fempd_version) {
+  char mpi[MPI_MAX_LIBRARY_VERSION_STRING] = {};
+  int length = 0;
+  MPI_Get_library_version(mpi, &length);
+  std::string mpi_text(mpi, size_t(length));
+  mpi_text = mpi_text.substr(0, mpi_text.find_first_of(",\n"));
+  const int k = KOKKOS_VERSION;
+  return "fempd " + fempd_version + " (Trilinos " + TRILINOS_VERSION_STRING + ", Kokkos " + std::to_string(k / 10000) +
+         "." + std::to_string(k / 100 % 100) + "." + std::to_string(k % 100) + " " +
+         Kokkos::DefaultExecutionSpace::name() + ", " + mpi_text + ")";
+}
+
+std::vector<char*> arguments_for_kokkos(int argc, char** argv) {
+  std::vector<char*> out;
+  for (int i = 0; i < argc; ++i)
+    if (std::strcmp(argv[i], "--help") != 0 && std::strcmp(argv[i], "-h") != 0) out.push_back(argv[i]);
+  out.push_back(nullptr);
+  return out;
 }
 
 struct Runtime::Impl {

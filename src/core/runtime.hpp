@@ -4,6 +4,8 @@
 #include <mpi.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace fempd {
 
@@ -13,6 +15,14 @@ namespace fempd {
 // first writes several times faster (docs/benchmarks.md). Call first thing in main,
 // before MPI starts; on failure the program simply carries on.
 void use_huge_pages(char** argv);
+
+// "fempd X (Trilinos 13.2.0, Kokkos 3.4.1 Serial, Open MPI v4.1.4 ...)": what this
+// build runs on, for --version. Needs MPI initialised (Runtime).
+std::string build_description(const std::string& fempd_version);
+
+// Kokkos reads --help from the command line and prints its own options: the
+// arguments Kokkos should see (fempd's --help and -h removed; --kokkos-help kept).
+std::vector<char*> arguments_for_kokkos(int argc, char** argv);
 
 class Runtime {
  public:

@@ -1,5 +1,6 @@
 #include "linalg/linear_system.hpp"
 
+#include <MatrixMarket_Tpetra.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <algorithm>
@@ -41,6 +42,77 @@ void scale_values(const DeviceView<double*>& v, double factor) {
   Kokkos::parallel_for(
       "fempd::solve::scale", RangePolicy(0, GO(v.extent(0))), KOKKOS_LAMBDA(const GO k) { v(k) *= factor; });
 }
+
+// Constrained rows of K become d_i e_i (d_i = K_ii, or 1 where the row has no
+// diagonal stiffness) in place, with b_i = d_i u_i and the guess x_i = u_i there;
+// only those rows' values are saved and put back when this goes out of scope, so
+// one copy of the matrix values exists at any time and K stays whole for the
+// reactions however the solve ends.
+class DirichletRows {
+ public:
+  DeviceView<double*> rhs, guess;
+
+  DirichletRows(const LocalCsr& csr, const DeviceView<const std::uint8_t*>& fixed,
+                const DeviceView<const double*>& fixed_value, const DeviceView<const double*>& loads)
+      : row_ptr_(csr.row_ptr), fixed_(fixed), vals_(csr.val), n_rows_(LO(csr.row_ptr.extent(0) - 1)) {
+    const auto row_ptr = row_ptr_;
+    const auto col = csr.col;
+    const auto vals = vals_;
+    const LO n_rows = n_rows_;
+    saved_ptr_ = DeviceView<size_t*>("fempd::bc_saved_ptr", n_rows + 1);
+    auto saved_ptr = saved_ptr_;
+    Kokkos::parallel_scan(
+        "fempd::bc::saved_offsets", RangePolicy(0, n_rows),
+        KOKKOS_LAMBDA(const LO r, size_t& partial, const bool final) {
+          partial += fixed(r) ? row_ptr(r + 1) - row_ptr(r) : 0;
+          if (final) saved_ptr(r + 1) = partial;
+        });
+    size_t n_saved = 0;
+    Kokkos::deep_copy(n_saved, Kokkos::subview(saved_ptr, n_rows));
+    saved_ = DeviceView<double*>("fempd::bc_saved_rows", n_saved);
+    rhs = DeviceView<double*>("fempd::bc_rhs", n_rows);
+    guess = DeviceView<double*>("fempd::bc_guess", n_rows);
+    auto saved = saved_;
+    auto b = rhs;
+    auto x0 = guess;
+    Kokkos::parallel_for(
+        "fempd::bc::constrain_rows", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r) {
+          if (!fixed(r)) {
+            b(r) = loads(r);
+            return;
+          }
+          double d = 0.0;
+          for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) {
+            saved(saved_ptr(r) + q - row_ptr(r)) = vals(q);
+            if (col(q) == r) d = vals(q);
+          }
+          if (!(d > 0.0)) d = 1.0;
+          for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) vals(q) = col(q) == r ? d : 0.0;
+          b(r) = d * fixed_value(r);
+          x0(r) = fixed_value(r);
+        });
+  }
+  ~DirichletRows() {
+    auto rp = row_ptr_;
+    auto sp = saved_ptr_;
+    auto fx = fixed_;
+    auto v = vals_;
+    auto sv = saved_;
+    Kokkos::parallel_for(
+        "fempd::bc::restore_rows", RangePolicy(0, n_rows_), KOKKOS_LAMBDA(const LO r) {
+          if (!fx(r)) return;
+          for (size_t q = rp(r); q < rp(r + 1); ++q) v(q) = sv(sp(r) + q - rp(r));
+        });
+  }
+  DirichletRows(const DirichletRows&) = delete;
+  DirichletRows& operator=(const DirichletRows&) = delete;
+
+ private:
+  DeviceView<size_t*> row_ptr_, saved_ptr_;
+  DeviceView<const std::uint8_t*> fixed_;
+  DeviceView<double*> vals_, saved_;
+  LO n_rows_;
+};
 
 }  // namespace
 
@@ -180,6 +252,25 @@ DeviceView<double*> ColumnImporter::to_columns(const DeviceView<const double*>& 
   return out;
 }
 
+void LinearSystem::write_system(const std::string& dir, const DeviceView<const std::uint8_t*>& fixed,
+                                const DeviceView<const double*>& fixed_value,
+                                const DeviceView<const double*>& loads,
+                                const DeviceView<const double*>& u) const {
+  const Impl& I = *impl_;
+  DirichletRows constrained(I.rows.csr, fixed, fixed_value, loads);
+  using Writer = Tpetra::MatrixMarket::Writer<Matrix>;
+  const std::string what = "the system fempd solves: K with Dirichlet rows replaced by K_ii e_i (docs/scenes.md)";
+  try {
+    Writer::writeSparseFile(dir + "/matrix.mtx", I.K, "fempd", what, false);
+    Writer::writeDenseFile(dir + "/rhs.mtx", *I.wrap(constrained.rhs), "fempd", "right-hand side: loads, K_ii u_i at constrained dofs");
+    Writer::writeDenseFile(dir + "/solution.mtx", *I.wrap(u), "fempd", "fempd's solution u");
+    Writer::writeDenseFile(dir + "/near_null_space.mtx", *I.near_null_space(), "fempd",
+                           "rigid-body modes (translations, in-plane rotation), as given to MueLu");
+  } catch (const std::exception& e) {
+    throw Error("cannot write the MatrixMarket files in '" + brief(dir) + "': " + brief(e.what(), 200));
+  }
+}
+
 SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
                                 const DeviceView<const double*>& fixed_value,
                                 const DeviceView<const double*>& loads,
@@ -188,56 +279,10 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   const LocalCsr& csr = I.rows.csr;
   const LO n_rows = LO(csr.row_ptr.extent(0) - 1);
 
-  // Constrained rows of K become d_i e_i (d_i = K_ii, or 1 where the row has no
-  // diagonal stiffness) in place for the solve; only those rows' values are saved
-  // and put back afterwards, so one copy of the matrix values exists at any time.
-  const auto row_ptr = csr.row_ptr;
-  const auto col = csr.col;
+  DirichletRows constrained(csr, fixed, fixed_value, loads);
   const auto vals = csr.val;
-  DeviceView<size_t*> saved_ptr("fempd::bc_saved_ptr", n_rows + 1);
-  Kokkos::parallel_scan(
-      "fempd::bc::saved_offsets", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r, size_t& partial, const bool final) {
-        partial += fixed(r) ? row_ptr(r + 1) - row_ptr(r) : 0;
-        if (final) saved_ptr(r + 1) = partial;
-      });
-  size_t n_saved = 0;
-  Kokkos::deep_copy(n_saved, Kokkos::subview(saved_ptr, n_rows));
-  DeviceView<double*> saved("fempd::bc_saved_rows", n_saved);
-  DeviceView<double*> b("fempd::bc_rhs", n_rows), x0("fempd::bc_guess", n_rows);
-  Kokkos::parallel_for(
-      "fempd::bc::constrain_rows", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r) {
-        if (!fixed(r)) {
-          b(r) = loads(r);
-          return;
-        }
-        double d = 0.0;
-        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) {
-          saved(saved_ptr(r) + q - row_ptr(r)) = vals(q);
-          if (col(q) == r) d = vals(q);
-        }
-        if (!(d > 0.0)) d = 1.0;
-        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) vals(q) = col(q) == r ? d : 0.0;
-        b(r) = d * fixed_value(r);
-        x0(r) = fixed_value(r);
-      });
-  struct RestoreRows {  // runs however the solve ends
-    DeviceView<size_t*> row_ptr, saved_ptr;
-    DeviceView<const std::uint8_t*> fixed;
-    DeviceView<double*> vals, saved;
-    LO n_rows;
-    ~RestoreRows() {
-      auto rp = row_ptr;
-      auto sp = saved_ptr;
-      auto fx = fixed;
-      auto v = vals;
-      auto sv = saved;
-      Kokkos::parallel_for(
-          "fempd::bc::restore_rows", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r) {
-            if (!fx(r)) return;
-            for (size_t q = rp(r); q < rp(r + 1); ++q) v(q) = sv(sp(r) + q - rp(r));
-          });
-    }
-  } restore{row_ptr, saved_ptr, fixed, vals, saved, n_rows};
+  const auto row_ptr = csr.row_ptr;
+  DeviceView<double*> b = constrained.rhs, x0 = constrained.guess;
 
   // Equilibration by powers of two: K by 2^-k and the right-hand side by 2^-l, so
   // that both are of order one. Exact in binary floating point (every result is the
@@ -258,7 +303,7 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   scale_values(vals, k_scale);
   scale_values(b, b_scale);
   scale_values(x0, b_scale / k_scale);
-  struct UnscaleMatrix {  // runs before RestoreRows (declared after it)
+  struct UnscaleMatrix {  // runs before the rows are restored (declared after `constrained`)
     DeviceView<double*> vals;
     double factor;
     ~UnscaleMatrix() { scale_values(vals, factor); }

@@ -72,6 +72,14 @@ class LinearSystem {
   // Solves K u = f with u prescribed on the dofs flagged in `fixed` (values in
   // `fixed_value`). Constrained rows are replaced on a copy of K; K stays whole
   // for the reactions. Never throws for non-convergence: the caller judges it.
+  // MatrixMarket files of the constrained system (matrix.mtx, rhs.mtx), the
+  // solution u (solution.mtx) and the rigid-body modes (near_null_space.mtx) in
+  // dir, for trying other solvers on the very system fempd solved. Collective
+  // (rank 0 writes); Error if a file cannot be written.
+  void write_system(const std::string& dir, const DeviceView<const std::uint8_t*>& fixed,
+                    const DeviceView<const double*>& fixed_value, const DeviceView<const double*>& loads,
+                    const DeviceView<const double*>& u) const;
+
   SolveReport solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
                     const DeviceView<const double*>& fixed_value,
                     const DeviceView<const double*>& loads, const DeviceView<double*>& u) const;

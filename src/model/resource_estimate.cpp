@@ -85,10 +85,11 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   for (const Box& b : scene.pd_regions) e.pd_nodes += box_nodes(b, d);
   e.pd_nodes = std::min(e.pd_nodes, e.nodes);
   const long long stencil = scene.peridynamics ? stencil_size(dim, scene.peridynamics->m) : 0;
-  e.bonds = e.pd_nodes * stencil;
+  const long long family = std::min(stencil, e.nodes - 1);  // no family outgrows the grid
+  e.bonds = e.pd_nodes * family;
   const long long fem_blocks = dim == 1 ? 3 : 9;  // a node and its element neighbours
   const long long fem_nodes = e.nodes - e.pd_nodes;
-  e.nnz = (e.pd_nodes * (stencil + 1) + fem_nodes * fem_blocks) * dim * dim;
+  e.nnz = (e.pd_nodes * (family + 1) + fem_nodes * std::min(fem_blocks, e.nodes)) * dim * dim;
 
   // Per rank (the block partition: at most ceil(N / ranks) nodes).
   const double share = 1.0 / ranks;

@@ -31,7 +31,8 @@ class OutputSet {
   // Moves staging()/name into dir() for every name, "summary.json" last.
   void commit(const std::vector<std::string>& names);
 
-  // Whether a file name belongs to fempd's output (removed when a new run starts).
+  // Whether a file name belongs to fempd's output (removed when a new run starts):
+  // summary.json, nodes.csv, fempd.pvtu, fempd_N.vtu, the MatrixMarket files.
   static bool is_fempd_file(const std::string& name);
 
  private:

@@ -100,6 +100,7 @@ struct SolverSpec {
 struct OutputSpec {
   bool csv = true;
   bool vtu = true;
+  bool matrix = false;  // MatrixMarket files of the solved system (static jobs)
 };
 
 struct Scene {

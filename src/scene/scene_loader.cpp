@@ -607,6 +607,10 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   if (const auto out = top.optional_child("output")) {
     scene.output.csv = out->flag_or("csv", true);
     scene.output.vtu = out->flag_or("vtu", true);
+    scene.output.matrix = out->flag_or("matrix", false);
+    if (scene.output.matrix && scene.job != JobType::Static)
+      throw Error("scene key 'output.matrix': only static jobs solve a system (an imposed-displacement job "
+                  "computes f = K u, with job.matrix_free: false if K is to be stored)");
   }
   check_unknown_keys(root, *tracker);
   if (keys_out) *keys_out = *tracker;

@@ -71,7 +71,7 @@ job:
   tractions: [{segment: [[0, 2], [4, 2]], tx: 1, ty: 1}]
 solver: {type: direct, method: GMRES, preconditioner: none, tolerance: 1e-9, max_iterations: 10,
          restart: 5, direct: KLU2, residual_check: 1e-8, belos: {}, ifpack2: {}, amesos2: {}, muelu: {}}
-output: {csv: false, vtu: false}
+output: {csv: false, vtu: false, matrix: true}
 )");
   scenes.push_back(R"(
 domain: {dimension: 1, x: [0, 1], spacing: 0.5}

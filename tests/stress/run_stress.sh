@@ -17,6 +17,8 @@ mkdir -p build/stress
   echo
   cat tests/stress/notes.md
   echo
+  cat tests/stress/adversarial.md
+  echo
   echo "## Round-off floor of the equilibrium sums (imposed linear fields)"
   echo
   echo "e_r = sum f / (0.5 sum |f|); compensated = fempd's double-double sums (rank-count independent);"
