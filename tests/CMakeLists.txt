@@ -161,7 +161,11 @@ fempd_add_cli_test(NAME cli.tiny_load RANKS 1 2
 fempd_add_cli_test(NAME cli.tolerance_below_round_off RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set solver.tolerance=1e-300 --set solver.max_iterations=1e8
        --out ${CMAKE_BINARY_DIR}/cli_runs/tol
-  EXPECT_OUTPUT "stagnated.*below what double-precision residuals reach")
+  EXPECT_OUTPUT "loss of accuracy.*below what double-precision residuals reach")
+fempd_add_cli_test(NAME cli.stagnation RANKS 1 2
+  ARGS run inputs/bar1d_static.yaml --set domain.spacing=1e-4 --set solver.preconditioner=none
+       --set solver.restart=10 --set solver.max_iterations=1e8 --out ${CMAKE_BINARY_DIR}/cli_runs/creep
+  EXPECT_FAIL "solve: 1000 iterations, relative residual.*stagnated: [0-9]+ iterations left the relative residual")
 fempd_add_cli_test(NAME cli.unknown_option RANKS 1 2 ARGS run inputs/bar1d_static.yaml --bogus
   EXPECT_FAIL "--bogus")
 fempd_add_cli_test(NAME cli.case_without_cases RANKS 1 2 ARGS validate inputs/bar1d_static.yaml --case c

@@ -4,9 +4,12 @@
 // The solve runs in chunks of whole restart cycles (about kChunkIterations
 // iterations). Between chunks fempd prints its own progress line and checks the
 // true residual: a chunk that does not lower it by kStagnation stops the solve
-// (a tolerance below round-off, or a preconditioner that no longer helps, would
-// otherwise iterate up to max_iterations: hours at 1e8). The caller judges the
-// result by its true residual and backward error (linalg/linear_system.cpp).
+// (a preconditioner that no longer helps would otherwise iterate up to
+// max_iterations: hours at 1e8). A chunk that Belos ends early without
+// convergence (its implicit residual met a tolerance the true one cannot: a
+// tolerance below round-off) also ends the solve. Within the first chunk this is
+// the single Belos solve of before. The caller judges the result by its true
+// residual and backward error (linalg/linear_system.cpp).
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
@@ -125,21 +128,31 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
   while (true) {
     if (!problem->setProblem()) throw Error("Belos could not set up the linear problem");
     solver->setProblem(problem);
+    const int budget = std::min(chunk, max_iterations - done);
     Belos::ReturnType ret = Belos::Unconverged;
     try {
       ret = solver->solve();
     } catch (const std::exception& e) {
       throw Error(belos_failure(report.method, e.what()));
     }
-    done += solver->getNumIters();
+    const int used = solver->getNumIters();
+    done += used;
     if (ret == Belos::Converged) {
       converged = true;
       break;
     }
     const double now = relative_residual(*A, *x, *b);
+    if (!std::isfinite(now)) throw Error(belos_failure(report.method, "NaN"));
+    if (used < budget) {
+      // Belos stopped before its budget without converging: its own residual met
+      // the tolerance but the true one did not (a loss of accuracy). More cycles
+      // would restart from the same rounding; the caller judges the result.
+      stop = "stopped by Belos after " + std::to_string(done) + " iterations at relative residual " + sci(now) +
+             " (loss of accuracy: round-off limits the residual)";
+      break;
+    }
     if (spec.progress)
       spec.progress("solve: " + std::to_string(done) + " iterations, relative residual " + sci(now));
-    if (!std::isfinite(now)) throw Error(belos_failure(report.method, "NaN"));
     if (done >= max_iterations) {
       stop = "reached solver.max_iterations = " + std::to_string(max_iterations);
       break;
@@ -147,7 +160,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
     if (now > kStagnation * previous) {
       stop = "stagnated: " + std::to_string(done) + " iterations left the relative residual at " + sci(now) +
              " (it fell by less than " + std::to_string(int(std::lround(100 * (1 - kStagnation)))) +
-             " % over the last " + std::to_string(solver->getNumIters()) + ")";
+             " % over the last " + std::to_string(used) + ")";
       break;
     }
     previous = now;

@@ -64,15 +64,30 @@ TEST(Adversarial, ZeroLoadGivesZeroDisplacement) {
     for (double u : r.nodes_table.u) EXPECT_EQ(u, 0.0);
 }
 
-TEST(Adversarial, ToleranceBelowRoundOffStopsWhereTheResidualStagnates) {
-  // tolerance 1e-300 with 1e8 iterations allowed had iterated for hours.
+TEST(Adversarial, ToleranceBelowRoundOffStopsAtRoundOff) {
+  // tolerance 1e-300 with 1e8 iterations allowed had iterated for hours. Belos
+  // ends its cycle where its residual is lost in rounding; fempd stops there.
   const RunResult r = bar({"solver.tolerance=1e-300", "solver.max_iterations=1e8"});
   ASSERT_TRUE(r.solve);
   EXPECT_TRUE(r.solve->converged);
   EXPECT_TRUE(r.solve->at_round_off);
-  EXPECT_LT(r.solve->iterations, 5000);
-  EXPECT_NE(r.solve->solver_status.find("stagnated"), std::string::npos) << r.solve->solver_status;
+  EXPECT_LT(r.solve->iterations, 1000);
+  EXPECT_NE(r.solve->solver_status.find("loss of accuracy"), std::string::npos) << r.solve->solver_status;
   expect_end_displacement(r, 1.0);
+}
+
+TEST(Adversarial, SolveWithoutProgressStopsAndSaysSo) {
+  // GMRES(10) without a preconditioner on a 1e4-node bar (kappa ~ 1e8) creeps:
+  // each chunk of 1000 iterations lowers the residual by less than 10 %, and the
+  // solve stops there instead of running to 1e8 iterations.
+  try {
+    bar({"domain.spacing=1e-4", "solver.preconditioner=none", "solver.restart=10", "solver.max_iterations=1e8"});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the solve failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("stagnated"), std::string::npos) << what;
+  }
 }
 
 TEST(Adversarial, TenToTheFiveNodeBarSolvesOnEveryRankCount) {
