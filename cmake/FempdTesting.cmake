@@ -29,6 +29,23 @@ function(fempd_add_gtest)
   endforeach()
 endfunction()
 
+# One test through cmake/run_expecting.cmake: RUN_ARG is -DCOMMAND=... or
+# -DSHELL_SCRIPT=...; EXPECT_FAIL (exit code 2 and its regex) or EXPECT_OUTPUT.
+function(fempd_register_expecting name np run_arg expect_fail expect_output labels)
+  set(expect_code 0)
+  set(regex "${expect_output}")
+  if(NOT "${expect_fail}" STREQUAL "")
+    set(expect_code 2)
+    set(regex "${expect_fail}")
+  endif()
+  add_test(NAME ${name}.np${np}
+           COMMAND ${CMAKE_COMMAND} "${run_arg}" "-DEXPECT_CODE=${expect_code}"
+                   "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/cmake/run_expecting.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300
+                       ENVIRONMENT "${FEMPD_TEST_ENV}" LABELS "${labels}")
+endfunction()
+
 # Runs the fempd executable; with EXPECT_FAIL it must exit non-zero and print
 # output matching the regex (both are checked, cf. cmake/run_expecting.cmake).
 function(fempd_add_cli_test)
@@ -37,19 +54,9 @@ function(fempd_add_cli_test)
     fempd_mpi_command(mpi ${np})
     set(cmd ${mpi} $<TARGET_FILE:fempd> ${T_ARGS})
     string(REPLACE ";" "|" cmd_escaped "${cmd}")  # run_expecting.cmake splits on |
-    set(expect_code 0)
-    set(regex "${T_EXPECT_OUTPUT}")
-    if(DEFINED T_EXPECT_FAIL)
-      set(expect_code 2)
-      set(regex "${T_EXPECT_FAIL}")
-    endif()
     string(REPLACE "@NP@" "${np}" cmd_escaped "${cmd_escaped}")
-    add_test(NAME ${T_NAME}.np${np}
-             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${cmd_escaped}" "-DEXPECT_CODE=${expect_code}"
-                     "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/cmake/run_expecting.cmake
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(${T_NAME}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300
-                         ENVIRONMENT "${FEMPD_TEST_ENV}" LABELS "${T_LABELS}")
+    fempd_register_expecting(${T_NAME} ${np} "-DCOMMAND=${cmd_escaped}" "${T_EXPECT_FAIL}" "${T_EXPECT_OUTPUT}"
+                             "${T_LABELS}")
     if(T_FIXTURES_SETUP)
       set_tests_properties(${T_NAME}.np${np} PROPERTIES FIXTURES_SETUP "${T_FIXTURES_SETUP}")
     endif()
@@ -68,17 +75,7 @@ function(fempd_add_shell_test)
     string(REPLACE "@FEMPD@" "$<TARGET_FILE:fempd>" script "${script}")
     string(REPLACE "@NP@" "${np}" script "${script}")
     string(REPLACE "@BUILD@" "${CMAKE_BINARY_DIR}" script "${script}")
-    set(expect_code 0)
-    set(regex "${T_EXPECT_OUTPUT}")
-    if(DEFINED T_EXPECT_FAIL)
-      set(expect_code 2)
-      set(regex "${T_EXPECT_FAIL}")
-    endif()
-    add_test(NAME ${T_NAME}.np${np}
-             COMMAND ${CMAKE_COMMAND} "-DSHELL_SCRIPT=${script}" "-DEXPECT_CODE=${expect_code}"
-                     "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/cmake/run_expecting.cmake
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(${T_NAME}.np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300
-                         ENVIRONMENT "${FEMPD_TEST_ENV}" LABELS "${T_LABELS}")
+    fempd_register_expecting(${T_NAME} ${np} "-DSHELL_SCRIPT=${script}" "${T_EXPECT_FAIL}" "${T_EXPECT_OUTPUT}"
+                             "${T_LABELS}")
   endforeach()
 endfunction()

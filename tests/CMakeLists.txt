@@ -107,6 +107,7 @@ add_test(NAME bench.sweeps_smoke COMMAND /usr/bin/python3 benchmarks/sweep.py sm
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/bench_smoke)
 set_tests_properties(bench.assembly_smoke bench.sweeps_smoke bench.micro_smoke PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS quick
   ENVIRONMENT "${FEMPD_TEST_ENV};FEMPD_BENCH_RESULTS=${CMAKE_BINARY_DIR}/bench_smoke")
+set_tests_properties(bench.sweeps_smoke PROPERTIES LABELS "quick;no_sanitize")  # python driving fempd runs
 
 # The plot script on a fresh run (only where python3-matplotlib is installed).
 execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE FEMPD_NO_MATPLOTLIB
@@ -193,4 +194,5 @@ fempd_add_cli_test(NAME cli.micromodulus_mismatch RANKS 1 2
 add_test(NAME cli.kill_during_writes
          COMMAND /usr/bin/python3 tests/output/kill_during_writes.py $<TARGET_FILE:fempd> ${CMAKE_BINARY_DIR}/cli_runs/killed
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.kill_during_writes PROPERTIES LABELS quick TIMEOUT 300 ENVIRONMENT "${FEMPD_TEST_ENV}")
+# no_sanitize: process-level checks that gain nothing from ASan (tests/sanitize.sh skips them).
+set_tests_properties(cli.kill_during_writes PROPERTIES LABELS "quick;no_sanitize" TIMEOUT 300 ENVIRONMENT "${FEMPD_TEST_ENV}")

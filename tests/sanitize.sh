@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The quick test tier under AddressSanitizer + UndefinedBehaviorSanitizer (fempd's
 # own code instrumented; Trilinos and MPI are not), in build-asan/. Leak checking is
-# off: Open MPI keeps allocations alive until exit by design.
+# off: Open MPI keeps allocations alive until exit by design. Tests labelled
+# no_sanitize (a SIGTERM campaign, the Python benchmark sweeps) are left to scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh >/dev/null   # packages (and the normal build)
@@ -9,4 +10,4 @@ source scripts/mpi_env.sh
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFEMPD_SANITIZE=ON >/dev/null
 cmake --build build-asan -j "$(nproc)"
 cd build-asan
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j "$(nproc)" -LE stress
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j "$(nproc)" -LE "stress|no_sanitize"

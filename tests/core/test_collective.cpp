@@ -11,23 +11,11 @@
 
 using namespace fempd;
 
-namespace {
-// The message every rank saw, or "" if nothing was thrown.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
 
 TEST(Collective, FailureOnTheLastRankReachesEveryRank) {
   const MPI_Comm comm = testkit::world();
   const int rank = mpi_rank(comm), last = mpi_size(comm) - 1;
-  const std::string seen = error_of([&] {
+  const std::string seen = testkit::error_of([&] {
     collectively(comm, [&] {
       if (rank == last) throw Error("only the last rank saw this");
     });
@@ -40,7 +28,7 @@ TEST(Collective, FailureOnTheLastRankReachesEveryRank) {
 TEST(Collective, LowestFailingRankWins) {
   const MPI_Comm comm = testkit::world();
   const int rank = mpi_rank(comm);
-  const std::string seen = error_of([&] { raise_if_any(comm, "rank " + std::to_string(rank) + " failed"); });
+  const std::string seen = testkit::error_of([&] { raise_if_any(comm, "rank " + std::to_string(rank) + " failed"); });
   EXPECT_EQ(seen, "rank 0 failed");
 }
 
@@ -48,7 +36,7 @@ TEST(Collective, NoFailureReturnsTheValue) {
   const MPI_Comm comm = testkit::world();
   const int rank = mpi_rank(comm);
   EXPECT_EQ(collectively(comm, [&] { return rank * 2; }), rank * 2);
-  EXPECT_EQ(error_of([&] { raise_if_any(comm, ""); }), "");
+  EXPECT_EQ(testkit::error_of([&] { raise_if_any(comm, ""); }), "(no error)");
 }
 
 TEST(Collective, RootTextReachesEveryRank) {
@@ -58,7 +46,7 @@ TEST(Collective, RootTextReachesEveryRank) {
   const std::string got = share_from_root(comm, [&] { return big; });
   EXPECT_EQ(got, big);
   // A failure of the root's read is everyone's failure.
-  EXPECT_EQ(error_of([&] { share_from_root(comm, []() -> std::string { throw Error("cannot read"); }); }),
+  EXPECT_EQ(testkit::error_of([&] { share_from_root(comm, []() -> std::string { throw Error("cannot read"); }); }),
             "cannot read");
 }
 

@@ -14,16 +14,6 @@ using namespace fempd;
 
 namespace {
 
-// Runs f, which must throw fempd::Error on every rank; returns the message.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 // Writes `value` into the entry (row node, column node), component (0, 0), on the rank owning the row.
 void poke(CoupledRows& rows, const Model& model, GO row_node, GO col_node, double value) {
@@ -55,7 +45,7 @@ TEST(FiniteChecks, NaNInjectedIntoTheMatrixIsReportedWithRowAndColumn) {
   require_finite_matrix(a.rows.csr, a.rows, model, MPI_COMM_WORLD);  // clean: no throw
   poke(a.rows, model, 50, 52, std::numeric_limits<double>::quiet_NaN());
   poke(a.rows, model, 70, 71, std::numeric_limits<double>::infinity());  // a later row: not the one named
-  const std::string msg = error_of([&] { require_finite_matrix(a.rows.csr, a.rows, model, MPI_COMM_WORLD); });
+  const std::string msg = testkit::error_of([&] { require_finite_matrix(a.rows.csr, a.rows, model, MPI_COMM_WORLD); });
   EXPECT_NE(msg.find("stiffness matrix is not finite (NaN or Inf) in the row of node 50 (x = 0.500000), "
                      "component 0, at its column for node 52 (x = 0.520000)"),
             std::string::npos)
@@ -72,7 +62,7 @@ TEST(FiniteChecks, NaNInAVectorNamesTheNodeAndComponent) {
   if (node >= model.owned.first && node < model.owned.first + model.owned.count)
     h((node - model.owned.first) * 2 + 1) = -std::numeric_limits<double>::infinity();
   Kokkos::deep_copy(v, h);
-  const std::string msg = error_of([&] { require_finite(v, "test vector", model, MPI_COMM_WORLD); });
+  const std::string msg = testkit::error_of([&] { require_finite(v, "test vector", model, MPI_COMM_WORLD); });
   const std::string where = "at node " + std::to_string(node) + " (x = " + std::to_string(model.grid.x(node)) +
                             ", y = " + std::to_string(model.grid.y(node)) + "), component 1";
   EXPECT_NE(msg.find("the test vector is not finite (NaN or Inf) " + where), std::string::npos) << msg;
@@ -82,7 +72,7 @@ TEST(FiniteChecks, OverflowingStiffnessStopsBeforeTheSolve) {
   // E A / dx = 1e308 / 1e-3 overflows: the matrix holds Inf from the first row on.
   SceneOptions o;
   o.overrides = {"material.E=1e308", "domain.spacing=0.001"};
-  const std::string msg = error_of([&] { testkit::run_file_quiet("inputs/bar1d_static.yaml", o); });
+  const std::string msg = testkit::error_of([&] { testkit::run_file_quiet("inputs/bar1d_static.yaml", o); });
   EXPECT_NE(msg.find("stiffness matrix is not finite (NaN or Inf) in the row of node 0 (x = 0.000000)"),
             std::string::npos)
       << msg;
@@ -93,7 +83,7 @@ TEST(FiniteChecks, LoadsThatOverflowWhenSummedAreReported) {
   // Each load is a finite number; two at the same node add up to Inf.
   SceneOptions o;
   o.overrides = {"job.loads=[{point: [1.0], fx: 1e308}, {point: [1.0], fx: 1e308}]"};
-  const std::string msg = error_of([&] { testkit::run_file_quiet("inputs/bar1d_static.yaml", o); });
+  const std::string msg = testkit::error_of([&] { testkit::run_file_quiet("inputs/bar1d_static.yaml", o); });
   EXPECT_NE(msg.find("the applied nodal load is not finite (NaN or Inf) at node 100 (x = 1.000000), component 0"),
             std::string::npos)
       << msg;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/run_scene.hpp"
+#include "core/error.hpp"
 #include "model/model.hpp"
 
 namespace fempd::testkit {
@@ -21,6 +22,18 @@ RunResult run_file_quiet(const std::string& path, const SceneOptions& options = 
 
 // The assembled global matrix as (row, col) -> value, complete on every rank.
 std::map<std::pair<GO, GO>, double> gather_matrix(const CoupledRows& rows, int dim, MPI_Comm comm);
+
+// Runs f, which must throw fempd::Error (on every rank); returns the message, or
+// "(no error)" if nothing was thrown.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 // Significant-digit comparison: |a - b| <= half a unit in the last printed place.
 bool same_printed_digits(double value, double printed, int significant_digits);
