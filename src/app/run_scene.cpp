@@ -98,7 +98,8 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   const Progress progress(options.progress, comm);
   RunResult res;
   res.ranks = mpi_size(comm);
-  // The output folder is checked (and a previous run's files removed) before any work.
+  // Before any work: the solver's parameter names, the memory the run needs, and
+  // the output folder (checked, and a previous run's files removed).
   check_solver_parameters(scene.solver);
   const bool writes_nodes = !options.out_dir.empty() && (scene.output.csv || scene.output.vtu);
   require_resources(estimate_resources(scene, comm, options.gather_nodes || writes_nodes), comm);
