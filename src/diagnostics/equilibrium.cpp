@@ -39,12 +39,10 @@ EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
   EquilibriumReport rep = imposed_equilibrium(f, dim, comm);
   rep.is_static = true;
   for (int c = 0; c < dim; ++c) {
-    const double ext = compensated_sum_over_ranks(component_sums(loads, dim, c).sum, comm);
-    const double react =
-        compensated_sum_over_ranks(masked_component_sums(reactions, fixed, dim, c).sum, comm);
-    const double ext_abs = compensated_sum_over_ranks(component_sums(loads, dim, c).sum_abs, comm);
-    const double react_abs =
-        compensated_sum_over_ranks(masked_component_sums(reactions, fixed, dim, c).sum_abs, comm);
+    const ComponentSums F = component_sums(loads, dim, c), R = masked_component_sums(reactions, fixed, dim, c);
+    const double ext = compensated_sum_over_ranks(F.sum, comm), react = compensated_sum_over_ranks(R.sum, comm);
+    const double ext_abs = compensated_sum_over_ranks(F.sum_abs, comm);
+    const double react_abs = compensated_sum_over_ranks(R.sum_abs, comm);
     rep.sum_external.push_back(ext);
     rep.sum_reactions.push_back(react);
     rep.e_r[c] = ext != 0.0 ? (ext + react) / std::fabs(ext) : kNull;
@@ -145,25 +143,22 @@ Verdict equilibrium_verdict(const EquilibriumReport& eq, const std::vector<Trans
     if (std::isfinite(t.mismatch())) v.worst_mismatch = std::max(v.worst_mismatch, t.mismatch());
   const bool sums_ok = v.worst_e_r <= v.threshold, transitions_ok = v.worst_mismatch <= kMismatchTolerance;
   v.balanced = sums_ok && transitions_ok;
-  char line[256];
-  const char* name = eq.is_static ? "imbalance" : "e_r";
-  if (v.balanced)
-    std::snprintf(line, sizeof line, "balanced: |%s| %.1e %s%s", name, v.worst_e_r,
-                  eq.is_static ? "within round-off and solver accuracy" : "at round-off",
-                  transitions.empty() ? "" : ", FEM force = PD flux at every transition");
-  else if (sums_ok)
-    std::snprintf(line, sizeof line,
-                  "out of balance at the transitions: |%s| %.1e is at round-off, but the FEM force and the PD "
-                  "flux differ by up to %.2g %% (the FEM and PD regions are not the same material?)",
-                  name, v.worst_e_r, 100.0 * v.worst_mismatch);
-  else
-    std::snprintf(line, sizeof line, "out of balance: |%s| up to %.3e (round-off and solver accuracy: below %.0e)%s", name,
-                  v.worst_e_r, v.threshold, transitions_ok ? "" : ", transitions differ");
-  v.text = line;
-  if (!sums_ok && !transitions_ok) {
-    char more[64];
-    std::snprintf(more, sizeof more, " by up to %.2g %%", 100.0 * v.worst_mismatch);
-    v.text += more;
+  const std::string name = eq.is_static ? "imbalance" : "e_r";
+  char sums[160], mismatch[96] = "";
+  std::snprintf(mismatch, sizeof mismatch, "%.2g %%", 100.0 * v.worst_mismatch);
+  if (v.balanced) {
+    std::snprintf(sums, sizeof sums, "|%s| %.1e %s", name.c_str(), v.worst_e_r,
+                  eq.is_static ? "within round-off and solver accuracy" : "at round-off");
+    v.text = std::string("balanced: ") + sums + (transitions.empty() ? "" : ", FEM force = PD flux at every transition");
+  } else if (sums_ok) {
+    std::snprintf(sums, sizeof sums, "|%s| %.1e is at round-off", name.c_str(), v.worst_e_r);
+    v.text = std::string("out of balance at the transitions: ") + sums +
+             ", but the FEM force and the PD flux differ by up to " + mismatch +
+             " (the FEM and PD regions are not the same material?)";
+  } else {
+    std::snprintf(sums, sizeof sums, "|%s| up to %.3e (round-off and solver accuracy: below %.0e)", name.c_str(),
+                  v.worst_e_r, v.threshold);
+    v.text = std::string("out of balance: ") + sums + (transitions_ok ? "" : std::string(", transitions differ by up to ") + mismatch);
   }
   return v;
 }

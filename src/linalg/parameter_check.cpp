@@ -9,6 +9,8 @@
 #include <MueLu_MasterList.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "linalg/tpetra_types.hpp"
 #include "scene/scene_node.hpp"
@@ -34,7 +36,8 @@ void check_names(const YAML::Node& given, const std::vector<std::string>& valid,
     const std::string key = kv.first.Scalar();
     if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
     std::string msg = "unknown scene key '" + where + "." + brief(key) + "': not a parameter of " + package;
-    const std::string near = closest_name(key, valid);
+    // Trilinos' names are long ("Convergence Tolerance"): allow a quarter of them.
+    const std::string near = closest_name(key, valid, std::max<size_t>(3, key.size() / 4));
     if (!near.empty()) msg += " (did you mean '" + near + "'?)";
     throw Error(msg);
   }

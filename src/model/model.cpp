@@ -27,12 +27,7 @@ DeviceView<T*> to_device(const std::string& label, const std::vector<T>& values)
 Model build_model(const Scene& scene, MPI_Comm comm) {
   Model model;
   const DomainSpec& d = scene.domain;
-  model.grid.dim = d.dim;
-  model.grid.nx = d.nx;
-  model.grid.ny = d.dim == 2 ? d.ny : 1;
-  model.grid.x0 = d.xmin;
-  model.grid.y0 = d.dim == 2 ? d.ymin : 0.0;
-  model.grid.dx = d.spacing;
+  model.grid = grid_of(d);
   const GridDesc grid = model.grid;
   // Decided from global numbers, so every rank throws it alike.
   if (grid.num_nodes() < mpi_size(comm))

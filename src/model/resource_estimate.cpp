@@ -31,17 +31,6 @@ long long stencil_size(int dim, double m) {
   return count;
 }
 
-// Grid nodes of a box (the loader's rule, scene_loader.cpp, without its tolerance).
-long long box_nodes(const Box& b, const DomainSpec& d) {
-  auto count = [&](double lo, double hi, double origin, long long n) {
-    const double first = std::max(0.0, std::ceil((lo - origin) / d.spacing - 1e-9));
-    const double last = std::min(double(n - 1), std::floor((hi - origin) / d.spacing + 1e-9));
-    return last >= first ? (long long)(last - first) + 1 : 0LL;
-  };
-  const long long nx = count(b.xmin, b.xmax, d.xmin, d.nx);
-  return d.dim == 1 ? nx : nx * count(b.ymin, b.ymax, d.ymin, d.ny);
-}
-
 double cgroup_limit_bytes() {
   std::ifstream in("/sys/fs/cgroup/memory.max");
   std::string text;
@@ -82,7 +71,7 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   ResourceEstimate e;
   e.nodes = d.nx * (dim == 2 ? d.ny : 1);
   e.dofs = e.nodes * dim;
-  for (const Box& b : scene.pd_regions) e.pd_nodes += box_nodes(b, d);
+  for (const Box& b : scene.pd_regions) e.pd_nodes += nodes_in_box(b, d);
   e.pd_nodes = std::min(e.pd_nodes, e.nodes);
   const long long stencil = scene.peridynamics ? stencil_size(dim, scene.peridynamics->m) : 0;
   const long long family = std::min(stencil, e.nodes - 1);  // no family outgrows the grid

@@ -128,6 +128,22 @@ struct SceneOptions {
   std::string case_name;               // --case X: shorthand for --set parameters.case=X
 };
 
+// The grid a domain describes (x0, y0, dx, nx, ny).
+inline GridDesc grid_of(const DomainSpec& d) {
+  GridDesc g;
+  g.dim = d.dim;
+  g.nx = d.nx;
+  g.ny = d.dim == 2 ? d.ny : 1;
+  g.x0 = d.xmin;
+  g.y0 = d.dim == 2 ? d.ymin : 0.0;
+  g.dx = d.spacing;
+  return g;
+}
+
+// Grid nodes inside a box, edges included (within 1e-9 spacings), from index
+// ranges clamped as doubles before any integer conversion.
+long long nodes_in_box(const Box& b, const DomainSpec& dom);
+
 // The text of a scene file (at most kMaxSceneBytes, scene/yaml_checks.hpp); throws
 // Error naming the file. Under MPI only rank 0 calls it (app/main.cpp).
 std::string read_scene_file(const std::string& path);

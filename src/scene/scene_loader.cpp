@@ -178,10 +178,9 @@ DomainSpec read_domain(const SceneNode& root) {
   // (points): coordinates must resolve a small fraction of the spacing. Far from the
   // origin they do not (x near 1e15 is resolved to 0.125), and nodes would be
   // assigned to the wrong region without a sign.
-  const double extent = std::max({std::fabs(dom.xmin), std::fabs(dom.xmax), std::fabs(dom.ymin), std::fabs(dom.ymax)});
-  const double resolution = extent * DBL_EPSILON;
+  const double resolution = coordinate_resolution(grid_of(dom));
   if (resolution > kCoordinateResolution * dom.spacing)
-    throw Error("scene key 'domain.x': coordinates reach " + format_number(extent) +
+    throw Error("scene key 'domain.x': coordinates reach " + format_number(resolution / DBL_EPSILON) +
                 ", where double precision resolves only " + format_number(resolution) + ", " +
                 format_number(resolution / dom.spacing) + " of the spacing " + format_number(dom.spacing) +
                 " (at most " + format_number(kCoordinateResolution) +
@@ -204,19 +203,6 @@ Box read_box_inside(const SceneNode& node, const DomainSpec& dom, const std::str
                 (dom.dim == 2 ? ", y in [" + format_number(box.ymin) + ", " + format_number(box.ymax) + "]" : "") +
                 " lies outside the domain");
   return box;
-}
-
-// Grid nodes inside a box (edges included, with the regions' tolerance), counted
-// from index ranges; clamped in double precision before any integer conversion.
-long long nodes_in_box(const Box& b, const DomainSpec& dom) {
-  const double tol = 1e-9;
-  auto count = [&](double lo, double hi, double origin, long long n) {
-    const double first = std::max(0.0, std::ceil((lo - origin) / dom.spacing - tol));
-    const double last = std::min(double(n - 1), std::floor((hi - origin) / dom.spacing + tol));
-    return last >= first ? (long long)(last - first) + 1 : 0LL;
-  };
-  const long long nx = count(b.xmin, b.xmax, dom.xmin, dom.nx);
-  return dom.dim == 1 ? nx : nx * count(b.ymin, b.ymax, dom.ymin, dom.ny);
 }
 
 bool boxes_overlap(const Box& a, const Box& b, int dim, double tol) {
@@ -572,8 +558,8 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
                   (names.empty() ? std::string(" (it has no variants)")
                                  : " (its variants are chosen by: " + names + "; use --set parameters.NAME=VALUE)"));
     }
+    overrides.insert(overrides.begin(), "parameters.case=" + options.case_name);
   }
-  if (!options.case_name.empty()) overrides.insert(overrides.begin(), "parameters.case=" + options.case_name);
   // --set first, so that it can choose variants; variant overrides next; --set
   // again, so that the user's values win over the variant's.
   for (const std::string& assignment : overrides) apply_override(root, assignment);
@@ -618,6 +604,17 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
 }
 
 }  // namespace
+
+long long nodes_in_box(const Box& b, const DomainSpec& dom) {
+  const double tol = 1e-9;
+  auto count = [&](double lo, double hi, double origin, long long n) {
+    const double first = std::max(0.0, std::ceil((lo - origin) / dom.spacing - tol));
+    const double last = std::min(double(n - 1), std::floor((hi - origin) / dom.spacing + tol));
+    return last >= first ? (long long)(last - first) + 1 : 0LL;
+  };
+  const long long nx = count(b.xmin, b.xmax, dom.xmin, dom.nx);
+  return dom.dim == 1 ? nx : nx * count(b.ymin, b.ymax, dom.ymin, dom.ny);
+}
 
 namespace {
 
@@ -667,13 +664,13 @@ std::set<std::string> scene_keys_read(const std::string& yaml, const SceneOption
 }
 
 std::string read_scene_file(const std::string& path) {
-  if (!is_utf8(path)) throw Error("the scene file name is not valid UTF-8 text");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot open scene file '" + brief(path) + "'");
-  // Read at most one byte past the limit: a scene on a pipe has no size to ask.
-  std::string text(kMaxSceneBytes + 1, '\0');
-  in.read(text.data(), std::streamsize(text.size()));
-  text.resize(size_t(in.gcount()));
+  // In pieces, up to one byte past the limit: a scene on a pipe has no size to ask.
+  std::string text;
+  char piece[1 << 16];
+  while (text.size() <= kMaxSceneBytes && in.read(piece, sizeof piece).gcount() > 0)
+    text.append(piece, size_t(in.gcount()));
   if (in.bad()) throw Error("cannot read scene file '" + brief(path) + "'");
   if (text.size() > kMaxSceneBytes)
     throw Error("scene file '" + brief(path) + "' is larger than the " + std::to_string(kMaxSceneBytes) +

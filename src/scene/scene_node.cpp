@@ -181,9 +181,9 @@ YAML::Node SceneNode::passthrough(const std::string& key) const {
   return n;
 }
 
-std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates, size_t max_distance) {
   std::string best;
-  size_t best_d = std::max<size_t>(3, name.size() / 4) + 1;
+  size_t best_d = max_distance + 1;
   for (const std::string& c : candidates) {
     const size_t d = edit_distance(c, name);
     if (d < best_d) best_d = d, best = c;
@@ -204,13 +204,10 @@ void check_unknown_keys(const YAML::Node& root, const KeyTracker& tracker) {
               std::string msg = "unknown scene key '" + p + "'";
               // Closest known key under the same parent.
               const std::string parent = strip_indices(parent_of(p));
-              std::string best;
-              size_t best_d = 3;
-              for (const auto& k : tracker.known) {
-                if (parent_of(k) != parent) continue;
-                const size_t d = edit_distance(leaf_of(k), key);
-                if (d < best_d) { best_d = d; best = leaf_of(k); }
-              }
+              std::vector<std::string> siblings;
+              for (const auto& k : tracker.known)
+                if (parent_of(k) == parent) siblings.push_back(leaf_of(k));
+              const std::string best = closest_name(key, siblings, 2);
               if (!best.empty()) msg += " (did you mean '" + best + "'?)";
               throw Error(msg);
             }

@@ -65,9 +65,9 @@ class SceneNode {
 // closest known key ("did you mean ...").
 void check_unknown_keys(const YAML::Node& root, const KeyTracker& tracker);
 
-// The candidate nearest to a misspelt name (edit distance at most about a quarter
-// of its length, and at least 3), or "" if none is near.
-std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);
+// The first candidate nearest to a misspelt name, if within max_distance edits;
+// else "".
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates, size_t max_distance);
 
 // Applies "a.b.c=value" to a scene tree (value parsed as YAML). Sequence
 // elements are addressed by index: "job.loads.0.fx=2".

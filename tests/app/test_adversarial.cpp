@@ -60,8 +60,9 @@ TEST(Adversarial, ZeroLoadGivesZeroDisplacement) {
   const RunResult r = bar({"job.loads.0.fx=0"});
   ASSERT_TRUE(r.solve && r.solve->converged);
   EXPECT_EQ(r.solve->solver_status, "zero right-hand side: u = 0");
-  if (mpi_rank(testkit::world()) == 0)
+  if (mpi_rank(testkit::world()) == 0) {
     for (double u : r.nodes_table.u) EXPECT_EQ(u, 0.0);
+  }
 }
 
 TEST(Adversarial, ToleranceBelowRoundOffStopsAtRoundOff) {

@@ -104,7 +104,9 @@ TEST(WriteSystem, MatrixMarketFilesHoldTheSolvedSystem) {
   EXPECT_LE(std::sqrt(rr / bb), 2.0 * r.solve->relative_residual + 1e-14);
   // The loads are the right-hand side away from the supports.
   for (long long i = 0; i < n; ++i)
-    if (!fixed[size_t(i)]) EXPECT_EQ(b.dense[size_t(i)], r.nodes_table.external[size_t(i)]) << i;
+    if (!fixed[size_t(i)]) {
+      EXPECT_EQ(b.dense[size_t(i)], r.nodes_table.external[size_t(i)]) << i;
+    }
   // Rigid-body modes are the null space of the unconstrained K (rows sum to zero
   // against translations and, for the linear rotation field, vanish too).
   for (int mode = 0; mode < 3; ++mode) {

@@ -136,6 +136,8 @@ TEST(OutputSet, VtuPiecesMarkRepeatedNodesAsGhosts) {
     }
   }
   EXPECT_EQ(owned_points, r.nodes);
-  if (size > 1) EXPECT_GT(all_points, r.nodes);
+  if (size > 1) {
+    EXPECT_GT(all_points, r.nodes);
+  }
   EXPECT_NE(read(dir + "/fempd.pvtu").find("Name=\"vtkGhostType\""), std::string::npos);
 }
