@@ -27,6 +27,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+# Exodus II (Debian's libexodusii-dev ships no CMake or pkg-config file).
+find_path(EXODUS_INCLUDE_DIR exodusII.h REQUIRED)
+find_library(EXODUS_LIBRARY exoIIv2c REQUIRED)
 
 # Trilinos as one interface target (its own CMake targets carry no usage requirements).
 add_library(fempd_trilinos INTERFACE)
@@ -66,6 +69,8 @@ add_library(fempd_lib STATIC
   src/model/model.cpp
   src/model/resource_estimate.cpp
   src/output/console_report.cpp
+  src/output/exodus_writer.cpp
+  src/output/node_piece.cpp
   src/output/node_table.cpp
   src/output/output_set.cpp
   src/output/summary_json.cpp
@@ -77,6 +82,8 @@ add_library(fempd_lib STATIC
 target_include_directories(fempd_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(fempd_lib PUBLIC fempd_kernels yaml-cpp nlohmann_json::nlohmann_json
   PkgConfig::MUPARSER MPI::MPI_CXX)
+target_include_directories(fempd_lib SYSTEM PRIVATE ${EXODUS_INCLUDE_DIR})
+target_link_libraries(fempd_lib PRIVATE ${EXODUS_LIBRARY})
 
 add_executable(fempd src/app/main.cpp)
 target_link_libraries(fempd PRIVATE fempd_lib CLI11::CLI11)

@@ -230,6 +230,20 @@ def memory_section(rows, out):
     out.append("")
 
 
+def output_section(rows, out):
+    out.append("## Output\n")
+    out.append("Command: `benchmarks/run_output.sh` (the coupled Table 1 plate at dx = 0.08, about 1e6 dofs, on 2 "
+               "ranks, GMRES + MueLu; each format alone; medians of 3 runs). Output time: the result files but "
+               "summary.json, slowest rank (`timing_s.output`). Formats: docs/output.md.\n")
+    machine_lines(out, "output")
+    out.append("| format | dofs | ranks | solve s | output s | output / solve |")
+    out.append("|---|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s |" % (r["format"], r["dofs"], r["ranks"], r["solve_s"], r["output_s"],
+                   r["output_over_solve"] or r["note"]))
+    out.append("")
+
+
 def fit_slope(xs, ys):
     """Least-squares slope of log y against log x."""
     lx = [math.log(x) for x in xs]
@@ -338,7 +352,8 @@ def main():
     if os.path.exists(extra):
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
-                          ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section)]:
+                          ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section),
+                          ("output", output_section)]:
         rows = load(name)
         if rows:
             section(rows, out)

@@ -9,6 +9,7 @@ summary.json into CSV files in benchmarks/results/. Timings are medians of
   accuracy  run time against error: horizon refinement in 1D (case c) and 2D
   memory    imposed-displacement runs, matrix-free against assembled: peak memory
   balance   e_r of the coupled plate per partial-volume rule against dx and m
+  output    the coupled plate on 2 ranks: output time against solve time per format
   smoke     every study at a tiny size (a ctest)
 """
 import argparse
@@ -39,7 +40,7 @@ def run(scene, sets, ranks=1, repeats=1):
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as out:
             cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", scene, "--quiet", "--out", out]
-            for s in sets + ["output.csv=false", "output.vtu=false"]:
+            for s in ["output.csv=false", "output.vtu=false", "output.exodus=false"] + sets:
                 cmd += ["--set", s]
             p = subprocess.run(cmd, capture_output=True, text=True)
             if p.returncode != 0:
@@ -149,7 +150,7 @@ def study_accuracy(args):
     def run_plate(sets, ranks):
         with tempfile.TemporaryDirectory() as out:
             cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
-            for s in sets + ["output.vtu=false"]:
+            for s in sets + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
                 cmd += ["--set", s]
             subprocess.run(cmd, check=True, capture_output=True)
             with open(os.path.join(out, "summary.json")) as f:
@@ -197,7 +198,7 @@ def study_balance(args):
     def plate(sets, ranks=2):
         with tempfile.TemporaryDirectory() as out:
             cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
-            for x in sets + it + ["output.vtu=false"]:
+            for x in sets + it + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
                 cmd += ["--set", x]
             p = subprocess.run(cmd, capture_output=True, text=True)
             if p.returncode != 0:
@@ -234,9 +235,34 @@ def study_balance(args):
     write("balance" + args.suffix, rows)
 
 
+def study_output(args):
+    """Output time against solve time, per format, on the same coupled plate."""
+    rows = []
+    base = ["parameters.model=coupled", "solver.type=iterative", "domain.spacing=%g" % args.output_spacing]
+    for fmt, sets in [("exodus", ["output.exodus=true"]), ("vtu", ["output.vtu=true"]),
+                      ("exodus+vtu", ["output.exodus=true", "output.vtu=true"]), ("csv", ["output.csv=true"])]:
+        outs, solves, summary = [], [], None
+        for _ in range(args.repeats):
+            summary, _, solve = run(PLATE, base + sets, 2, 1)
+            if "error" in summary:
+                break
+            outs.append(summary["timing_s"]["output"])
+            solves.append(solve)
+        if "error" in summary:
+            rows.append(dict(format=fmt, dofs="", ranks=2, solve_s="", output_s="", output_over_solve="",
+                             note=summary["error"]))
+        else:
+            o, sv = statistics.median(outs), statistics.median(solves)
+            rows.append(dict(format=fmt, dofs=summary["model"]["dofs"], ranks=2, solve_s=round(sv, 3),
+                             output_s=round(o, 3), output_over_solve=round(o / sv, 4) if sv > 0 else "", note=""))
+        print(rows[-1], flush=True)
+    write("output" + args.suffix, rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "balance", "smoke"])
+    p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "balance", "output",
+                                     "smoke"])
     p.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
     args.suffix = ""
@@ -252,19 +278,22 @@ def main():
     args.fixed_delta = [(2, 1), (4, 0.5), (8, 0.25)]
     args.plate_spacings = [1, 0.5, 0.25, 0.125]
     args.reference_spacing = 0.0625
+    args.output_spacing = 0.08
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
         args.suffix, args.repeats = "_smoke", 1
         args.spacings, args.one_level_max_dofs = [2], 1e9
         args.models_spacing = args.scaling_spacing = 2
         args.bar_levels, args.plate_spacings, args.reference_spacing = 2, [2], 1
-        args.memory_spacing = 1
+        args.memory_spacing = args.output_spacing = 1
         args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]
-        for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance):
+        for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance,
+                      study_output):
             study(args)
         return 0
     {"solver": study_solver, "models": study_models, "scaling": study_scaling,
-     "accuracy": study_accuracy, "memory": study_memory, "balance": study_balance}[args.study](args)
+     "accuracy": study_accuracy, "memory": study_memory, "balance": study_balance,
+     "output": study_output}[args.study](args)
     return 0
 
 

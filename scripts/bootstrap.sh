@@ -11,8 +11,10 @@ cd "$(dirname "$0")/.."
 packages=(g++ cmake make pkg-config
           trilinos-all-dev libptscotch-dev libscotch-dev
           libopenmpi-dev openmpi-bin
-          libyaml-cpp-dev libgtest-dev libbenchmark-dev libmuparser-dev nlohmann-json3-dev libcli11-dev
+          libexodusii-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev libmuparser-dev nlohmann-json3-dev libcli11-dev
           python3)  # python3: benchmark sweeps (their smoke runs are tests)
+# The tests also open fempd's output with VTK's readers (tests/output/read_with_vtk.py).
+[ -z "${FEMPD_TARGETS:-}" ] && packages+=(python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

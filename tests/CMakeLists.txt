@@ -23,7 +23,11 @@ fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
   SOURCES core/test_collective.cpp
           bc/test_node_selection.cpp
           output/test_output_set.cpp
+          output/test_exodus_writer.cpp
           linalg/test_write_system.cpp)
+# The Exodus test reads files back with the Exodus library's own API.
+target_include_directories(test_core SYSTEM PRIVATE ${EXODUS_INCLUDE_DIR})
+target_link_libraries(test_core PRIVATE ${EXODUS_LIBRARY})
 fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
   SOURCES app/test_paper_tables.cpp
           app/test_static_bar.cpp
@@ -191,6 +195,10 @@ fempd_add_shell_test(NAME cli.no_stale_pieces RANKS 2
 fempd_add_cli_test(NAME cli.micromodulus_mismatch RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set peridynamics.micromodulus=1000 --out ${CMAKE_BINARY_DIR}/cli_runs/c1000
   EXPECT_OUTPUT "verdict: out of balance at the transitions.*is 0.45 times the value that matches material.E")
+# The output opened by VTK's readers (python3-vtk9): Exodus files and VTU pieces.
+fempd_add_shell_test(NAME output.read_with_vtk RANKS 1 2 3
+  SCRIPT "d=@BUILD@/cli_runs/vtk_read-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_patch.yaml --quiet --out $d && /usr/bin/python3 tests/output/read_with_vtk.py $d @NP@"
+  EXPECT_OUTPUT "vtk-read-ok")
 add_test(NAME cli.kill_during_writes
          COMMAND /usr/bin/python3 tests/output/kill_during_writes.py $<TARGET_FILE:fempd> ${CMAKE_BINARY_DIR}/cli_runs/killed
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

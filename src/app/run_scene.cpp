@@ -22,6 +22,8 @@
 #include "output/node_table.hpp"
 #include "output/output_set.hpp"
 #include "output/summary_json.hpp"
+#include "output/exodus_writer.hpp"
+#include "output/node_piece.hpp"
 #include "output/vtu_writer.hpp"
 #include "equilibrium_kernels.hpp"
 #include "linalg/linear_system.hpp"
@@ -101,8 +103,9 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   // Before any work: the solver's parameter names, the memory the run needs, and
   // the output folder (checked, and a previous run's files removed).
   check_solver_parameters(scene.solver);
-  const bool writes_nodes = !options.out_dir.empty() && (scene.output.csv || scene.output.vtu);
-  require_resources(estimate_resources(scene, comm, options.gather_nodes || writes_nodes), comm);
+  // Only nodes.csv gathers every node on rank 0; the other writers write per rank.
+  const bool gathers = options.gather_nodes || (!options.out_dir.empty() && scene.output.csv);
+  require_resources(estimate_resources(scene, comm, gathers), comm);
   std::optional<OutputSet> output;
   if (!options.out_dir.empty()) output.emplace(options.out_dir, comm);
 
@@ -220,17 +223,29 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     MPI_Allgather(&mine, 1, MPI_DOUBLE, res.peak_rss_mb.data(), 1, MPI_DOUBLE, comm);
   }
 
-  if (options.gather_nodes || writes_nodes)
-    res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, bc.fixed, comm);
+  if (gathers) res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, bc.fixed, comm);
   if (output) {
     // Into the staging folder; moved in as a set, summary.json last (output_set.hpp).
+    const auto t_output = std::chrono::steady_clock::now();
     std::vector<std::string> files;
     if (scene.output.csv) write_node_csv(res, output->staging(), comm), files.push_back("nodes.csv");
-    if (scene.output.vtu) {
-      write_vtu(model, res, output->staging(), comm);
-      files.push_back("fempd.pvtu");
-      for (int r = 0; r < mpi_size(comm); ++r) files.push_back("fempd_" + std::to_string(r) + ".vtu");
+    if (scene.output.vtu || scene.output.exodus) {
+      const NodePiece piece = make_node_piece(model, u, f, bc.loads, reactions, out_of_balance, comm);
+      if (scene.output.exodus) {
+        // A static solve or an imposed field is one step, at load factor 1.
+        ExodusSeries series(output->staging(), model.grid, piece, comm);
+        series.write_step(1.0, piece);
+        series.close();
+        for (const std::string& name : ExodusSeries::file_names(mpi_size(comm))) files.push_back(name);
+      }
+      if (scene.output.vtu) {
+        write_vtu(model.grid, piece, output->staging(), comm);
+        files.push_back("fempd.pvtu");
+        for (int r = 0; r < mpi_size(comm); ++r) files.push_back("fempd_" + std::to_string(r) + ".vtu");
+      }
     }
+    res.timing.output = max_over_ranks(seconds_since(t_output), comm);
+    res.timing.total = max_over_ranks(seconds_since(t_start), comm);
     if (scene.output.matrix && system && scene.job == JobType::Static) {
       system->write_system(output->staging(), bc.fixed, bc.value, bc.loads, u);
       for (const char* name : {"matrix.mtx", "rhs.mtx", "solution.mtx", "near_null_space.mtx"}) files.push_back(name);

@@ -23,8 +23,10 @@ struct RunOptions {
   bool gather_nodes = true;
 };
 
+// Seconds, the slowest rank's. `output`: the result files but summary.json; `total`:
+// the whole run up to summary.json (output included).
 struct Timings {
-  double neighbors = 0, assembly = 0, solve = 0, total = 0;
+  double neighbors = 0, assembly = 0, solve = 0, output = 0, total = 0;
 };
 
 // Node data gathered on rank 0 (empty elsewhere), node-major dofs.

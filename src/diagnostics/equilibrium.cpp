@@ -38,6 +38,10 @@ EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
       });
   EquilibriumReport rep = imposed_equilibrium(f, dim, comm);
   rep.is_static = true;
+  // The imbalance of every component is measured against the largest force scale
+  // of any component: a direction with no load and round-off reactions (x on a
+  // plate loaded in y) is then at round-off, not at 1.
+  double scale = 0;
   for (int c = 0; c < dim; ++c) {
     const ComponentSums F = component_sums(loads, dim, c), R = masked_component_sums(reactions, fixed, dim, c);
     const double ext = compensated_sum_over_ranks(F.sum, comm), react = compensated_sum_over_ranks(R.sum, comm);
@@ -46,8 +50,10 @@ EquilibriumReport static_equilibrium(const DeviceView<const double*>& f,
     rep.sum_external.push_back(ext);
     rep.sum_reactions.push_back(react);
     rep.e_r[c] = ext != 0.0 ? (ext + react) / std::fabs(ext) : kNull;
-    rep.imbalance.push_back(ext_abs + react_abs > 0 ? (ext + react) / (ext_abs + react_abs) : kNull);
+    scale = std::max(scale, ext_abs + react_abs);
   }
+  for (int c = 0; c < dim; ++c)
+    rep.imbalance.push_back(scale > 0 ? (rep.sum_external[c] + rep.sum_reactions[c]) / scale : kNull);
   if (dim == 2) {
     const GridDesc& g = model.grid;
     const double xc = g.x0 + 0.5 * g.dx * double(g.nx - 1), yc = g.y0 + 0.5 * g.dx * double(g.ny - 1);

@@ -17,7 +17,8 @@ struct EquilibriumReport {
   bool is_static = false;
   std::vector<double> sum_f, sum_abs_f, e_r;      // e_r is NaN where undefined (null)
   std::vector<double> sum_external, sum_reactions;  // static runs only
-  // Static runs: (sum F + sum R) / (sum |F| + sum |R|) per component: defined
+  // Static runs: (sum F + sum R) per component over the largest (sum |F| + sum |R|)
+  // of any component: defined
   // whenever any force acts, also where sum F is zero or the reactions to imposed
   // displacements dominate it (where Eq. 6's e_r is undefined or meaningless).
   std::vector<double> imbalance;

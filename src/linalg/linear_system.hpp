@@ -31,6 +31,7 @@ struct SolveReport {
   // so the order of magnitude below which e_r is round-off, not coupling error.
   double round_off_floor = 0;
   std::string solver_status;     // what the Trilinos solver itself said
+  double setup_seconds = 0;      // preconditioner or factorisation setup, rank 0's
 };
 
 inline constexpr double kBackwardStable = 1e-14;  // ~45 eps

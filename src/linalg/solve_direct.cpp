@@ -7,6 +7,7 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Export.hpp>
 
+#include <chrono>
 #include <vector>
 
 #include "core/error.hpp"
@@ -19,8 +20,10 @@ using Teuchos::rcp;
 
 namespace {
 
-void amesos2_solve(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const MV>& b,
-                   const SolverSpec& spec) {
+// Returns the seconds the factorisation took.
+double amesos2_solve(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const MV>& b,
+                     const SolverSpec& spec) {
+  double factorisation = 0;
   try {
     auto solver = Amesos2::create<Matrix, MV>(spec.direct, A, x, b);
     if (spec.amesos2.IsDefined() && !spec.amesos2.IsNull()) {
@@ -32,8 +35,10 @@ void amesos2_solve(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const
     if (spec.progress)
       spec.progress("solve: " + spec.direct + " factorising " + std::to_string(A->getGlobalNumRows()) + " rows, " +
                     std::to_string(A->getGlobalNumEntries()) + " nonzeros");
+    const auto t0 = std::chrono::steady_clock::now();
     solver->symbolicFactorization();
     solver->numericFactorization();
+    factorisation = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (spec.progress) spec.progress("solve: " + spec.direct + " factorised");
     solver->solve();
     // Two steps of iterative refinement with the same factors: the out-of-balance
@@ -48,6 +53,7 @@ void amesos2_solve(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const
   } catch (const std::exception& e) {
     throw Error("Amesos2 " + spec.direct + " failed (singular or unsupported matrix?): " + brief(e.what(), 200));
   }
+  return factorisation;
 }
 
 }  // namespace
@@ -61,7 +67,7 @@ void solve_direct(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const 
   report.iterations = 1;
   const auto comm = A->getRowMap()->getComm();
   if (comm->getSize() == 1) {
-    amesos2_solve(A, x, b, spec);
+    report.setup_seconds = amesos2_solve(A, x, b, spec);
     report.solver_status = "Amesos2: solved";
     return;
   }
@@ -89,7 +95,7 @@ void solve_direct(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const 
                         b0->getLocalViewDevice(Tpetra::Access::ReadOnly));
       Kokkos::deep_copy(xs->getLocalViewDevice(Tpetra::Access::OverwriteAll),
                         x0->getLocalViewDevice(Tpetra::Access::ReadOnly));
-      amesos2_solve(As, xs, bs, spec);
+      report.setup_seconds = amesos2_solve(As, xs, bs, spec);
       Kokkos::deep_copy(x0->getLocalViewDevice(Tpetra::Access::OverwriteAll),
                         xs->getLocalViewDevice(Tpetra::Access::ReadOnly));
     } catch (const std::exception& e) {

@@ -16,6 +16,7 @@
 #include <Ifpack2_Factory.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -82,6 +83,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
   std::string prec_name = spec.preconditioner;
   std::transform(prec_name.begin(), prec_name.end(), prec_name.begin(), ::toupper);
   report.method = spec.method;
+  const auto setup_start = std::chrono::steady_clock::now();
   if (prec_name == "MUELU") {
     try {
       problem->setRightPrec(make_muelu(A, near_null_space, spec.muelu));
@@ -111,6 +113,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
     problem->setRightPrec(prec);
     report.method += " + " + prec_name;
   }
+  report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 
   Belos::SolverFactory<Scalar, MV, Operator> factory;
   RCP<Belos::SolverManager<Scalar, MV, Operator>> solver;

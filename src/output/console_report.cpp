@@ -47,7 +47,7 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
   print_vector("e_r", eq.e_r);
   if (eq.is_static) {
     print_vector("imbalance", eq.imbalance);
-    std::printf("  (imbalance = (sum F_ext + sum R) / (sum |F_ext| + sum |R|); below ~%.0e it is round-off: "
+    std::printf("  (imbalance = (sum F_ext + sum R) / max over components of (sum |F_ext| + sum |R|); below ~%.0e it is round-off: "
                 "eps ||K|| ||u|| / ||F||, docs/stability.md)\n",
                 res.solve ? res.solve->round_off_floor : 0.0);
   }
@@ -61,8 +61,8 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
   if (res.transitions.size() > kShown)
     std::printf("  ... and %zu more transitions in summary.json\n", res.transitions.size() - kShown);
   std::printf("verdict: %s\n", res.verdict.text.c_str());
-  std::printf("time: neighbours %.3g s, assembly %.3g s, solve %.3g s, total %.3g s\n",
-              res.timing.neighbors, res.timing.assembly, res.timing.solve, res.timing.total);
+  std::printf("time: neighbours %.3g s, assembly %.3g s, solve %.3g s, output %.3g s, total %.3g s\n",
+              res.timing.neighbors, res.timing.assembly, res.timing.solve, res.timing.output, res.timing.total);
   double peak = 0;
   for (double m : res.peak_rss_mb) peak = m > peak ? m : peak;
   if (res.nnz > 0)
@@ -70,9 +70,13 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 res.matrix_bytes / 1e6, double(res.matrix_bytes) / res.nnz);
   else
     std::printf("memory: peak %.1f MB per rank (max), no matrix stored\n", peak);
-  if (!out_dir.empty())
-    std::printf("wrote %s/summary.json%s\n", out_dir.c_str(),
-                scene.output.csv ? (" and " + out_dir + "/nodes.csv").c_str() : "");
+  if (!out_dir.empty()) {
+    std::string files = out_dir + "/summary.json";
+    if (scene.output.exodus) files += ", " + out_dir + (res.ranks == 1 ? "/fempd.e" : "/fempd.e.*");
+    if (scene.output.vtu) files += ", " + out_dir + "/fempd.pvtu";
+    if (scene.output.csv) files += ", " + out_dir + "/nodes.csv";
+    std::printf("wrote %s\n", files.c_str());
+  }
   std::fflush(stdout);
 }
 

@@ -20,7 +20,7 @@ const char* kStagingPrefix = ".fempd-staging";
 }
 
 bool OutputSet::is_fempd_file(const std::string& name) {
-  static const std::regex piece("fempd_[0-9]+\\.vtu");
+  static const std::regex piece("fempd_[0-9]+\\.vtu|fempd\\.e|fempd\\.e\\.[0-9]+\\.[0-9]+");
   return name == "summary.json" || name == "nodes.csv" || name == "fempd.pvtu" || name == "matrix.mtx" ||
          name == "rhs.mtx" || name == "solution.mtx" || name == "near_null_space.mtx" ||
          std::regex_match(name, piece) || name.rfind(kStagingPrefix, 0) == 0;

@@ -32,7 +32,7 @@ class OutputSet {
   void commit(const std::vector<std::string>& names);
 
   // Whether a file name belongs to fempd's output (removed when a new run starts):
-  // summary.json, nodes.csv, fempd.pvtu, fempd_N.vtu, the MatrixMarket files.
+  // summary.json, nodes.csv, fempd.pvtu, fempd_N.vtu, fempd.e[.N.r], the MatrixMarket files.
   static bool is_fempd_file(const std::string& name);
 
  private:

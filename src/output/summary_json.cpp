@@ -59,6 +59,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
   if (res.solve)
     j["solver"] = {{"method", res.solve->method},
                    {"iterations", res.solve->iterations},
+                   {"setup_s", res.solve->setup_seconds},
                    {"relative_residual", res.solve->relative_residual},
                    {"backward_error", res.solve->backward_error},
                    {"at_round_off", res.solve->at_round_off},
@@ -74,6 +75,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
   j["timing_s"] = {{"neighbors", res.timing.neighbors},
                    {"assembly", res.timing.assembly},
                    {"solve", res.timing.solve},
+                   {"output", res.timing.output},
                    {"total", res.timing.total}};
   return j;
 }

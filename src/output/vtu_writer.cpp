@@ -1,107 +1,135 @@
 #include "output/vtu_writer.hpp"
 
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 
+#include "core/collective.hpp"
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
-#include "output/node_table.hpp"
 
 namespace fempd {
 
 namespace {
 
-const char* kVectors[] = {"displacement", "internal_force", "external_force", "reaction",
-                          "out_of_balance"};
+const char* kVectors[] = {"displacement", "internal_force", "external_force", "reaction", "out_of_balance"};
 
-// One piece: the nodes [first, last) and the grid cells whose lower-left node
-// lies in [first, owned_end) (the piece holds the extra row those cells need).
-bool write_piece(const std::string& path, const GridDesc& grid, const NodeTable& t, GO first,
-                 GO owned_end, GO last) {
+// One array of the appended block: its XML attributes and its raw bytes.
+struct Array {
+  std::string type, name;
+  int components = 1;
+  std::vector<unsigned char> bytes;
+};
+
+template <class T>
+Array make_array(const std::string& type, const std::string& name, int components, const std::vector<T>& v) {
+  Array a{type, name, components, std::vector<unsigned char>(v.size() * sizeof(T))};
+  if (!v.empty()) std::memcpy(a.bytes.data(), v.data(), a.bytes.size());
+  return a;
+}
+
+// A dim-component field as three components (VTK's vectors are 3D).
+std::vector<double> as_xyz(const std::vector<double>& v, int dim, GO n) {
+  std::vector<double> out(3 * n, 0.0);
+  for (GO k = 0; k < n; ++k)
+    for (int c = 0; c < dim; ++c) out[3 * k + c] = v[k * dim + c];
+  return out;
+}
+
+void write_xml_arrays(std::FILE* out, const std::vector<Array>& arrays, std::size_t begin, std::size_t end,
+                      std::uint64_t& offset) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const Array& a = arrays[i];
+    std::fprintf(out, "<DataArray type=\"%s\"%s%s%s NumberOfComponents=\"%d\" format=\"appended\" offset=\"%llu\"/>\n",
+                 a.type.c_str(), a.name.empty() ? "" : " Name=\"", a.name.c_str(), a.name.empty() ? "" : "\"",
+                 a.components, (unsigned long long)offset);
+    offset += sizeof(std::uint64_t) + a.bytes.size();
+  }
+}
+
+bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece& p) {
+  const GO n = p.num_nodes();
+  const std::size_t n_cells = p.cells.size();
+  const int per_cell = p.dim == 1 ? 2 : 4;
+  std::vector<int> fem(n_cells);
+  std::vector<std::int64_t> conn(n_cells * per_cell), offsets(n_cells);
+  for (std::size_t c = 0; c < n_cells; ++c) {
+    GO nodes[4];
+    p.cell_nodes(grid, c, nodes);
+    for (int k = 0; k < per_cell; ++k) conn[c * per_cell + k] = nodes[k];
+    offsets[c] = std::int64_t((c + 1) * per_cell);
+    fem[c] = p.fem_element(grid, c);
+  }
+  // Nodes past the owned band repeat the next piece's first nodes: marked as
+  // duplicates (vtkGhostType bit 1), so that ParaView counts each node once.
+  std::vector<std::uint8_t> ghost(n);
+  for (GO k = 0; k < n; ++k) ghost[k] = p.duplicate(k) ? 1 : 0;
+  std::vector<double> points(3 * n, 0.0);
+  for (GO k = 0; k < n; ++k) points[3 * k] = p.x[k], points[3 * k + 1] = p.y[k];
+
+  std::vector<Array> arrays;  // point data, cell data, points, cells: in this order
+  arrays.push_back(make_array("Int32", "region", 1, p.is_pd));
+  arrays.push_back(make_array("UInt8", "vtkGhostType", 1, ghost));
+  const std::vector<double>* fields[] = {&p.u, &p.f, &p.external, &p.reaction, &p.out_of_balance};
+  for (int a = 0; a < 5; ++a) arrays.push_back(make_array("Float64", kVectors[a], 3, as_xyz(*fields[a], p.dim, n)));
+  arrays.push_back(make_array("Int32", "fem_element", 1, fem));
+  arrays.push_back(make_array("Float64", "", 3, points));
+  arrays.push_back(make_array("Int64", "connectivity", 1, conn));
+  arrays.push_back(make_array("Int64", "offsets", 1, offsets));
+  arrays.push_back(make_array("UInt8", "types", 1, std::vector<std::uint8_t>(n_cells, p.dim == 1 ? 3 : 9)));
+
+  std::FILE* out = std::fopen(path.c_str(), "wb");
+  if (!out) return false;
+  std::uint64_t offset = 0;
+  std::fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                    "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n");
+  std::fprintf(out, "<Piece NumberOfPoints=\"%lld\" NumberOfCells=\"%zu\">\n", (long long)n, n_cells);
+  std::fprintf(out, "<PointData Scalars=\"region\" Vectors=\"displacement\">\n");
+  write_xml_arrays(out, arrays, 0, 7, offset);
+  std::fprintf(out, "</PointData>\n<CellData>\n");
+  write_xml_arrays(out, arrays, 7, 8, offset);
+  std::fprintf(out, "</CellData>\n<Points>\n");
+  write_xml_arrays(out, arrays, 8, 9, offset);
+  std::fprintf(out, "</Points>\n<Cells>\n");
+  write_xml_arrays(out, arrays, 9, 12, offset);
+  std::fprintf(out, "</Cells>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_");
+  for (const Array& a : arrays) {
+    const std::uint64_t bytes = a.bytes.size();
+    std::fwrite(&bytes, sizeof bytes, 1, out);
+    if (bytes) std::fwrite(a.bytes.data(), 1, bytes, out);
+  }
+  std::fprintf(out, "\n</AppendedData>\n</VTKFile>\n");
+  const bool ok = !std::ferror(out);
+  return std::fclose(out) == 0 && ok;
+}
+
+bool write_collection(const std::string& path, int pieces) {
   std::FILE* out = std::fopen(path.c_str(), "w");
   if (!out) return false;
-  const int dim = grid.dim;
-  std::vector<GO> cells;
-  for (GO g = first; g < owned_end; ++g) {
-    const GO i = grid.ix(g), j = grid.iy(g);
-    if (i + 1 < grid.nx && (dim == 1 || j + 1 < grid.ny)) cells.push_back(g);
-  }
-  std::fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
-  std::fprintf(out, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%lld\" NumberOfCells=\"%zu\">\n",
-               (long long)(last - first), cells.size());
-  std::fprintf(out, "<PointData Scalars=\"region\" Vectors=\"displacement\">\n");
-  std::fprintf(out, "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n");
-  for (GO g = first; g < last; ++g) std::fprintf(out, "%d\n", t.is_pd[g]);
-  std::fprintf(out, "</DataArray>\n");
-  // Nodes past the owned range repeat the next piece's first nodes (the cells of
-  // the last owned row need them): marked as duplicates (vtkGhostType bit 1), so
-  // that ParaView's statistics and integrals count each node once.
-  std::fprintf(out, "<DataArray type=\"UInt8\" Name=\"vtkGhostType\" format=\"ascii\">\n");
-  for (GO g = first; g < last; ++g) std::fprintf(out, "%d\n", g < owned_end ? 0 : 1);
-  std::fprintf(out, "</DataArray>\n");
-  const std::vector<double>* arrays[] = {&t.u, &t.f, &t.external, &t.reaction, &t.out_of_balance};
-  for (int a = 0; a < 5; ++a) {
-    std::fprintf(out, "<DataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\" format=\"ascii\">\n", kVectors[a]);
-    for (GO g = first; g < last; ++g) {
-      const double* v = arrays[a]->data() + g * dim;
-      std::fprintf(out, "%.17g %.17g 0\n", v[0], dim == 2 ? v[1] : 0.0);
-    }
-    std::fprintf(out, "</DataArray>\n");
-  }
-  std::fprintf(out, "</PointData>\n<CellData>\n<DataArray type=\"Int32\" Name=\"fem_element\" format=\"ascii\">\n");
-  auto pd = [&](GO g) { return t.is_pd[g] != 0; };
-  for (GO g : cells) {
-    bool all_pd = pd(g) && pd(g + 1);
-    if (dim == 2) all_pd = all_pd && pd(g + grid.nx) && pd(g + grid.nx + 1);
-    std::fprintf(out, "%d\n", all_pd ? 0 : 1);
-  }
-  std::fprintf(out, "</DataArray>\n</CellData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-  for (GO g = first; g < last; ++g) std::fprintf(out, "%.17g %.17g 0\n", t.x[g], t.y[g]);
-  std::fprintf(out, "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (GO g : cells) {
-    const GO a = g - first;
-    if (dim == 1) std::fprintf(out, "%lld %lld\n", (long long)a, (long long)(a + 1));
-    else std::fprintf(out, "%lld %lld %lld %lld\n", (long long)a, (long long)(a + 1),
-                      (long long)(a + 1 + grid.nx), (long long)(a + grid.nx));
-  }
-  std::fprintf(out, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (size_t c = 0; c < cells.size(); ++c) std::fprintf(out, "%zu\n", (c + 1) * (dim == 1 ? 2 : 4));
-  std::fprintf(out, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-  for (size_t c = 0; c < cells.size(); ++c) std::fprintf(out, "%d\n", dim == 1 ? 3 : 9);  // VTK_LINE, VTK_QUAD
-  std::fprintf(out, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+  std::fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" "
+                    "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<PUnstructuredGrid GhostLevel=\"0\">\n");
+  std::fprintf(out, "<PPointData Scalars=\"region\" Vectors=\"displacement\">\n<PDataArray type=\"Int32\" Name=\"region\"/>\n");
+  std::fprintf(out, "<PDataArray type=\"UInt8\" Name=\"vtkGhostType\"/>\n");
+  for (const char* name : kVectors)
+    std::fprintf(out, "<PDataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\"/>\n", name);
+  std::fprintf(out, "</PPointData>\n<PCellData>\n<PDataArray type=\"Int32\" Name=\"fem_element\"/>\n</PCellData>\n");
+  std::fprintf(out, "<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n");
+  for (int r = 0; r < pieces; ++r) std::fprintf(out, "<Piece Source=\"fempd_%d.vtu\"/>\n", r);
+  std::fprintf(out, "</PUnstructuredGrid>\n</VTKFile>\n");
   const bool ok = !std::ferror(out);
   return std::fclose(out) == 0 && ok;
 }
 
 }  // namespace
 
-void write_vtu(const Model& model, const RunResult& res, const std::string& dir, MPI_Comm comm) {
-  ensure_output_dir(dir, comm);
-  const int size = mpi_size(comm);
-  write_on_root(comm, [&] {
-    bool ok = true;
-    const GridDesc& grid = model.grid;
-    const GO reach = grid.dim == 1 ? 1 : grid.nx + 1;
-    for (int r = 0; r < size && ok; ++r) {
-      const BlockRange own = block_partition(grid.num_nodes(), r, size);
-      const GO last = std::min(grid.num_nodes(), own.first + own.count + reach);
-      ok = write_piece(dir + "/fempd_" + std::to_string(r) + ".vtu", grid, res.nodes_table,
-                       own.first, own.first + own.count, last);
-    }
-    std::FILE* out = ok ? std::fopen((dir + "/fempd.pvtu").c_str(), "w") : nullptr;
-    if (!out) return false;
-    {
-      std::fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PUnstructuredGrid GhostLevel=\"0\">\n");
-      std::fprintf(out, "<PPointData Scalars=\"region\" Vectors=\"displacement\">\n<PDataArray type=\"Int32\" Name=\"region\"/>\n");
-      std::fprintf(out, "<PDataArray type=\"UInt8\" Name=\"vtkGhostType\"/>\n");
-      for (const char* name : kVectors)
-        std::fprintf(out, "<PDataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\"/>\n", name);
-      std::fprintf(out, "</PPointData>\n<PCellData>\n<PDataArray type=\"Int32\" Name=\"fem_element\"/>\n</PCellData>\n");
-      std::fprintf(out, "<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n");
-      for (int r = 0; r < size; ++r) std::fprintf(out, "<Piece Source=\"fempd_%d.vtu\"/>\n", r);
-      std::fprintf(out, "</PUnstructuredGrid>\n</VTKFile>\n");
-    }
-    return std::fclose(out) == 0;
-  }, "cannot write the VTU files in '" + dir + "'");
+void write_vtu(const GridDesc& grid, const NodePiece& piece, const std::string& dir, MPI_Comm comm) {
+  const int rank = mpi_rank(comm);
+  collectively(comm, [&] {
+    const std::string path = dir + "/fempd_" + std::to_string(rank) + ".vtu";
+    if (!write_piece(path, grid, piece)) throw Error("cannot write '" + brief(path) + "'");
+    if (rank == 0 && !write_collection(dir + "/fempd.pvtu", mpi_size(comm)))
+      throw Error("cannot write '" + brief(dir + "/fempd.pvtu") + "'");
+  });
 }
 
 }  // namespace fempd

@@ -1,5 +1,6 @@
-// ParaView output: fempd.pvtu with one VTU piece per rank (written by rank 0 from
-// the gathered node table). Point data: region, displacement, internal force K u,
+// ParaView output for small runs: fempd.pvtu and one binary (raw appended) VTU
+// piece per rank, each written by its own rank from its NodePiece. Point data:
+// region, vtkGhostType (the duplicated next row), displacement, internal force K u,
 // external force, reaction, out-of-balance force; cell data: fem_element.
 #pragma once
 
@@ -7,11 +8,11 @@
 
 #include <string>
 
-#include "app/run_scene.hpp"
-#include "model/model.hpp"
+#include "output/node_piece.hpp"
 
 namespace fempd {
 
-void write_vtu(const Model& model, const RunResult& res, const std::string& dir, MPI_Comm comm);
+// Collective; every rank throws the same Error if any piece cannot be written.
+void write_vtu(const GridDesc& grid, const NodePiece& piece, const std::string& dir, MPI_Comm comm);
 
 }  // namespace fempd

@@ -97,9 +97,13 @@ struct SolverSpec {
   YAML::Node belos, ifpack2, amesos2, muelu;  // passed through to Trilinos
 };
 
+// What a run writes (docs/output.md). Exodus always, unless turned off; the text
+// formats (nodes.csv, and VTU pieces) by default only for small runs.
 struct OutputSpec {
-  bool csv = true;
-  bool vtu = true;
+  static constexpr long long kSmallRunNodes = 100000;
+  bool exodus = true;   // fempd.e[.N.r]: binary, per rank, time series
+  bool csv = true;      // nodes.csv, gathered on rank 0
+  bool vtu = true;      // fempd.pvtu + binary pieces
   bool matrix = false;  // MatrixMarket files of the solved system (static jobs)
 };
 

@@ -590,9 +590,13 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
     scene.warnings.push_back("solver.tolerance = " + format_number(scene.solver.tolerance) +
                              " is below what double-precision residuals reach; the solve stops where the "
                              "residual stops falling (docs/stability.md)");
+  // Per-node text output only for small runs unless the scene asks for it.
+  const bool small = scene.domain.nx * scene.domain.ny <= OutputSpec::kSmallRunNodes;
+  scene.output.csv = scene.output.vtu = small;
   if (const auto out = top.optional_child("output")) {
-    scene.output.csv = out->flag_or("csv", true);
-    scene.output.vtu = out->flag_or("vtu", true);
+    scene.output.exodus = out->flag_or("exodus", true);
+    scene.output.csv = out->flag_or("csv", small);
+    scene.output.vtu = out->flag_or("vtu", small);
     scene.output.matrix = out->flag_or("matrix", false);
     if (scene.output.matrix && scene.job != JobType::Static)
       throw Error("scene key 'output.matrix': only static jobs solve a system (an imposed-displacement job "

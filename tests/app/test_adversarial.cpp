@@ -194,3 +194,23 @@ TEST(Adversarial, MoreRanksThanNodes) {
   if (size - 1 < 2) GTEST_SKIP() << "a bar has at least 2 nodes";
   EXPECT_THROW(testkit::run_file_quiet("inputs/bar1d_table2.yaml", o), Error);
 }
+
+TEST(Adversarial, UnloadedDirectionIsMeasuredAgainstTheLoadedOne) {
+  // A FEM plate on two supports under a vertical load: the horizontal reactions are
+  // round-off (no x load), so their own sum |R| is round-off too; measured against
+  // it the x imbalance would read 1. Against the y forces it is at round-off.
+  const RunResult r = testkit::run_quiet(R"(
+domain: {dimension: 2, x: [0, 8], y: [0, 2], spacing: 0.5}
+material: {E: 1, nu: 0.25, plane: stress}
+job:
+  type: static
+  constraints: [{point: [0, 0], u: 0, v: 0}, {point: [8, 0], v: 0}]
+  loads: [{point: [4, 2], fy: -1}]
+solver: {type: direct}
+output: {csv: false, vtu: false, exodus: false}
+)");
+  ASSERT_EQ(r.equilibrium.imbalance.size(), 2u);
+  EXPECT_LT(std::fabs(r.equilibrium.imbalance[0]), 1e-12);
+  EXPECT_LT(std::fabs(r.equilibrium.imbalance[1]), 1e-12);
+  EXPECT_TRUE(r.verdict.balanced) << r.verdict.text;
+}

@@ -133,52 +133,6 @@ TEST(PatchTest, QuadraticFieldGivesTheExactFemNodalForce) {
   }
 }
 
-TEST(Vtu, PiecesParseBackToTheNodeTable) {
-  const std::string dir = "build/test_output/vtu_np" + std::to_string(mpi_size(MPI_COMM_WORLD));
-  SceneOptions o;
-  o.overrides = {"parameters.field=quadratic"};
-  RunOptions run;
-  run.quiet = true;
-  run.out_dir = dir;
-  const RunResult r = run_scene(load_scene("inputs/plate2d_patch.yaml", o), MPI_COMM_WORLD, run);
-  if (!is_root()) return;
-  std::ifstream pv(dir + "/fempd.pvtu");
-  ASSERT_TRUE(pv.good());
-  std::stringstream pvs;
-  pvs << pv.rdbuf();
-  const int ranks = mpi_size(MPI_COMM_WORLD);
-  size_t owned_total = 0;
-  for (int p = 0; p < ranks; ++p) {
-    const std::string piece = "fempd_" + std::to_string(p) + ".vtu";
-    EXPECT_NE(pvs.str().find("Source=\"" + piece + "\""), std::string::npos);
-    std::ifstream in(dir + "/" + piece);
-    ASSERT_TRUE(in.good()) << piece;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string xml = ss.str();
-    long long points = 0, cells = 0;
-    ASSERT_EQ(std::sscanf(xml.c_str() + xml.find("<Piece"), "<Piece NumberOfPoints=\"%lld\" NumberOfCells=\"%lld\"", &points, &cells), 2);
-    const BlockRange own = block_partition(r.nodes, p, ranks);
-    owned_total += own.count;
-    // Read the displacement array back and compare with the gathered table.
-    const size_t at = xml.find("Name=\"displacement\"");
-    ASSERT_NE(at, std::string::npos);
-    std::istringstream values(xml.substr(xml.find('>', at) + 1));
-    for (long long k = 0; k < points; ++k) {
-      double ux, uy, uz;
-      values >> ux >> uy >> uz;
-      ASSERT_TRUE(values.good());
-      EXPECT_EQ(ux, r.nodes_table.u[2 * (own.first + k)]);
-      EXPECT_EQ(uy, r.nodes_table.u[2 * (own.first + k) + 1]);
-      EXPECT_EQ(uz, 0.0);
-    }
-    for (const char* name : {"region", "internal_force", "external_force", "reaction", "out_of_balance", "fem_element", "connectivity"})
-      EXPECT_NE(xml.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
-    EXPECT_GT(cells, 0);
-  }
-  EXPECT_EQ(owned_total, size_t(r.nodes));
-}
-
 TEST(Plate2dInput, BadGeometryAndConstraints) {
   const std::string base = R"(
 domain: {dimension: 2, x: [0, 8], y: [0, 4], spacing: 1}

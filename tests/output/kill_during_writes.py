@@ -17,8 +17,10 @@ import time
 
 fempd, out = sys.argv[1], sys.argv[2]
 NODES = 400001
+# Every writer on (csv and VTU are off by default above 1e5 nodes).
 scene = ["run", "inputs/bar1d_table2.yaml", "--quiet", "--out", out,
-         "--set", f"domain.nodes={NODES}", "--set", "parameters.gamma=3"]
+         "--set", f"domain.nodes={NODES}", "--set", "parameters.gamma=3",
+         "--set", "output.csv=true", "--set", "output.vtu=true", "--set", "output.exodus=true"]
 
 
 def whole_csv(path):
@@ -52,7 +54,7 @@ for k in range(12):
             failures.append(f"kill at {delay:.2f} s: truncated {n}")
     if "summary.json" in names:
         summaries += 1
-        if not {"nodes.csv", "fempd.pvtu", "fempd_0.vtu"} <= names:
+        if not {"nodes.csv", "fempd.pvtu", "fempd_0.vtu", "fempd.e"} <= names:
             failures.append(f"kill at {delay:.2f} s: summary.json beside an incomplete set {sorted(names)}")
 print(f"run takes {total:.2f} s; 12 kills, {summaries} after the run had finished")
 if failures:

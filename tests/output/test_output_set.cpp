@@ -1,11 +1,10 @@
 // Output folders hold one run's files or none (src/output/output_set.hpp): stale
 // files of an earlier run are gone before the new one works, nothing is visible
-// until commit, summary.json arrives last, and VTU pieces mark their ghost nodes.
+// until commit, and summary.json arrives last. (Ghost marks: tests/output/read_with_vtk.py.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -111,33 +110,4 @@ TEST(OutputSet, FailedRerunLeavesNoResults) {
   EXPECT_FALSE(fs::exists(dir + "/summary.json"));
   EXPECT_FALSE(fs::exists(dir + "/nodes.csv"));
   EXPECT_FALSE(fs::exists(dir + "/.fempd-staging"));
-}
-
-TEST(OutputSet, VtuPiecesMarkRepeatedNodesAsGhosts) {
-  // Each piece repeats the first row of the next; vtkGhostType marks them so the
-  // pieces together count every node once.
-  const std::string dir = folder("ghosts");
-  const RunResult r = run_into("inputs/plate2d_patch.yaml", dir);
-  const int size = mpi_size(testkit::world());
-  long long owned_points = 0, all_points = 0;
-  for (int p = 0; p < size; ++p) {
-    const std::string piece = read(dir + "/fempd_" + std::to_string(p) + ".vtu");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(piece, m, std::regex("NumberOfPoints=\"([0-9]+)\"")));
-    all_points += std::stoll(m[1]);
-    const auto at = piece.find("Name=\"vtkGhostType\"");
-    ASSERT_NE(at, std::string::npos);
-    std::istringstream values(piece.substr(piece.find('>', at) + 1));
-    for (long long k = 0, n = std::stoll(m[1]); k < n; ++k) {
-      int ghost = -1;
-      values >> ghost;
-      ASSERT_TRUE(ghost == 0 || ghost == 1);
-      owned_points += ghost == 0;
-    }
-  }
-  EXPECT_EQ(owned_points, r.nodes);
-  if (size > 1) {
-    EXPECT_GT(all_points, r.nodes);
-  }
-  EXPECT_NE(read(dir + "/fempd.pvtu").find("Name=\"vtkGhostType\""), std::string::npos);
 }

@@ -1,0 +1,126 @@
+#include "output/node_piece.hpp"
+
+#include <algorithm>
+
+#include "core/mpi_utils.hpp"
+
+namespace fempd {
+
+namespace {
+
+template <class T>
+std::vector<T> to_host(const DeviceView<const T*>& v) {
+  std::vector<T> out(v.extent(0));
+  if (!out.empty()) {
+    Kokkos::View<T*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged> h(out.data(), out.size());
+    Kokkos::deep_copy(h, v);
+  }
+  return out;
+}
+
+// The nodes a piece holds past its owned band: the next row and one node (the
+// upper corners of the cells on its last owned row); one node in 1D.
+GO piece_end(const GridDesc& grid, const BlockRange& own) {
+  if (own.count == 0) return own.first;
+  const GO reach = grid.dim == 1 ? 1 : grid.nx + 1;
+  return std::min(grid.num_nodes(), own.first + own.count + reach);
+}
+
+BlockRange overlap(GO a0, GO a1, const BlockRange& b) {
+  const GO lo = std::max(a0, b.first), hi = std::min(a1, b.first + b.count);
+  return hi > lo ? BlockRange{lo, hi - lo} : BlockRange{lo, 0};
+}
+
+}  // namespace
+
+int NodePiece::cell_nodes(const GridDesc& grid, std::size_t cell, GO out[4]) const {
+  const GO a = cells[cell] - first;
+  out[0] = a;
+  out[1] = a + 1;
+  if (dim == 1) return 2;
+  out[2] = a + 1 + grid.nx;
+  out[3] = a + grid.nx;
+  return 4;
+}
+
+int NodePiece::fem_element(const GridDesc& grid, std::size_t cell) const {
+  GO n[4];
+  const int k = cell_nodes(grid, cell, n);
+  for (int i = 0; i < k; ++i)
+    if (!is_pd[n[i]]) return 1;
+  return 0;
+}
+
+NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u,
+                          const DeviceView<const double*>& f, const DeviceView<const double*>& loads,
+                          const DeviceView<const double*>& reactions,
+                          const DeviceView<const double*>& out_of_balance, MPI_Comm comm) {
+  const GridDesc& grid = model.grid;
+  const int dim = grid.dim, size = mpi_size(comm), rank = mpi_rank(comm);
+  const GO n_nodes = grid.num_nodes();
+  // One record per node: x, y, region, then u, f, external, reaction, o (dim each).
+  const int stride = 3 + 5 * dim;
+  const std::vector<double>* fields[5];
+  const std::vector<double> hu = to_host(u), hf = to_host(f), hr = to_host(reactions),
+                            ho = to_host(out_of_balance);
+  const std::vector<double> hl = loads.extent(0) > 0 ? to_host(loads) : std::vector<double>(hu.size(), 0.0);
+  fields[0] = &hu, fields[1] = &hf, fields[2] = &hl, fields[3] = &hr, fields[4] = &ho;
+  const std::vector<std::uint8_t> pd = to_host<std::uint8_t>(model.owned_is_pd);
+  const BlockRange own = model.owned;
+  auto record = [&](GO n, double* r) {  // n: owned index
+    const GO g = own.first + n;
+    r[0] = grid.x(g), r[1] = grid.y(g), r[2] = pd[n];
+    for (int a = 0; a < 5; ++a)
+      for (int c = 0; c < dim; ++c) r[3 + a * dim + c] = (*fields[a])[n * dim + c];
+  };
+
+  // Every rank sends each other rank the part of its band that rank's piece
+  // reaches into; block_partition tells both sides the counts.
+  std::vector<int> send_counts(size), send_displs(size), recv_counts(size), recv_displs(size);
+  std::vector<double> send;
+  for (int q = 0; q < size; ++q) {
+    const BlockRange oq = block_partition(n_nodes, q, size);
+    const BlockRange part = q == rank ? BlockRange{} : overlap(oq.first + oq.count, piece_end(grid, oq), own);
+    send_displs[q] = int(send.size());
+    send.resize(send.size() + part.count * stride);
+    for (GO g = part.first; g < part.first + part.count; ++g)
+      record(g - own.first, send.data() + send_displs[q] + (g - part.first) * stride);
+    send_counts[q] = int(part.count * stride);
+  }
+  NodePiece p;
+  p.dim = dim;
+  p.first = own.first;
+  p.owned_end = own.first + own.count;
+  p.last = piece_end(grid, own);
+  int total = 0;
+  for (int q = 0; q < size; ++q) {
+    const BlockRange part = q == rank ? BlockRange{}
+                                      : overlap(p.owned_end, p.last, block_partition(n_nodes, q, size));
+    recv_displs[q] = total;
+    recv_counts[q] = int(part.count * stride);
+    total += recv_counts[q];
+  }
+  std::vector<double> recv(std::max(total, 1));
+  MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_DOUBLE, recv.data(),
+                recv_counts.data(), recv_displs.data(), MPI_DOUBLE, comm);
+
+  const GO n = p.num_nodes();
+  p.x.resize(n), p.y.resize(n), p.is_pd.resize(n);
+  for (auto* v : {&p.u, &p.f, &p.external, &p.reaction, &p.out_of_balance}) v->resize(n * dim);
+  std::vector<double>* out[5] = {&p.u, &p.f, &p.external, &p.reaction, &p.out_of_balance};
+  std::vector<double> r(stride);
+  for (GO k = 0; k < n; ++k) {
+    // Received records arrive in rank order, which is global node order.
+    const double* src = k < own.count ? (record(k, r.data()), r.data()) : recv.data() + (k - own.count) * stride;
+    p.x[k] = src[0], p.y[k] = src[1], p.is_pd[k] = int(src[2]);
+    for (int a = 0; a < 5; ++a)
+      for (int c = 0; c < dim; ++c) (*out[a])[k * dim + c] = src[3 + a * dim + c];
+  }
+  for (GO g = p.first; g < p.owned_end; ++g) {
+    const GO i = grid.ix(g), j = grid.iy(g);
+    if (i + 1 < grid.nx && (dim == 1 || j + 1 < grid.ny)) p.cells.push_back(g);
+  }
+  return p;
+}
+
+}  // namespace fempd

@@ -1,0 +1,40 @@
+// One rank's share of the mesh for the parallel writers (VTU pieces, Exodus files):
+// its owned nodes [first, owned_end) and the cells whose lower-left node it owns.
+// Those cells reach one row past the owned band, so the piece also carries the
+// nodes [owned_end, last) owned by the next ranks, fetched from them (no gather to
+// rank 0). They are duplicates of another piece's nodes: writers mark them.
+#pragma once
+
+#include <mpi.h>
+
+#include <vector>
+
+#include "model/model.hpp"
+
+namespace fempd {
+
+struct NodePiece {
+  int dim = 1;
+  GO first = 0, owned_end = 0, last = 0;  // global node ids
+  std::vector<double> x, y;
+  std::vector<int> is_pd;
+  // dim components per node, nodes first..last-1.
+  std::vector<double> u, f, external, reaction, out_of_balance;
+  std::vector<GO> cells;  // lower-left node of each cell
+
+  GO num_nodes() const { return last - first; }
+  bool duplicate(GO local) const { return first + local >= owned_end; }
+  // The cell's nodes as local indices, counter-clockwise from its lower-left node
+  // (the order of VTK_QUAD and Exodus QUAD4; VTK_LINE and BAR2 in 1D).
+  int cell_nodes(const GridDesc& grid, std::size_t cell, GO out[4]) const;
+  // 1 where the cell is a finite element (some node is FEM), 0 where all are PD.
+  int fem_element(const GridDesc& grid, std::size_t cell) const;
+};
+
+// Collective. `loads` may be empty (imposed-displacement runs).
+NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u,
+                          const DeviceView<const double*>& f, const DeviceView<const double*>& loads,
+                          const DeviceView<const double*>& reactions,
+                          const DeviceView<const double*>& out_of_balance, MPI_Comm comm);
+
+}  // namespace fempd
