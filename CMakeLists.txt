@@ -48,7 +48,8 @@ add_library(fempd_kernels STATIC
   kokkos_kernels/moment_weights.cpp
   kokkos_kernels/neighbor_list.cpp
   kokkos_kernels/ordered_apply.cpp)
-target_include_directories(fempd_kernels PUBLIC ${CMAKE_SOURCE_DIR}/kokkos_kernels)
+target_include_directories(fempd_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/kokkos_kernels>
+                                                $<INSTALL_INTERFACE:include/fempd/kokkos_kernels>)
 target_link_libraries(fempd_kernels PUBLIC fempd_trilinos)
 
 # The problem: scenes, model, boundary conditions, linear algebra, diagnostics, output.
@@ -79,7 +80,8 @@ add_library(fempd_lib STATIC
   src/scene/scene_loader.cpp
   src/scene/scene_node.cpp
   src/scene/yaml_checks.cpp)
-target_include_directories(fempd_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(fempd_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+                                            $<INSTALL_INTERFACE:include/fempd>)
 target_link_libraries(fempd_lib PUBLIC fempd_kernels yaml-cpp nlohmann_json::nlohmann_json
   PkgConfig::MUPARSER MPI::MPI_CXX)
 target_include_directories(fempd_lib SYSTEM PRIVATE ${EXODUS_INCLUDE_DIR})
@@ -89,6 +91,23 @@ add_executable(fempd src/app/main.cpp)
 target_link_libraries(fempd PRIVATE fempd_lib CLI11::CLI11)
 
 add_subdirectory(benchmarks)
+
+# `cmake --install build --prefix P`: the program, the libraries, the headers and a
+# CMake package, so that find_package(fempd) works for programs of one's own
+# (tests/install/ builds one).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS fempd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS fempd_lib fempd_kernels fempd_trilinos EXPORT fempdTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/ DESTINATION include/fempd FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY kokkos_kernels/ DESTINATION include/fempd/kokkos_kernels FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT fempdTargets NAMESPACE fempd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fempd)
+configure_package_config_file(cmake/fempdConfig.cmake.in ${CMAKE_BINARY_DIR}/fempdConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fempd)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/fempdConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/fempdConfig.cmake ${CMAKE_BINARY_DIR}/fempdConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fempd)
 
 if(FEMPD_BUILD_TESTS)
   enable_testing()

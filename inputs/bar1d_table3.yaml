@@ -36,6 +36,7 @@ regions:
     - x: [0.5, 1.0]
 peridynamics:
   m: 3
+  partial_volume: hhb   # the seed's tables (in 1D at integer m the default, moment, equals it)
 job:
   type: imposed_displacement
   displacement:

@@ -31,6 +31,7 @@ regions:
     - {x: [7, 13], y: [3, 7]}
 peridynamics:
   m: 3
+  partial_volume: hhb   # --set peridynamics.partial_volume=moment: the quadratic field balances too
 job:
   type: imposed_displacement
   displacement:

@@ -204,3 +204,12 @@ add_test(NAME cli.kill_during_writes
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # no_sanitize: process-level checks that gain nothing from ASan (tests/sanitize.sh skips them).
 set_tests_properties(cli.kill_during_writes PROPERTIES LABELS "quick;no_sanitize" TIMEOUT 300 ENVIRONMENT "${FEMPD_TEST_ENV}")
+
+# The installed package: cmake --install, then a program of one's own built with
+# find_package(fempd) runs a scene (u(1) = F L / (E A) = 0.01).
+fempd_mpi_command(install_mpi 1)
+add_test(NAME install.find_package
+         COMMAND bash tests/install/check_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/install_test ${install_mpi}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.find_package PROPERTIES LABELS "quick;no_sanitize" TIMEOUT 600
+                     ENVIRONMENT "${FEMPD_TEST_ENV}" PASS_REGULAR_EXPRESSION "u\\(1\\) = 0\\.010000000000")

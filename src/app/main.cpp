@@ -56,7 +56,7 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
     sub->add_option("--set", overrides, "override a scene value: key.path=value (repeatable)");
     sub->add_option("--case", case_name, "shorthand for --set parameters.case=NAME (scenes with case variants)");
   };
-  CLI::App* run = app.add_subcommand("run", "run a scene and write summary.json and nodes.csv");
+  CLI::App* run = app.add_subcommand("run", "run a scene and write summary.json and its result files (docs/output.md)");
   add_scene_options(run);
   CLI::Option* out_option = run->add_option("--out", out_dir, "output folder (default: out/<scene>[-<case>])");
   run->add_flag("--quiet", quiet, "print nothing on success");

@@ -47,7 +47,10 @@ struct PeridynamicsSpec {
   double delta = 0;  // horizon
   std::optional<double> micromodulus;  // default: from E (CONVENTIONS.md)
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;  // the base rule with `moment`
-  bool moment = false;  // rescale beta to the continuum moments (docs/theory.md)
+  // Rescale beta to the continuum moments (docs/theory.md): the default where a scene
+  // names no rule, because it balances the 2D coupling (docs/balance.md) at no cost,
+  // and in 1D at integer m equals PA-HHB (README, "Balanced coupling in 2D").
+  bool moment = true;
 };
 
 // Nodes picked by coordinate: the node at a point (within 1e-6 dx), the nodes on

@@ -325,13 +325,10 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
   }
   if (p.has("partial_volume")) {
     const std::string rule = lower(p.text("partial_volume"));
-    if (rule == "moment") {
-      spec.moment = true;
-      spec.rule = parse_rule(p.text_or("moment_base", "hhb"), "peridynamics.moment_base");
-    } else {
-      spec.rule = parse_rule(rule, "peridynamics.partial_volume");
-    }
+    spec.moment = rule == "moment";
+    if (!spec.moment) spec.rule = parse_rule(rule, "peridynamics.partial_volume");
   }
+  if (spec.moment) spec.rule = parse_rule(p.text_or("moment_base", "hhb"), "peridynamics.moment_base");
   if (!spec.moment && p.has("moment_base"))
     throw Error("scene key 'peridynamics.moment_base': only with partial_volume: moment");
   return spec;

@@ -52,18 +52,26 @@ TEST(StaticBar, NonIntegerHorizonKeepsUniformStrainButNotTheCalibratedFlux) {
   // F x / EA. The flux across a cut is c V^2 eps sum_n n beta_n, calibrated to EA eps
   // only when sum_n n beta_n = m^2 / 2: with m = 2.5 (PA-HHB) beta = 1, 1, 0 for
   // n = 1, 2, 3, so the flux is (1 + 2) / 3.125 = 0.96 of the load.
-  SceneOptions o;
-  o.overrides = {"peridynamics.m=2.5", "solver.tolerance=1e-13"};
-  const RunResult r = testkit::run_file_quiet("inputs/bar1d_static.yaml", o);
-  ASSERT_EQ(r.transitions.size(), 2u);
-  for (const TransitionReport& tr : r.transitions) {
-    EXPECT_NEAR(tr.fem_force, 1.0, 1e-9);
-    EXPECT_NEAR(tr.pd_flux, 0.96, 1e-9);
+  // The default rule, moment, rescales beta so that sum_n n w_n = m^2 / 2: the flux
+  // is the load again (docs/theory.md, "Balanced coupling").
+  for (const char* rule : {"hhb", "moment"}) {
+    SceneOptions o;
+    o.overrides = {"peridynamics.m=2.5", "solver.tolerance=1e-13", std::string("peridynamics.partial_volume=") + rule};
+    const RunResult r = testkit::run_file_quiet("inputs/bar1d_static.yaml", o);
+    ASSERT_EQ(r.transitions.size(), 2u);
+    for (const TransitionReport& tr : r.transitions) {
+      EXPECT_NEAR(tr.fem_force, 1.0, 1e-9) << rule;
+      EXPECT_NEAR(tr.pd_flux, std::string(rule) == "hhb" ? 0.96 : 1.0, 1e-9) << rule;
+    }
+    if (mpi_rank(MPI_COMM_WORLD) == 0) {
+      for (size_t n = 0; n < r.nodes_table.x.size(); ++n)
+        EXPECT_NEAR(r.nodes_table.u[n], r.nodes_table.x[n], 1e-9) << rule;
+    }
   }
-  if (mpi_rank(MPI_COMM_WORLD) == 0) {
-    for (size_t n = 0; n < r.nodes_table.x.size(); ++n)
-      EXPECT_NEAR(r.nodes_table.u[n], r.nodes_table.x[n], 1e-9);
-  }
+  SceneOptions plain;
+  plain.overrides = {"peridynamics.m=2.5", "solver.tolerance=1e-13"};
+  for (const TransitionReport& tr : testkit::run_file_quiet("inputs/bar1d_static.yaml", plain).transitions)
+    EXPECT_NEAR(tr.pd_flux, 1.0, 1e-9) << "the default rule is moment";
 }
 
 TEST(StaticBar, AllPdAndAllFem) {
