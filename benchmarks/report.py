@@ -175,18 +175,44 @@ def scaling_section(rows, out):
                "rank, more ghosts than owned nodes); a 2D block decomposition is the next step for that regime.\n")
 
 
+def interpolate_time(curve, error):
+    """Run time at which a model reaches `error`, by log-log interpolation of its
+    (time, error) points; None outside them."""
+    pts = sorted((float(r["displacement_error"]), float(r["total_s"])) for r in curve)
+    for (e0, t0), (e1, t1) in zip(pts, pts[1:]):
+        if e0 <= error <= e1 and e0 > 0:
+            w = math.log(error / e0) / math.log(e1 / e0) if e1 != e0 else 0.0
+            return math.exp(math.log(t0) + w * (math.log(t1) - math.log(t0)))
+    return None
+
+
 def accuracy_section(rows, out):
     out.append("## Run time against error\n")
-    out.append("Command: `benchmarks/run_accuracy.sh` (1D: case (c) of Table 3, delta = 0.06 / 2^k "
-               "at m = 3; 2D: the coupled Table 1 plate refined at m = 3 and the FEM-only plate, error of the "
-               "mid-span deflection, v at the bottom centre (40, 0), against a FEM-only reference at dx = 0.0625).\n")
+    out.append("Command: `benchmarks/run_accuracy.sh`. 1D: case (c) of Table 3, delta = 0.06 / 2^k at m = 3. 2D: the "
+               "Table 1 plate refined at m = 3 as a coupled model (moment rule and PA-HHB), PD everywhere (moment "
+               "rule) and FEM only; the error is that of the mid-span deflection, v at the bottom centre (40, 0), "
+               "against the converged elastic value (Richardson's extrapolation of FEM-only runs at dx = 0.0625 "
+               "and 0.03125). One rank; run time of the whole run.\n")
     machine_lines(out, "accuracy")
-    out.append("| case | spacing | horizon | total s | e_r | displacement error |")
-    out.append("|---|---|---|---|---|---|")
+    out.append("| case | spacing | dofs | horizon | total s | e_r | displacement error |")
+    out.append("|---|---|---|---|---|---|---|")
     for r in rows:
-        out.append("| %s | %s | %s | %s | %s | %s |" % (r["case"], f(r["spacing"]), f(r["horizon"]), r["total_s"],
-                   f(r["e_r"]), f(r["displacement_error"])))
+        out.append("| %s | %s | %s | %s | %s | %s | %s |" % (r["case"], f(r["spacing"]), r.get("dofs", ""),
+                   f(r["horizon"]), r["total_s"], f(r["e_r"]), f(r["displacement_error"])))
     out.append("")
+    coupled = [r for r in rows if r["case"] == "plate2d_coupled_moment"]
+    pd = [r for r in rows if r["case"] == "plate2d_pd_moment"]
+    if coupled and pd:
+        out.append("Coupled (moment rule) against PD everywhere at equal deflection error (PD's run time "
+                   "interpolated log-log between its measured points):\n")
+        out.append("| deflection error | coupled s | PD everywhere s | PD / coupled |")
+        out.append("|---|---|---|---|")
+        for r in sorted(coupled, key=lambda r: -float(r["displacement_error"])):
+            e, t = float(r["displacement_error"]), float(r["total_s"])
+            tp = interpolate_time(pd, e)
+            out.append("| %s | %s | %s | %s |" % (f(e), f(t), f(tp) if tp else "outside PD's range",
+                       f(tp / t, "%.2f") if tp else ""))
+        out.append("")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     bar = [r for r in rows if r["case"] == "bar1d_c"]
     if bar:
@@ -197,14 +223,15 @@ def accuracy_section(rows, out):
         axes[0].set_ylabel("|e_r|")
         axes[0].set_title("1D case (c): delta refinement at m = 3")
         axes[0].grid(True, which="both", alpha=0.3)
-    for case, style in [("plate2d_coupled", "o-"), ("plate2d_fem", "s--")]:
+    for case, style in [("plate2d_coupled_moment", "o-"), ("plate2d_coupled_hhb", "^:"),
+                        ("plate2d_pd_moment", "d-."), ("plate2d_fem", "s--")]:
         sel = [r for r in rows if r["case"] == case]
         if sel:
             axes[1].loglog([float(r["total_s"]) for r in sel], [float(r["displacement_error"]) for r in sel], style,
-                           label=case)
+                           label=case.replace("plate2d_", ""))
     axes[1].set_xlabel("run time s")
     axes[1].set_ylabel("relative error of v at (40, 0)")
-    axes[1].set_title("2D plate: dx refinement")
+    axes[1].set_title("2D plate: dx refinement at m = 3")
     axes[1].grid(True, which="both", alpha=0.3)
     axes[1].legend(fontsize=8)
     fig.tight_layout()
@@ -241,6 +268,38 @@ def output_section(rows, out):
     for r in rows:
         out.append("| %s | %s | %s | %s | %s | %s |" % (r["format"], r["dofs"], r["ranks"], r["solve_s"], r["output_s"],
                    r["output_over_solve"] or r["note"]))
+    out.append("")
+
+
+def peer_section(rows, out):
+    out.append("## Peer solvers: PETSc on fempd's own matrix\n")
+    out.append("Command: `benchmarks/run_peer.sh` (benchmarks/peer_petsc.py). The coupled Table 1 plate, one rank: "
+               "fempd writes its constrained system (`output.matrix`), PETSc 3.18 (python3-petsc4py) solves the "
+               "same matrix in the same run, alternating with fempd (medians of 3; BoomerAMG and MUMPS once). "
+               "All GMRES(200), right-preconditioned, relative tolerance 1e-8; GAMG and BoomerAMG with block size "
+               "2, GAMG with the rigid-body near-null space, BoomerAMG with nodal coarsening (6) and vector "
+               "interpolation (3). Time: preconditioner setup and Krylov solve (fempd: `timing_s.solve`, which "
+               "also holds its Dirichlet rows and true-residual check); every solution's true residual is shown.\n")
+    machine_lines(out, "peer")
+    out.append("| dofs | solver | iterations | setup s | solve s | true relative residual | time / PETSc GAMG |")
+    out.append("|---|---|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s | %s |" % (r["dofs"], r["solver"], r["iterations"], r["setup_s"],
+                   r["solve_s"], r["relative_residual"], r["over_gamg"]))
+    out.append("")
+
+
+def muelu_section(rows, out):
+    out.append("## MueLu choices on the same matrix\n")
+    out.append("Command: `benchmarks/run_peer.sh` (the same runs as the peer table). Each row: fempd's default "
+               "(src/linalg/precond_muelu.cpp: smoothed aggregation, one symmetric Gauss-Seidel sweep, coarse "
+               "level smoothed) with one choice changed through `solver.muelu` or `solver.belos`; medians of 3.\n")
+    machine_lines(out, "peer")
+    out.append("| dofs | configuration | iterations | setup s | solve s |")
+    out.append("|---|---|---|---|---|")
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s |" % (r["dofs"], r["config"], r.get("iterations", ""), r.get("setup_s", ""),
+                   r.get("solve_s", "") or r.get("note", "")))
     out.append("")
 
 
@@ -353,7 +412,7 @@ def main():
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section),
-                          ("output", output_section)]:
+                          ("output", output_section), ("peer", peer_section), ("muelu", muelu_section)]:
         rows = load(name)
         if rows:
             section(rows, out)

@@ -135,11 +135,12 @@ def study_accuracy(args):
         dx = 0.02 / 2 ** k
         s, total, _ = run(BAR4, ["domain.spacing=%.12g" % dx], 1, args.repeats)
         rows.append(dict(case="bar1d_c", spacing=dx, horizon=3 * dx, m=3, total_s=round(total, 4),
-                         e_r=s["equilibrium"]["e_r"][0], displacement_error=""))
+                         e_r=s["equilibrium"]["e_r"][0], displacement_error="", dofs=s["model"]["dofs"]))
         print(rows[-1], flush=True)
-    # 2D coupled plate: dx refinement at m = 3, against a fine FEM reference of the
-    # mid-span deflection: v at the bottom centre (40, 0), away from the point loads
-    # (whose own displacement is singular) and the supports.
+    # 2D plate, every model: the error of the mid-span deflection v at the bottom
+    # centre (40, 0), away from the point loads (whose own displacement is singular)
+    # and the supports, against the converged elastic value: Richardson's
+    # extrapolation of FEM-only runs at the two reference spacings (Q4: error ~ dx^2).
     def load_point_v(summary_dir):
         with open(os.path.join(summary_dir, "nodes.csv")) as f:
             for r in csv.DictReader(f):
@@ -158,18 +159,25 @@ def study_accuracy(args):
             return summary, load_point_v(out)
 
     it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-10"]
-    _, v_ref = run_plate(["parameters.model=fem", "domain.spacing=%g" % args.reference_spacing] + it, 2)
-    for dx in args.plate_spacings:
-        for m in [3]:
-            s, v = run_plate(["parameters.model=coupled", "domain.spacing=%g" % dx, "peridynamics.m=%g" % m] + it, 1)
-            rows.append(dict(case="plate2d_coupled", spacing=dx, horizon=m * dx, m=m,
-                             total_s=round(s["timing_s"]["total"], 4), e_r=s["equilibrium"]["e_r"][1],
-                             displacement_error=abs(v - v_ref) / abs(v_ref)))
+    coarse, fine = args.reference_spacings
+    _, v_coarse = run_plate(["parameters.model=fem", "domain.spacing=%g" % coarse] + it, 2)
+    _, v_fine = run_plate(["parameters.model=fem", "domain.spacing=%g" % fine] + it, 2)
+    v_ref = v_fine + (v_fine - v_coarse) / ((coarse / fine) ** 2 - 1)
+    print("reference v(40, 0) = %.12g (FEM %.12g at dx %g, %.12g at dx %g)" % (v_ref, v_coarse, coarse, v_fine, fine))
+    models = [("plate2d_coupled_moment", ["parameters.model=coupled", "peridynamics.partial_volume=moment"]),
+              ("plate2d_coupled_hhb", ["parameters.model=coupled", "peridynamics.partial_volume=hhb"]),
+              ("plate2d_pd_moment", ["parameters.model=pd", "peridynamics.partial_volume=moment"]),
+              ("plate2d_fem", ["parameters.model=fem"])]
+    for case, sets in models:
+        for dx in args.plate_spacings:
+            if case.startswith("plate2d_pd") and dx < args.pd_min_spacing:
+                continue
+            s, v = run_plate(sets + ["domain.spacing=%g" % dx, "peridynamics.m=3"] + it, 1)
+            rows.append(dict(case=case, spacing=dx, horizon="" if case == "plate2d_fem" else 3 * dx,
+                             m="" if case == "plate2d_fem" else 3, total_s=round(s["timing_s"]["total"], 4),
+                             e_r=s["equilibrium"]["e_r"][1], displacement_error=abs(v - v_ref) / abs(v_ref),
+                             dofs=s["model"]["dofs"]))
             print(rows[-1], flush=True)
-        s, v = run_plate(["parameters.model=fem", "domain.spacing=%g" % dx] + it, 1)
-        rows.append(dict(case="plate2d_fem", spacing=dx, horizon="", m="", total_s=round(s["timing_s"]["total"], 4),
-                         e_r=s["equilibrium"]["e_r"][1], displacement_error=abs(v - v_ref) / abs(v_ref)))
-        print(rows[-1], flush=True)
     write("accuracy" + args.suffix, rows)
 
 
@@ -276,8 +284,10 @@ def main():
     args.balance_m = [2, 3, 4]
     args.balance_spacings = [1, 0.5, 0.25, 0.125]
     args.fixed_delta = [(2, 1), (4, 0.5), (8, 0.25)]
-    args.plate_spacings = [1, 0.5, 0.25, 0.125]
+    args.plate_spacings = [1, 0.5, 0.25, 0.125, 0.0625]
+    args.pd_min_spacing = 0.0625
     args.reference_spacing = 0.0625
+    args.reference_spacings = [0.0625, 0.03125]
     args.output_spacing = 0.08
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
@@ -285,6 +295,7 @@ def main():
         args.spacings, args.one_level_max_dofs = [2], 1e9
         args.models_spacing = args.scaling_spacing = 2
         args.bar_levels, args.plate_spacings, args.reference_spacing = 2, [2], 1
+        args.reference_spacings, args.pd_min_spacing = [2, 1], 2
         args.memory_spacing = args.output_spacing = 1
         args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]
         for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance,

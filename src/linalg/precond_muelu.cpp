@@ -1,5 +1,6 @@
 // MueLu smoothed aggregation (the scalable default for 2D plates). fempd's
-// defaults below; `solver.muelu` entries override them.
+// defaults below; `solver.muelu` entries override them (a smoother of another type
+// takes its own `smoother: params`).
 #include <MueLu_CreateTpetraPreconditioner.hpp>
 
 #include "core/error.hpp"
@@ -13,9 +14,11 @@ Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
   pl.set("verbosity", std::string("none"));
   pl.set("multigrid algorithm", std::string("sa"));
   pl.set("number of equations", int(near_null_space->getNumVectors() == 1 ? 1 : 2));
-  pl.set("smoother: type", std::string("RELAXATION"));
-  pl.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
-  pl.sublist("smoother: params").set("relaxation: sweeps", 1);
+  // Chebyshev of degree 2: on the coupled plate 13 % (4e5 dofs) to 34 % (1e6 dofs)
+  // faster than one symmetric Gauss-Seidel sweep, for one or two more iterations
+  // (docs/benchmarks.md, "MueLu choices"; benchmarks/run_peer.sh).
+  pl.set("smoother: type", std::string("CHEBYSHEV"));
+  pl.sublist("smoother: params").set("chebyshev: degree", 2);
   // Amesos2 on several ranks is unreliable in this Trilinos build (docs/theory.md):
   // the coarsest level is smoothed, not factored.
   pl.set("coarse: type", std::string("RELAXATION"));

@@ -1,0 +1,224 @@
+#!/usr/bin/python3
+"""Peer study: the very system fempd solves, solved by PETSc 3.18 (python3-petsc4py,
+Debian), in the same run as fempd's own solves; and fempd's MueLu choices measured
+on it. Run by benchmarks/run_peer.sh; results in benchmarks/results/peer.csv and
+benchmarks/results/muelu.csv, tables in docs/benchmarks.md ("Peer solvers",
+"MueLu choices").
+
+For each grid spacing of the coupled Table 1 plate (inputs/plate2d_table1.yaml,
+parameters.model=coupled, one rank, GMRES(200), relative tolerance 1e-8):
+  1. fempd writes the constrained system (output.matrix: K with Dirichlet rows,
+     F, the rigid-body modes) as MatrixMarket;
+  2. fempd solves it REPEATS times per MueLu configuration (timing_s.solve: the
+     preconditioner setup, the Krylov iterations and fempd's true-residual check);
+  3. PETSc solves the same matrix, alternating with fempd's default: GMRES(200) +
+     GAMG with the rigid-body near-null space and block size 2; hypre BoomerAMG
+     with nodal coarsening and vector interpolation; MUMPS LU (small sizes only).
+     Times: KSPSetUp + KSPSolve; every solution is checked by its true residual.
+"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+# Debian's petsc4py is found through PETSC_DIR, read when Python starts.
+if "PETSC_DIR" not in os.environ:
+    os.environ["PETSC_DIR"] = "/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real"
+    os.execv(sys.executable, [sys.executable] + sys.argv)
+# The environment before PETSc starts MPI in this process: MPI_Init adds OMPI_* and
+# PMIX_* variables that would make the mpirun of fempd's runs join this job.
+CLEAN_ENV = dict(os.environ)
+import petsc4py  # noqa: E402
+
+petsc4py.init([])
+from petsc4py import PETSc  # noqa: E402
+import numpy as np  # noqa: E402
+import scipy.io  # noqa: E402
+import scipy.sparse  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FEMPD = os.path.join(ROOT, "build", "bin", "fempd")
+RESULTS = os.environ.get("FEMPD_BENCH_RESULTS", os.path.join(ROOT, "benchmarks", "results"))
+PLATE = os.path.join(ROOT, "inputs", "plate2d_table1.yaml")
+BASE = ["parameters.model=coupled", "solver.type=iterative", "solver.tolerance=1e-8", "solver.restart=200",
+        "output.csv=false", "output.vtu=false", "output.exodus=false"]
+
+# fempd's MueLu configurations: name -> solver.muelu overrides (src/linalg/precond_muelu.cpp
+# holds the defaults these start from).
+C2 = '"smoother: type": CHEBYSHEV, "smoother: params": {"chebyshev: degree": 2}'
+MUELU = {
+    "default": [],
+    "sgs_1": ['solver.muelu={"smoother: type": RELAXATION, "smoother: params": '
+              '{"relaxation: type": Symmetric Gauss-Seidel, "relaxation: sweeps": 1}}'],
+    "unsmoothed": ['solver.muelu={"multigrid algorithm": unsmoothed}'],
+    "chebyshev_3": ['solver.muelu={"smoother: type": CHEBYSHEV, "smoother: params": {"chebyshev: degree": 3}}'],
+    "drop_0.02": ['solver.muelu={"aggregation: drop tol": 0.02}'],
+    "chebyshev_2_drop_0.02": ['solver.muelu={%s, "aggregation: drop tol": 0.02}' % C2],
+    "pre_only": ['solver.muelu={"smoother: pre or post": pre}'],
+    "coarse_2000": ['solver.muelu={"coarse: max size": 2000}'],
+    "icgs": ['solver.belos={Orthogonalization: ICGS}'],
+}
+
+
+def fempd(spacing, sets, out=None):
+    """One fempd run; returns its summary.json."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = out or tmp
+        cmd = ["mpirun", "-np", "1", FEMPD, "run", PLATE, "--quiet", "--out", out]
+        for s in BASE + ["domain.spacing=%g" % spacing] + sets:
+            cmd += ["--set", s]
+        p = subprocess.run(cmd, capture_output=True, text=True, env=CLEAN_ENV)
+        if p.returncode != 0:
+            lines = [l for l in (p.stderr + p.stdout).splitlines() if "error" in l]
+            return {"error": (lines[0] if lines else "exit %d" % p.returncode)[:160]}
+        with open(os.path.join(out, "summary.json")) as f:
+            return json.load(f)
+
+
+def load_system(folder):
+    A = scipy.io.mmread(os.path.join(folder, "matrix.mtx")).tocsr()
+    b = np.asarray(scipy.io.mmread(os.path.join(folder, "rhs.mtx"))).ravel()
+    Z = np.asarray(scipy.io.mmread(os.path.join(folder, "near_null_space.mtx")))
+    M = PETSc.Mat().createAIJ(size=A.shape, csr=(A.indptr.astype(PETSc.IntType), A.indices.astype(PETSc.IntType),
+                                                 A.data), bsize=2)
+    M.assemble()
+    vecs = []
+    for k in range(Z.shape[1]):
+        v = M.createVecLeft()
+        v.setArray(Z[:, k].copy())
+        vecs.append(v)
+    # GAMG wants an orthonormal near-null space.
+    for k, v in enumerate(vecs):
+        for w in vecs[:k]:
+            v.axpy(-v.dot(w), w)
+        v.scale(1.0 / v.norm())
+    M.setNearNullSpace(PETSc.NullSpace().create(vectors=vecs))
+    return M, b
+
+
+def petsc_solve(M, b, kind):
+    opts = PETSc.Options()
+    for k in list(opts.getAll().keys()):
+        opts.delValue(k)
+    ksp = PETSc.KSP().create()
+    ksp.setOperators(M)
+    ksp.setType("gmres")
+    ksp.setGMRESRestart(200)
+    ksp.setTolerances(rtol=1e-8, max_it=5000)
+    # Right preconditioning: GMRES then stops on the true residual, as fempd's does.
+    ksp.setPCSide(PETSc.PC.Side.RIGHT)
+    pc = ksp.getPC()
+    if kind == "PETSc GAMG":
+        pc.setType("gamg")
+    elif kind == "PETSc BoomerAMG":
+        pc.setType("hypre")
+        opts["pc_hypre_type"] = "boomeramg"
+        opts["pc_hypre_boomeramg_nodal_coarsen"] = 6
+        opts["pc_hypre_boomeramg_vec_interp_variant"] = 3
+        opts["pc_hypre_boomeramg_strong_threshold"] = 0.5
+    elif kind == "PETSc MUMPS":
+        ksp.setType("preonly")
+        pc.setType("lu")
+        pc.setFactorSolverType("mumps")
+    ksp.setFromOptions()
+    x, rhs = M.createVecRight(), M.createVecLeft()
+    rhs.setArray(b.copy())
+    t0 = time.perf_counter()
+    ksp.setUp()
+    t1 = time.perf_counter()
+    ksp.solve(rhs, x)
+    t2 = time.perf_counter()
+    r = M.createVecLeft()
+    M.mult(x, r)
+    r.aypx(-1.0, rhs)
+    rel = r.norm() / rhs.norm()
+    its = ksp.getIterationNumber()
+    reason = ksp.getConvergedReason()
+    ksp.destroy()
+    return dict(setup_s=t1 - t0, solve_s=t2 - t0, iterations=its, relative_residual=rel, reason=reason)
+
+
+def write(name, rows):
+    os.makedirs(RESULTS, exist_ok=True)
+    path = os.path.join(RESULTS, name + ".csv")
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    print("wrote", path, flush=True)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--spacings", type=float, nargs="+", default=[0.125, 0.08])
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--mumps-max-dofs", type=float, default=5e5)
+    p.add_argument("--boomeramg-max-dofs", type=float, default=5e5)
+    p.add_argument("--muelu", nargs="*", default=list(MUELU), help="MueLu configurations to measure")
+    p.add_argument("--suffix", default="")
+    args = p.parse_args()
+    peer_rows, muelu_rows = [], []
+    for dx in args.spacings:
+        with tempfile.TemporaryDirectory() as folder:
+            s = fempd(dx, ["output.matrix=true"], out=folder)
+            if "error" in s:
+                print("fempd failed:", s["error"])
+                return 1
+            dofs = s["model"]["dofs"]
+            M, b = load_system(folder)
+        print("dx %g: %d dofs, %d nonzeros" % (dx, dofs, M.getInfo()["nz_used"]), flush=True)
+        # fempd's MueLu configurations.
+        for name in args.muelu:
+            runs = [fempd(dx, MUELU[name]) for _ in range(args.repeats)]
+            ok = [r for r in runs if "error" not in r]
+            row = dict(spacing=dx, dofs=dofs, config=name)
+            if not ok:
+                row.update(note=runs[0]["error"])
+            else:
+                row.update(iterations=ok[0]["solver"]["iterations"],
+                           setup_s=round(statistics.median(r["solver"]["setup_s"] for r in ok), 3),
+                           solve_s=round(statistics.median(r["timing_s"]["solve"] for r in ok), 3),
+                           relative_residual=ok[0]["solver"]["relative_residual"], note="")
+            muelu_rows.append(row)
+            print(row, flush=True)
+        # fempd's default and each PETSc solver, alternating, in the same run.
+        # The slow ones (tens of times GAMG's time) once, and only where they finish.
+        once = (["PETSc BoomerAMG"] if dofs <= args.boomeramg_max_dofs else []) + \
+               (["PETSc MUMPS"] if dofs <= args.mumps_max_dofs else [])
+        times = {k: [] for k in ["fempd GMRES + MueLu", "PETSc GAMG"] + once}
+        detail = {}
+        for rep in range(args.repeats):
+            s = fempd(dx, [])
+            times["fempd GMRES + MueLu"].append(s["timing_s"]["solve"])
+            detail["fempd GMRES + MueLu"] = dict(iterations=s["solver"]["iterations"], setup_s=s["solver"]["setup_s"],
+                                                 relative_residual=s["solver"]["relative_residual"])
+            for k in ["PETSc GAMG"] + (once if rep == 0 else []):
+                r = petsc_solve(M, b, k)
+                times[k].append(r["solve_s"])
+                detail[k] = r
+        fempd_t = statistics.median(times["fempd GMRES + MueLu"])
+        gamg_t = statistics.median(times["PETSc GAMG"])
+        for k, ts in times.items():
+            d = detail[k]
+            peer_rows.append(dict(spacing=dx, dofs=dofs, solver=k, iterations=d["iterations"],
+                                  setup_s=round(d["setup_s"], 3), solve_s=round(statistics.median(ts), 3),
+                                  relative_residual="%.2e" % d["relative_residual"],
+                                  over_gamg=round(statistics.median(ts) / gamg_t, 3)))
+            print(peer_rows[-1], flush=True)
+        print("dx %g: fempd / PETSc GAMG = %.3f" % (dx, fempd_t / gamg_t), flush=True)
+        M.destroy()
+    write("peer" + args.suffix, peer_rows)
+    write("muelu" + args.suffix, muelu_rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
