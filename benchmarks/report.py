@@ -34,6 +34,15 @@ def machine_lines(out, name):
         out.append("Machine: " + "; ".join(lines) + "\n")
 
 
+def table(out, headers, cells):
+    """A Markdown table: one header row, then one row per list of cells."""
+    out.append("| " + " | ".join(headers) + " |")
+    out.append("|" + "---|" * len(headers))
+    for row in cells:
+        out.append("| " + " | ".join(str(c) for c in row) + " |")
+    out.append("")
+
+
 def f(x, fmt="%.3g"):
     try:
         return fmt % float(x)
@@ -190,8 +199,10 @@ def accuracy_section(rows, out):
     out.append("## Run time against error\n")
     out.append("Command: `benchmarks/run_accuracy.sh`. 1D: case (c) of Table 3, delta = 0.06 / 2^k at m = 3. 2D: the "
                "Table 1 plate refined at m = 3 as a coupled model (moment rule and PA-HHB), PD everywhere (moment "
-               "rule) and FEM only; the error is that of the mid-span deflection, v at the bottom centre (40, 0), "
-               "against the converged elastic value (Richardson's extrapolation of FEM-only runs at dx = 0.0625 "
+               "rule) and FEM only; the error is that of the deflection w = v(40, 20) - (v(20, 20) + v(60, 20)) / 2 "
+               "(the neutral axis at mid-span, in the PD box, relative to its quarter points: a single node's v "
+               "drifts like log(1/dx) beside point loads and supports, benchmarks/sweep.py) against the converged "
+               "elastic value (Richardson's extrapolation of FEM-only runs at dx = 0.0625 "
                "and 0.03125). One rank; run time of the whole run.\n")
     machine_lines(out, "accuracy")
     out.append("| case | spacing | dofs | horizon | total s | e_r | displacement error |")
@@ -230,7 +241,7 @@ def accuracy_section(rows, out):
             axes[1].loglog([float(r["total_s"]) for r in sel], [float(r["displacement_error"]) for r in sel], style,
                            label=case.replace("plate2d_", ""))
     axes[1].set_xlabel("run time s")
-    axes[1].set_ylabel("relative error of v at (40, 0)")
+    axes[1].set_ylabel("relative error of the deflection w")
     axes[1].set_title("2D plate: dx refinement at m = 3")
     axes[1].grid(True, which="both", alpha=0.3)
     axes[1].legend(fontsize=8)
@@ -263,12 +274,9 @@ def output_section(rows, out):
                "ranks, GMRES + MueLu; each format alone; medians of 3 runs). Output time: the result files but "
                "summary.json, slowest rank (`timing_s.output`). Formats: docs/output.md.\n")
     machine_lines(out, "output")
-    out.append("| format | dofs | ranks | solve s | output s | output / solve |")
-    out.append("|---|---|---|---|---|---|")
-    for r in rows:
-        out.append("| %s | %s | %s | %s | %s | %s |" % (r["format"], r["dofs"], r["ranks"], r["solve_s"], r["output_s"],
-                   r["output_over_solve"] or r["note"]))
-    out.append("")
+    table(out, ["format", "dofs", "ranks", "solve s", "output s", "output / solve"],
+          [[r["format"], r["dofs"], r["ranks"], r["solve_s"], r["output_s"], r["output_over_solve"] or r["note"]]
+           for r in rows])
 
 
 def peer_section(rows, out):
@@ -281,12 +289,9 @@ def peer_section(rows, out):
                "interpolation (3). Time: preconditioner setup and Krylov solve (fempd: `timing_s.solve`, which "
                "also holds its Dirichlet rows and true-residual check); every solution's true residual is shown.\n")
     machine_lines(out, "peer")
-    out.append("| dofs | solver | iterations | setup s | solve s | true relative residual | time / PETSc GAMG |")
-    out.append("|---|---|---|---|---|---|---|")
-    for r in rows:
-        out.append("| %s | %s | %s | %s | %s | %s | %s |" % (r["dofs"], r["solver"], r["iterations"], r["setup_s"],
-                   r["solve_s"], r["relative_residual"], r["over_gamg"]))
-    out.append("")
+    table(out, ["dofs", "solver", "iterations", "setup s", "solve s", "true relative residual", "time / PETSc GAMG"],
+          [[r["dofs"], r["solver"], r["iterations"], r["setup_s"], r["solve_s"], r["relative_residual"],
+            r["over_gamg"]] for r in rows])
 
 
 def muelu_section(rows, out):
@@ -295,12 +300,9 @@ def muelu_section(rows, out):
                "(src/linalg/precond_muelu.cpp: smoothed aggregation, one symmetric Gauss-Seidel sweep, coarse "
                "level smoothed) with one choice changed through `solver.muelu` or `solver.belos`; medians of 3.\n")
     machine_lines(out, "peer")
-    out.append("| dofs | configuration | iterations | setup s | solve s |")
-    out.append("|---|---|---|---|---|")
-    for r in rows:
-        out.append("| %s | %s | %s | %s | %s |" % (r["dofs"], r["config"], r.get("iterations", ""), r.get("setup_s", ""),
-                   r.get("solve_s", "") or r.get("note", "")))
-    out.append("")
+    table(out, ["dofs", "configuration", "iterations", "setup s", "solve s"],
+          [[r["dofs"], r["config"], r.get("iterations", ""), r.get("setup_s", ""), r.get("solve_s", "") or r.get("note", "")]
+           for r in rows])
 
 
 def fit_slope(xs, ys):
@@ -318,7 +320,9 @@ def write_balance(rows):
            "Generated by `benchmarks/run_balance.sh` (then `benchmarks/report.py`). The coupled plate of "
            "Table 1 (`inputs/plate2d_table1.yaml`: PD box x in [30, 50], y in [10, 30], plane stress, "
            "GMRES + MueLu to 1e-12 on 2 ranks); e_r = (sum F_y + sum R_y) / |sum F_y|; the displacement "
-           "error is that of the mid-span deflection v(40, 0) against a FEM-only solution at dx = 0.0625. "
+           "error is that of the deflection w = v(40, 20) - (v(20, 20) + v(60, 20)) / 2 against its converged "
+           "elastic value (Richardson's extrapolation of FEM-only runs at dx = 0.0625 and 0.03125; "
+           "benchmarks/sweep.py says why not v at one node). "
            "`moment` is the moment-matched rule on PA-HHB (docs/theory.md, \"Balanced coupling\").", ""]
     machine_lines(out, "balance")
     fixed_m = [r for r in rows if r["kind"] == "fixed_m" and r["e_r"]]

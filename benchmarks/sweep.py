@@ -76,6 +76,49 @@ def plate_row(s, total, solve, **extra):
     return row
 
 
+def plate_deflection(out_dir):
+    """The Table 1 plate's deflection measure: w = v(40, 20) - (v(20, 20) + v(60, 20)) / 2,
+    the mid-span deflection of the neutral axis relative to its quarter points (the
+    mid-span point lies in the PD box). Not v at a single node: the point loads and
+    point supports make nodal displacements drift like log(1/dx) (FEM-only v(40, 0):
+    -2.99, -3.21, -3.43 at dx = 0.25, 0.125, 0.0625, no limit), a rigid shift of the
+    plate that this difference cancels; w converges as dx^2."""
+    v = {}
+    with open(os.path.join(out_dir, "nodes.csv")) as f:
+        for r in csv.DictReader(f):
+            x, y = float(r["x"]), float(r["y"])
+            if abs(y - 20) < 1e-9 and min(abs(x - 20), abs(x - 40), abs(x - 60)) < 1e-9:
+                v[round(x)] = float(r["v"])
+    if len(v) != 3:
+        raise RuntimeError("the plate has no nodes at (20, 20), (40, 20) and (60, 20)")
+    return v[40] - 0.5 * (v[20] + v[60])
+
+
+def plate_run(sets, ranks):
+    """One run of the Table 1 plate with nodes.csv; returns (summary, w)."""
+    with tempfile.TemporaryDirectory() as out:
+        cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
+        for s in sets + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
+            cmd += ["--set", s]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            return {"error": error_line(p)}, None
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        return summary, plate_deflection(out)
+
+
+def plate_reference(spacings):
+    """The converged elastic w: Richardson's extrapolation of FEM-only runs at two
+    spacings (Q4: error ~ dx^2), on 2 ranks."""
+    it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-11"]
+    coarse, fine = spacings
+    w = [plate_run(["parameters.model=fem", "domain.spacing=%g" % dx] + it, 2)[1] for dx in (coarse, fine)]
+    ref = w[1] + (w[1] - w[0]) / ((coarse / fine) ** 2 - 1)
+    print("reference w = %.12g (FEM %.12g at dx %g, %.12g at dx %g)" % (ref, w[0], coarse, w[1], fine), flush=True)
+    return ref
+
+
 def study_solver(args):
     rows = []
     for dx in args.spacings:
@@ -137,33 +180,10 @@ def study_accuracy(args):
         rows.append(dict(case="bar1d_c", spacing=dx, horizon=3 * dx, m=3, total_s=round(total, 4),
                          e_r=s["equilibrium"]["e_r"][0], displacement_error="", dofs=s["model"]["dofs"]))
         print(rows[-1], flush=True)
-    # 2D plate, every model: the error of the mid-span deflection v at the bottom
-    # centre (40, 0), away from the point loads (whose own displacement is singular)
-    # and the supports, against the converged elastic value: Richardson's
-    # extrapolation of FEM-only runs at the two reference spacings (Q4: error ~ dx^2).
-    def load_point_v(summary_dir):
-        with open(os.path.join(summary_dir, "nodes.csv")) as f:
-            for r in csv.DictReader(f):
-                if abs(float(r["x"]) - 40) < 1e-9 and abs(float(r["y"]) - 0) < 1e-9:
-                    return float(r["v"])
-        raise RuntimeError("no node at the bottom centre")
-
-    def run_plate(sets, ranks):
-        with tempfile.TemporaryDirectory() as out:
-            cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
-            for s in sets + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
-                cmd += ["--set", s]
-            subprocess.run(cmd, check=True, capture_output=True)
-            with open(os.path.join(out, "summary.json")) as f:
-                summary = json.load(f)
-            return summary, load_point_v(out)
-
+    # 2D plate, every model: the error of the deflection measure w (plate_deflection)
+    # against the converged elastic value.
     it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-10"]
-    coarse, fine = args.reference_spacings
-    _, v_coarse = run_plate(["parameters.model=fem", "domain.spacing=%g" % coarse] + it, 2)
-    _, v_fine = run_plate(["parameters.model=fem", "domain.spacing=%g" % fine] + it, 2)
-    v_ref = v_fine + (v_fine - v_coarse) / ((coarse / fine) ** 2 - 1)
-    print("reference v(40, 0) = %.12g (FEM %.12g at dx %g, %.12g at dx %g)" % (v_ref, v_coarse, coarse, v_fine, fine))
+    w_ref = plate_reference(args.reference_spacings)
     models = [("plate2d_coupled_moment", ["parameters.model=coupled", "peridynamics.partial_volume=moment"]),
               ("plate2d_coupled_hhb", ["parameters.model=coupled", "peridynamics.partial_volume=hhb"]),
               ("plate2d_pd_moment", ["parameters.model=pd", "peridynamics.partial_volume=moment"]),
@@ -172,10 +192,13 @@ def study_accuracy(args):
         for dx in args.plate_spacings:
             if case.startswith("plate2d_pd") and dx < args.pd_min_spacing:
                 continue
-            s, v = run_plate(sets + ["domain.spacing=%g" % dx, "peridynamics.m=3"] + it, 1)
+            s, w = plate_run(sets + ["domain.spacing=%g" % dx, "peridynamics.m=3"] + it, 1)
+            if "error" in s:
+                print(case, dx, s["error"], flush=True)
+                continue
             rows.append(dict(case=case, spacing=dx, horizon="" if case == "plate2d_fem" else 3 * dx,
                              m="" if case == "plate2d_fem" else 3, total_s=round(s["timing_s"]["total"], 4),
-                             e_r=s["equilibrium"]["e_r"][1], displacement_error=abs(v - v_ref) / abs(v_ref),
+                             e_r=s["equilibrium"]["e_r"][1], displacement_error=abs(w - w_ref) / abs(w_ref),
                              dofs=s["model"]["dofs"]))
             print(rows[-1], flush=True)
     write("accuracy" + args.suffix, rows)
@@ -196,28 +219,17 @@ def study_memory(args):
 
 def study_balance(args):
     """e_r of the coupled Table 1 plate against dx at fixed m, and against m at fixed
-    delta, per partial-volume rule; with run time and the mid-span deflection error
-    against a fine FEM-only reference."""
+    delta, per partial-volume rule; with run time and the error of the deflection w
+    (plate_deflection) against its converged value (plate_reference)."""
     rules = [("fa", []), ("hhb", []), ("pdlammps", []), ("ac", []),
              ("moment", ["peridynamics.partial_volume=moment"])]
     it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-12",
           "solver.max_iterations=2000"]
 
     def plate(sets, ranks=2):
-        with tempfile.TemporaryDirectory() as out:
-            cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
-            for x in sets + it + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
-                cmd += ["--set", x]
-            p = subprocess.run(cmd, capture_output=True, text=True)
-            if p.returncode != 0:
-                return {"error": error_line(p)}, None
-            summary = json.load(open(os.path.join(out, "summary.json")))
-            with open(os.path.join(out, "nodes.csv")) as f:
-                v = next(float(r["v"]) for r in csv.DictReader(f)
-                         if abs(float(r["x"]) - 40) < 1e-9 and abs(float(r["y"])) < 1e-9)
-            return summary, v
+        return plate_run(sets + it, ranks)
 
-    _, v_ref = plate(["parameters.model=fem", "domain.spacing=%g" % args.reference_spacing])
+    w_ref = plate_reference(args.reference_spacings)
     rows = []
 
     def record(kind, rule, m, dx, sets):
@@ -227,7 +239,7 @@ def study_balance(args):
             row.update(e_r="", total_s="", displacement_error="", note=s["error"][:120])
         else:
             row.update(e_r=s["equilibrium"]["e_r"][1], total_s=round(s["timing_s"]["total"], 4),
-                       displacement_error=abs(v - v_ref) / abs(v_ref), note="")
+                       displacement_error=abs(v - w_ref) / abs(w_ref), note="")
         rows.append(row)
         print(row, flush=True)
 
@@ -286,7 +298,6 @@ def main():
     args.fixed_delta = [(2, 1), (4, 0.5), (8, 0.25)]
     args.plate_spacings = [1, 0.5, 0.25, 0.125, 0.0625]
     args.pd_min_spacing = 0.0625
-    args.reference_spacing = 0.0625
     args.reference_spacings = [0.0625, 0.03125]
     args.output_spacing = 0.08
     os.makedirs(RESULTS, exist_ok=True)
@@ -294,7 +305,7 @@ def main():
         args.suffix, args.repeats = "_smoke", 1
         args.spacings, args.one_level_max_dofs = [2], 1e9
         args.models_spacing = args.scaling_spacing = 2
-        args.bar_levels, args.plate_spacings, args.reference_spacing = 2, [2], 1
+        args.bar_levels, args.plate_spacings = 2, [2]
         args.reference_spacings, args.pd_min_spacing = [2, 1], 2
         args.memory_spacing = args.output_spacing = 1
         args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]

@@ -190,7 +190,7 @@ fempd_add_shell_test(NAME cli.variant_stays_in_out RANKS 1
   SCRIPT "rm -rf out/variant_escape-.._escape && @FEMPD@ run tests/data/variant_escape.yaml --quiet && test -s out/variant_escape-.._escape/summary.json && echo inside-out"
   EXPECT_OUTPUT "inside-out")
 fempd_add_shell_test(NAME cli.no_stale_pieces RANKS 2
-  SCRIPT "d=@BUILD@/cli_runs/stale && @MPIRUN@ @FEMPD@ run inputs/plate2d_patch.yaml --quiet --out $d && test -e $d/fempd_1.vtu && @FEMPD@ run inputs/bar1d_static.yaml --quiet --out $d && test ! -e $d/fempd_1.vtu && grep -q bar1d_static $d/summary.json && echo one-set"
+  SCRIPT "d=@BUILD@/cli_runs/stale && @MPIRUN@ @FEMPD@ run inputs/plate2d_patch.yaml --quiet --out $d && test -e $d/fempd_1.vtu && test -e $d/fempd.e.2.1 && @FEMPD@ run inputs/bar1d_static.yaml --quiet --out $d && test ! -e $d/fempd_1.vtu && test ! -e $d/fempd.e.2.0 && test ! -e $d/fempd.e.2.1 && test -e $d/fempd.e && grep -q bar1d_static $d/summary.json && echo one-set"
   EXPECT_OUTPUT "one-set")
 fempd_add_cli_test(NAME cli.micromodulus_mismatch RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set peridynamics.micromodulus=1000 --out ${CMAKE_BINARY_DIR}/cli_runs/c1000

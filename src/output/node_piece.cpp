@@ -3,20 +3,11 @@
 #include <algorithm>
 
 #include "core/mpi_utils.hpp"
+#include "output/host_vector.hpp"
 
 namespace fempd {
 
 namespace {
-
-template <class T>
-std::vector<T> to_host(const DeviceView<const T*>& v) {
-  std::vector<T> out(v.extent(0));
-  if (!out.empty()) {
-    Kokkos::View<T*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged> h(out.data(), out.size());
-    Kokkos::deep_copy(h, v);
-  }
-  return out;
-}
 
 // The nodes a piece holds past its owned band: the next row and one node (the
 // upper corners of the cells on its last owned row); one node in 1D.
@@ -61,11 +52,11 @@ NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u
   // One record per node: x, y, region, then u, f, external, reaction, o (dim each).
   const int stride = 3 + 5 * dim;
   const std::vector<double>* fields[5];
-  const std::vector<double> hu = to_host(u), hf = to_host(f), hr = to_host(reactions),
-                            ho = to_host(out_of_balance);
-  const std::vector<double> hl = loads.extent(0) > 0 ? to_host(loads) : std::vector<double>(hu.size(), 0.0);
+  const std::vector<double> hu = to_host_vector<double>(u), hf = to_host_vector<double>(f), hr = to_host_vector<double>(reactions),
+                            ho = to_host_vector<double>(out_of_balance);
+  const std::vector<double> hl = loads.extent(0) > 0 ? to_host_vector<double>(loads) : std::vector<double>(hu.size(), 0.0);
   fields[0] = &hu, fields[1] = &hf, fields[2] = &hl, fields[3] = &hr, fields[4] = &ho;
-  const std::vector<std::uint8_t> pd = to_host<std::uint8_t>(model.owned_is_pd);
+  const std::vector<std::uint8_t> pd = to_host_vector<std::uint8_t>(model.owned_is_pd);
   const BlockRange own = model.owned;
   auto record = [&](GO n, double* r) {  // n: owned index
     const GO g = own.first + n;

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
+#include "output/host_vector.hpp"
 
 namespace fempd {
 
@@ -28,16 +29,6 @@ std::vector<T> gather_to_root(const std::vector<T>& mine, MPI_Datatype type, MPI
   }
   MPI_Gatherv(mine.data(), count, type, all.data(), counts.data(), displs.data(), type, 0, comm);
   return all;
-}
-
-template <class T>
-std::vector<T> to_host_vector(const DeviceView<const T*>& v) {
-  std::vector<T> out(v.extent(0));
-  if (!out.empty()) {
-    Kokkos::View<T*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged> h(out.data(), out.size());
-    Kokkos::deep_copy(h, v);
-  }
-  return out;
 }
 
 }  // namespace

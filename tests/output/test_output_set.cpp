@@ -53,7 +53,8 @@ RunResult run_into(const std::string& scene, const std::string& dir, std::vector
 
 TEST(OutputSet, StartRemovesAnEarlierRunsFilesOnly) {
   const std::string dir = folder("stale");
-  for (const char* name : {"summary.json", "nodes.csv", "fempd.pvtu", "fempd_0.vtu", "fempd_7.vtu", "notes.txt"})
+  for (const char* name : {"summary.json", "nodes.csv", "fempd.pvtu", "fempd_0.vtu", "fempd_7.vtu", "fempd.e",
+                           "fempd.e.16.03", "fempd.exo", "notes.txt"})
     touch(dir + "/" + name);
   {
     OutputSet set(dir, testkit::world());
@@ -61,7 +62,10 @@ TEST(OutputSet, StartRemovesAnEarlierRunsFilesOnly) {
     EXPECT_FALSE(fs::exists(dir + "/summary.json"));
     EXPECT_FALSE(fs::exists(dir + "/fempd_7.vtu"));
     EXPECT_FALSE(fs::exists(dir + "/nodes.csv"));
+    EXPECT_FALSE(fs::exists(dir + "/fempd.e"));
+    EXPECT_FALSE(fs::exists(dir + "/fempd.e.16.03"));
     EXPECT_TRUE(fs::exists(dir + "/notes.txt"));  // not fempd's
+    EXPECT_TRUE(fs::exists(dir + "/fempd.exo"));  // nor this: fempd writes no such name
     EXPECT_TRUE(fs::is_directory(set.staging()));
     MPI_Barrier(testkit::world());  // before rank 0's destructor removes it
   }
