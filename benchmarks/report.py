@@ -214,16 +214,44 @@ def accuracy_section(rows, out):
     coupled = [r for r in rows if r["case"] == "plate2d_coupled_moment"]
     pd = [r for r in rows if r["case"] == "plate2d_pd_moment"]
     if coupled and pd:
-        out.append("Coupled (moment rule) against PD everywhere at equal deflection error (PD's run time "
-                   "interpolated log-log between its measured points):\n")
-        out.append("| deflection error | coupled s | PD everywhere s | PD / coupled |")
-        out.append("|---|---|---|---|")
-        for r in sorted(coupled, key=lambda r: -float(r["displacement_error"])):
+        # For each PD-everywhere run: the time the coupled model needs for the same
+        # error (log-log interpolation), or, where even its coarsest run is more
+        # accurate, that run's time (a bound: the coupled model is cheaper still).
+        coarsest = max(coupled, key=lambda r: float(r["displacement_error"]))
+        cells = []
+        for r in sorted(pd, key=lambda r: float(r["spacing"]), reverse=True):
             e, t = float(r["displacement_error"]), float(r["total_s"])
-            tp = interpolate_time(pd, e)
-            out.append("| %s | %s | %s | %s |" % (f(e), f(t), f(tp) if tp else "outside PD's range",
-                       f(tp / t, "%.2f") if tp else ""))
-        out.append("")
+            tc = interpolate_time(coupled, e)
+            if tc is None and e > float(coarsest["displacement_error"]):
+                tc, bound = float(coarsest["total_s"]), ">= "
+                how = "coarsest coupled run (dx = %s, error %s)" % (f(coarsest["spacing"]), f(coarsest["displacement_error"]))
+            else:
+                bound, how = "", "interpolated"
+            cells.append([f(r["spacing"]), f(e), f(t), f(tc) if tc else "", how if tc else "",
+                          (bound + f(t / tc, "%.3g")) if tc else ""])
+        out.append("PD everywhere against the coupled model (moment rule) at equal deflection error:\n")
+        table(out, ["PD dx", "PD error", "PD s", "coupled s", "coupled time from", "PD / coupled"], cells)
+
+        def per_halving(case, finest_spacing=0.0):
+            sel = sorted((r for r in rows if r["case"] == case and float(r["spacing"]) > finest_spacing),
+                         key=lambda r: float(r["spacing"]))
+            if len(sel) < 2:
+                return None
+            return float(sel[1]["displacement_error"]) / float(sel[0]["displacement_error"])
+        hhb = [r for r in rows if r["case"] == "plate2d_coupled_hhb"]
+        finest = min(coupled, key=lambda r: float(r["spacing"]))
+        out.append("What it shows: the coupled model is cheaper than PD everywhere at every error PD everywhere "
+                   "reaches here. PD everywhere's error falls by only %.2fx per halving of dx (first order, as the "
+                   "surface effect of PD along the whole plate boundary does), while the coupled model keeps PD "
+                   "inside the box. "
+                   "With the moment rule the coupled error falls by %.2fx per halving (dx^2, like FEM's %.2fx) to "
+                   "%s at dx = %s; with PA-HHB it stops at about %s, the size of its out-of-balance e_r. (The "
+                   "FEM-only run at dx = 0.0625 is one of the two reference runs: its error there is the "
+                   "extrapolation's own estimate.)\n" % (
+                       per_halving("plate2d_pd_moment"), per_halving("plate2d_coupled_moment"),
+                       per_halving("plate2d_fem", 0.07) or float("nan"), f(finest["displacement_error"]),
+                       f(finest["spacing"]),
+                       f(min(float(r["displacement_error"]) for r in hhb)) if hhb else "n/a"))
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     bar = [r for r in rows if r["case"] == "bar1d_c"]
     if bar:

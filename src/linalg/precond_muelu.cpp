@@ -17,8 +17,13 @@ Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
   // Chebyshev of degree 2: on the coupled plate 13 % (4e5 dofs) to 34 % (1e6 dofs)
   // faster than one symmetric Gauss-Seidel sweep, for one or two more iterations
   // (docs/benchmarks.md, "MueLu choices"; benchmarks/run_peer.sh).
-  pl.set("smoother: type", std::string("CHEBYSHEV"));
-  pl.sublist("smoother: params").set("chebyshev: degree", 2);
+  // A scene that names another smoother type gets that smoother's own defaults, not
+  // Chebyshev's parameters (which Ifpack2's other smoothers reject).
+  const bool own_smoother = params.IsMap() && params["smoother: type"].IsDefined();
+  if (!own_smoother) {
+    pl.set("smoother: type", std::string("CHEBYSHEV"));
+    pl.sublist("smoother: params").set("chebyshev: degree", 2);
+  }
   // Amesos2 on several ranks is unreliable in this Trilinos build (docs/theory.md):
   // the coarsest level is smoothed, not factored.
   pl.set("coarse: type", std::string("RELAXATION"));

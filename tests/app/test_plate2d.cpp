@@ -133,6 +133,30 @@ TEST(PatchTest, QuadraticFieldGivesTheExactFemNodalForce) {
   }
 }
 
+TEST(Table1, MueLuWithAnotherSmootherSolvesTheSamePlate) {
+  // fempd's default smoother is Chebyshev (src/linalg/precond_muelu.cpp); a scene that
+  // names another type gets that type's own parameters, and the same displacements.
+  const std::vector<std::string> it = {"solver.type=iterative", "solver.tolerance=1e-11"};
+  const RunResult cheb = table1("coupled", it);
+  auto with = [&](const std::string& muelu) {
+    std::vector<std::string> sets = it;
+    sets.push_back("solver.muelu=" + muelu);
+    return table1("coupled", sets);
+  };
+  const RunResult sgs = with("{\"smoother: type\": RELAXATION, \"smoother: params\": "
+                             "{\"relaxation: type\": Symmetric Gauss-Seidel}}");
+  const RunResult jacobi = with("{\"smoother: type\": RELAXATION}");
+  ASSERT_TRUE(cheb.solve && sgs.solve && jacobi.solve);
+  EXPECT_NE(cheb.solve->iterations, sgs.solve->iterations);  // a different preconditioner ran
+  if (!is_root()) return;
+  double umax = 0;
+  for (double u : cheb.nodes_table.u) umax = std::max(umax, std::fabs(u));
+  for (size_t d = 0; d < cheb.nodes_table.u.size(); ++d) {
+    EXPECT_NEAR(sgs.nodes_table.u[d], cheb.nodes_table.u[d], 1e-8 * umax) << d;
+    EXPECT_NEAR(jacobi.nodes_table.u[d], cheb.nodes_table.u[d], 1e-8 * umax) << d;
+  }
+}
+
 TEST(Plate2dInput, BadGeometryAndConstraints) {
   const std::string base = R"(
 domain: {dimension: 2, x: [0, 8], y: [0, 4], spacing: 1}
