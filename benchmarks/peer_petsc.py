@@ -11,7 +11,9 @@ parameters.model=coupled, one rank, GMRES(200), relative tolerance 1e-8):
      F, the rigid-body modes) as MatrixMarket;
   2. fempd solves it REPEATS times per MueLu configuration (timing_s.solve: the
      preconditioner setup, the Krylov iterations and fempd's true-residual check);
-  3. PETSc solves the same matrix, alternating with fempd's default: GMRES(200) +
+  3. PETSc solves the same matrix, alternating with fempd's default, each solve in a
+     fresh process as fempd's is (both pay for first-touching the memory their setup
+     allocates; the matrix is loaded from PETSc's binary format first): GMRES(200) +
      GAMG with the rigid-body near-null space and block size 2; hypre BoomerAMG
      with nodal coarsening and vector interpolation; MUMPS LU (small sizes only).
      Times: KSPSetUp + KSPSolve; every solution is checked by its true residual.
@@ -20,6 +22,7 @@ import argparse
 import csv
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -48,9 +51,8 @@ PLATE = os.path.join(ROOT, "inputs", "plate2d_table1.yaml")
 BASE = ["parameters.model=coupled", "solver.type=iterative", "solver.tolerance=1e-8", "solver.restart=200",
         "output.csv=false", "output.vtu=false", "output.exodus=false"]
 
-# fempd's MueLu configurations: name -> solver.muelu overrides (src/linalg/precond_muelu.cpp
-# holds the defaults these start from).
-C2 = '"smoother: type": CHEBYSHEV, "smoother: params": {"chebyshev: degree": 2}'
+# fempd's MueLu configurations: name -> solver.muelu overrides of the defaults in
+# src/linalg/precond_muelu.cpp (Chebyshev degree 2); sgs_1 is the earlier default.
 MUELU = {
     "default": [],
     "sgs_1": ['solver.muelu={"smoother: type": RELAXATION, "smoother: params": '
@@ -58,7 +60,6 @@ MUELU = {
     "unsmoothed": ['solver.muelu={"multigrid algorithm": unsmoothed}'],
     "chebyshev_3": ['solver.muelu={"smoother: type": CHEBYSHEV, "smoother: params": {"chebyshev: degree": 3}}'],
     "drop_0.02": ['solver.muelu={"aggregation: drop tol": 0.02}'],
-    "chebyshev_2_drop_0.02": ['solver.muelu={%s, "aggregation: drop tol": 0.02}' % C2],
     "pre_only": ['solver.muelu={"smoother: pre or post": pre}'],
     "coarse_2000": ['solver.muelu={"coarse: max size": 2000}'],
     "icgs": ['solver.belos={Orthogonalization: ICGS}'],
@@ -81,12 +82,18 @@ def fempd(spacing, sets, out=None):
 
 
 def load_system(folder):
+    """fempd's MatrixMarket files -> (PETSc matrix with its near-null space, rhs)."""
     A = scipy.io.mmread(os.path.join(folder, "matrix.mtx")).tocsr()
     b = np.asarray(scipy.io.mmread(os.path.join(folder, "rhs.mtx"))).ravel()
     Z = np.asarray(scipy.io.mmread(os.path.join(folder, "near_null_space.mtx")))
     M = PETSc.Mat().createAIJ(size=A.shape, csr=(A.indptr.astype(PETSc.IntType), A.indices.astype(PETSc.IntType),
                                                  A.data), bsize=2)
     M.assemble()
+    set_near_null_space(M, Z)
+    return M, b, Z
+
+
+def set_near_null_space(M, Z):
     vecs = []
     for k in range(Z.shape[1]):
         v = M.createVecLeft()
@@ -98,7 +105,37 @@ def load_system(folder):
             v.axpy(-v.dot(w), w)
         v.scale(1.0 / v.norm())
     M.setNearNullSpace(PETSc.NullSpace().create(vectors=vecs))
-    return M, b
+
+
+def save_system(M, b, Z, cache):
+    """PETSc's binary format (fast to load) for the solves in fresh processes."""
+    viewer = PETSc.Viewer().createBinary(os.path.join(cache, "matrix.petsc"), "w")
+    M.view(viewer)
+    viewer.destroy()
+    np.save(os.path.join(cache, "rhs.npy"), b)
+    np.save(os.path.join(cache, "near_null_space.npy"), Z)
+
+
+def solve_one(kind, cache):
+    """One PETSc solve in this (fresh) process, as fempd's run is one: both pay for
+    the first touch of the memory their setup allocates. Prints a JSON line."""
+    viewer = PETSc.Viewer().createBinary(os.path.join(cache, "matrix.petsc"), "r")
+    M = PETSc.Mat().create()
+    M.setType("aij")
+    M.setBlockSize(2)
+    M.load(viewer)
+    viewer.destroy()
+    set_near_null_space(M, np.load(os.path.join(cache, "near_null_space.npy")))
+    print(json.dumps(petsc_solve(M, np.load(os.path.join(cache, "rhs.npy")), kind)), flush=True)
+
+
+def petsc_solve_fresh(kind, cache):
+    env = dict(CLEAN_ENV, PETSC_DIR=os.environ["PETSC_DIR"])
+    p = subprocess.run([sys.executable, os.path.abspath(__file__), "--solve-one", kind, cache],
+                       capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        raise RuntimeError("%s failed: %s" % (kind, (p.stderr or p.stdout)[-400:]))
+    return json.loads(p.stdout.strip().splitlines()[-1])
 
 
 def petsc_solve(M, b, kind):
@@ -164,19 +201,28 @@ def main():
     p.add_argument("--boomeramg-max-dofs", type=float, default=5e5)
     p.add_argument("--muelu", nargs="*", default=list(MUELU), help="MueLu configurations to measure")
     p.add_argument("--suffix", default="")
+    p.add_argument("--solve-one", nargs=2, metavar=("KIND", "CACHE"), help=argparse.SUPPRESS)
     args = p.parse_args()
+    if args.solve_one:
+        solve_one(*args.solve_one)
+        return 0
     peer_rows, muelu_rows = [], []
     for dx in args.spacings:
+        cache = tempfile.mkdtemp()
         with tempfile.TemporaryDirectory() as folder:
             s = fempd(dx, ["output.matrix=true"], out=folder)
             if "error" in s:
                 print("fempd failed:", s["error"])
                 return 1
             dofs = s["model"]["dofs"]
-            M, b = load_system(folder)
+            M, b, Z = load_system(folder)
         print("dx %g: %d dofs, %d nonzeros" % (dx, dofs, M.getInfo()["nz_used"]), flush=True)
+        save_system(M, b, Z, cache)
+        M.destroy()
         # fempd's MueLu configurations.
         for name in args.muelu:
+            if name == "unsmoothed" and dofs > args.mumps_max_dofs:
+                continue  # 5-7x the default's time at every size measured; once is enough
             runs = [fempd(dx, MUELU[name]) for _ in range(args.repeats)]
             ok = [r for r in runs if "error" not in r]
             row = dict(spacing=dx, dofs=dofs, config=name)
@@ -201,7 +247,7 @@ def main():
             detail["fempd GMRES + MueLu"] = dict(iterations=s["solver"]["iterations"], setup_s=s["solver"]["setup_s"],
                                                  relative_residual=s["solver"]["relative_residual"])
             for k in ["PETSc GAMG"] + (once if rep == 0 else []):
-                r = petsc_solve(M, b, k)
+                r = petsc_solve_fresh(k, cache)
                 times[k].append(r["solve_s"])
                 detail[k] = r
         fempd_t = statistics.median(times["fempd GMRES + MueLu"])
@@ -214,7 +260,7 @@ def main():
                                   over_gamg=round(statistics.median(ts) / gamg_t, 3)))
             print(peer_rows[-1], flush=True)
         print("dx %g: fempd / PETSc GAMG = %.3f" % (dx, fempd_t / gamg_t), flush=True)
-        M.destroy()
+        shutil.rmtree(cache)
     write("peer" + args.suffix, peer_rows)
     write("muelu" + args.suffix, muelu_rows)
     return 0

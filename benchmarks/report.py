@@ -311,7 +311,8 @@ def peer_section(rows, out):
     out.append("## Peer solvers: PETSc on fempd's own matrix\n")
     out.append("Command: `benchmarks/run_peer.sh` (benchmarks/peer_petsc.py). The coupled Table 1 plate, one rank: "
                "fempd writes its constrained system (`output.matrix`), PETSc 3.18 (python3-petsc4py) solves the "
-               "same matrix in the same run, alternating with fempd (medians of 3; BoomerAMG and MUMPS once). "
+               "same matrix in the same run, alternating with fempd, each solve in a fresh process as fempd's is "
+               "(medians of 3; BoomerAMG and MUMPS once). "
                "All GMRES(200), right-preconditioned, relative tolerance 1e-8; GAMG and BoomerAMG with block size "
                "2, GAMG with the rigid-body near-null space, BoomerAMG with nodal coarsening (6) and vector "
                "interpolation (3). Time: preconditioner setup and Krylov solve (fempd: `timing_s.solve`, which "
@@ -320,6 +321,17 @@ def peer_section(rows, out):
     table(out, ["dofs", "solver", "iterations", "setup s", "solve s", "true relative residual", "time / PETSc GAMG"],
           [[r["dofs"], r["solver"], r["iterations"], r["setup_s"], r["solve_s"], r["relative_residual"],
             r["over_gamg"]] for r in rows])
+    # Where the difference sits: setup, and the cost of one iteration.
+    for dofs in sorted({r["dofs"] for r in rows}, key=int):
+        by = {r["solver"]: r for r in rows if r["dofs"] == dofs}
+        a, g = by.get("fempd GMRES + MueLu"), by.get("PETSc GAMG")
+        if not (a and g):
+            continue
+        per = lambda r: (float(r["solve_s"]) - float(r["setup_s"])) / max(1, int(r["iterations"])) * 1e3
+        out.append("At %s dofs fempd takes %sx PETSc GAMG's time: setup %s s against %s s, then %s against %s "
+                   "iterations at %.0f against %.0f ms each." % (dofs, a["over_gamg"], a["setup_s"], g["setup_s"],
+                                                                   a["iterations"], g["iterations"], per(a), per(g)))
+    out.append("")
 
 
 def muelu_section(rows, out):

@@ -19,11 +19,11 @@
 #include "model/model.hpp"
 #include "model/resource_estimate.hpp"
 #include "output/console_report.hpp"
+#include "output/exodus_writer.hpp"
+#include "output/node_piece.hpp"
 #include "output/node_table.hpp"
 #include "output/output_set.hpp"
 #include "output/summary_json.hpp"
-#include "output/exodus_writer.hpp"
-#include "output/node_piece.hpp"
 #include "output/vtu_writer.hpp"
 #include "equilibrium_kernels.hpp"
 #include "linalg/linear_system.hpp"
@@ -244,12 +244,12 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
         for (int r = 0; r < mpi_size(comm); ++r) files.push_back("fempd_" + std::to_string(r) + ".vtu");
       }
     }
-    res.timing.output = max_over_ranks(seconds_since(t_output), comm);
-    res.timing.total = max_over_ranks(seconds_since(t_start), comm);
     if (scene.output.matrix && system && scene.job == JobType::Static) {
       system->write_system(output->staging(), bc.fixed, bc.value, bc.loads, u);
       for (const char* name : {"matrix.mtx", "rhs.mtx", "solution.mtx", "near_null_space.mtx"}) files.push_back(name);
     }
+    res.timing.output = max_over_ranks(seconds_since(t_output), comm);
+    res.timing.total = max_over_ranks(seconds_since(t_start), comm);
     write_summary_json(scene, res, output->staging(), comm);
     files.push_back("summary.json");
     output->commit(files);
