@@ -337,8 +337,11 @@ def peer_section(rows, out):
 def muelu_section(rows, out):
     out.append("## MueLu choices on the same matrix\n")
     out.append("Command: `benchmarks/run_peer.sh` (the same runs as the peer table). Each row: fempd's default "
-               "(src/linalg/precond_muelu.cpp: smoothed aggregation, one symmetric Gauss-Seidel sweep, coarse "
-               "level smoothed) with one choice changed through `solver.muelu` or `solver.belos`; medians of 3.\n")
+               "(src/linalg/precond_muelu.cpp: smoothed aggregation, Chebyshev smoother of degree 2, coarse "
+               "level smoothed) with one choice changed through `solver.muelu` or `solver.belos`; `sgs_1` is "
+               "the earlier default (one symmetric Gauss-Seidel sweep); medians of 3. The same configuration "
+               "varied by up to 40 % between runs of this study on this VM: read differences under 15 % as "
+               "noise.\n")
     machine_lines(out, "peer")
     table(out, ["dofs", "configuration", "iterations", "setup s", "solve s"],
           [[r["dofs"], r["config"], r.get("iterations", ""), r.get("setup_s", ""), r.get("solve_s", "") or r.get("note", "")]

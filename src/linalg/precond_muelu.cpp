@@ -14,9 +14,10 @@ Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
   pl.set("verbosity", std::string("none"));
   pl.set("multigrid algorithm", std::string("sa"));
   pl.set("number of equations", int(near_null_space->getNumVectors() == 1 ? 1 : 2));
-  // Chebyshev of degree 2: on the coupled plate 13 % (4e5 dofs) to 34 % (1e6 dofs)
-  // faster than one symmetric Gauss-Seidel sweep, for one or two more iterations
-  // (docs/benchmarks.md, "MueLu choices"; benchmarks/run_peer.sh).
+  // Chebyshev of degree 2: on the coupled plate 2-13 % (4e5 dofs) and 11-34 % (1e6
+  // dofs) faster than one symmetric Gauss-Seidel sweep in two runs of the study, for
+  // one to three more iterations (docs/benchmarks.md, "MueLu choices";
+  // benchmarks/run_peer.sh).
   // A scene that names another smoother type gets that smoother's own defaults, not
   // Chebyshev's parameters (which Ifpack2's other smoothers reject).
   const bool own_smoother = params.IsMap() && params["smoother: type"].IsDefined();
