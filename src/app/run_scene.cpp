@@ -240,8 +240,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       }
       if (scene.output.vtu) {
         write_vtu(model.grid, piece, output->staging(), comm);
-        files.push_back("fempd.pvtu");
-        for (int r = 0; r < mpi_size(comm); ++r) files.push_back("fempd_" + std::to_string(r) + ".vtu");
+        for (const std::string& name : vtu_file_names(mpi_size(comm))) files.push_back(name);
       }
     }
     if (scene.output.matrix && system && scene.job == JobType::Static) {

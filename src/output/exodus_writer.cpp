@@ -13,8 +13,6 @@ namespace fempd {
 
 namespace {
 
-const char* kVectors[] = {"displacement", "internal_force", "external_force", "reaction", "out_of_balance"};
-
 std::string last_exodus_error() {
   const char *msg = nullptr, *func = nullptr;
   int code = 0;
@@ -30,7 +28,7 @@ void check(int status, const std::string& path, const char* what) {
 std::vector<std::string> variable_names(int dim) {
   std::vector<std::string> names;
   const char* axes[] = {"_x", "_y"};
-  for (const char* v : kVectors)
+  for (const char* v : NodePiece::kFieldNames)
     for (int c = 0; c < dim; ++c) names.push_back(std::string(v) + axes[c]);
   names.push_back("region");
   names.push_back("duplicate");
@@ -107,11 +105,9 @@ void ExodusSeries::write_step(double time, const NodePiece& piece) {
     const int step = steps_ + 1;
     check(ex_put_time(exoid_, step, &time), path_, "time");
     const GO n = piece.num_nodes();
-    const std::vector<double>* fields[] = {&piece.u, &piece.f, &piece.external, &piece.reaction,
-                                           &piece.out_of_balance};
     std::vector<double> values(n);
     int index = 1;
-    for (const auto* field : fields)
+    for (const auto* field : piece.fields())
       for (int c = 0; c < dim_; ++c) {
         for (GO k = 0; k < n; ++k) values[k] = (*field)[k * dim_ + c];
         check(ex_put_var(exoid_, step, EX_NODAL, index++, 1, n, values.data()), path_, "nodal variable");

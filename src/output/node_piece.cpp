@@ -49,19 +49,18 @@ NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u
   const GridDesc& grid = model.grid;
   const int dim = grid.dim, size = mpi_size(comm), rank = mpi_rank(comm);
   const GO n_nodes = grid.num_nodes();
-  // One record per node: x, y, region, then u, f, external, reaction, o (dim each).
-  const int stride = 3 + 5 * dim;
-  const std::vector<double>* fields[5];
-  const std::vector<double> hu = to_host_vector<double>(u), hf = to_host_vector<double>(f), hr = to_host_vector<double>(reactions),
-                            ho = to_host_vector<double>(out_of_balance);
+  // One record per node: x, y, region, then the NodePiece fields (dim each).
+  const int stride = 3 + NodePiece::kFields * dim;
+  const std::vector<double> hu = to_host_vector<double>(u), hf = to_host_vector<double>(f),
+                            hr = to_host_vector<double>(reactions), ho = to_host_vector<double>(out_of_balance);
   const std::vector<double> hl = loads.extent(0) > 0 ? to_host_vector<double>(loads) : std::vector<double>(hu.size(), 0.0);
-  fields[0] = &hu, fields[1] = &hf, fields[2] = &hl, fields[3] = &hr, fields[4] = &ho;
+  const std::vector<double>* fields[NodePiece::kFields] = {&hu, &hf, &hl, &hr, &ho};  // NodePiece::fields() order
   const std::vector<std::uint8_t> pd = to_host_vector<std::uint8_t>(model.owned_is_pd);
   const BlockRange own = model.owned;
   auto record = [&](GO n, double* r) {  // n: owned index
     const GO g = own.first + n;
     r[0] = grid.x(g), r[1] = grid.y(g), r[2] = pd[n];
-    for (int a = 0; a < 5; ++a)
+    for (int a = 0; a < NodePiece::kFields; ++a)
       for (int c = 0; c < dim; ++c) r[3 + a * dim + c] = (*fields[a])[n * dim + c];
   };
 
@@ -97,14 +96,18 @@ NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u
 
   const GO n = p.num_nodes();
   p.x.resize(n), p.y.resize(n), p.is_pd.resize(n);
-  for (auto* v : {&p.u, &p.f, &p.external, &p.reaction, &p.out_of_balance}) v->resize(n * dim);
-  std::vector<double>* out[5] = {&p.u, &p.f, &p.external, &p.reaction, &p.out_of_balance};
-  std::vector<double> r(stride);
-  for (GO k = 0; k < n; ++k) {
-    // Received records arrive in rank order, which is global node order.
-    const double* src = k < own.count ? (record(k, r.data()), r.data()) : recv.data() + (k - own.count) * stride;
+  const auto out = p.fields();
+  for (auto* v : out) v->resize(n * dim);
+  for (GO k = 0; k < own.count; ++k) {
+    p.x[k] = grid.x(own.first + k), p.y[k] = grid.y(own.first + k), p.is_pd[k] = pd[k];
+    for (int a = 0; a < NodePiece::kFields; ++a)
+      std::copy_n(fields[a]->data() + k * dim, dim, out[a]->data() + k * dim);
+  }
+  // The rest arrives in rank order, which is global node order.
+  for (GO k = own.count; k < n; ++k) {
+    const double* src = recv.data() + (k - own.count) * stride;
     p.x[k] = src[0], p.y[k] = src[1], p.is_pd[k] = int(src[2]);
-    for (int a = 0; a < 5; ++a)
+    for (int a = 0; a < NodePiece::kFields; ++a)
       for (int c = 0; c < dim; ++c) (*out[a])[k * dim + c] = src[3 + a * dim + c];
   }
   for (GO g = p.first; g < p.owned_end; ++g) {

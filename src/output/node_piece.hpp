@@ -7,6 +7,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <vector>
 
 #include "model/model.hpp"
@@ -21,6 +22,15 @@ struct NodePiece {
   // dim components per node, nodes first..last-1.
   std::vector<double> u, f, external, reaction, out_of_balance;
   std::vector<GO> cells;  // lower-left node of each cell
+
+  // The vector fields in the order and under the names every writer uses.
+  static constexpr int kFields = 5;
+  static constexpr const char* kFieldNames[kFields] = {"displacement", "internal_force", "external_force",
+                                                       "reaction", "out_of_balance"};
+  std::array<const std::vector<double>*, kFields> fields() const {
+    return {&u, &f, &external, &reaction, &out_of_balance};
+  }
+  std::array<std::vector<double>*, kFields> fields() { return {&u, &f, &external, &reaction, &out_of_balance}; }
 
   GO num_nodes() const { return last - first; }
   bool duplicate(GO local) const { return first + local >= owned_end; }

@@ -12,8 +12,6 @@ namespace fempd {
 
 namespace {
 
-const char* kVectors[] = {"displacement", "internal_force", "external_force", "reaction", "out_of_balance"};
-
 // One array of the appended block: its XML attributes and its raw bytes.
 struct Array {
   std::string type, name;
@@ -70,8 +68,9 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece&
   std::vector<Array> arrays;  // point data, cell data, points, cells: in this order
   arrays.push_back(make_array("Int32", "region", 1, p.is_pd));
   arrays.push_back(make_array("UInt8", "vtkGhostType", 1, ghost));
-  const std::vector<double>* fields[] = {&p.u, &p.f, &p.external, &p.reaction, &p.out_of_balance};
-  for (int a = 0; a < 5; ++a) arrays.push_back(make_array("Float64", kVectors[a], 3, as_xyz(*fields[a], p.dim, n)));
+  const auto fields = p.fields();
+  for (int a = 0; a < NodePiece::kFields; ++a)
+    arrays.push_back(make_array("Float64", NodePiece::kFieldNames[a], 3, as_xyz(*fields[a], p.dim, n)));
   arrays.push_back(make_array("Int32", "fem_element", 1, fem));
   arrays.push_back(make_array("Float64", "", 3, points));
   arrays.push_back(make_array("Int64", "connectivity", 1, conn));
@@ -103,18 +102,18 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece&
   return std::fclose(out) == 0 && ok;
 }
 
-bool write_collection(const std::string& path, int pieces) {
+bool write_collection(const std::string& path, const std::vector<std::string>& pieces) {
   std::FILE* out = std::fopen(path.c_str(), "w");
   if (!out) return false;
   std::fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" "
                     "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<PUnstructuredGrid GhostLevel=\"0\">\n");
   std::fprintf(out, "<PPointData Scalars=\"region\" Vectors=\"displacement\">\n<PDataArray type=\"Int32\" Name=\"region\"/>\n");
   std::fprintf(out, "<PDataArray type=\"UInt8\" Name=\"vtkGhostType\"/>\n");
-  for (const char* name : kVectors)
+  for (const char* name : NodePiece::kFieldNames)
     std::fprintf(out, "<PDataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\"/>\n", name);
   std::fprintf(out, "</PPointData>\n<PCellData>\n<PDataArray type=\"Int32\" Name=\"fem_element\"/>\n</PCellData>\n");
   std::fprintf(out, "<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n");
-  for (int r = 0; r < pieces; ++r) std::fprintf(out, "<Piece Source=\"fempd_%d.vtu\"/>\n", r);
+  for (const std::string& piece : pieces) std::fprintf(out, "<Piece Source=\"%s\"/>\n", piece.c_str());
   std::fprintf(out, "</PUnstructuredGrid>\n</VTKFile>\n");
   const bool ok = !std::ferror(out);
   return std::fclose(out) == 0 && ok;
@@ -122,13 +121,20 @@ bool write_collection(const std::string& path, int pieces) {
 
 }  // namespace
 
+std::vector<std::string> vtu_file_names(int ranks) {
+  std::vector<std::string> names{"fempd.pvtu"};
+  for (int r = 0; r < ranks; ++r) names.push_back("fempd_" + std::to_string(r) + ".vtu");
+  return names;
+}
+
 void write_vtu(const GridDesc& grid, const NodePiece& piece, const std::string& dir, MPI_Comm comm) {
   const int rank = mpi_rank(comm);
+  const std::vector<std::string> names = vtu_file_names(mpi_size(comm));
   collectively(comm, [&] {
-    const std::string path = dir + "/fempd_" + std::to_string(rank) + ".vtu";
+    const std::string path = dir + "/" + names[1 + rank];
     if (!write_piece(path, grid, piece)) throw Error("cannot write '" + brief(path) + "'");
-    if (rank == 0 && !write_collection(dir + "/fempd.pvtu", mpi_size(comm)))
-      throw Error("cannot write '" + brief(dir + "/fempd.pvtu") + "'");
+    if (rank == 0 && !write_collection(dir + "/" + names[0], {names.begin() + 1, names.end()}))
+      throw Error("cannot write '" + brief(dir + "/" + names[0]) + "'");
   });
 }
 

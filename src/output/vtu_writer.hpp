@@ -7,10 +7,14 @@
 #include <mpi.h>
 
 #include <string>
+#include <vector>
 
 #include "output/node_piece.hpp"
 
 namespace fempd {
+
+// fempd.pvtu, then fempd_R.vtu for R = 0 .. ranks - 1.
+std::vector<std::string> vtu_file_names(int ranks);
 
 // Collective; every rank throws the same Error if any piece cannot be written.
 void write_vtu(const GridDesc& grid, const NodePiece& piece, const std::string& dir, MPI_Comm comm);
