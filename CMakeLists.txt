@@ -40,6 +40,8 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Device-side physics and loops (no Tpetra, MPI or YAML here).
 add_library(fempd_kernels STATIC
+  kokkos_kernels/bond_failure.cpp
+  kokkos_kernels/bond_state.cpp
   kokkos_kernels/cell_list.cpp
   kokkos_kernels/column_layout.cpp
   kokkos_kernels/coupled_csr.cpp
@@ -54,6 +56,7 @@ target_link_libraries(fempd_kernels PUBLIC fempd_trilinos)
 
 # The problem: scenes, model, boundary conditions, linear algebra, diagnostics, output.
 add_library(fempd_lib STATIC
+  src/app/load_stepping.cpp
   src/app/run_scene.cpp
   src/bc/boundary_conditions.cpp
   src/bc/node_selection.cpp
@@ -66,6 +69,7 @@ add_library(fempd_lib STATIC
   src/linalg/precond_muelu.cpp
   src/linalg/solve_direct.cpp
   src/linalg/solve_iterative.cpp
+  src/model/crack_checks.cpp
   src/model/finite_checks.cpp
   src/model/model.cpp
   src/model/resource_estimate.cpp

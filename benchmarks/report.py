@@ -307,6 +307,20 @@ def output_section(rows, out):
            for r in rows])
 
 
+def crack_section(rows, out):
+    out.append("## A centre crack against fracture mechanics\n")
+    out.append("Command: `benchmarks/run_crack.sh` (inputs/plate2d_precrack.yaml: a crack 2a = 2 in a 20 x 20 plate "
+               "under remote tension 1, E = 1, plane stress, m = 3, moment-matched weights, at each spacing with the "
+               "node rows half a spacing off the crack line; 2 ranks, GMRES + MueLu; medians of 3). Opening "
+               "v(0, dx/2) - v(0, -dx/2) against Westergaard's 4 sigma a / E times Tada's finite-width factor "
+               "1.0056 (a / b = 0.1). docs/cracks.md discusses it.\n")
+    machine_lines(out, "crack")
+    table(out, ["model", "dx", "dofs", "broken bonds", "opening", "LEFM", "error", "solve s", "total s"],
+          [[r["model"], r["dx"], r["dofs"], r["broken_bonds"], f(r["opening"], "%.5g"), f(r["lefm"], "%.5g"),
+            f(r["rel_error"], "%+.2e") if r["rel_error"] else r["note"], f(r["solve_s"]), f(r["total_s"])]
+           for r in rows])
+
+
 def peer_section(rows, out):
     out.append("## Peer solvers: PETSc on fempd's own matrix\n")
     out.append("Command: `benchmarks/run_peer.sh` (benchmarks/peer_petsc.py). The coupled Table 1 plate, one rank: "
@@ -459,7 +473,8 @@ def main():
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section),
-                          ("output", output_section), ("peer", peer_section), ("muelu", muelu_section)]:
+                          ("output", output_section), ("crack", crack_section), ("peer", peer_section),
+                          ("muelu", muelu_section)]:
         rows = load(name)
         if rows:
             section(rows, out)

@@ -10,6 +10,7 @@ summary.json into CSV files in benchmarks/results/. Timings are medians of
   memory    imposed-displacement runs, matrix-free against assembled: peak memory
   balance   e_r of the coupled plate per partial-volume rule against dx and m
   output    the coupled plate on 2 ranks: output time against solve time per format
+  crack     a centre crack's opening against fracture mechanics, coupled and PD, against dx
   smoke     every study at a tiny size (a ctest)
 """
 import argparse
@@ -279,10 +280,71 @@ def study_output(args):
     write("output" + args.suffix, rows)
 
 
+CRACK = os.path.join(ROOT, "inputs", "plate2d_precrack.yaml")
+
+
+def crack_sets(dx, model):
+    """inputs/plate2d_precrack.yaml at spacing dx: node rows half a spacing off the crack line
+    y = 0 (the domain's y edges at +-(10 + dx/2)), the PD box a horizon-and-more around the
+    crack, the supports and tractions on the moved edges."""
+    h, p = 10 + dx / 2, 0.5 + dx / 2
+    # The box only for the coupled model: a --set wins over the variant's regions.pd: all.
+    box = ["regions.pd=[{x: [-1.5, 1.5], y: [-%r, %r]}]" % (p, p)] if model == "coupled" else []
+    return ["parameters.model=" + model, "domain.spacing=%r" % dx, "domain.y=[-%r, %r]" % (h, h)] + box + [
+            "job.constraints=[{point: [-10, -%r], u: 0, v: 0}, {point: [10, -%r], v: 0}]" % (h, h),
+            "job.tractions=[{segment: [[-10, %r], [10, %r]], ty: 1}, {segment: [[-10, -%r], [10, -%r]], ty: -1}]"
+            % (h, h, h, h)]
+
+
+def crack_opening(out_dir, dx):
+    """v(0, dx/2) - v(0, -dx/2) from nodes.csv: the opening at the crack's centre."""
+    v = {}
+    with open(os.path.join(out_dir, "nodes.csv")) as f:
+        for r in csv.DictReader(f):
+            if abs(float(r["x"])) < 1e-9 and abs(abs(float(r["y"])) - dx / 2) < 1e-9:
+                v[float(r["y"]) > 0] = float(r["v"])
+    return v[True] - v[False]
+
+
+def study_crack(args):
+    """Crack opening at the centre against Westergaard's 4 sigma a / E (times Tada's finite-width
+    factor 1.0056 at a / b = 0.1), per spacing at m = 3, coupled and all-PD."""
+    lefm = 4.0 * 1.0056
+    rows = []
+    for model, spacings in [("coupled", args.crack_spacings), ("pd", args.crack_spacings[:args.crack_pd_levels])]:
+        for dx in spacings:
+            totals, solves, opening, summary = [], [], None, None
+            for _ in range(args.repeats):
+                with tempfile.TemporaryDirectory() as out:
+                    cmd = ["mpirun", "-np", "2", FEMPD, "run", CRACK, "--quiet", "--out", out,
+                           "--set", "output.csv=true", "--set", "output.vtu=false", "--set", "output.exodus=false"]
+                    for x in crack_sets(dx, model):
+                        cmd += ["--set", x]
+                    p = subprocess.run(cmd, capture_output=True, text=True)
+                    if p.returncode != 0:
+                        summary = {"error": error_line(p)}
+                        break
+                    with open(os.path.join(out, "summary.json")) as f:
+                        summary = json.load(f)
+                    opening = crack_opening(out, dx)
+                totals.append(summary["timing_s"]["total"])
+                solves.append(summary["timing_s"]["solve"])
+            if "error" in summary:
+                rows.append(dict(model=model, dx=dx, dofs="", broken_bonds="", opening="", lefm=lefm,
+                                 rel_error="", solve_s="", total_s="", note=summary["error"]))
+            else:
+                rows.append(dict(model=model, dx=dx, dofs=summary["model"]["dofs"],
+                                 broken_bonds=summary["model"]["cracks"]["broken_bonds"], opening=opening,
+                                 lefm=lefm, rel_error=opening / lefm - 1, solve_s=statistics.median(solves),
+                                 total_s=statistics.median(totals), note=""))
+            print(rows[-1], flush=True)
+    write("crack" + args.suffix, rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "balance", "output",
-                                     "smoke"])
+                                     "crack", "smoke"])
     p.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
     args.suffix = ""
@@ -300,6 +362,7 @@ def main():
     args.pd_min_spacing = 0.0625
     args.reference_spacings = [0.0625, 0.03125]
     args.output_spacing = 0.08
+    args.crack_spacings, args.crack_pd_levels = [0.1, 0.05, 0.025], 2
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
         args.suffix, args.repeats = "_smoke", 1
@@ -309,13 +372,14 @@ def main():
         args.reference_spacings, args.pd_min_spacing = [2, 1], 2
         args.memory_spacing = args.output_spacing = 1
         args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]
+        args.crack_spacings, args.crack_pd_levels = [0.2], 1
         for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance,
-                      study_output):
+                      study_output, study_crack):
             study(args)
         return 0
     {"solver": study_solver, "models": study_models, "scaling": study_scaling,
      "accuracy": study_accuracy, "memory": study_memory, "balance": study_balance,
-     "output": study_output}[args.study](args)
+     "output": study_output, "crack": study_crack}[args.study](args)
     return 0
 
 

@@ -5,6 +5,9 @@
 #include "offsets.hpp"
 #include "streaming_alloc.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace fempd {
 
 using namespace detail;
@@ -36,7 +39,7 @@ ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>&
         };
         if (rules.bond_row(n)) {
           mark(g);
-          rules.for_each_bond(n, [&](GO col, int) { mark(col); });
+          rules.for_each_bond<false>(n, [&](GO col, int, double) { mark(col); });
         } else {
           for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
         }
@@ -44,6 +47,16 @@ ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>&
       });
   finalize_column_layout(cols);
   return cols;
+}
+
+bool scaled_rows(const CoupledRowsInput& in) {
+  const size_t bonds = in.families.neighbor.extent(0), factors = in.families.factor.extent(0);
+  if (factors != 0 && factors != bonds)
+    throw std::logic_error("fempd: the families carry " + std::to_string(factors) + " bond factors for " +
+                           std::to_string(bonds) + " bonds");
+  if (!in.zones.empty() && bonds > 0 && factors == 0)
+    throw std::logic_error("fempd: material zones need the bonds' factors (pd::bond_factors, bond_state.hpp)");
+  return factors > 0 || !in.zones.empty();
 }
 
 DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in) {
@@ -97,7 +110,7 @@ CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* r
 
 namespace {
 
-template <bool Zoned>
+template <bool Scaled>
 void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
   const RowRules rules(in);
   const GridDesc grid = in.grid;
@@ -137,21 +150,20 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) 
           // bulk) keep global order and need no count.
           int n_left = 0, n_mine = 0;
           bool all_owned = true;
-          rules.for_each_bond(n, [&](GO col, int) {
+          rules.for_each_bond<false>(n, [&](GO col, int, double) {
             if (col < n0) ++n_left, all_owned = false;
             else if (col < n1) ++n_mine;
             else all_owned = false;
           });
           ++n_mine;  // g itself
           double s00 = 0, s01 = 0, s11 = 0;
-          const double row_s = rules.row_scale<Zoned>(g);
           int q = 0;
           bool self_placed = false;
           int self_q = 0;
           auto slot_of = [&](int qq, GO col) {
             return all_owned ? qq : sorted_slot(qq, col, n0, n1, n_left, n_mine);
           };
-          auto bond = [&](GO col, int st, double s) {
+          rules.for_each_bond<Scaled>(n, [&](GO col, int st, double s) {
             if (!self_placed && col > g) {
               self_q = q++;  // the diagonal's slot
               self_placed = true;
@@ -162,17 +174,13 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) 
             s11 += b11;
             write_block(slot_of(q, col), col, -b00, -b01, -b01, -b11);
             ++q;
-          };
-          // Rows whose bonds share one scale (all rows without zones) keep the
-          // per-bond work out of their loop.
-          if (row_s >= 0.0) rules.for_each_bond(n, [&](GO col, int st) { bond(col, st, row_s); });
-          else rules.for_each_bond(n, [&](GO col, int st) { bond(col, st, rules.bond_scale<Zoned>(row_s, g, col)); });
+          });
           if (!self_placed) self_q = q;
           write_block(slot_of(self_q, g), g, s00, s01, s01, s11);
         } else {
           double acc[9][kMaxDim][kMaxDim];
           const GO i = grid.ix(g), j = grid.iy(g);
-          fem_row_blocks<Zoned>(grid, Ke, rules.zones, i, j, complement, regions, acc);
+          fem_row_blocks<Scaled>(grid, Ke, rules.zones, i, j, complement, regions, acc);
           int n_left = 0, n_mine = 0;
           for_each_box_node(grid, i, j, [&](int, GO col) {
             if (col < n0) ++n_left;
@@ -192,8 +200,8 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) 
 }  // namespace
 
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
-  if (in.zones.empty()) fill_rows<false>(in, rows, values_only);
-  else fill_rows<true>(in, rows, values_only);
+  if (scaled_rows(in)) fill_rows<true>(in, rows, values_only);
+  else fill_rows<false>(in, rows, values_only);
 }
 
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {

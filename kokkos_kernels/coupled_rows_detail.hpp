@@ -73,49 +73,50 @@ struct RowRules {
   DeviceView<size_t*> fam_off;
   DeviceView<GO*> fam_nbr;
   DeviceView<int*> fam_st;
+  DeviceView<double*> fam_factor;  // empty unless the rows are Scaled
   DeviceView<pd::StencilEntry*> stencil;
   bool complement;
   RegionMap regions;
   MaterialZones zones;
-  double reach;  // farthest bond component (length): the stencil radius times dx
 
   explicit RowRules(const CoupledRowsInput& in)
       : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
         fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
-        stencil(in.stencil), complement(in.complement), regions(in.regions), zones(in.zones),
-        reach(double(pd::stencil_radius(in.horizon_ratio)) * in.grid.dx) {}
+        fam_factor(in.families.factor), stencil(in.stencil), complement(in.complement), regions(in.regions),
+        zones(in.zones) {}
 
   // Rows with bonds: PD rows (coupled) or FEM rows (complement).
   KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return (is_pd(n) != 0) != complement; }
 
-  // Bond stiffness factors (1: one material): the row's shared one, or -1 if its
-  // bonds differ; then per bond between the row's global id g and col.
-  template <bool Zoned>
-  KOKKOS_INLINE_FUNCTION double row_scale(GO g) const {
-    if constexpr (Zoned) return zones.row_scale(grid, g, reach);
-    return 1.0;
-  }
-  template <bool Zoned>
-  KOKKOS_INLINE_FUNCTION double bond_scale(double row_s, GO g, GO col) const {
-    if constexpr (Zoned) return row_s >= 0.0 ? row_s : zones.bond_scale(grid, g, col);
-    return 1.0;
-  }
-
-  // Bond partners of owned node n in increasing global id, as (node, stencil entry):
-  // the PD family (coupled), or the PD nodes whose horizon holds n (complement).
-  template <class F>
+  // Bond partners of owned node n in increasing global id, as (node, stencil
+  // entry, factor): the PD family (coupled), or the PD nodes whose horizon holds n
+  // (complement). The factor is the bond's state (bond_state.hpp) where Scaled,
+  // else 1. Complement bonds end at a FEM node, which no crack reaches (the model
+  // refuses it: model/crack_checks.hpp), so their factor is the zones' scale alone.
+  template <bool Scaled, class F>
   KOKKOS_INLINE_FUNCTION void for_each_bond(GO n, F&& f) const {
     if (!complement) {
-      for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) f(fam_nbr(q), fam_st(q));
+      for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) {
+        if constexpr (Scaled) f(fam_nbr(q), fam_st(q), fam_factor(q));
+        else f(fam_nbr(q), fam_st(q), 1.0);
+      }
       return;
     }
     const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
     for (int s = 0; s < int(stencil.extent(0)); ++s) {
       const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
-      if (grid.inside(ii, jj) && regions.is_pd(grid.node(ii, jj))) f(grid.node(ii, jj), s);
+      if (!grid.inside(ii, jj) || !regions.is_pd(grid.node(ii, jj))) continue;
+      const GO col = grid.node(ii, jj);
+      if constexpr (Scaled) f(col, s, zones.bond_scale(grid, g, col));
+      else f(col, s, 1.0);
     }
   }
 };
+
+// Rows need per-bond and per-element scales when bonds carry factors or elements
+// sit in zones. Zones come with factors (model/model.cpp builds both); a zoned
+// input without them is a caller's error, refused rather than assembled unzoned.
+bool scaled_rows(const CoupledRowsInput& in);
 
 // Bond blocks k e (x) e per stencil offset (xx, xy, yy), k = c beta V^2 / r.
 DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in);

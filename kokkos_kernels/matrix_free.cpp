@@ -20,16 +20,14 @@ namespace {
 
 // Visits the blocks of row node n with their column nodes, in the fixed order of
 // matrix_free_apply: visit(col_node, K_block_00, 01, 10, 11).
-template <bool Zoned, class Visit>
+template <bool Scaled, class Visit>
 KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const DeviceView<double* [3]>& coef,
                                              const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
   const GridDesc& grid = rules.grid;
   const GO g = rules.n0 + n;
   if (rules.bond_row(n)) {
     double s00 = 0, s01 = 0, s11 = 0;
-    const double row_s = rules.row_scale<Zoned>(g);
-    rules.for_each_bond(n, [&](GO col, int st) {
-      const double s = rules.bond_scale<Zoned>(row_s, g, col);
+    rules.for_each_bond<Scaled>(n, [&](GO col, int st, double s) {
       const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
       s00 += b00;
       s01 += b01;
@@ -41,14 +39,14 @@ KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const Device
   }
   double acc[9][kMaxDim][kMaxDim];
   const GO i = grid.ix(g), j = grid.iy(g);
-  fem_row_blocks<Zoned>(grid, Ke, rules.zones, i, j, rules.complement, rules.regions, acc);
+  fem_row_blocks<Scaled>(grid, Ke, rules.zones, i, j, rules.complement, rules.regions, acc);
   const bool two = grid.dim == 2;
   for_each_box_node(grid, i, j, [&](int p, GO col) {
     visit(col, acc[p][0][0], two ? acc[p][0][1] : 0.0, two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
   });
 }
 
-template <bool Zoned>
+template <bool Scaled>
 struct CrossingFunctor : DoubleDoubleReduceBase {
   RowRules rules;
   DeviceView<double* [3]> coef;
@@ -66,7 +64,7 @@ struct CrossingFunctor : DoubleDoubleReduceBase {
     const GO g = rules.n0 + n;
     const bool right = grid.x(g) > cut;
     const double side = right ? 1.0 : -1.0;
-    visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+    visit_row_blocks<Scaled>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
       if ((grid.x(col) > cut) == right) return;
       const LO lc = cols.local(col);
       const double blk[2][2] = {{b00, b01}, {b10, b11}};
@@ -78,7 +76,7 @@ struct CrossingFunctor : DoubleDoubleReduceBase {
 };
 
 
-template <bool Zoned>
+template <bool Scaled>
 void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col, const DeviceView<double*>& f) {
   const RowRules rules(op.input);
   const auto coef = op.bond_blocks;
@@ -101,11 +99,11 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
         if (rules.bond_row(n) && !rules.complement) {
           // The family in global order: entry q mirrors entry count - 1 - q.
           const size_t q0 = rules.fam_off(n), q1 = rules.fam_off(n + 1);
-          const double row_s = rules.row_scale<Zoned>(g);
           auto bond = [&](size_t q, double& t0, double& t1) {
             const GO col = rules.fam_nbr(q);
             const int st = rules.fam_st(q);
-            const double s = rules.bond_scale<Zoned>(row_s, g, col);
+            double s = 1.0;
+            if constexpr (Scaled) s = rules.fam_factor(q);
             term(col, -s * coef(st, 0), -s * coef(st, 1), -s * coef(st, 1), -s * coef(st, 2), t0, t1);
           };
           for_mirror_pairs(
@@ -127,7 +125,7 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
           // Element rows: the 3 x 3 box, position p (absent ones zero); the middle
           // one is the node itself, whose difference term is zero and is left out.
           double t0[9] = {}, t1[9] = {};
-          visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+          visit_row_blocks<Scaled>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
             const GO di = rules.grid.ix(col) - rules.grid.ix(g), dj = rules.grid.iy(col) - rules.grid.iy(g);
             const int p = int(di + 1) + 3 * int(dj + 1);
             term(col, b00, b01, b10, b11, t0[p], t1[p]);
@@ -141,7 +139,7 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
               [&](size_t) {});
         } else {
           // Complement bond rows (out-of-balance forces): in visiting order.
-          visit_row_blocks<Zoned>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+          visit_row_blocks<Scaled>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
             double a0, a1;
             term(col, b00, b01, b10, b11, a0, a1);
             f0 += a0;
@@ -153,10 +151,10 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
       });
 }
 
-template <bool Zoned>
+template <bool Scaled>
 DoubleDouble crossing_force(const MatrixFreeRows& op, bool pd_rows, const DeviceView<const double*>& u_col,
                             double cut, double reach, int comp) {
-  CrossingFunctor<Zoned> functor{{}, RowRules(op.input), op.bond_blocks, op.input.element, op.columns, u_col,
+  CrossingFunctor<Scaled> functor{{}, RowRules(op.input), op.bond_blocks, op.input.element, op.columns, u_col,
                                  pd_rows, cut, comp};
   DoubleDouble out;
   const RowWindow w = rows_near_cut(op.input.grid, op.input.n0, op.input.n_owned, cut, reach);
@@ -168,15 +166,15 @@ DoubleDouble crossing_force(const MatrixFreeRows& op, bool pd_rows, const Device
 
 void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
                        const DeviceView<double*>& f) {
-  if (op.input.zones.empty()) apply_rows<false>(op, u_col, f);
-  else apply_rows<true>(op, u_col, f);
+  if (scaled_rows(op.input)) apply_rows<true>(op, u_col, f);
+  else apply_rows<false>(op, u_col, f);
 }
 
 DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
                                         const DeviceView<const double*>& u_col, double cut, double reach,
                                         int comp) {
-  return op.input.zones.empty() ? crossing_force<false>(op, pd_rows, u_col, cut, reach, comp)
-                                : crossing_force<true>(op, pd_rows, u_col, cut, reach, comp);
+  return scaled_rows(op.input) ? crossing_force<true>(op, pd_rows, u_col, cut, reach, comp)
+                               : crossing_force<false>(op, pd_rows, u_col, cut, reach, comp);
 }
 
 }  // namespace fempd

@@ -25,6 +25,10 @@ struct NeighborList {
   DeviceView<size_t*> offsets;
   DeviceView<GO*> neighbor;   // global node id of family member
   DeviceView<int*> stencil;   // index into the stencil (geometry and beta)
+  // The state of each bond (bond_state.hpp): its stiffness factor, 0 when broken,
+  // a material zone's scale folded in. Empty when every bond is intact in one
+  // material: the kernels then read nothing per bond.
+  DeviceView<double*> factor;
   size_t num_bonds() const;
 };
 

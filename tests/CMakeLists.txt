@@ -12,7 +12,8 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_bond_law_and_elements.cpp
           kokkos_kernels/test_neighbor_list.cpp
           kokkos_kernels/test_coupled_csr.cpp
-          kokkos_kernels/test_material_zones.cpp)
+          kokkos_kernels/test_material_zones.cpp
+          kokkos_kernels/test_bond_state.cpp)
 fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
   SOURCES scene/test_scene_loader.cpp
           scene/test_scene_docs.cpp)
@@ -37,7 +38,9 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_balanced_coupling.cpp
           app/test_stability.cpp
           app/test_material_zones.cpp
-          app/test_adversarial.cpp)
+          app/test_adversarial.cpp
+          app/test_cracks.cpp
+          app/test_fracture.cpp)
 
 # Stress tier: not in the default run (`ctest -L stress`, or tests/stress/run_stress.sh).
 fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress
@@ -80,6 +83,12 @@ fempd_add_cli_test(NAME cli.negative_spacing RANKS 1 2
 fempd_add_cli_test(NAME cli.bad_expression RANKS 1 2
   ARGS run inputs/bar1d_table2.yaml --set "job.displacement.u=a0*x^"
   EXPECT_FAIL "job.displacement.u': cannot parse expression")
+fempd_add_cli_test(NAME cli.crack_into_fem RANKS 1 2
+  ARGS validate inputs/plate2d_precrack.yaml --set "cracks=[{segment: [[-1, 0], [1.6, 0]]}]"
+  EXPECT_FAIL "'cracks\\[0\\].segment': the crack runs through the finite element with lower-left node \\(1.5, -0.05\\)")
+fempd_add_cli_test(NAME cli.crack_near_fem RANKS 1 2
+  ARGS run inputs/plate2d_precrack.yaml --set "cracks=[{segment: [[-1, 0.4], [1, 0.4]]}]"
+  EXPECT_FAIL "'cracks\\[0\\].segment': the crack cuts [0-9]+ bond\\(s\\) between a PD node and a FEM node")
 fempd_add_cli_test(NAME cli.unconstrained RANKS 1 2
   ARGS run inputs/bar1d_static.yaml --set "job.constraints=[]"
   EXPECT_FAIL "not enough constraints")
@@ -199,6 +208,15 @@ fempd_add_cli_test(NAME cli.micromodulus_mismatch RANKS 1 2
 fempd_add_shell_test(NAME output.read_with_vtk RANKS 1 2 3
   SCRIPT "d=@BUILD@/cli_runs/vtk_read-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_patch.yaml --quiet --out $d && /usr/bin/python3 tests/output/read_with_vtk.py $d @NP@"
   EXPECT_OUTPUT "vtk-read-ok")
+# Crack growth's history.csv: a row per load step that summary.json counts, the
+# peak where summary.json puts it (the coarse plate of tests/app/test_fracture.cpp).
+fempd_add_shell_test(NAME output.fracture_history RANKS 1 2
+  SCRIPT "d=@BUILD@/cli_runs/fracture_history-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_fracture.yaml --quiet --out $d --set domain.spacing=0.2 --set 'domain.y=[-5.1, 5.1]' --set 'regions.pd=[{x: [-5, 5], y: [-0.8, 0.8]}]' --set 'job.constraints=[{segment: [[-5, 5.1], [5, 5.1]], v: 0.3}, {segment: [[-5, -5.1], [5, -5.1]], v: 0}, {point: [0, -5.1], u: 0}]' && /usr/bin/python3 tests/output/check_history.py $d"
+  EXPECT_OUTPUT "history-ok")
+# A pre-cracked plate's damage field, in the VTU and the Exodus files.
+fempd_add_shell_test(NAME output.damage_with_vtk RANKS 1 2
+  SCRIPT "d=@BUILD@/cli_runs/vtk_damage-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_precrack.yaml --quiet --out $d && /usr/bin/python3 tests/output/read_damage_with_vtk.py $d @NP@"
+  EXPECT_OUTPUT "damage-read-ok")
 add_test(NAME cli.kill_during_writes
          COMMAND /usr/bin/python3 tests/output/kill_during_writes.py $<TARGET_FILE:fempd> ${CMAKE_BINARY_DIR}/cli_runs/killed
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -90,6 +90,8 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
     fempd::require_resources(estimate, comm);
     const fempd::Model model = fempd::build_model(scene, comm);
     if (scene.job == fempd::JobType::Static) fempd::build_boundary_conditions(scene, model);
+    // Whether the cracks fit the regions is decided on the families (model/crack_checks.hpp).
+    if (!scene.cracks.empty()) fempd::build_families(model, comm);
     if (rank == 0)
       std::printf("scene OK: %s%s%s: %dD, %lld nodes (%lld FEM, %lld PD), %s job\n",
                   scene.path.c_str(), scene.variants.empty() ? "" : ", ",

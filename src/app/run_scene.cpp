@@ -25,6 +25,7 @@
 #include "output/output_set.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
+#include "bond_state.hpp"
 #include "equilibrium_kernels.hpp"
 #include "linalg/linear_system.hpp"
 #include "matrix_free.hpp"
@@ -54,6 +55,12 @@ DeviceView<double*> imposed_displacement(const Scene& scene, const Model& model)
   }
   Kokkos::deep_copy(u, h);
   return u;
+}
+
+DeviceView<double*> scale_copy(const DeviceView<double*>& v, double s) {
+  DeviceView<double*> out("fempd::scaled", v.extent(0));
+  Kokkos::parallel_for("fempd::scale_copy", RangePolicy(0, v.extent(0)), KOKKOS_LAMBDA(const GO d) { out(d) = s * v(d); });
+  return out;
 }
 
 // A solve that misses its true-residual check is an error, not a result.
@@ -124,7 +131,10 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   const Families families = build_families(model, comm);
   progress("neighbours: " + std::to_string(families.bonds) + " bonds");
   res.bonds = families.bonds;
+  res.bonds_cut = families.bonds_cut;
+  res.broken_bonds = families.broken_bonds;
   res.timing.neighbors = families.seconds;
+  if (!scene.cracks.empty()) progress("cracks: " + std::to_string(families.broken_bonds) + " bonds broken");
 
   const GO n_dofs = model.owned_dofs();
   DeviceView<double*> u, u_columns, f("fempd::f", n_dofs), reactions("fempd::reactions", n_dofs);
@@ -174,10 +184,34 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       SolverSpec spec = scene.solver;
       if (progress.on()) spec.progress = [&progress](const std::string& line) { progress(line); };
       progress("solve: " + (spec.kind == SolverSpec::Kind::Direct ? spec.direct : spec.method + " + " + spec.preconditioner));
-      res.solve = system->solve(spec, bc.fixed, bc.value, bc.loads, u);
-      progress("solve: " + std::to_string(res.solve->iterations) + " iteration(s)");
-      res.timing.solve = max_over_ranks(seconds_since(t0), comm);
-      require_converged(*res.solve, scene.solver);
+      if (scene.fracture) {
+        // Load steps with bond failure; history.csv grows as they finish.
+        std::FILE* history = nullptr;
+        if (output && mpi_rank(comm) == 0) {
+          history = std::fopen((output->staging() + "/history.csv").c_str(), "w");
+          if (history) std::fprintf(history, "%s\n", history_header().c_str()), std::fflush(history);
+        }
+        const auto sink = [&](const LoadStep& s) {
+          progress("step " + std::to_string(s.step) + ": load factor " + std::to_string(s.load_factor) + ", " +
+                   std::to_string(s.broken_step) + " bonds broken in " + std::to_string(s.rounds) + " round(s)");
+          if (history) std::fprintf(history, "%s\n", history_row(s, model.dim()).c_str()), std::fflush(history);
+        };
+        res.fracture = run_load_steps(scene, model, families, rows, *system, bc, u, spec, sink, comm);
+        if (history) std::fclose(history);
+        res.solve = res.fracture->last_solve;
+        // The load of the last step is the one u balances.
+        const double lambda = res.fracture->history.empty() ? 0.0 : res.fracture->history.back().load_factor;
+        bc.value = scale_copy(bc.value, lambda);
+        bc.loads = scale_copy(bc.loads, lambda);
+        res.broken_bonds = families.broken_bonds + res.fracture->broken;
+        res.timing.solve = max_over_ranks(seconds_since(t0), comm);
+        if (res.fracture->history.empty()) require_converged(*res.solve, scene.solver);
+      } else {
+        res.solve = system->solve(spec, bc.fixed, bc.value, bc.loads, u);
+        progress("solve: " + std::to_string(res.solve->iterations) + " iteration(s)");
+        res.timing.solve = max_over_ranks(seconds_since(t0), comm);
+        require_converged(*res.solve, scene.solver);
+      }
     }
     // f = K u in global column order: bitwise the same on any number of ranks.
     u_columns = system->to_columns(u);
@@ -185,6 +219,15 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     crossing = [&](bool pd_rows, double cut) {
       return crossing_force(model.grid, rows, model.owned_is_pd, pd_rows, u_columns, cut, reach, 0);
     };
+  }
+  // Node damage, zero everywhere unless bonds are broken (bond_state.hpp).
+  const DeviceView<double*> damage = pd::node_damage(families.list, families.stencil);
+  if (!scene.cracks.empty() || scene.fracture) {
+    double local_max = 0;
+    Kokkos::parallel_reduce(
+        "fempd::max_damage", RangePolicy(0, damage.extent(0)),
+        KOKKOS_LAMBDA(const GO n, double& m) { m = damage(n) > m ? damage(n) : m; }, Kokkos::Max<double>(local_max));
+    res.max_damage = max_over_ranks(local_max, comm);
   }
   require_finite(u, "displacement", model, comm);
   require_finite(f, "nodal force K u", model, comm);
@@ -223,14 +266,15 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     MPI_Allgather(&mine, 1, MPI_DOUBLE, res.peak_rss_mb.data(), 1, MPI_DOUBLE, comm);
   }
 
-  if (gathers) res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, bc.fixed, comm);
+  if (gathers)
+    res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, damage, bc.fixed, comm);
   if (output) {
     // Into the staging folder; moved in as a set, summary.json last (output_set.hpp).
     const auto t_output = std::chrono::steady_clock::now();
     std::vector<std::string> files;
     if (scene.output.csv) write_node_csv(res, output->staging(), comm), files.push_back("nodes.csv");
     if (scene.output.vtu || scene.output.exodus) {
-      const NodePiece piece = make_node_piece(model, u, f, bc.loads, reactions, out_of_balance, comm);
+      const NodePiece piece = make_node_piece(model, u, f, bc.loads, reactions, out_of_balance, damage, comm);
       if (scene.output.exodus) {
         // A static solve or an imposed field is one step, at load factor 1.
         ExodusSeries series(output->staging(), model.grid, piece, comm);
@@ -243,6 +287,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
         for (const std::string& name : vtu_file_names(mpi_size(comm))) files.push_back(name);
       }
     }
+    if (res.fracture) files.push_back("history.csv");
     if (scene.output.matrix && system && scene.job == JobType::Static) {
       system->write_system(output->staging(), bc.fixed, bc.value, bc.loads, u);
       for (const char* name : {"matrix.mtx", "rhs.mtx", "solution.mtx", "near_null_space.mtx"}) files.push_back(name);

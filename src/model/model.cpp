@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "model/crack_checks.hpp"
 
 namespace fempd {
 
@@ -88,6 +89,8 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
     model.delta = p.delta;
     model.rule = p.rule;
     model.moment = p.moment;
+    model.cracks = scene.cracks;
+    model.bonds_break = scene.fracture.has_value();
     model.micromodulus = p.micromodulus ? *p.micromodulus
                          : d.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, p.delta)
                                         : pd::micromodulus_2d(mat.E, mat.thickness, p.delta, mat.plane);
@@ -124,6 +127,25 @@ Families build_families(const Model& model, MPI_Comm comm) {
       throw Error(std::string("scene key ") + e.what());
     }
     fam.list = pd::build_neighbor_list(model.grid, model.owned.first, n_owned, model.owned_is_pd, fam.stencil);
+    std::vector<pd::CrackSegment> segments;
+    for (const CrackSpec& c : model.cracks) segments.push_back({c.x0, c.y0, c.x1, c.y1});
+    // The farthest bond component, as the zones' row test takes it.
+    const double reach = double(pd::stencil_radius(model.m)) * model.grid.dx;
+    fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, model.zones, reach,
+                                       to_device("fempd::cracks", segments));
+    if (model.bonds_break && fam.list.factor.extent(0) == 0) {
+      fam.list.factor = DeviceView<double*>("fempd::pd::bond_factor", fam.list.neighbor.extent(0));
+      Kokkos::deep_copy(fam.list.factor, 1.0);
+    }
+    fam.bonds_cut = check_cracks(model, fam.list, comm);
+    if (!model.cracks.empty()) {
+      const auto factor = fam.list.factor;
+      long long broken = 0;
+      Kokkos::parallel_reduce(
+          "fempd::model::broken_bonds", RangePolicy(0, factor.extent(0)),
+          KOKKOS_LAMBDA(const GO q, long long& count) { count += factor(q) == 0.0; }, broken);
+      fam.broken_bonds = sum_over_ranks(broken, comm);
+    }
   } else {
     fam.list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
   }

@@ -6,6 +6,7 @@
 
 #include "coupled_csr.hpp"
 #include "core/mpi_utils.hpp"
+#include "bond_state.hpp"
 #include "fem_elements.hpp"
 #include "neighbor_list.hpp"
 #include "scene/scene.hpp"
@@ -26,6 +27,8 @@ struct Model {
   bool moment = false;  // moment-matched weights on top of `rule`
   fem::ElementMatrix element;               // of the base material
   MaterialZones zones;                      // other moduli, as scales of element and bonds
+  std::vector<CrackSpec> cracks;            // pre-cracks (host), checked by build_families
+  bool bonds_break = false;                 // fracture: bonds need a state even when all are intact
 
   int dim() const { return grid.dim; }
   long long num_nodes() const { return grid.num_nodes(); }
@@ -35,11 +38,15 @@ struct Model {
 
 Model build_model(const Scene& scene, MPI_Comm comm);
 
-// PD families of the owned nodes (empty, and no search, without PD nodes).
+// PD families of the owned nodes (empty, and no search, without PD nodes), with
+// the bonds' state: zone scales and pre-cracks (bond_state.hpp), checked against
+// the model (model/crack_checks.hpp).
 struct Families {
   pd::NeighborList list;
   DeviceView<pd::StencilEntry*> stencil;
-  long long bonds = 0;  // global number of (PD node, family member) pairs
+  long long bonds = 0;         // global number of (PD node, family member) pairs
+  long long broken_bonds = 0;  // of those, broken (global)
+  std::vector<long long> bonds_cut;  // per crack (global pairs)
   double seconds = 0;
 };
 Families build_families(const Model& model, MPI_Comm comm);

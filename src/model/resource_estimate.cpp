@@ -86,8 +86,10 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   const double bonds_r = double(e.bonds) * share, nnz_r = double(e.nnz) * share;
   const bool stored = !(scene.job == JobType::ImposedDisplacement && scene.matrix_free);
   const double csr = stored ? 8.0 * dofs_r + 12.0 * nnz_r : 0.0;
+  // A factor per bond where zones, cracks or fracture give bonds a state (bond_state.hpp).
+  const double bond_state = scene.material.zones.empty() && scene.cracks.empty() && !scene.fracture ? 0.0 : 8.0;
   double bytes = nodes_r                       // region flags
-                 + 8.0 * nodes_r + 12.0 * bonds_r  // families
+                 + 8.0 * nodes_r + (12.0 + bond_state) * bonds_r  // families
                  + csr + 8.0 * dofs_r           // matrix and its column map
                  + 160.0 * dofs_r;              // ~20 vectors of dofs (u, f, loads, ghosts, Tpetra copies)
   double rank0_extra = 0;

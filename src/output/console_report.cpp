@@ -28,6 +28,15 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
     std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s\n", res.horizon,
                 res.m, res.micromodulus,
                 ((scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule)).c_str());
+  if (!scene.cracks.empty())
+    std::printf("cracks: %zu, %lld bonds broken, largest node damage %.3f\n", res.bonds_cut.size(),
+                res.broken_bonds, res.max_damage);
+  if (res.fracture)
+    std::printf("fracture: %zu load step(s), %s; peak load %.6g at step %d, %lld bonds broken, dissipated %.6g%s\n",
+                res.fracture->history.size(), res.fracture->stop.c_str(), res.fracture->peak_load,
+                res.fracture->peak_step, res.broken_bonds, res.fracture->dissipated,
+                res.fracture->reached_fem ? " (warning: bonds with a FEM end were stretched past s0 and kept: "
+                                            "widen regions.pd)" : "");
   if (res.solve)
     std::printf("solve: %s, %d iteration(s), true relative residual %.3e, backward error %.1e%s%s%s\n",
                 res.solve->method.c_str(), res.solve->iterations, res.solve->relative_residual,

@@ -31,6 +31,7 @@ std::vector<std::string> variable_names(int dim) {
   for (const char* v : NodePiece::kFieldNames)
     for (int c = 0; c < dim; ++c) names.push_back(std::string(v) + axes[c]);
   names.push_back("region");
+  names.push_back("damage");
   names.push_back("duplicate");
   return names;
 }
@@ -114,6 +115,7 @@ void ExodusSeries::write_step(double time, const NodePiece& piece) {
       }
     for (GO k = 0; k < n; ++k) values[k] = piece.is_pd[k];
     check(ex_put_var(exoid_, step, EX_NODAL, index++, 1, n, values.data()), path_, "region");
+    check(ex_put_var(exoid_, step, EX_NODAL, index++, 1, n, piece.damage.data()), path_, "damage");
     for (GO k = 0; k < n; ++k) values[k] = piece.duplicate(k) ? 1.0 : 0.0;
     check(ex_put_var(exoid_, step, EX_NODAL, index++, 1, n, values.data()), path_, "duplicate");
     // On disk after every step: a long history that stops early keeps its steps.

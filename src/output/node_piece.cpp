@@ -45,23 +45,25 @@ int NodePiece::fem_element(const GridDesc& grid, std::size_t cell) const {
 NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u,
                           const DeviceView<const double*>& f, const DeviceView<const double*>& loads,
                           const DeviceView<const double*>& reactions,
-                          const DeviceView<const double*>& out_of_balance, MPI_Comm comm) {
+                          const DeviceView<const double*>& out_of_balance,
+                          const DeviceView<const double*>& damage, MPI_Comm comm) {
   const GridDesc& grid = model.grid;
   const int dim = grid.dim, size = mpi_size(comm), rank = mpi_rank(comm);
   const GO n_nodes = grid.num_nodes();
-  // One record per node: x, y, region, then the NodePiece fields (dim each).
-  const int stride = 3 + NodePiece::kFields * dim;
+  // One record per node: x, y, region, damage, then the NodePiece fields (dim each).
+  const int head = 4, stride = head + NodePiece::kFields * dim;
   const std::vector<double> hu = to_host_vector<double>(u), hf = to_host_vector<double>(f),
                             hr = to_host_vector<double>(reactions), ho = to_host_vector<double>(out_of_balance);
   const std::vector<double> hl = loads.extent(0) > 0 ? to_host_vector<double>(loads) : std::vector<double>(hu.size(), 0.0);
   const std::vector<double>* fields[NodePiece::kFields] = {&hu, &hf, &hl, &hr, &ho};  // NodePiece::fields() order
   const std::vector<std::uint8_t> pd = to_host_vector<std::uint8_t>(model.owned_is_pd);
+  const std::vector<double> phi = to_host_vector<double>(damage);
   const BlockRange own = model.owned;
   auto record = [&](GO n, double* r) {  // n: owned index
     const GO g = own.first + n;
-    r[0] = grid.x(g), r[1] = grid.y(g), r[2] = pd[n];
+    r[0] = grid.x(g), r[1] = grid.y(g), r[2] = pd[n], r[3] = phi[n];
     for (int a = 0; a < NodePiece::kFields; ++a)
-      for (int c = 0; c < dim; ++c) r[3 + a * dim + c] = (*fields[a])[n * dim + c];
+      for (int c = 0; c < dim; ++c) r[head + a * dim + c] = (*fields[a])[n * dim + c];
   };
 
   // Every rank sends each other rank the part of its band that rank's piece
@@ -95,20 +97,20 @@ NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u
                 recv_counts.data(), recv_displs.data(), MPI_DOUBLE, comm);
 
   const GO n = p.num_nodes();
-  p.x.resize(n), p.y.resize(n), p.is_pd.resize(n);
+  p.x.resize(n), p.y.resize(n), p.is_pd.resize(n), p.damage.resize(n);
   const auto out = p.fields();
   for (auto* v : out) v->resize(n * dim);
   for (GO k = 0; k < own.count; ++k) {
-    p.x[k] = grid.x(own.first + k), p.y[k] = grid.y(own.first + k), p.is_pd[k] = pd[k];
+    p.x[k] = grid.x(own.first + k), p.y[k] = grid.y(own.first + k), p.is_pd[k] = pd[k], p.damage[k] = phi[k];
     for (int a = 0; a < NodePiece::kFields; ++a)
       std::copy_n(fields[a]->data() + k * dim, dim, out[a]->data() + k * dim);
   }
   // The rest arrives in rank order, which is global node order.
   for (GO k = own.count; k < n; ++k) {
     const double* src = recv.data() + (k - own.count) * stride;
-    p.x[k] = src[0], p.y[k] = src[1], p.is_pd[k] = int(src[2]);
+    p.x[k] = src[0], p.y[k] = src[1], p.is_pd[k] = int(src[2]), p.damage[k] = src[3];
     for (int a = 0; a < NodePiece::kFields; ++a)
-      for (int c = 0; c < dim; ++c) (*out[a])[k * dim + c] = src[3 + a * dim + c];
+      for (int c = 0; c < dim; ++c) (*out[a])[k * dim + c] = src[head + a * dim + c];
   }
   for (GO g = p.first; g < p.owned_end; ++g) {
     const GO i = grid.ix(g), j = grid.iy(g);

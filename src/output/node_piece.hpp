@@ -19,6 +19,7 @@ struct NodePiece {
   GO first = 0, owned_end = 0, last = 0;  // global node ids
   std::vector<double> x, y;
   std::vector<int> is_pd;
+  std::vector<double> damage;  // phi per node (kokkos_kernels/bond_state.hpp)
   // dim components per node, nodes first..last-1.
   std::vector<double> u, f, external, reaction, out_of_balance;
   std::vector<GO> cells;  // lower-left node of each cell
@@ -45,6 +46,7 @@ struct NodePiece {
 NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u,
                           const DeviceView<const double*>& f, const DeviceView<const double*>& loads,
                           const DeviceView<const double*>& reactions,
-                          const DeviceView<const double*>& out_of_balance, MPI_Comm comm);
+                          const DeviceView<const double*>& out_of_balance,
+                          const DeviceView<const double*>& damage, MPI_Comm comm);
 
 }  // namespace fempd

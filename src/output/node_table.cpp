@@ -38,6 +38,7 @@ NodeTable gather_node_table(const Model& model, const DeviceView<const double*>&
                             const DeviceView<const double*>& loads,
                             const DeviceView<const double*>& reactions,
                             const DeviceView<const double*>& out_of_balance,
+                            const DeviceView<const double*>& damage,
                             const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm) {
   std::vector<double> x, y;
   for (GO n = 0; n < model.owned.count; ++n) {
@@ -63,6 +64,7 @@ NodeTable gather_node_table(const Model& model, const DeviceView<const double*>&
   t.external = gather_to_root(ext, MPI_DOUBLE, comm);
   t.out_of_balance = gather_to_root(to_host_vector<double>(out_of_balance), MPI_DOUBLE, comm);
   t.fixed = gather_to_root(fx, MPI_INT, comm);
+  t.damage = gather_to_root(to_host_vector<double>(damage), MPI_DOUBLE, comm);
   return t;
 }
 
@@ -96,7 +98,9 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
     std::FILE* out = std::fopen(path.c_str(), "w");
     if (!out) return false;
     {
-      std::fprintf(out, dim == 1 ? "node,x,region,u,fx,rx,ox\n" : "node,x,y,region,u,v,fx,fy,rx,ry,ox,oy\n");
+      const bool cracked = !res.bonds_cut.empty() || res.fracture.has_value();
+      std::fprintf(out, dim == 1 ? "node,x,region,u,fx,rx,ox" : "node,x,y,region,u,v,fx,fy,rx,ry,ox,oy");
+      std::fprintf(out, cracked ? ",damage\n" : "\n");
       for (size_t n = 0; n < t.x.size(); ++n) {
         std::fprintf(out, "%zu,%.17g", n, t.x[n]);
         if (dim == 2) std::fprintf(out, ",%.17g", t.y[n]);
@@ -108,6 +112,7 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
           else std::fprintf(out, ",");
         }
         for (int c = 0; c < dim; ++c) std::fprintf(out, ",%.17g", t.out_of_balance[n * dim + c]);
+        if (cracked) std::fprintf(out, ",%.17g", t.damage[n]);
         std::fprintf(out, "\n");
       }
     }

@@ -17,10 +17,12 @@ NodeTable gather_node_table(const Model& model, const DeviceView<const double*>&
                             const DeviceView<const double*>& loads,
                             const DeviceView<const double*>& reactions,
                             const DeviceView<const double*>& out_of_balance,
+                            const DeviceView<const double*>& damage,
                             const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm);
 
 // nodes.csv: node, x[, y], region, u[, v], fx[, fy], rx[, ry] (reaction blank
-// where the dof is free), ox[, oy] (out-of-balance force, docs/theory.md).
+// where the dof is free), ox[, oy] (out-of-balance force, docs/theory.md), and
+// damage where the scene has cracks.
 void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm);
 
 // Creates dir (and parents) on rank 0; throws Error on failure, on every rank.

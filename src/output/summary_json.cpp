@@ -35,6 +35,27 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                                   {"m", res.m},
                                   {"micromodulus", res.micromodulus},
                                   {"partial_volume", (scene.peridynamics->moment ? "moment:" : "") + to_string(scene.peridynamics->rule)}};
+  if (!scene.cracks.empty())
+    j["model"]["cracks"] = {{"bonds_cut", res.bonds_cut},
+                            {"broken_bonds", res.broken_bonds},
+                            {"max_damage", res.max_damage}};
+  if (res.fracture) {
+    const FractureResult& fr = *res.fracture;
+    const FractureSpec& spec = *scene.fracture;
+    j["fracture"] = {{"critical_stretch", spec.critical_stretch},
+                     {"fracture_energy", spec.fracture_energy ? json(*spec.fracture_energy) : json(nullptr)},
+                     {"steps", fr.history.size()},
+                     {"stop", fr.stop},
+                     {"failed", fr.failed},
+                     {"peak_load", fr.peak_load},
+                     {"peak_step", fr.peak_step},
+                     {"peak_load_factor", fr.peak_step > 0 ? json(fr.history[fr.peak_step - 1].load_factor) : json(nullptr)},
+                     {"broken_bonds", res.broken_bonds},
+                     {"max_damage", res.max_damage},
+                     {"dissipated_energy", fr.dissipated},
+                     {"damage_reached_fem", fr.reached_fem},
+                     {"damage_reached_fem_step", fr.reached_fem_step > 0 ? json(fr.reached_fem_step) : json(nullptr)}};
+  }
   const EquilibriumReport& eq = res.equilibrium;
   j["equilibrium"] = {{"sum_f", numbers_or_null(eq.sum_f)},
                       {"sum_abs_f", numbers_or_null(eq.sum_abs_f)},

@@ -68,6 +68,7 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece&
   std::vector<Array> arrays;  // point data, cell data, points, cells: in this order
   arrays.push_back(make_array("Int32", "region", 1, p.is_pd));
   arrays.push_back(make_array("UInt8", "vtkGhostType", 1, ghost));
+  arrays.push_back(make_array("Float64", "damage", 1, p.damage));
   const auto fields = p.fields();
   for (int a = 0; a < NodePiece::kFields; ++a)
     arrays.push_back(make_array("Float64", NodePiece::kFieldNames[a], 3, as_xyz(*fields[a], p.dim, n)));
@@ -84,13 +85,14 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece&
                     "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n");
   std::fprintf(out, "<Piece NumberOfPoints=\"%lld\" NumberOfCells=\"%zu\">\n", (long long)n, n_cells);
   std::fprintf(out, "<PointData Scalars=\"region\" Vectors=\"displacement\">\n");
-  write_xml_arrays(out, arrays, 0, 7, offset);
+  const std::size_t point_data = 3 + NodePiece::kFields;  // region, ghost, damage, the fields
+  write_xml_arrays(out, arrays, 0, point_data, offset);
   std::fprintf(out, "</PointData>\n<CellData>\n");
-  write_xml_arrays(out, arrays, 7, 8, offset);
+  write_xml_arrays(out, arrays, point_data, point_data + 1, offset);
   std::fprintf(out, "</CellData>\n<Points>\n");
-  write_xml_arrays(out, arrays, 8, 9, offset);
+  write_xml_arrays(out, arrays, point_data + 1, point_data + 2, offset);
   std::fprintf(out, "</Points>\n<Cells>\n");
-  write_xml_arrays(out, arrays, 9, 12, offset);
+  write_xml_arrays(out, arrays, point_data + 2, point_data + 5, offset);
   std::fprintf(out, "</Cells>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_");
   for (const Array& a : arrays) {
     const std::uint64_t bytes = a.bytes.size();
@@ -109,6 +111,7 @@ bool write_collection(const std::string& path, const std::vector<std::string>& p
                     "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<PUnstructuredGrid GhostLevel=\"0\">\n");
   std::fprintf(out, "<PPointData Scalars=\"region\" Vectors=\"displacement\">\n<PDataArray type=\"Int32\" Name=\"region\"/>\n");
   std::fprintf(out, "<PDataArray type=\"UInt8\" Name=\"vtkGhostType\"/>\n");
+  std::fprintf(out, "<PDataArray type=\"Float64\" Name=\"damage\"/>\n");
   for (const char* name : NodePiece::kFieldNames)
     std::fprintf(out, "<PDataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\"/>\n", name);
   std::fprintf(out, "</PPointData>\n<PCellData>\n<PDataArray type=\"Int32\" Name=\"fem_element\"/>\n</PCellData>\n");

@@ -81,6 +81,25 @@ struct Traction {
   double t[kMaxDim] = {0, 0};
 };
 
+// A pre-crack: a line segment; every PD bond crossing it is broken before the
+// solve (kokkos_kernels/bond_state.hpp). 2D only, inside the PD regions.
+struct CrackSpec {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::string where;  // scene key path, for messages
+};
+
+// Quasi-static bond failure (docs/fracture.md): the static job's loads and
+// prescribed displacements scaled by each load factor in turn; at each, solve, break
+// the bonds stretched past s0, re-solve at the same load until none breaks.
+struct FractureSpec {
+  double critical_stretch = 0;            // s0, given or from fracture_energy
+  std::optional<double> fracture_energy;  // G0, when s0 came from it
+  std::vector<double> load_factors;       // increasing, > 0
+  enum class Break { All, MostStretched } rule = Break::All;
+  int max_rounds = 1000;                  // breaking rounds per load step
+  double failure_fraction = 0.05;         // stop when the load falls below this share of its peak
+};
+
 enum class JobType { ImposedDisplacement, Static };
 
 // Relative residuals below this are not reached in double precision in general.
@@ -119,6 +138,8 @@ struct Scene {
   MaterialSpec material;
   std::vector<Box> pd_regions;
   std::optional<PeridynamicsSpec> peridynamics;  // present when any PD region
+  std::vector<CrackSpec> cracks;
+  std::optional<FractureSpec> fracture;  // static jobs with PD only
   JobType job = JobType::ImposedDisplacement;
   std::vector<std::string> displacement;  // imposed: one expression per component
   bool matrix_free = true;                // imposed: f = K u without storing K

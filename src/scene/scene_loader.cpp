@@ -334,6 +334,108 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
   return spec;
 }
 
+std::pair<double, double> read_point(const SceneNode& node, const DomainSpec& dom);
+
+// cracks: a list of `segment: [[x1, y1], [x2, y2]]`. Where a crack meets the FEM
+// region and whether it cuts any bond depend on the grid: model/crack_checks.hpp.
+std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
+  std::vector<CrackSpec> cracks;
+  const auto list = root.optional_child("cracks");
+  if (!list) return cracks;
+  if (!list->is_sequence())
+    throw Error("scene key 'cracks': expected a list of cracks, each '- segment: [[x1, y1], [x2, y2]]'");
+  if (scene.domain.dim != 2)
+    throw Error("scene key 'cracks': pre-cracks need a 2D domain (domain.y); in 1D a crack would split the bar");
+  if (scene.pd_regions.empty())
+    throw Error("scene key 'cracks': the scene has no PD region (regions.pd); a crack breaks PD bonds, "
+                "so it must lie inside one");
+  for (size_t i = 0; i < list->size(); ++i) {
+    const SceneNode item = list->element(i);
+    if (!item.is_map() || !item.has("segment"))
+      throw Error("scene key '" + item.path() + "': expected 'segment: [[x1, y1], [x2, y2]]'");
+    const SceneNode seg = item.child("segment");
+    if (!seg.is_sequence() || seg.size() != 2)
+      throw Error("scene key '" + seg.path() + "': expected two end points [[x1, y1], [x2, y2]]");
+    CrackSpec c;
+    std::tie(c.x0, c.y0) = read_point(seg.element(0), scene.domain);
+    std::tie(c.x1, c.y1) = read_point(seg.element(1), scene.domain);
+    c.where = seg.path();
+    const double len = std::hypot(c.x1 - c.x0, c.y1 - c.y0);
+    if (!(len > kCoordinateResolution * scene.domain.spacing))
+      throw Error("scene key '" + seg.path() + "': the crack's two ends coincide; give a segment of some length");
+    cracks.push_back(c);
+  }
+  return cracks;
+}
+
+// fracture: the critical stretch (or the fracture energy it follows from, for the
+// scene's dimension and plane model: docs/theory.md, "Critical stretch") and the
+// load steps.
+std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& scene) {
+  const auto f = root.optional_child("fracture");
+  if (!f) return std::nullopt;
+  if (scene.job != JobType::Static)
+    throw Error("scene key 'fracture': bonds break under load: it needs job.type: static");
+  if (scene.pd_regions.empty() || !scene.peridynamics)
+    throw Error("scene key 'fracture': the scene has no PD region (regions.pd); only PD bonds break");
+  FractureSpec spec;
+  const bool has_s0 = f->has("critical_stretch"), has_g0 = f->has("fracture_energy");
+  if (has_s0 == has_g0)
+    throw Error("scene key 'fracture': give exactly one of 'critical_stretch' (s0) or 'fracture_energy' (G0)");
+  const double delta = scene.peridynamics->delta, E = scene.material.E;
+  if (has_s0) {
+    spec.critical_stretch = f->number("critical_stretch");
+    if (!(spec.critical_stretch > 0) || !std::isfinite(spec.critical_stretch))
+      throw Error("scene key 'fracture.critical_stretch': must be a positive number, got " +
+                  format_number(spec.critical_stretch));
+  } else {
+    const double G0 = f->number("fracture_energy");
+    if (!(G0 > 0) || !std::isfinite(G0))
+      throw Error("scene key 'fracture.fracture_energy': must be a positive number, got " + format_number(G0));
+    spec.fracture_energy = G0;
+    const double pi = 3.14159265358979323846;
+    // G0 = E s0^2 delta / 3 (1D), 9 E s0^2 delta / (4 pi) (plane stress),
+    // 12 E s0^2 delta / (5 pi) (plane strain), with fempd's micromoduli.
+    const double k = scene.domain.dim == 1                        ? 1.0 / 3.0
+                     : scene.material.plane == pd::PlaneModel::Stress ? 9.0 / (4.0 * pi)
+                                                                      : 12.0 / (5.0 * pi);
+    spec.critical_stretch = std::sqrt(G0 / (k * E * delta));
+  }
+  const bool has_steps = f->has("load_steps"), has_factors = f->has("load_factors");
+  if (has_steps == has_factors)
+    throw Error("scene key 'fracture': give exactly one of 'load_steps' (a count) or 'load_factors' (a list)");
+  if (has_steps) {
+    const long long n = f->integer("load_steps");
+    if (n < 1 || n > 100000)
+      throw Error("scene key 'fracture.load_steps': must be between 1 and 100000, got " + std::to_string(n));
+    for (long long k = 1; k <= n; ++k) spec.load_factors.push_back(double(k) / double(n));
+  } else {
+    spec.load_factors = f->numbers("load_factors");
+    if (spec.load_factors.empty()) throw Error("scene key 'fracture.load_factors': the list is empty");
+    for (size_t k = 0; k < spec.load_factors.size(); ++k) {
+      const double v = spec.load_factors[k];
+      if (!(v > 0) || !std::isfinite(v) || (k > 0 && !(v > spec.load_factors[k - 1])))
+        throw Error("scene key 'fracture.load_factors': must be positive and increasing; entry " +
+                    std::to_string(k) + " is " + format_number(v));
+    }
+  }
+  const std::string rule = lower(f->text_or("break", "all"));
+  if (rule == "all") spec.rule = FractureSpec::Break::All;
+  else if (rule == "most_stretched") spec.rule = FractureSpec::Break::MostStretched;
+  else throw Error("scene key 'fracture.break': must be 'all' or 'most_stretched', got '" + brief(rule) + "'");
+  if (f->has("max_rounds")) {
+    const long long r = f->integer("max_rounds");
+    if (r < 1 || r > 1000000)
+      throw Error("scene key 'fracture.max_rounds': must be between 1 and 1000000, got " + std::to_string(r));
+    spec.max_rounds = int(r);
+  }
+  spec.failure_fraction = f->number_or("failure_fraction", spec.failure_fraction);
+  if (!(spec.failure_fraction > 0 && spec.failure_fraction < 1))
+    throw Error("scene key 'fracture.failure_fraction': must lie in (0, 1), got " +
+                format_number(spec.failure_fraction));
+  return spec;
+}
+
 std::pair<double, double> read_point(const SceneNode& node, const DomainSpec& dom) {
   const std::vector<double> p = node.as_numbers();
   if (int(p.size()) != dom.dim)
@@ -579,7 +681,9 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
     // No PD region: the block is read (so its keys are checked) but unused.
     scene.peridynamics = read_peridynamics(top, scene.domain);
   }
+  scene.cracks = read_cracks(top, scene);
   read_job(top, scene);
+  scene.fracture = read_fracture(top, scene);
   scene.solver = read_solver(top, scene.domain.dim);
   coupling_warnings(scene, scene.warnings);
   if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative &&

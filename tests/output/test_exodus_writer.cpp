@@ -72,6 +72,7 @@ TEST(ExodusSeries, TwoStepsReadBack) {
   p.dim = 2, p.first = 0, p.owned_end = 4, p.last = 6;  // nodes 4, 5 repeated from a "next rank"
   for (GO g = 0; g < 6; ++g) p.x.push_back(grid.x(g)), p.y.push_back(grid.y(g));
   p.is_pd = {0, 1, 1, 0, 1, 1};
+  p.damage = {0, 0.25, 0, 0, 0.5, 0.75};
   p.cells = {0, 1};
   for (auto* v : {&p.u, &p.f, &p.external, &p.reaction, &p.out_of_balance}) v->assign(12, 0.0);
   for (int d = 0; d < 12; ++d) p.u[d] = 0.25 * d, p.out_of_balance[d] = -1.0 * d;
@@ -97,11 +98,13 @@ TEST(ExodusSeries, TwoStepsReadBack) {
   EXPECT_EQ(t2, 1.0);
   const auto ux1 = f.nodal(1, "displacement_x", 6), uy2 = f.nodal(2, "displacement_y", 6);
   const auto oy = f.nodal(2, "out_of_balance_y", 6), dup = f.nodal(1, "duplicate", 6);
+  const auto phi = f.nodal(2, "damage", 6);
   for (int k = 0; k < 6; ++k) {
     EXPECT_EQ(ux1[k], 0.25 * 2 * k) << k;
     EXPECT_EQ(uy2[k], 0.5 * (2 * k + 1)) << k;
     EXPECT_EQ(oy[k], -1.0 * (2 * k + 1)) << k;
     EXPECT_EQ(dup[k], k >= 4 ? 1.0 : 0.0) << k;
+    EXPECT_EQ(phi[k], p.damage[k]) << k;
   }
   std::vector<std::int64_t> ids(6);
   ex_get_id_map(f.id, EX_NODE_MAP, ids.data());

@@ -74,6 +74,14 @@ solver: {type: direct, method: GMRES, preconditioner: none, tolerance: 1e-9, max
 output: {csv: false, vtu: false, matrix: true}
 )");
   scenes.push_back(R"(
+domain: {dimension: 1, x: [0, 1], spacing: 0.1}
+material: {E: 1}
+regions: {pd: all}
+peridynamics: {m: 2}
+fracture: {critical_stretch: 0.01, load_factors: [0.5, 1], break: most_stretched, max_rounds: 5, failure_fraction: 0.1}
+job: {type: static, constraints: [{point: [0], u: 0}, {point: [1], u: 0.02}]}
+)");
+  scenes.push_back(R"(
 domain: {dimension: 1, x: [0, 1], spacing: 0.5}
 material: {E: 1, area: 2}
 job: {type: imposed_displacement, displacement: {u: x}}

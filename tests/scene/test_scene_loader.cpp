@@ -40,6 +40,29 @@ std::string alias_bomb() {
   return y;
 }
 
+// A plate with a valid pre-crack: PD box [1, 5]^2, delta = 1 (m = 2), the crack
+// 1.5 from the FEM region on every side.
+const std::string kCracked = R"(
+domain: {dimension: 2, x: [0, 6], y: [0, 6], spacing: 0.5}
+material: {E: 1, nu: 0.3333333333333333}
+regions: {pd: [{x: [1, 5], y: [1, 5]}]}
+peridynamics: {m: 2}
+cracks: [{segment: [[2.5, 3.25], [3.5, 3.25]]}]
+job: {type: imposed_displacement, displacement: {u: x}}
+)";
+
+// A static PD bar with bond failure.
+const std::string kFracture = R"(
+domain: {dimension: 1, x: [0, 1], spacing: 0.1}
+material: {E: 1}
+regions: {pd: [{x: [0.3, 0.7]}]}
+peridynamics: {m: 2}
+fracture: {critical_stretch: 0.01, load_steps: 4}
+job:
+  type: static
+  constraints: [{point: [0], u: 0}, {point: [1], u: 0.02}]
+)";
+
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
   if (at == std::string::npos) throw std::logic_error("test setup: '" + from + "' not in scene");
@@ -172,6 +195,21 @@ job: {type: imposed_displacement, displacement: {u: x}}
   EXPECT_TRUE(has(warnings_of(kStatic, {"solver.tolerance=1e-300"}), "below what double-precision residuals reach"));
 }
 
+TEST(SceneLoader, ACrackInsideThePdRegionIsAccepted) {
+  const Scene s = testkit::scene_from(kCracked);
+  ASSERT_EQ(s.cracks.size(), 1u);
+  EXPECT_EQ(s.cracks[0].x0, 2.5);
+  EXPECT_EQ(s.cracks[0].y1, 3.25);
+  const Model model = build_model(s, testkit::world());
+  const Families f = build_families(model, testkit::world());
+  // Two rows of nodes (y = 3 and 3.5) face the crack: columns x = 2.5 ... 3.5 and
+  // the bonds from the neighbouring columns that meet it are broken, as pairs.
+  ASSERT_EQ(f.bonds_cut.size(), 1u);
+  EXPECT_GT(f.bonds_cut[0], 0);
+  EXPECT_EQ(f.broken_bonds, f.bonds_cut[0]);
+  EXPECT_EQ(f.bonds_cut[0] % 2, 0) << "each PD-PD bond is broken from both of its ends";
+}
+
 TEST(SceneLoader, HorizonAsDelta) {
   const Scene s = testkit::scene_from(replace(kGood, "{m: 3}", "{delta: 0.05}"));
   EXPECT_NEAR(s.peridynamics->m, 2.5, 1e-12);
@@ -193,7 +231,10 @@ TEST_P(MalformedScene, FailsWithAClearMessage) {
   try {
     const Scene s = testkit::scene_from(bad.yaml, o);
     // Some problems are found when the model or the constraints are built.
+    // Some problems are found when the model, its families (cracks) or the
+    // constraints are built.
     const Model model = build_model(s, testkit::world());
+    build_families(model, testkit::world());
     if (s.job == JobType::Static) build_boundary_conditions(s, model);
     FAIL() << "no error for " << bad.name;
   } catch (const Error& e) {
@@ -206,6 +247,35 @@ INSTANTIATE_TEST_SUITE_P(
     Table, MalformedScene,
     ::testing::Values(
         BadScene{"empty", "", {}, "is empty"},
+        BadScene{"fracture_imposed", kGood + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bonds break under load: it needs job.type: static"},
+        BadScene{"fracture_no_pd", kFracture, {"regions.pd=[]"}, "'fracture': the scene has no PD region"},
+        BadScene{"fracture_s0_and_g0", kFracture, {"fracture.fracture_energy=1"}, "give exactly one of 'critical_stretch' (s0) or 'fracture_energy' (G0)"},
+        BadScene{"fracture_s0_negative", kFracture, {"fracture.critical_stretch=-1"}, "'fracture.critical_stretch': must be a positive number, got -1"},
+        BadScene{"fracture_g0_zero", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 0"), {}, "'fracture.fracture_energy': must be a positive number, got 0"},
+        BadScene{"fracture_no_steps", replace(kFracture, ", load_steps: 4", ""), {}, "give exactly one of 'load_steps' (a count) or 'load_factors' (a list)"},
+        BadScene{"fracture_zero_steps", kFracture, {"fracture.load_steps=0"}, "'fracture.load_steps': must be between 1 and 100000, got 0"},
+        BadScene{"fracture_empty_factors", replace(kFracture, "load_steps: 4", "load_factors: []"), {}, "'fracture.load_factors': the list is empty"},
+        BadScene{"fracture_decreasing", replace(kFracture, "load_steps: 4", "load_factors: [0.5, 0.25]"), {}, "must be positive and increasing; entry 1 is 0.25"},
+        BadScene{"fracture_break_rule", kFracture, {"fracture.break=sometimes"}, "'fracture.break': must be 'all' or 'most_stretched', got 'sometimes'"},
+        BadScene{"fracture_zero_rounds", kFracture, {"fracture.max_rounds=0"}, "'fracture.max_rounds': must be between 1 and 1000000, got 0"},
+        BadScene{"fracture_fraction", kFracture, {"fracture.failure_fraction=1.5"}, "'fracture.failure_fraction': must lie in (0, 1), got 1.5"},
+        BadScene{"crack_in_fem", kCracked, {"cracks=[{segment: [[0.25, 0.25], [0.75, 0.3]]}]"},
+                 "'cracks[0].segment': the crack runs through the finite element with lower-left node (0, 0)"},
+        BadScene{"crack_near_fem", kCracked, {"cracks=[{segment: [[1, 3.25], [2, 3.25]]}]"},
+                 "'cracks[0].segment': the crack cuts 2 bond(s) between a PD node and a FEM node; elements do not break"},
+        BadScene{"crack_cuts_nothing", kCracked, {"cracks=[{segment: [[2.5, 3.25], [3.5, 3.25]]}, {segment: [[10, 10], [11, 10]]}]"},
+                 "'cracks[1].segment': the crack cuts no bond"},
+        BadScene{"crack_isolates_node", kCracked,
+                 {"peridynamics.m=1", "peridynamics.partial_volume=fa",
+                  "cracks=[{segment: [[2.75, 2.75], [3.25, 2.75]]}, {segment: [[3.25, 2.75], [3.25, 3.25]]}, "
+                  "{segment: [[3.25, 3.25], [2.75, 3.25]]}, {segment: [[2.75, 3.25], [2.75, 2.75]]}]"},
+                 "the cracks break every bond of the PD node at (3, 3)"},
+        BadScene{"crack_1d", kGood + "cracks: [{segment: [[0.6], [0.7]]}]\n", {}, "'cracks': pre-cracks need a 2D domain"},
+        BadScene{"crack_no_pd", kCracked, {"regions.pd=[]"}, "'cracks': the scene has no PD region"},
+        BadScene{"crack_zero_length", kCracked, {"cracks=[{segment: [[2.5, 3.25], [2.5, 3.25]]}]"}, "the crack's two ends coincide"},
+        BadScene{"crack_not_a_list", kCracked, {"cracks=5"}, "'cracks': expected a list of cracks"},
+        BadScene{"crack_three_coordinates", kCracked, {"cracks=[{segment: [[2.5, 3.25, 0], [3.5, 3.25]]}]"},
+                 "'cracks[0].segment[0]': expected 2 coordinate(s), got 3"},
         BadScene{"loadall_hang", ",#", {}, "is empty"},  // yaml-cpp's LoadAll loops forever on it (fuzzing)
         BadScene{"decimal_comma", kGood, {"material.E=2,5"}, "scene key 'material.E': '2,5' holds 2 comma-separated values"},
         BadScene{"decimal_comma_load", kStatic, {"job.loads.0.fx=0,5"}, "'job.loads[0].fx': '0,5' holds 2 comma-separated values"},

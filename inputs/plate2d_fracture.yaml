@@ -1,0 +1,48 @@
+# Crack growth: a centre-cracked plate pulled apart by its top and bottom edges
+# (displacement control), the crack's path PD and the rest finite elements
+# (docs/fracture.md).
+#   10 x 10.1 plate, E = 1, nu = 1/3, thickness 1, plane stress, dx = 0.1; node rows
+#   at y = +-0.05, +-0.15, ... so the crack line y = 0 runs between two rows.
+#   Pre-crack 2a = 4 along y = 0 (a / W = 0.2, W the full width). PD band
+#   y in [-0.55, 0.55] across the width, m = 3 (delta = 0.3), moment-matched weights;
+#   fracture energy G0 = 1e-3, so s0 = sqrt(4 pi G0 / (9 E delta)) = 0.0682.
+#   Top edge v = +d, bottom edge v = -d, d = lambda * 0.08 over 40 load steps; u = 0
+#   at the bottom edge's centre.
+#   fempd run inputs/plate2d_fracture.yaml
+# Expected (LEFM, Feddersen's finite-width factor): the crack starts to grow at the
+# nominal stress sigma_c = sqrt(E G0 / (pi a sec(pi a / W))) = 0.01135, i.e. the
+# reaction on the top edge peaks near sigma_c W = 0.1135; then the crack runs to
+# both edges and the reaction falls to zero (complete failure). Figures measured by
+# fempd: docs/fracture.md.
+parameters:
+  model: coupled   # coupled | pd
+variants:
+  model:
+    pd: {regions.pd: all}
+    coupled: {}
+domain:
+  dimension: 2
+  x: [-5, 5]
+  y: [-5.05, 5.05]
+  spacing: 0.1
+material:
+  E: 1
+  nu: 0.3333333333333333
+  thickness: 1
+  plane: stress
+regions:
+  pd:
+    - {x: [-5, 5], y: [-0.55, 0.55]}
+peridynamics:
+  m: 3
+cracks:
+  - segment: [[-2, 0], [2, 0]]
+fracture:
+  fracture_energy: 1.0e-3
+  load_steps: 60
+job:
+  type: static
+  constraints:
+    - {segment: [[-5, 5.05], [5, 5.05]], v: 0.3}
+    - {segment: [[-5, -5.05], [5, -5.05]], v: 0}
+    - {point: [0, -5.05], u: 0}

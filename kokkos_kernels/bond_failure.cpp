@@ -1,0 +1,71 @@
+#include "bond_failure.hpp"
+
+namespace fempd::pd {
+
+namespace {
+
+// s / s0 of bond q of owned node n; calls f(ratio, partner is PD).
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_intact_bond(const StretchInput& in, GO n, double inv_s0, F&& f) {
+  const GridDesc& grid = in.grid;
+  const int dim = grid.dim;
+  const GO g = in.n0 + n;
+  const auto& fam = in.families;
+  const LO own = in.columns.local(g);
+  for (size_t q = fam.offsets(n); q < fam.offsets(n + 1); ++q) {
+    if (fam.factor.extent(0) > 0 && fam.factor(q) == 0.0) continue;
+    const GO col = fam.neighbor(q);
+    const StencilEntry& e = in.stencil(fam.stencil(q));
+    const double r = e.s * grid.dx;
+    const LO lc = in.columns.local(col);
+    double s = (double(e.di) * grid.dx / r) * (in.u_col(lc * dim) - in.u_col(own * dim));
+    if (dim == 2) s += (double(e.dj) * grid.dx / r) * (in.u_col(lc * dim + 1) - in.u_col(own * dim + 1));
+    f(q, s / r * inv_s0, in.regions.is_pd(col));
+  }
+}
+
+}  // namespace
+
+StretchPeak peak_stretch_ratio(const StretchInput& in, double s0) {
+  const GO n_owned = GO(in.families.offsets.extent(0)) - 1;
+  const double inv = 1.0 / s0;
+  double breakable = 0, fem_end = 0;
+  Kokkos::parallel_reduce(
+      "fempd::pd::peak_stretch", RangePolicy(0, n_owned),
+      KOKKOS_LAMBDA(const GO n, double& b, double& f) {
+        for_each_intact_bond(in, n, inv, [&](size_t, double ratio, bool pd) {
+          if (pd) b = ratio > b ? ratio : b;
+          else f = ratio > f ? ratio : f;
+        });
+      },
+      Kokkos::Max<double>(breakable), Kokkos::Max<double>(fem_end));
+  return {breakable, fem_end};
+}
+
+long long break_stretched_bonds(const StretchInput& in, double s0, double ratio_floor) {
+  const GO n_owned = GO(in.families.offsets.extent(0)) - 1;
+  const double inv = 1.0 / s0;
+  const auto factor = in.families.factor;
+  long long broken = 0;
+  Kokkos::parallel_reduce(
+      "fempd::pd::break_bonds", RangePolicy(0, n_owned),
+      KOKKOS_LAMBDA(const GO n, long long& count) {
+        for_each_intact_bond(in, n, inv, [&](size_t q, double ratio, bool pd) {
+          if (!pd || !(ratio >= ratio_floor)) return;
+          factor(q) = 0.0;
+          ++count;
+        });
+      },
+      broken);
+  return broken;
+}
+
+double cut_energy_2d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double thickness, double dx) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
+  double sum = 0;
+  for (size_t k = 0; k < h.extent(0); ++k)
+    if (h(k).dj > 0) sum += double(h(k).dj) * h(k).s * h(k).beta;
+  return 0.5 * c * s0 * s0 * thickness * dx * dx * dx * dx * sum;
+}
+
+}  // namespace fempd::pd

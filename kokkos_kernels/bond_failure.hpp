@@ -1,0 +1,42 @@
+// Bond failure by critical stretch (prototype microelastic brittle material, Silling
+// and Askari 2005): a bond breaks when its stretch exceeds s0. The stretch is the
+// linearised one the stiffness uses (bond_law.hpp), s = e . (u_j - u_i) / |xi|, so
+// that s_ij and s_ji are the same double and both halves of a bond break together
+// on any rank. Only bonds whose two ends are PD may break (the FEM side keeps no
+// bond state: model/crack_checks.hpp).
+#pragma once
+
+#include "bond_state.hpp"
+#include "column_layout.hpp"
+
+namespace fempd::pd {
+
+struct StretchInput {
+  GridDesc grid;
+  GO n0 = 0;
+  NeighborList families;                // with factors (bond_state.hpp)
+  DeviceView<StencilEntry*> stencil;
+  RegionMap regions;                    // which partners are PD
+  ColumnLayout columns;                 // where each partner's u sits in u_col
+  DeviceView<const double*> u_col;      // displacement on the column layout (owned, then ghosts)
+};
+
+// Over this rank's intact bonds: the largest s / s0 of those that may break, and of
+// those with a FEM end (which may not).
+struct StretchPeak {
+  double breakable = 0, fem_end = 0;
+};
+StretchPeak peak_stretch_ratio(const StretchInput& in, double s0);
+
+// Breaks (factor = 0) every intact bond between PD nodes whose s / s0 is at least
+// `ratio_floor` (> 1: exceeding s0; or the global peak, to break only the most
+// stretched). Returns the bonds broken on this rank ((node, member) pairs).
+long long break_stretched_bonds(const StretchInput& in, double s0, double ratio_floor);
+
+// Energy released by breaking an intact bond at stretch s0, summed over the bonds
+// crossing a straight cut between two rows of an infinite grid, per unit length
+// of cut and unit thickness: 1/2 c s0^2 t dx^4 sum_{dj > 0} dj |xi|/dx beta (2D);
+// what G0 is in the continuum (docs/theory.md, "Critical stretch").
+double cut_energy_2d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double thickness, double dx);
+
+}  // namespace fempd::pd

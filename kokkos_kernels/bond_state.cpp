@@ -1,0 +1,53 @@
+#include "bond_state.hpp"
+
+namespace fempd::pd {
+
+DeviceView<double*> bond_factors(const GridDesc& grid, GO n0, const NeighborList& list,
+                                 const MaterialZones& zones, double reach,
+                                 const DeviceView<CrackSegment*>& cracks) {
+  if (zones.empty() && cracks.extent(0) == 0) return {};
+  const size_t n_bonds = list.neighbor.extent(0);
+  DeviceView<double*> factor(Kokkos::view_alloc(Kokkos::WithoutInitializing, "fempd::pd::bond_factor"), n_bonds);
+  const auto off = list.offsets;
+  const auto nbr = list.neighbor;
+  const GO n_owned = GO(off.extent(0)) - 1;
+  const bool zoned = !zones.empty();
+  Kokkos::parallel_for(
+      "fempd::pd::bond_factors", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n;
+        const double xa = grid.x(g), ya = grid.y(g);
+        // One zone test per row spares the bulk of a zoned grid per-bond clipping;
+        // the values are those the row traversal computed per bond before factors.
+        const double row_s = zoned ? zones.row_scale(grid, g, reach) : 1.0;
+        for (size_t q = off(n); q < off(n + 1); ++q) {
+          const GO col = nbr(q);
+          double s = row_s >= 0.0 ? row_s : zones.bond_scale(grid, g, col);
+          for (size_t k = 0; k < cracks.extent(0); ++k)
+            if (bond_crosses(cracks(k), xa, ya, grid.x(col), grid.y(col))) s = 0.0;
+          factor(q) = s;
+        }
+      });
+  return factor;
+}
+
+DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<StencilEntry*>& stencil) {
+  const auto off = list.offsets;
+  const GO n_owned = GO(off.extent(0)) - 1;
+  DeviceView<double*> phi("fempd::pd::damage", n_owned);
+  if (list.factor.extent(0) == 0) return phi;
+  const auto factor = list.factor;
+  const auto which = list.stencil;
+  Kokkos::parallel_for(
+      "fempd::pd::node_damage", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        double all = 0.0, intact = 0.0;
+        for (size_t q = off(n); q < off(n + 1); ++q) {
+          const double w = stencil(which(q)).beta;  // V is the same for every node
+          all += w;
+          if (factor(q) != 0.0) intact += w;
+        }
+        phi(n) = all > 0.0 ? 1.0 - intact / all : 0.0;
+      });
+  return phi;
+}
+
+}  // namespace fempd::pd

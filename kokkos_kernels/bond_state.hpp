@@ -1,0 +1,51 @@
+// The state of the PD bonds, stored with the families (NeighborList::factor): one
+// stiffness factor per bond, 1 intact, 0 broken, times the series-mean modulus scale
+// of the material zones the bond runs through (material_zones.hpp). Every row
+// traversal multiplies a bond's block by it, so a new factor and the values-only
+// refill (coupled_csr.hpp) give the new matrix on the same graph.
+//
+// Pre-cracks are line segments: a bond is broken when it crosses one. Node damage
+// is phi = 1 - sum_j mu_j beta_j V / sum_j beta_j V over the family (mu = 1 intact,
+// 0 broken; beta the partial-volume factor), 0 for an intact family and for FEM nodes.
+#pragma once
+
+#include "material_zones.hpp"
+#include "neighbor_list.hpp"
+
+namespace fempd::pd {
+
+struct CrackSegment {
+  double x0, y0, x1, y1;
+};
+
+// Which side of the crack's line (x0, y0) -> (x1, y1) a point lies on: true on the
+// left or on the line. A node on the line counts as left, so each node has one side
+// whatever bond is tested, and a crack drawn through a row of nodes leaves no bond
+// across it intact (it acts as a crack a hair to the right of that row).
+KOKKOS_INLINE_FUNCTION bool left_of(const CrackSegment& c, double x, double y) {
+  return (c.x1 - c.x0) * (y - c.y0) - (c.y1 - c.y0) * (x - c.x0) >= 0.0;
+}
+
+// A bond a -> b crosses the crack when its ends lie on two sides of the crack's line
+// and the crack's ends lie on two sides of (or on) the bond's line: the segments meet,
+// the crack's end points included.
+KOKKOS_INLINE_FUNCTION bool bond_crosses(const CrackSegment& c, double xa, double ya, double xb, double yb) {
+  if (left_of(c, xa, ya) == left_of(c, xb, yb)) return false;
+  const double ex = xb - xa, ey = yb - ya;
+  const double o0 = ex * (c.y0 - ya) - ey * (c.x0 - xa);
+  const double o1 = ex * (c.y1 - ya) - ey * (c.x1 - xa);
+  return (o0 <= 0.0 && o1 >= 0.0) || (o0 >= 0.0 && o1 <= 0.0);
+}
+
+// The factor of every bond of `list` (owned nodes from n0): zone scale (bond_scale,
+// or the row's shared scale: reach is the farthest bond component, as
+// MaterialZones::row_scale takes it), times 0 where a crack crosses the bond.
+// Empty when there are neither zones nor cracks (every factor 1).
+DeviceView<double*> bond_factors(const GridDesc& grid, GO n0, const NeighborList& list,
+                                 const MaterialZones& zones, double reach,
+                                 const DeviceView<CrackSegment*>& cracks);
+
+// phi of each owned node (see above); all zeros without factors.
+DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);
+
+}  // namespace fempd::pd

@@ -1,0 +1,189 @@
+#include "app/load_stepping.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "bond_failure.hpp"
+#include "core/error.hpp"
+#include "core/mpi_utils.hpp"
+#include "ordered_apply.hpp"
+
+namespace fempd {
+
+namespace {
+
+DeviceView<double*> scaled(const DeviceView<double*>& v, double s, const char* label) {
+  DeviceView<double*> out(std::string(label), v.extent(0));
+  Kokkos::parallel_for("fempd::fracture::scale", RangePolicy(0, v.extent(0)),
+                       KOKKOS_LAMBDA(const GO d) { out(d) = s * v(d); });
+  return out;
+}
+
+DeviceView<double*> copy_of(const DeviceView<double*>& v) {
+  DeviceView<double*> out(Kokkos::view_alloc(Kokkos::WithoutInitializing, "fempd::fracture::copy"), v.extent(0));
+  Kokkos::deep_copy(out, v);
+  return out;
+}
+
+double global_max(double v, MPI_Comm comm) { return max_over_ranks(v, comm); }
+
+}  // namespace
+
+std::string history_header() {
+  return "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
+         "stored_energy,external_work,iterations,seconds";
+}
+
+std::string history_row(const LoadStep& s, int dim) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6g", s.step,
+                s.load_factor, s.rounds, s.broken_step, s.broken_total, s.load[0], dim == 2 ? s.load[1] : 0.0,
+                s.reaction[0], dim == 2 ? s.reaction[1] : 0.0, s.load_measure, s.stored_energy, s.external_work,
+                s.iterations, s.seconds);
+  return buf;
+}
+
+FractureResult run_load_steps(const Scene& scene, const Model& model, const Families& families,
+                              CoupledRows& rows, const LinearSystem& system, const BoundaryConditions& bc,
+                              const DeviceView<double*>& u, const SolverSpec& solver, const StepSink& sink,
+                              MPI_Comm comm) {
+  const FractureSpec& spec = *scene.fracture;
+  const int dim = model.dim();
+  const GO n_dofs = model.owned_dofs();
+  const CoupledRowsInput input = rows_input(model, families, false);  // shares the bond factors
+  pd::StretchInput stretch;
+  stretch.grid = model.grid;
+  stretch.n0 = model.owned.first;
+  stretch.families = families.list;
+  stretch.stencil = families.stencil;
+  stretch.regions = model.regions;
+  stretch.columns = rows.columns;
+
+  FractureResult out;
+  DeviceView<double*> f("fempd::fracture::f", n_dofs), f_prev("fempd::fracture::f_prev", n_dofs),
+      u_prev("fempd::fracture::u_prev", n_dofs);
+  const auto fixed = bc.fixed;
+  long long broken_total = 0;
+  double grip_max = 0;  // the largest prescribed |g| at load factor 1
+  {
+    const auto g = bc.value;
+    double local = 0;
+    Kokkos::parallel_reduce(
+        "fempd::fracture::grip", RangePolicy(0, n_dofs),
+        KOKKOS_LAMBDA(const GO d, double& m) {
+          const double a = fixed(d) ? Kokkos::Experimental::fabs(g(d)) : 0.0;
+          m = a > m ? a : m;
+        },
+        Kokkos::Max<double>(local));
+    grip_max = global_max(local, comm);
+  }
+  double work = 0;
+  bool have_solution = false, solve_failed = false;
+  for (size_t k = 0; k < spec.load_factors.size() && out.stop.empty(); ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double lambda = spec.load_factors[k];
+    const DeviceView<double*> value = scaled(bc.value, lambda, "fempd::fracture::value");
+    const DeviceView<double*> loads = scaled(bc.loads, lambda, "fempd::fracture::loads");
+    LoadStep step;
+    step.step = int(k) + 1;
+    step.load_factor = lambda;
+    while (true) {
+      const DeviceView<double*> last = copy_of(u);
+      SolveReport report;
+      try {
+        report = system.solve(solver, fixed, value, loads, u);
+      } catch (const Error& e) {
+        // A solver that breaks down (NaN) on a body that has come apart: a failed
+        // solve like any other once there is a state to keep; before that, the error.
+        if (!have_solution) throw;
+        report.converged = false;
+        report.solver_status = e.what();
+      }
+      step.iterations += report.iterations;
+      out.last_solve = report;
+      if (!report.converged) {
+        // After bonds broke the body may have come apart: the last converged state
+        // stands, and this step gets no row (its u does not balance its matrix).
+        Kokkos::deep_copy(u, last);
+        solve_failed = true;
+        out.failed = have_solution;
+        out.stop = "the solve failed at load factor " + std::to_string(lambda) + " after " +
+                   std::to_string(step.rounds) + " breaking round(s) (" + report.solver_status +
+                   "): the body has come apart or lost its supports";
+        break;
+      }
+      have_solution = true;
+      stretch.u_col = system.to_columns(u);
+      const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
+      const double peak = global_max(local.breakable, comm);
+      if (!out.reached_fem && global_max(local.fem_end, comm) >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
+      if (!(peak >= 1.0)) break;
+      if (step.rounds >= spec.max_rounds) {
+        out.stop = "fracture.max_rounds = " + std::to_string(spec.max_rounds) + " breaking rounds at load factor " +
+                   std::to_string(lambda) + " did not reach a state without overstretched bonds";
+        break;
+      }
+      const double floor = spec.rule == FractureSpec::Break::All ? 1.0 : peak;
+      const long long broken = sum_over_ranks(pd::break_stretched_bonds(stretch, spec.critical_stretch, floor), comm);
+      step.broken_step += broken;
+      broken_total += broken;
+      fill_coupled_rows(input, rows, true);
+      ++step.rounds;
+    }
+    if (solve_failed) break;
+    // The state at the end of the step: forces, reactions, energies.
+    ordered_apply(rows, dim, system.to_columns(u), f);
+    double sums[7] = {0, 0, 0, 0, 0, 0, 0};  // load x, y, reaction x, y, 2 x stored, 2 x work increment, sum R g
+    {
+      const auto loads_v = loads;
+      const auto value_v = value;
+      const auto fv = f, fp = f_prev, uv = u, up = u_prev;
+      const auto grip = bc.value;
+      double lx = 0, ly = 0, rx = 0, ry = 0, e2 = 0, w2 = 0, rg = 0;
+      Kokkos::parallel_reduce(
+          "fempd::fracture::step_sums", RangePolicy(0, n_dofs),
+          KOKKOS_LAMBDA(const GO d, double& a, double& b, double& c, double& e, double& g, double& h, double& p) {
+            const bool x = d % dim == 0;
+            (x ? a : b) += loads_v(d);
+            if (fixed(d) && value_v(d) != 0.0) {
+              (x ? c : e) += fv(d) - loads_v(d);
+              p += (fv(d) - loads_v(d)) * grip(d);
+            }
+            g += uv(d) * fv(d);
+            h += (fv(d) + fp(d)) * (uv(d) - up(d));
+          },
+          lx, ly, rx, ry, e2, w2, rg);
+      const double mine[7] = {lx, ly, rx, ry, e2, w2, rg};
+      MPI_Allreduce(mine, sums, 7, MPI_DOUBLE, MPI_SUM, comm);
+    }
+    work += 0.5 * sums[5];
+    step.load[0] = sums[0], step.load[1] = sums[1];
+    step.reaction[0] = sums[2], step.reaction[1] = sums[3];
+    step.stored_energy = 0.5 * sums[4];
+    step.external_work = work;
+    step.broken_total = broken_total;
+    step.seconds = max_over_ranks(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), comm);
+    Kokkos::deep_copy(f_prev, f);
+    Kokkos::deep_copy(u_prev, u);
+    step.load_measure = grip_max > 0 ? sums[6] / grip_max : std::hypot(step.load[0], step.load[1]);
+    const double measure = step.load_measure;
+    if (measure > out.peak_load) out.peak_load = measure, out.peak_step = step.step;
+    out.history.push_back(step);
+    if (sink) sink(step);
+    if (out.stop.empty() && out.peak_load > 0 && measure < spec.failure_fraction * out.peak_load) {
+      out.failed = true;
+      char why[160];
+      std::snprintf(why, sizeof why, "complete failure at load factor %.6g: the load fell to %.3g of its peak",
+                    lambda, measure / out.peak_load);
+      out.stop = why;
+    }
+  }
+  out.broken = broken_total;
+  if (out.stop.empty()) out.stop = "all " + std::to_string(spec.load_factors.size()) + " load factors applied";
+  if (!out.history.empty()) out.dissipated = out.history.back().external_work - out.history.back().stored_energy;
+  return out;
+}
+
+}  // namespace fempd

@@ -1,0 +1,65 @@
+// Quasi-static crack growth (the method of Ni, Zaccariotto, Zhu, Galvanetto,
+// CMAME 346 (2019)): at each load factor, solve; break the PD bonds stretched past
+// s0 (kokkos_kernels/bond_failure.hpp); refill the matrix values on the same graph
+// and re-solve at the same load, until no bond breaks; then the next load factor.
+// One row of history.csv per load step, written as the run goes (docs/fracture.md).
+#pragma once
+
+#include <mpi.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bc/boundary_conditions.hpp"
+#include "linalg/linear_system.hpp"
+#include "model/model.hpp"
+
+namespace fempd {
+
+struct LoadStep {
+  int step = 0;
+  double load_factor = 0;
+  int rounds = 0;                  // solves at this load factor after the first
+  long long broken_step = 0, broken_total = 0;  // (node, member) pairs, global
+  double load[2] = {0, 0};         // sum of the applied forces, lambda F
+  double reaction[2] = {0, 0};     // sum of the reactions at dofs prescribed non-zero
+  // The load conjugate to the load factor: sum_d R_d g_d / max |g| over the dofs
+  // prescribed g_d != 0 (at load factor 1): the grip force of a test pulled by one
+  // grip (the other fixed); without prescribed displacements, |lambda sum F|.
+  double load_measure = 0;
+  double stored_energy = 0;        // 1/2 u . K u
+  double external_work = 0;        // sum of 1/2 (f_k + f_k-1) . (u_k - u_k-1) over the steps
+  int iterations = 0;              // solver iterations at this load factor, all rounds
+  double seconds = 0;
+};
+
+struct FractureResult {
+  std::vector<LoadStep> history;
+  std::string stop;       // why the stepping ended ("all load factors applied", ...)
+  bool failed = false;    // complete failure: the load fell below failure_fraction of its peak, or
+                          // the body came apart (a solve failed after breaking)
+  double peak_load = 0;   // the load measure's largest value, and the step (1-based) where
+  int peak_step = 0;
+  double dissipated = 0;  // external work minus stored energy at the end
+  long long broken = 0;   // bonds broken under load, a failed last step's included
+  bool reached_fem = false;  // a bond with a FEM end was stretched past s0 (it does not break)
+  int reached_fem_step = 0;  // the first step where it was (1-based), 0 if never
+  SolveReport last_solve;
+};
+
+// Called on every rank with each finished step (rank 0 writes history.csv).
+using StepSink = std::function<void(const LoadStep&)>;
+
+// Runs the load steps of scene.fracture on the assembled rows, whose families
+// carry factors. u ends as the last converged displacement. Collective.
+FractureResult run_load_steps(const Scene& scene, const Model& model, const Families& families,
+                              CoupledRows& rows, const LinearSystem& system, const BoundaryConditions& bc,
+                              const DeviceView<double*>& u, const SolverSpec& solver, const StepSink& sink,
+                              MPI_Comm comm);
+
+// The header and a row of history.csv.
+std::string history_header();
+std::string history_row(const LoadStep& s, int dim);
+
+}  // namespace fempd

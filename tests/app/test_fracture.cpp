@@ -1,0 +1,154 @@
+// Crack growth (src/app/load_stepping.hpp) on inputs/plate2d_fracture.yaml at a
+// coarse spacing: the peak load against fracture mechanics, Clapeyron's theorem
+// before the first bond breaks, no negative dissipation, complete failure with the
+// crack running straight through the width; and the critical stretch's energy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "bond_failure.hpp"
+#include "core/mpi_utils.hpp"
+#include "neighbor_list.hpp"
+#include "test_support.hpp"
+
+using namespace fempd;
+
+namespace {
+
+// The scene at dx = 0.2: node rows at y = +-0.1, ..., the PD band y in [-0.8, 0.8]
+// (a horizon and a spacing around the crack line: with one horizon only, bonds with
+// a FEM end reach s0 as the plate comes apart).
+SceneOptions coarse() {
+  SceneOptions o;
+  o.overrides = {"domain.spacing=0.2", "domain.y=[-5.1, 5.1]", "regions.pd=[{x: [-5, 5], y: [-0.8, 0.8]}]",
+                 "job.constraints=[{segment: [[-5, 5.1], [5, 5.1]], v: 0.3}, {segment: [[-5, -5.1], [5, -5.1]], v: 0},"
+                 " {point: [0, -5.1], u: 0}]"};
+  return o;
+}
+
+double face_damage(double m) {
+  // A node half a spacing from a straight crack loses the half of its family
+  // outside its own row (as tests/app/test_cracks.cpp derives).
+  const auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                      pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, true));
+  double all = 0, row = 0;
+  for (size_t s = 0; s < st.extent(0); ++s) all += st(s).beta, row += st(s).dj == 0 ? st(s).beta : 0.0;
+  return 0.5 * (all - row) / all;
+}
+
+}  // namespace
+
+TEST(Fracture, CentreCrackGrowsThroughThePlate) {
+  const RunResult r = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", coarse());
+  ASSERT_TRUE(r.fracture.has_value());
+  const FractureResult& fr = *r.fracture;
+  ASSERT_GE(fr.history.size(), 10u);
+  // Fracture mechanics (Feddersen): sigma_c = sqrt(E G0 / (pi a sec(pi a / W))),
+  // a = 2, W = 10, E = 1, G0 = 1e-3; the grip force at it is sigma_c W t. At this
+  // spacing (delta = 0.6 = 0.3 a) the PD peak is 3 % above it (docs/fracture.md):
+  // bounds around the coarse figure, not the target of the refined study.
+  const double pi = 3.14159265358979323846, a = 2, W = 10;
+  const double lefm = std::sqrt(1e-3 / (pi * a / std::cos(pi * a / W))) * W;
+  EXPECT_GT(fr.peak_load / lefm, 0.95);
+  EXPECT_LT(fr.peak_load / lefm, 1.15);
+  // Before the first bond breaks the plate is linear elastic: the external work
+  // (trapezoid rule, exact on a straight load path) equals the stored energy.
+  size_t first_break = 0;
+  while (first_break < fr.history.size() && fr.history[first_break].broken_step == 0) ++first_break;
+  ASSERT_GT(first_break, 5u);
+  ASSERT_LT(first_break, fr.history.size());
+  for (size_t k = 0; k < first_break; ++k) {
+    const LoadStep& s = fr.history[k];
+    EXPECT_NEAR(s.external_work / s.stored_energy, 1.0, 1e-9) << "step " << s.step;
+    // The elastic load grows in proportion to the load factor.
+    EXPECT_NEAR(s.load_measure / fr.history[0].load_measure, s.load_factor / fr.history[0].load_factor, 1e-8);
+  }
+  // Breaking dissipates: external work never falls below the stored energy.
+  for (const LoadStep& s : fr.history) EXPECT_GE(s.external_work, s.stored_energy * (1 - 1e-9)) << s.step;
+  // Complete failure: the load fell below 5 % of its peak, and the run said so.
+  EXPECT_TRUE(fr.failed);
+  EXPECT_LT(std::fabs(fr.history.back().load_measure), 0.05 * fr.peak_load);
+  EXPECT_NE(fr.stop.find("complete failure"), std::string::npos) << fr.stop;
+  EXPECT_GT(fr.dissipated, 0.0);
+  // At this coarse horizon the path wanders after the peak and bonds with a FEM end
+  // reach s0 there (the warning a user sees); never before the peak.
+  if (fr.reached_fem) {
+    EXPECT_GT(fr.reached_fem_step, fr.peak_step);
+  }
+  // The crack ran through the whole width within a spacing of y = 0: at every column
+  // one of the rows at y = +-dx/2, +-3 dx/2 has lost all its bonds across the crack
+  // (phi of a face node); no damage beyond a family's reach (m + 1/2) dx of that band.
+  const double phi = face_damage(3.0), dx = 0.2;
+  std::map<long long, double> best;  // column -> largest damage near the crack line
+  double farthest = 0;
+  if (mpi_rank(testkit::world()) == 0) {
+    const NodeTable& t = r.nodes_table;
+    for (size_t n = 0; n < t.x.size(); ++n) {
+      const long long col = std::llround(t.x[n] / dx);
+      if (std::fabs(t.y[n]) < 1.5 * dx + 1e-9) best[col] = std::max(best[col], t.damage[n]);
+      if (t.damage[n] > 0) farthest = std::max(farthest, std::fabs(t.y[n]));
+    }
+  }
+  double lowest = 1;
+  for (const auto& kv : best) lowest = std::min(lowest, kv.second);
+  MPI_Bcast(&lowest, 1, MPI_DOUBLE, 0, testkit::world());
+  MPI_Bcast(&farthest, 1, MPI_DOUBLE, 0, testkit::world());
+  EXPECT_GE(lowest, phi - 1e-12);
+  EXPECT_LE(farthest, 1.5 * dx + 3.5 * dx + 1e-9) << "damage stays within a family's reach of the crack";
+  // The run's equilibrium at the end holds as the solver left it (no external force).
+  EXPECT_TRUE(r.solve && r.solve->converged);
+}
+
+TEST(Fracture, UniformBarBreaksWhereItsStrainPassesTheCriticalStretch) {
+  // FEM | PD | FEM bar (E = A = 1) pulled to u(1) = lambda 0.02: a uniform strain
+  // 0.02 lambda, every PD bond stretched alike (integer m: the PD flux is exact on a
+  // linear field). Load factors 0.2 .. 1: at 0.6 the strain 0.012 passes s0 = 0.01,
+  // every PD bond breaks at once, and the bar comes apart. The run stops there and
+  // keeps the two steps before it: grip forces 0.004 and 0.008.
+  const std::string bar = R"(
+domain: {dimension: 1, x: [0, 1], spacing: 0.05}
+material: {E: 1, area: 1}
+regions: {pd: [{x: [0.3, 0.7]}]}
+peridynamics: {m: 3, partial_volume: hhb}
+fracture: {critical_stretch: 0.01, load_steps: 5}
+solver: {type: direct}
+job:
+  type: static
+  constraints: [{point: [0], u: 0}, {point: [1], u: 0.02}]
+)";
+  const RunResult r = testkit::run_quiet(bar);
+  ASSERT_TRUE(r.fracture.has_value());
+  const FractureResult& fr = *r.fracture;
+  ASSERT_EQ(fr.history.size(), 2u) << fr.stop;
+  EXPECT_NEAR(fr.history[0].load_measure, 0.004, 1e-12);
+  EXPECT_NEAR(fr.history[1].load_measure, 0.008, 1e-12);
+  EXPECT_EQ(fr.history[1].broken_total, 0);
+  EXPECT_NEAR(fr.peak_load, 0.008, 1e-12);
+  EXPECT_EQ(fr.peak_step, 2);
+  EXPECT_TRUE(fr.failed);
+  EXPECT_NE(fr.stop.find("the solve failed at load factor 0.6"), std::string::npos) << fr.stop;
+  // Every bond between two of the 9 PD nodes (x = 0.3 .. 0.7) broke: ordered pairs
+  // at 1, 2 and 3 spacings, 2 (8 + 7 + 6) = 42. Those with a FEM end may not break,
+  // and the run says they passed s0.
+  EXPECT_EQ(r.broken_bonds, 42);
+  EXPECT_TRUE(fr.reached_fem);
+  EXPECT_EQ(r.max_damage, 1.0) << "the middle PD node has lost every bond";
+}
+
+TEST(Fracture, CriticalStretchReleasesTheFractureEnergyAcrossACut) {
+  // G0 = 9 E s0^2 delta / (4 pi) in plane stress (docs/theory.md): the energy of the
+  // bonds crossing a straight cut between rows, with fempd's partial volumes, per
+  // unit length, against G0, for the default moment-matched weights and PA-HHB.
+  const double pi = 3.14159265358979323846, E = 1, t = 1;
+  for (double m : {3.0, 4.0}) {
+    const double dx = 0.1, delta = m * dx, G0 = 1e-3;
+    const double s0 = std::sqrt(4 * pi * G0 / (9 * E * delta));
+    const double c = pd::micromodulus_2d(E, t, delta, pd::PlaneModel::Stress);
+    for (bool moment : {true, false}) {
+      const double released = pd::cut_energy_2d(pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, moment), c, s0, t, dx);
+      std::printf("cut energy / G0, m = %g %s: %.6f\n", m, moment ? "moment" : "hhb", released / G0);
+      EXPECT_NEAR(released / G0, 1.0, moment ? 0.03 : 0.05) << "m = " << m << (moment ? " moment" : " hhb");
+    }
+  }
+}

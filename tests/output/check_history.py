@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""Checks a crack-growth run's history.csv against its summary.json.
+
+Usage: check_history.py OUT_DIR
+
+history.csv holds one row per load step with the columns of docs/fracture.md; as
+many rows as summary.json's fracture.steps; the largest load_measure in the step
+and with the value summary.json names as the peak; the load factors increasing;
+broken_total the running sum of broken_step; external work never below the stored
+energy. Exit 0 and 'history-ok' on success.
+"""
+import csv
+import json
+import os
+import sys
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def main():
+    out = sys.argv[1]
+    with open(os.path.join(out, "history.csv")) as f:
+        rows = list(csv.DictReader(f))
+    frac = json.load(open(os.path.join(out, "summary.json")))["fracture"]
+    expected = ["step", "load_factor", "rounds", "broken_step", "broken_total", "load_x", "load_y", "reaction_x",
+                "reaction_y", "load_measure", "stored_energy", "external_work", "iterations", "seconds"]
+    if not rows or list(rows[0].keys()) != expected:
+        fail(f"columns {list(rows[0].keys()) if rows else None}")
+    if len(rows) != frac["steps"]:
+        fail(f"{len(rows)} rows, summary.json says {frac['steps']} steps")
+    peak = max(rows, key=lambda r: float(r["load_measure"]))
+    if int(peak["step"]) != frac["peak_step"] or float(peak["load_measure"]) != frac["peak_load"]:
+        fail(f"peak at step {peak['step']} ({peak['load_measure']}), summary.json: {frac['peak_step']} ({frac['peak_load']})")
+    total = 0
+    for k, r in enumerate(rows):
+        total += int(r["broken_step"])
+        if int(r["step"]) != k + 1 or int(r["broken_total"]) != total:
+            fail(f"row {k}: step {r['step']}, broken_total {r['broken_total']} against {total}")
+        if k and not float(r["load_factor"]) > float(rows[k - 1]["load_factor"]):
+            fail(f"row {k}: load factor does not increase")
+        if float(r["external_work"]) < float(r["stored_energy"]) * (1 - 1e-9):
+            fail(f"row {k}: external work below the stored energy")
+    print("history-ok")
+
+
+if __name__ == "__main__":
+    main()
