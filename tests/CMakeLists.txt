@@ -25,7 +25,8 @@ fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
           bc/test_node_selection.cpp
           output/test_output_set.cpp
           output/test_exodus_writer.cpp
-          linalg/test_write_system.cpp)
+          linalg/test_write_system.cpp
+          linalg/test_solve_reuse.cpp)
 # The Exodus test reads files back with the Exodus library's own API.
 target_include_directories(test_core SYSTEM PRIVATE ${EXODUS_INCLUDE_DIR})
 target_link_libraries(test_core PRIVATE ${EXODUS_LIBRARY})

@@ -33,15 +33,15 @@ double global_max(double v, MPI_Comm comm) { return max_over_ranks(v, comm); }
 
 std::string history_header() {
   return "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
-         "stored_energy,external_work,iterations,seconds";
+         "stored_energy,external_work,iterations,setups,seconds";
 }
 
 std::string history_row(const LoadStep& s, int dim) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6g", s.step,
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.6g", s.step,
                 s.load_factor, s.rounds, s.broken_step, s.broken_total, s.load[0], dim == 2 ? s.load[1] : 0.0,
                 s.reaction[0], dim == 2 ? s.reaction[1] : 0.0, s.load_measure, s.stored_energy, s.external_work,
-                s.iterations, s.seconds);
+                s.iterations, s.setups, s.seconds);
   return buf;
 }
 
@@ -81,6 +81,8 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
   }
   double work = 0;
   bool have_solution = false, solve_failed = false;
+  int fresh_iterations = -1;  // iterations of the last solve with a new preconditioner
+  bool rebuild = false;       // the next solve builds a new one
   for (size_t k = 0; k < spec.load_factors.size() && out.stop.empty(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const double lambda = spec.load_factors[k];
@@ -91,17 +93,37 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     step.load_factor = lambda;
     while (true) {
       const DeviceView<double*> last = copy_of(u);
+      // After the first solve: start from the last u, and keep the preconditioner
+      // while it serves (a few broken bonds change K little). A reused one that fails,
+      // or that needed more than twice the iterations of the last new one, is rebuilt.
+      SolveOptions options;
+      options.warm_start = have_solution;
+      options.reuse_preconditioner = fresh_iterations >= 0 && !rebuild;
+      options.keep_preconditioner = true;
       SolveReport report;
-      try {
-        report = system.solve(solver, fixed, value, loads, u);
-      } catch (const Error& e) {
-        // A solver that breaks down (NaN) on a body that has come apart: a failed
-        // solve like any other once there is a state to keep; before that, the error.
-        if (!have_solution) throw;
-        report.converged = false;
-        report.solver_status = e.what();
+      auto attempt = [&] {
+        try {
+          report = system.solve(solver, fixed, value, loads, u, options);
+        } catch (const Error& e) {
+          // A solver that breaks down (NaN) on a body that has come apart: a failed
+          // solve like any other once there is a state to keep; before that, the error.
+          if (!have_solution) throw;
+          report = SolveReport{};
+          report.converged = false;
+          report.solver_status = e.what();
+        }
+        step.iterations += report.iterations;
+        if (!report.preconditioner_reused) ++step.setups;
+      };
+      attempt();
+      if (!report.converged && report.preconditioner_reused) {
+        Kokkos::deep_copy(u, last);
+        options.reuse_preconditioner = false;
+        attempt();
       }
-      step.iterations += report.iterations;
+      rebuild = false;
+      if (!report.preconditioner_reused) fresh_iterations = report.iterations;
+      else if (report.iterations > 2 * fresh_iterations + 10) rebuild = true;
       out.last_solve = report;
       if (!report.converged) {
         // After bonds broke the body may have come apart: the last converged state

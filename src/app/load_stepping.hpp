@@ -31,6 +31,7 @@ struct LoadStep {
   double stored_energy = 0;        // 1/2 u . K u
   double external_work = 0;        // sum of 1/2 (f_k + f_k-1) . (u_k - u_k-1) over the steps
   int iterations = 0;              // solver iterations at this load factor, all rounds
+  int setups = 0;                  // preconditioners built (the others reused the last)
   double seconds = 0;
 };
 

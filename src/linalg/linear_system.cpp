@@ -127,6 +127,7 @@ struct LinearSystem::Impl {
   RCP<const Map> row_map, col_map;
   RCP<Matrix> K;
   double construct_s = 0;
+  mutable RCP<Operator> preconditioner;  // the last iterative solve's (SolveOptions)
 
   // Owned-dof vector <-> Tpetra vector on the row map.
   RCP<Vector> wrap(const DeviceView<const double*>& x) const {
@@ -274,7 +275,7 @@ void LinearSystem::write_system(const std::string& dir, const DeviceView<const s
 SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
                                 const DeviceView<const double*>& fixed_value,
                                 const DeviceView<const double*>& loads,
-                                const DeviceView<double*>& u) const {
+                                const DeviceView<double*>& u, const SolveOptions& options) const {
   const Impl& I = *impl_;
   const LocalCsr& csr = I.rows.csr;
   const LO n_rows = LO(csr.row_ptr.extent(0) - 1);
@@ -283,6 +284,13 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   const auto vals = csr.val;
   const auto row_ptr = csr.row_ptr;
   DeviceView<double*> b = constrained.rhs, x0 = constrained.guess;
+  if (options.warm_start) {
+    const auto uu = u;
+    Kokkos::parallel_for(
+        "fempd::solve::warm_start", RangePolicy(0, n_rows), KOKKOS_LAMBDA(const LO r) {
+          if (!fixed(r)) x0(r) = uu(r);
+        });
+  }
 
   // Equilibration by powers of two: K by 2^-k and the right-hand side by 2^-l, so
   // that both are of order one. Exact in binary floating point (every result is the
@@ -313,7 +321,11 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   RCP<MV> X = I.wrap(x0);
   RCP<const MV> B = I.wrap(b);
   if (spec.kind == SolverSpec::Kind::Direct) solve_direct(A, X, B, spec, report);
-  else solve_iterative(A, X, B, I.near_null_space(), spec, report);
+  else {
+    if (!options.reuse_preconditioner) I.preconditioner = Teuchos::null;
+    solve_iterative(A, X, B, I.near_null_space(), spec, report, &I.preconditioner);
+    if (!options.keep_preconditioner) I.preconditioner = Teuchos::null;
+  }
 
   // The true residual, whatever the solver claimed.
   Vector R(I.row_map, false);

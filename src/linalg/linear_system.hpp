@@ -32,6 +32,20 @@ struct SolveReport {
   double round_off_floor = 0;
   std::string solver_status;     // what the Trilinos solver itself said
   double setup_seconds = 0;      // preconditioner or factorisation setup, rank 0's
+  bool preconditioner_reused = false;  // the last solve's preconditioner, not a new one
+};
+
+// How a solve may lean on the one before it (load steps, breaking rounds:
+// src/app/load_stepping.cpp). The true-residual check judges the result either way.
+struct SolveOptions {
+  bool warm_start = false;            // start from the incoming u at the free dofs
+  // Iterative solves: apply the preconditioner built by an earlier solve of this
+  // system (its matrix values may have changed since: a nearby matrix's
+  // preconditioner still preconditions) instead of building one.
+  bool reuse_preconditioner = false;
+  // Keep this solve's preconditioner for a later reuse (else it is freed with the
+  // solve, as a one-off static run wants).
+  bool keep_preconditioner = false;
 };
 
 inline constexpr double kBackwardStable = 1e-14;  // ~45 eps
@@ -83,7 +97,8 @@ class LinearSystem {
 
   SolveReport solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
                     const DeviceView<const double*>& fixed_value,
-                    const DeviceView<const double*>& loads, const DeviceView<double*>& u) const;
+                    const DeviceView<const double*>& loads, const DeviceView<double*>& u,
+                    const SolveOptions& options = {}) const;
 
  private:
   struct Impl;

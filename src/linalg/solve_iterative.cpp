@@ -63,7 +63,8 @@ std::string belos_failure(const std::string& method, const std::string& what) {
 }  // namespace
 
 void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const MV>& b,
-                     const RCP<MV>& near_null_space, const SolverSpec& spec, SolveReport& report) {
+                     const RCP<MV>& near_null_space, const SolverSpec& spec, SolveReport& report,
+                     RCP<Operator>* kept) {
   const int restart = std::max(1, std::min(spec.restart, spec.max_iterations));
   const int chunk = std::min(spec.max_iterations, std::max(restart, (kChunkIterations / restart) * restart));
   auto params = rcp(new Teuchos::ParameterList("belos"));
@@ -84,9 +85,15 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
   std::transform(prec_name.begin(), prec_name.end(), prec_name.begin(), ::toupper);
   report.method = spec.method;
   const auto setup_start = std::chrono::steady_clock::now();
-  if (prec_name == "MUELU") {
+  if (kept && !kept->is_null()) {
+    problem->setRightPrec(*kept);
+    report.method += prec_name == "MUELU" ? " + MueLu" : " + " + prec_name;
+    report.preconditioner_reused = true;
+  } else if (prec_name == "MUELU") {
     try {
-      problem->setRightPrec(make_muelu(A, near_null_space, spec.muelu));
+      RCP<Operator> muelu = make_muelu(A, near_null_space, spec.muelu);
+      problem->setRightPrec(muelu);
+      if (kept) *kept = muelu;
     } catch (const Error&) {
       throw;
     } catch (const std::exception& e) {
@@ -111,6 +118,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
       throw Error("Ifpack2 " + prec_name + " setup failed: " + brief(e.what(), 200));
     }
     problem->setRightPrec(prec);
+    if (kept) *kept = prec;
     report.method += " + " + prec_name;
   }
   report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();

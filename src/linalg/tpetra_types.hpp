@@ -42,9 +42,11 @@ void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
 // Iterative (Belos + Ifpack2) and direct (Amesos2) solves of A x = b; x holds the
 // initial guess on entry. They fill method, iterations and solver_status.
 // near_null_space: the rigid-body modes, used by MueLu.
+// prec: where a preconditioner is kept between solves: used as it is when it holds
+// one (report.preconditioner_reused), else the new one is stored there.
 void solve_iterative(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>& x,
                      const Teuchos::RCP<const MV>& b, const Teuchos::RCP<MV>& near_null_space,
-                     const SolverSpec& spec, SolveReport& report);
+                     const SolverSpec& spec, SolveReport& report, Teuchos::RCP<Operator>* prec = nullptr);
 
 // MueLu smoothed aggregation for A (src/linalg/precond_muelu.cpp: MueLu's headers
 // are slow to compile, so they live in one file).

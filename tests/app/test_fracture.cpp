@@ -62,7 +62,9 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
     const LoadStep& s = fr.history[k];
     EXPECT_NEAR(s.external_work / s.stored_energy, 1.0, 1e-9) << "step " << s.step;
     // The elastic load grows in proportion to the load factor.
-    EXPECT_NEAR(s.load_measure / fr.history[0].load_measure, s.load_factor / fr.history[0].load_factor, 1e-8);
+    // (to the solver's accuracy: each solve stops at a relative residual of 1e-10)
+    EXPECT_NEAR((s.load_measure / fr.history[0].load_measure) / (s.load_factor / fr.history[0].load_factor), 1.0,
+                1e-8);
   }
   // Breaking dissipates: external work never falls below the stored energy.
   for (const LoadStep& s : fr.history) EXPECT_GE(s.external_work, s.stored_energy * (1 - 1e-9)) << s.step;
