@@ -56,6 +56,7 @@ target_link_libraries(fempd_kernels PUBLIC fempd_trilinos)
 
 # The problem: scenes, model, boundary conditions, linear algebra, diagnostics, output.
 add_library(fempd_lib STATIC
+  src/app/fracture_output.cpp
   src/app/load_stepping.cpp
   src/app/run_scene.cpp
   src/bc/boundary_conditions.cpp

@@ -212,7 +212,7 @@ fempd_add_shell_test(NAME output.read_with_vtk RANKS 1 2 3
 # Crack growth's history.csv: a row per load step that summary.json counts, the
 # peak where summary.json puts it (the coarse plate of tests/app/test_fracture.cpp).
 fempd_add_shell_test(NAME output.fracture_history RANKS 1 2
-  SCRIPT "d=@BUILD@/cli_runs/fracture_history-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_fracture.yaml --quiet --out $d --set domain.spacing=0.2 --set 'domain.y=[-5.1, 5.1]' --set 'regions.pd=[{x: [-5, 5], y: [-0.8, 0.8]}]' --set 'job.constraints=[{segment: [[-5, 5.1], [5, 5.1]], v: 0.3}, {segment: [[-5, -5.1], [5, -5.1]], v: 0}, {point: [0, -5.1], u: 0}]' && /usr/bin/python3 tests/output/check_history.py $d"
+  SCRIPT "d=@BUILD@/cli_runs/fracture_history-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_fracture.yaml --quiet --out $d --set domain.spacing=0.2 --set 'domain.y=[-5.1, 5.1]' --set 'regions.pd=[{x: [-5, 5], y: [-0.8, 0.8]}]' --set 'job.constraints=[{segment: [[-5, 5.1], [5, 5.1]], v: 0.3}, {segment: [[-5, -5.1], [5, -5.1]], v: 0}, {point: [0, -5.1], u: 0}]' && /usr/bin/python3 tests/output/check_history.py $d @NP@"
   EXPECT_OUTPUT "history-ok")
 # A pre-cracked plate's damage field, in the VTU and the Exodus files.
 fempd_add_shell_test(NAME output.damage_with_vtk RANKS 1 2

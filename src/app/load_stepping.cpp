@@ -193,7 +193,6 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     const double measure = step.load_measure;
     if (measure > out.peak_load) out.peak_load = measure, out.peak_step = step.step;
     out.history.push_back(step);
-    if (sink) sink(step);
     if (out.stop.empty() && out.peak_load > 0 && measure < spec.failure_fraction * out.peak_load) {
       out.failed = true;
       char why[160];
@@ -201,6 +200,8 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
                     lambda, measure / out.peak_load);
       out.stop = why;
     }
+    const bool last = !out.stop.empty() || k + 1 == spec.load_factors.size();
+    if (sink) sink(step, StepState{u, f, loads, fixed, last});
   }
   out.broken = broken_total;
   if (out.stop.empty()) out.stop = "all " + std::to_string(spec.load_factors.size()) + " load factors applied";

@@ -49,8 +49,16 @@ struct FractureResult {
   SolveReport last_solve;
 };
 
-// Called on every rank with each finished step (rank 0 writes history.csv).
-using StepSink = std::function<void(const LoadStep&)>;
+// The state at the end of a load step: u, f = K u and the applied loads lambda F
+// (owned dofs); views valid during the call.
+struct StepState {
+  DeviceView<const double*> u, f, loads;
+  DeviceView<const std::uint8_t*> fixed;
+  bool last = false;  // no step follows (after a failed solve none is known to be last)
+};
+
+// Called on every rank with each finished step (src/app/fracture_output.hpp).
+using StepSink = std::function<void(const LoadStep&, const StepState&)>;
 
 // Runs the load steps of scene.fracture on the assembled rows, whose families
 // carry factors. u ends as the last converged displacement. Collective.

@@ -1,5 +1,7 @@
 #include "app/run_scene.hpp"
 
+#include "app/fracture_output.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -147,6 +149,8 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   std::optional<MatrixFreeRows> matrix_free;
   CoupledRows rows;
   std::unique_ptr<LinearSystem> system;
+  std::optional<FractureOutput> fracture_output;
+  std::vector<std::string> fracture_files;  // written during the load steps
 
   if (scene.job == JobType::ImposedDisplacement && scene.matrix_free) {
     // f = K u once, no solve: no matrix is stored.
@@ -185,19 +189,15 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
       if (progress.on()) spec.progress = [&progress](const std::string& line) { progress(line); };
       progress("solve: " + (spec.kind == SolverSpec::Kind::Direct ? spec.direct : spec.method + " + " + spec.preconditioner));
       if (scene.fracture) {
-        // Load steps with bond failure; history.csv grows as they finish.
-        std::FILE* history = nullptr;
-        if (output && mpi_rank(comm) == 0) {
-          history = std::fopen((output->staging() + "/history.csv").c_str(), "w");
-          if (history) std::fprintf(history, "%s\n", history_header().c_str()), std::fflush(history);
-        }
-        const auto sink = [&](const LoadStep& s) {
+        // Load steps with bond failure; history.csv and the Exodus series grow as they finish.
+        fracture_output.emplace(scene, model, families, output ? output->staging() : std::string(), comm);
+        const auto sink = [&](const LoadStep& s, const StepState& state) {
           progress("step " + std::to_string(s.step) + ": load factor " + std::to_string(s.load_factor) + ", " +
                    std::to_string(s.broken_step) + " bonds broken in " + std::to_string(s.rounds) + " round(s)");
-          if (history) std::fprintf(history, "%s\n", history_row(s, model.dim()).c_str()), std::fflush(history);
+          fracture_output->record(s, state);
         };
         res.fracture = run_load_steps(scene, model, families, rows, *system, bc, u, spec, sink, comm);
-        if (history) std::fclose(history);
+        fracture_files = fracture_output->finish();
         res.solve = res.fracture->last_solve;
         // The load of the last step is the one u balances.
         const double lambda = res.fracture->history.empty() ? 0.0 : res.fracture->history.back().load_factor;
@@ -275,7 +275,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
     if (scene.output.csv) write_node_csv(res, output->staging(), comm), files.push_back("nodes.csv");
     if (scene.output.vtu || scene.output.exodus) {
       const NodePiece piece = make_node_piece(model, u, f, bc.loads, reactions, out_of_balance, damage, comm);
-      if (scene.output.exodus) {
+      if (scene.output.exodus && !(fracture_output && fracture_output->wrote_exodus())) {
         // A static solve or an imposed field is one step, at load factor 1.
         ExodusSeries series(output->staging(), model.grid, piece, comm);
         series.write_step(1.0, piece);
@@ -287,7 +287,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
         for (const std::string& name : vtu_file_names(mpi_size(comm))) files.push_back(name);
       }
     }
-    if (res.fracture) files.push_back("history.csv");
+    files.insert(files.end(), fracture_files.begin(), fracture_files.end());
     if (scene.output.matrix && system && scene.job == JobType::Static) {
       system->write_system(output->staging(), bc.fixed, bc.value, bc.loads, u);
       for (const char* name : {"matrix.mtx", "rhs.mtx", "solution.mtx", "near_null_space.mtx"}) files.push_back(name);

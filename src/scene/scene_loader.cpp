@@ -429,6 +429,12 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
       throw Error("scene key 'fracture.max_rounds': must be between 1 and 1000000, got " + std::to_string(r));
     spec.max_rounds = int(r);
   }
+  if (f->has("output_every")) {
+    const long long n = f->integer("output_every");
+    if (n < 1 || n > 100000)
+      throw Error("scene key 'fracture.output_every': must be between 1 and 100000, got " + std::to_string(n));
+    spec.output_every = int(n);
+  }
   spec.failure_fraction = f->number_or("failure_fraction", spec.failure_fraction);
   if (!(spec.failure_fraction > 0 && spec.failure_fraction < 1))
     throw Error("scene key 'fracture.failure_fraction': must lie in (0, 1), got " +

@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """Checks a crack-growth run's history.csv against its summary.json.
 
-Usage: check_history.py OUT_DIR
+Usage: check_history.py OUT_DIR RANKS
 
 history.csv holds one row per load step with the columns of docs/fracture.md; as
 many rows as summary.json's fracture.steps; the largest load_measure in the step
 and with the value summary.json names as the peak; the load factors increasing;
 broken_total the running sum of broken_step; external work never below the stored
-energy. Exit 0 and 'history-ok' on success.
+energy. The Exodus files (vtkExodusIIReader, one per rank) hold one time step
+per load step (fracture.output_every = 1), at the load factors, with a nodal
+variable 'damage' that never falls from one step to the next at any node and ends
+at summary.json's largest damage. Exit 0 and 'history-ok' on success.
 """
 import csv
 import json
@@ -18,6 +21,45 @@ import sys
 def fail(msg):
     print("FAIL:", msg)
     sys.exit(1)
+
+
+def check_exodus(out, ranks, factors, max_damage):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    names = ["fempd.e"] if ranks == 1 else [f"fempd.e.{ranks}.{r:0{len(str(ranks))}d}" for r in range(ranks)]
+    top = 0.0
+    for name in names:
+        reader = vtk.vtkExodusIIReader()
+        reader.SetFileName(os.path.join(out, name))
+        reader.UpdateInformation()
+        n = reader.GetNumberOfTimeSteps()
+        if n != len(factors):
+            fail(f"{name}: {n} time steps for {len(factors)} load steps")
+        times = list(reader.GetOutputInformation(0).Get(vtk.vtkStreamingDemandDrivenPipeline.TIME_STEPS()))
+        if any(abs(t - f) > 1e-12 for t, f in zip(times, factors)):
+            fail(f"{name}: times {times[:3]}... against load factors {factors[:3]}...")
+        reader.SetAllArrayStatus(vtk.vtkExodusIIReader.NODAL, 1)
+        previous = None
+        for step in range(n):
+            reader.SetTimeStep(step)
+            reader.Update()
+            it = reader.GetOutput().NewIterator()
+            it.InitTraversal()
+            phis = []
+            while not it.IsDoneWithTraversal():
+                arr = it.GetCurrentDataObject().GetPointData().GetArray("damage")
+                if arr is None:
+                    fail(f"{name}: no damage at step {step}")
+                phis.append(vtk_to_numpy(arr).copy())
+                it.GoToNextItem()
+            if previous is not None:
+                for a, b in zip(previous, phis):
+                    if (b < a - 1e-15).any():
+                        fail(f"{name}: damage falls at step {step}")
+            previous = phis
+        top = max(top, max(float(p.max()) for p in previous))
+    if top != max_damage:
+        fail(f"last Exodus step's largest damage {top}, summary.json says {max_damage}")
 
 
 def main():
@@ -43,6 +85,7 @@ def main():
             fail(f"row {k}: load factor does not increase")
         if float(r["external_work"]) < float(r["stored_energy"]) * (1 - 1e-9):
             fail(f"row {k}: external work below the stored energy")
+    check_exodus(out, int(sys.argv[2]), [float(r["load_factor"]) for r in rows], frac["max_damage"])
     print("history-ok")
 
 

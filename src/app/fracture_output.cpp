@@ -1,0 +1,60 @@
+#include "app/fracture_output.hpp"
+
+#include <cstdio>
+
+#include "bond_state.hpp"
+#include "core/mpi_utils.hpp"
+#include "matrix_free.hpp"
+#include "output/node_piece.hpp"
+
+namespace fempd {
+
+FractureOutput::FractureOutput(const Scene& scene, const Model& model, const Families& families,
+                               const std::string& dir, MPI_Comm comm)
+    : scene_(scene), model_(model), families_(families), dir_(dir), comm_(comm) {
+  if (dir_.empty() || mpi_rank(comm_) != 0) return;
+  history_ = std::fopen((dir_ + "/history.csv").c_str(), "w");
+  if (history_) std::fprintf(history_, "%s\n", history_header().c_str()), std::fflush(history_);
+}
+
+FractureOutput::~FractureOutput() {
+  if (history_) std::fclose(history_);
+}
+
+void FractureOutput::record(const LoadStep& step, const StepState& state) {
+  if (history_) std::fprintf(history_, "%s\n", history_row(step, model_.dim()).c_str()), std::fflush(history_);
+  const int every = scene_.fracture->output_every;
+  if (dir_.empty() || !scene_.output.exodus || (step.step % every != 0 && step.step != 1 && !state.last)) return;
+  // The fields of the final output (run_scene.cpp), for this step's state.
+  const GO n = GO(state.u.extent(0));
+  DeviceView<double*> reactions("fempd::fracture::reactions", n), oob("fempd::fracture::out_of_balance", n);
+  {
+    const auto f = state.f, loads = state.loads;
+    const auto fixed = state.fixed;
+    Kokkos::parallel_for("fempd::fracture::reactions", RangePolicy(0, n),
+                         KOKKOS_LAMBDA(const GO d) { reactions(d) = fixed(d) ? f(d) - loads(d) : 0.0; });
+  }
+  if (model_.pd_nodes > 0 && model_.fem_nodes > 0) {
+    const MatrixFreeRows complement = make_matrix_free_rows(rows_input(model_, families_, true));
+    const ColumnImporter importer(comm_, model_.dim(), model_.num_nodes(), complement.columns);
+    matrix_free_apply(complement, importer.to_columns(state.u), oob);
+    Kokkos::parallel_for("fempd::negate", RangePolicy(0, n), KOKKOS_LAMBDA(const GO d) { oob(d) = -oob(d); });
+  }
+  const DeviceView<double*> damage = pd::node_damage(families_.list, families_.stencil);
+  const NodePiece piece = make_node_piece(model_, state.u, state.f, state.loads, reactions, oob, damage, comm_);
+  if (!exodus_) exodus_ = std::make_unique<ExodusSeries>(dir_, model_.grid, piece, comm_);
+  exodus_->write_step(step.load_factor, piece);
+}
+
+std::vector<std::string> FractureOutput::finish() {
+  std::vector<std::string> files;
+  if (history_) std::fclose(history_), history_ = nullptr;
+  if (!dir_.empty()) files.push_back("history.csv");
+  if (exodus_) {
+    exodus_->close();
+    for (const std::string& name : ExodusSeries::file_names(mpi_size(comm_))) files.push_back(name);
+  }
+  return files;
+}
+
+}  // namespace fempd
