@@ -26,32 +26,27 @@ def fail(msg):
 def check_exodus(out, ranks, factors, max_damage):
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
-    names = ["fempd.e"] if ranks == 1 else [f"fempd.e.{ranks}.{r:0{len(str(ranks))}d}" for r in range(ranks)]
+
+    from fempd_output import blocks, exodus_names, open_exodus
     top = 0.0
-    for name in names:
-        reader = vtk.vtkExodusIIReader()
-        reader.SetFileName(os.path.join(out, name))
-        reader.UpdateInformation()
+    for name in exodus_names(ranks):
+        reader = open_exodus(out, name)
         n = reader.GetNumberOfTimeSteps()
         if n != len(factors):
             fail(f"{name}: {n} time steps for {len(factors)} load steps")
         times = list(reader.GetOutputInformation(0).Get(vtk.vtkStreamingDemandDrivenPipeline.TIME_STEPS()))
         if any(abs(t - f) > 1e-12 for t, f in zip(times, factors)):
             fail(f"{name}: times {times[:3]}... against load factors {factors[:3]}...")
-        reader.SetAllArrayStatus(vtk.vtkExodusIIReader.NODAL, 1)
         previous = None
         for step in range(n):
             reader.SetTimeStep(step)
             reader.Update()
-            it = reader.GetOutput().NewIterator()
-            it.InitTraversal()
             phis = []
-            while not it.IsDoneWithTraversal():
-                arr = it.GetCurrentDataObject().GetPointData().GetArray("damage")
+            for _, block in blocks(reader.GetOutput()):
+                arr = block.GetPointData().GetArray("damage")
                 if arr is None:
                     fail(f"{name}: no damage at step {step}")
                 phis.append(vtk_to_numpy(arr).copy())
-                it.GoToNextItem()
             if previous is not None:
                 for a, b in zip(previous, phis):
                     if (b < a - 1e-15).any():

@@ -22,6 +22,8 @@ import sys
 
 import vtk
 
+from fempd_output import blocks, exodus_names, open_exodus
+
 CRACK = ((-1.0, 0.0), (1.0, 0.0))
 REACH = 0.35
 
@@ -78,19 +80,11 @@ def main():
     if top != max_damage or not top > 0:
         fail(f"largest damage in the VTU {top}, summary.json says {max_damage}")
 
-    names = ["fempd.e"] if ranks == 1 else [f"fempd.e.{ranks}.{r:0{len(str(ranks))}d}" for r in range(ranks)]
     seen = 0
-    for name in names:
-        ex = vtk.vtkExodusIIReader()
-        ex.SetFileName(os.path.join(out, name))
-        ex.UpdateInformation()
-        ex.SetAllArrayStatus(vtk.vtkExodusIIReader.NODAL, 1)
-        ex.ApplyDisplacementsOff()
+    for name in exodus_names(ranks):
+        ex = open_exodus(out, name)
         ex.Update()
-        it = ex.GetOutput().NewIterator()
-        it.InitTraversal()
-        while not it.IsDoneWithTraversal():
-            block = it.GetCurrentDataObject()
+        for _, block in blocks(ex.GetOutput()):
             pd = block.GetPointData()
             arr, reg = pd.GetArray("damage"), pd.GetArray("region")
             if arr is None:
@@ -99,7 +93,6 @@ def main():
                 x, y, _ = block.GetPoint(k)
                 check_point(x, y, arr.GetTuple1(k), reg.GetTuple1(k), rows, max_damage, name)
                 seen += 1
-            it.GoToNextItem()
     if seen < len(rows):
         fail(f"Exodus: {seen} node records for {len(rows)} nodes")
     print("damage-read-ok")

@@ -22,6 +22,8 @@ import sys
 
 import vtk
 
+from fempd_output import blocks, exodus_names, open_exodus
+
 NX, NY, DX = 41, 21, 0.5
 A = 1e-3
 
@@ -65,28 +67,16 @@ def check_node(gid, x, y, u, v, region, csv_rows, what):
         fail(f"{what}: node {gid} at ({x}, {y}) has region {region}")
 
 
-def blocks(multiblock):
-    it = multiblock.NewIterator()
-    it.InitTraversal()
-    while not it.IsDoneWithTraversal():
-        yield it.GetCurrentMetaData().Get(vtk.vtkCompositeDataSet.NAME()), it.GetCurrentDataObject()
-        it.GoToNextItem()
-
-
 def check_exodus(out, ranks, csv_rows):
-    names = ["fempd.e"] if ranks == 1 else [f"fempd.e.{ranks}.{r:0{len(str(ranks))}d}" for r in range(ranks)]
+    names = exodus_names(ranks)
     seen, cells = {}, {"fem_elements": 0, "pd_cells": 0}
     for name in names:
         path = os.path.join(out, name)
         if not os.path.exists(path):
             fail(f"missing {path}")
-        reader = vtk.vtkExodusIIReader()
-        reader.SetFileName(path)
-        reader.UpdateInformation()
+        reader = open_exodus(out, name)
         if reader.GetNumberOfTimeSteps() != 1:
             fail(f"{name}: {reader.GetNumberOfTimeSteps()} time steps, expected 1")
-        reader.SetAllArrayStatus(vtk.vtkExodusIIReader.NODAL, 1)
-        reader.ApplyDisplacementsOff()
         reader.GenerateGlobalNodeIdArrayOn()
         reader.Update()
         for block, ds in blocks(reader.GetOutput()):
