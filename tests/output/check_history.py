@@ -25,7 +25,6 @@ def fail(msg):
 
 def check_exodus(out, ranks, factors, max_damage):
     import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
 
     from fempd_output import blocks, exodus_names, open_exodus
     top = 0.0
@@ -46,13 +45,13 @@ def check_exodus(out, ranks, factors, max_damage):
                 arr = block.GetPointData().GetArray("damage")
                 if arr is None:
                     fail(f"{name}: no damage at step {step}")
-                phis.append(vtk_to_numpy(arr).copy())
+                phis.append([arr.GetTuple1(k) for k in range(arr.GetNumberOfTuples())])
             if previous is not None:
                 for a, b in zip(previous, phis):
-                    if (b < a - 1e-15).any():
+                    if any(y < x - 1e-15 for x, y in zip(a, b)):
                         fail(f"{name}: damage falls at step {step}")
             previous = phis
-        top = max(top, max(float(p.max()) for p in previous))
+        top = max(top, max(max(p) for p in previous))
     if top != max_damage:
         fail(f"last Exodus step's largest damage {top}, summary.json says {max_damage}")
 
