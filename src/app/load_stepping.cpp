@@ -110,6 +110,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
           if (!have_solution) throw;
           report = SolveReport{};
           report.converged = false;
+          report.preconditioner_reused = options.reuse_preconditioner;  // so that a fresh one is tried
           report.solver_status = e.what();
         }
         step.iterations += report.iterations;
