@@ -64,6 +64,7 @@ add_library(fempd_lib STATIC
   src/core/collective.cpp
   src/core/runtime.cpp
   src/diagnostics/equilibrium.cpp
+  src/diagnostics/out_of_balance_force.cpp
   src/linalg/linear_system.cpp
   src/linalg/parameter_check.cpp
   src/linalg/parameter_list.cpp

@@ -4,8 +4,8 @@ namespace fempd::pd {
 
 DeviceView<double*> bond_factors(const GridDesc& grid, GO n0, const NeighborList& list,
                                  const MaterialZones& zones, double reach,
-                                 const DeviceView<CrackSegment*>& cracks) {
-  if (zones.empty() && cracks.extent(0) == 0) return {};
+                                 const DeviceView<CrackSegment*>& cracks, bool stateful) {
+  if (!stateful && zones.empty() && cracks.extent(0) == 0) return {};
   const size_t n_bonds = list.neighbor.extent(0);
   DeviceView<double*> factor(Kokkos::view_alloc(Kokkos::WithoutInitializing, "fempd::pd::bond_factor"), n_bonds);
   const auto off = list.offsets;

@@ -40,10 +40,11 @@ KOKKOS_INLINE_FUNCTION bool bond_crosses(const CrackSegment& c, double xa, doubl
 // The factor of every bond of `list` (owned nodes from n0): zone scale (bond_scale,
 // or the row's shared scale: reach is the farthest bond component, as
 // MaterialZones::row_scale takes it), times 0 where a crack crosses the bond.
-// Empty when there are neither zones nor cracks (every factor 1).
+// Empty when there are neither zones nor cracks (every factor 1), unless the bonds
+// must keep a state anyway (stateful: they may break under load).
 DeviceView<double*> bond_factors(const GridDesc& grid, GO n0, const NeighborList& list,
                                  const MaterialZones& zones, double reach,
-                                 const DeviceView<CrackSegment*>& cracks);
+                                 const DeviceView<CrackSegment*>& cracks, bool stateful = false);
 
 // phi of each owned node (see above); all zeros without factors.
 DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);

@@ -4,7 +4,6 @@
 
 #include "bond_state.hpp"
 #include "core/mpi_utils.hpp"
-#include "matrix_free.hpp"
 #include "output/node_piece.hpp"
 
 namespace fempd {
@@ -27,19 +26,15 @@ void FractureOutput::record(const LoadStep& step, const StepState& state) {
   if (dir_.empty() || !scene_.output.exodus || (step.step % every != 0 && step.step != 1 && !state.last)) return;
   // The fields of the final output (run_scene.cpp), for this step's state.
   const GO n = GO(state.u.extent(0));
-  DeviceView<double*> reactions("fempd::fracture::reactions", n), oob("fempd::fracture::out_of_balance", n);
+  DeviceView<double*> reactions("fempd::fracture::reactions", n);
   {
     const auto f = state.f, loads = state.loads;
     const auto fixed = state.fixed;
     Kokkos::parallel_for("fempd::fracture::reactions", RangePolicy(0, n),
                          KOKKOS_LAMBDA(const GO d) { reactions(d) = fixed(d) ? f(d) - loads(d) : 0.0; });
   }
-  if (model_.pd_nodes > 0 && model_.fem_nodes > 0) {
-    const MatrixFreeRows complement = make_matrix_free_rows(rows_input(model_, families_, true));
-    const ColumnImporter importer(comm_, model_.dim(), model_.num_nodes(), complement.columns);
-    matrix_free_apply(complement, importer.to_columns(state.u), oob);
-    Kokkos::parallel_for("fempd::negate", RangePolicy(0, n), KOKKOS_LAMBDA(const GO d) { oob(d) = -oob(d); });
-  }
+  if (!out_of_balance_) out_of_balance_ = std::make_unique<OutOfBalanceForce>(model_, families_, comm_);
+  const DeviceView<double*> oob = (*out_of_balance_)(state.u);
   const DeviceView<double*> damage = pd::node_damage(families_.list, families_.stencil);
   const NodePiece piece = make_node_piece(model_, state.u, state.f, state.loads, reactions, oob, damage, comm_);
   if (!exodus_) exodus_ = std::make_unique<ExodusSeries>(dir_, model_.grid, piece, comm_);

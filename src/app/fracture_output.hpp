@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/load_stepping.hpp"
+#include "diagnostics/out_of_balance_force.hpp"
 #include "output/exodus_writer.hpp"
 
 namespace fempd {
@@ -39,6 +40,7 @@ class FractureOutput {
   MPI_Comm comm_;
   std::FILE* history_ = nullptr;
   std::unique_ptr<ExodusSeries> exodus_;
+  std::unique_ptr<OutOfBalanceForce> out_of_balance_;  // built at the first step written
 };
 
 }  // namespace fempd

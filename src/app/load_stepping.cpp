@@ -12,24 +12,11 @@
 
 namespace fempd {
 
-namespace {
-
-DeviceView<double*> scaled(const DeviceView<double*>& v, double s, const char* label) {
-  DeviceView<double*> out(std::string(label), v.extent(0));
-  Kokkos::parallel_for("fempd::fracture::scale", RangePolicy(0, v.extent(0)),
-                       KOKKOS_LAMBDA(const GO d) { out(d) = s * v(d); });
+DeviceView<double*> scaled_copy(const DeviceView<const double*>& v, double s) {
+  DeviceView<double*> out("fempd::scaled", v.extent(0));
+  Kokkos::parallel_for("fempd::scale_copy", RangePolicy(0, v.extent(0)), KOKKOS_LAMBDA(const GO d) { out(d) = s * v(d); });
   return out;
 }
-
-DeviceView<double*> copy_of(const DeviceView<double*>& v) {
-  DeviceView<double*> out(Kokkos::view_alloc(Kokkos::WithoutInitializing, "fempd::fracture::copy"), v.extent(0));
-  Kokkos::deep_copy(out, v);
-  return out;
-}
-
-double global_max(double v, MPI_Comm comm) { return max_over_ranks(v, comm); }
-
-}  // namespace
 
 std::string history_header() {
   return "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
@@ -63,7 +50,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
 
   FractureResult out;
   DeviceView<double*> f("fempd::fracture::f", n_dofs), f_prev("fempd::fracture::f_prev", n_dofs),
-      u_prev("fempd::fracture::u_prev", n_dofs);
+      u_prev("fempd::fracture::u_prev", n_dofs), last("fempd::fracture::last", n_dofs);
   const auto fixed = bc.fixed;
   long long broken_total = 0;
   double grip_max = 0;  // the largest prescribed |g| at load factor 1
@@ -77,7 +64,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
           m = a > m ? a : m;
         },
         Kokkos::Max<double>(local));
-    grip_max = global_max(local, comm);
+    grip_max = max_over_ranks(local, comm);
   }
   double work = 0;
   bool have_solution = false, solve_failed = false;
@@ -86,13 +73,13 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
   for (size_t k = 0; k < spec.load_factors.size() && out.stop.empty(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const double lambda = spec.load_factors[k];
-    const DeviceView<double*> value = scaled(bc.value, lambda, "fempd::fracture::value");
-    const DeviceView<double*> loads = scaled(bc.loads, lambda, "fempd::fracture::loads");
+    const DeviceView<double*> value = scaled_copy(bc.value, lambda);
+    const DeviceView<double*> loads = scaled_copy(bc.loads, lambda);
     LoadStep step;
     step.step = int(k) + 1;
     step.load_factor = lambda;
     while (true) {
-      const DeviceView<double*> last = copy_of(u);
+      Kokkos::deep_copy(last, u);  // the state to fall back on
       // After the first solve: start from the last u, and keep the preconditioner
       // while it serves (a few broken bonds change K little). A reused one that fails,
       // or that needed more than twice the iterations of the last new one, is rebuilt.
@@ -140,8 +127,8 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       have_solution = true;
       stretch.u_col = system.to_columns(u);
       const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
-      const double peak = global_max(local.breakable, comm);
-      if (!out.reached_fem && global_max(local.fem_end, comm) >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
+      const double peak = max_over_ranks(local.breakable, comm);
+      if (!out.reached_fem && max_over_ranks(local.fem_end, comm) >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
       if (!(peak >= 1.0)) break;
       if (step.rounds >= spec.max_rounds) {
         out.stop = "fracture.max_rounds = " + std::to_string(spec.max_rounds) + " breaking rounds at load factor " +

@@ -67,6 +67,9 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
                               const DeviceView<double*>& u, const SolverSpec& solver, const StepSink& sink,
                               MPI_Comm comm);
 
+// s v in a new View (the load factor times the loads or prescribed values).
+DeviceView<double*> scaled_copy(const DeviceView<const double*>& v, double s);
+
 // The header and a row of history.csv.
 std::string history_header();
 std::string history_row(const LoadStep& s, int dim);

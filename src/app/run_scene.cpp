@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/memory.hpp"
 #include "core/mpi_utils.hpp"
+#include "diagnostics/out_of_balance_force.hpp"
 #include "model/finite_checks.hpp"
 #include "model/model.hpp"
 #include "model/resource_estimate.hpp"
@@ -57,12 +58,6 @@ DeviceView<double*> imposed_displacement(const Scene& scene, const Model& model)
   }
   Kokkos::deep_copy(u, h);
   return u;
-}
-
-DeviceView<double*> scale_copy(const DeviceView<double*>& v, double s) {
-  DeviceView<double*> out("fempd::scaled", v.extent(0));
-  Kokkos::parallel_for("fempd::scale_copy", RangePolicy(0, v.extent(0)), KOKKOS_LAMBDA(const GO d) { out(d) = s * v(d); });
-  return out;
 }
 
 // A solve that misses its true-residual check is an error, not a result.
@@ -201,8 +196,8 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
         res.solve = res.fracture->last_solve;
         // The load of the last step is the one u balances.
         const double lambda = res.fracture->history.empty() ? 0.0 : res.fracture->history.back().load_factor;
-        bc.value = scale_copy(bc.value, lambda);
-        bc.loads = scale_copy(bc.loads, lambda);
+        bc.value = scaled_copy(bc.value, lambda);
+        bc.loads = scaled_copy(bc.loads, lambda);
         res.broken_bonds = families.broken_bonds + res.fracture->broken;
         res.timing.solve = max_over_ranks(seconds_since(t0), comm);
         if (res.fracture->history.empty()) require_converged(*res.solve, scene.solver);
@@ -236,14 +231,7 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
                         : static_equilibrium(f, bc, model, comm, reactions);
 
   // Where the imbalance sits: o = -K_c u (zero unless both FEM and PD are present).
-  DeviceView<double*> out_of_balance("fempd::out_of_balance", n_dofs);
-  if (model.pd_nodes > 0 && model.fem_nodes > 0) {
-    const MatrixFreeRows complement = make_matrix_free_rows(rows_input(model, families, true));
-    const ColumnImporter importer(comm, model.dim(), model.num_nodes(), complement.columns);
-    matrix_free_apply(complement, importer.to_columns(u), out_of_balance);
-    auto o = out_of_balance;
-    Kokkos::parallel_for("fempd::negate", RangePolicy(0, n_dofs), KOKKOS_LAMBDA(const GO d) { o(d) = -o(d); });
-  }
+  const DeviceView<double*> out_of_balance = OutOfBalanceForce(model, families, comm)(u);
   res.out_of_balance = out_of_balance_sums(out_of_balance, model.owned_is_pd, model.dim(), comm);
 
   progress("diagnostics");

@@ -132,11 +132,7 @@ Families build_families(const Model& model, MPI_Comm comm) {
     // The farthest bond component, as the zones' row test takes it.
     const double reach = double(pd::stencil_radius(model.m)) * model.grid.dx;
     fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, model.zones, reach,
-                                       to_device("fempd::cracks", segments));
-    if (model.bonds_break && fam.list.factor.extent(0) == 0) {
-      fam.list.factor = DeviceView<double*>("fempd::pd::bond_factor", fam.list.neighbor.extent(0));
-      Kokkos::deep_copy(fam.list.factor, 1.0);
-    }
+                                       to_device("fempd::cracks", segments), model.bonds_break);
     fam.bonds_cut = check_cracks(model, fam.list, comm);
     if (!model.cracks.empty()) {
       const auto factor = fam.list.factor;

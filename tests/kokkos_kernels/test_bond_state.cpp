@@ -155,6 +155,10 @@ TEST(BondState, ZoneScalesAreFoldedIntoTheFactors) {
   EXPECT_GT(sum_over_ranks((long long)in_zone, testkit::world()), 1000);
   // No zones and no cracks: no factors stored (the kernels read none).
   EXPECT_EQ(pd::bond_factors(L.grid, n0, L.list, MaterialZones{}, reach, {}).extent(0), 0u);
+  // Bonds that may break under load keep a state from the start: all intact.
+  const auto ones = host_copy(pd::bond_factors(L.grid, n0, L.list, MaterialZones{}, reach, {}, true));
+  ASSERT_EQ(ones.extent(0), nbr.extent(0));
+  for (size_t q = 0; q < ones.extent(0); ++q) EXPECT_EQ(ones(q), 1.0) << q;
 }
 
 TEST(BondState, DamageByHand) {
