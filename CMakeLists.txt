@@ -38,21 +38,9 @@ target_link_libraries(fempd_trilinos INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# Device-side physics and loops (no Tpetra, MPI or YAML here).
-add_library(fempd_kernels STATIC
-  kokkos_kernels/bond_failure.cpp
-  kokkos_kernels/bond_state.cpp
-  kokkos_kernels/cell_list.cpp
-  kokkos_kernels/column_layout.cpp
-  kokkos_kernels/coupled_csr.cpp
-  kokkos_kernels/equilibrium_kernels.cpp
-  kokkos_kernels/matrix_free.cpp
-  kokkos_kernels/moment_weights.cpp
-  kokkos_kernels/neighbor_list.cpp
-  kokkos_kernels/ordered_apply.cpp)
-target_include_directories(fempd_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/kokkos_kernels>
-                                                $<INSTALL_INTERFACE:include/fempd/kokkos_kernels>)
-target_link_libraries(fempd_kernels PUBLIC fempd_trilinos)
+# Device-side physics and loops (no Tpetra, MPI or YAML there).
+set(FEMPD_KOKKOS_TARGET fempd_trilinos)
+add_subdirectory(kokkos_kernels)
 
 # The problem: scenes, model, boundary conditions, linear algebra, diagnostics, output.
 add_library(fempd_lib STATIC

@@ -6,3 +6,4 @@ target_include_directories(fempd_bench_assembly PRIVATE ${CMAKE_CURRENT_SOURCE_D
 find_package(benchmark REQUIRED)
 add_executable(fempd_micro_kernels micro_kernels.cpp)
 target_link_libraries(fempd_micro_kernels PRIVATE fempd_lib benchmark::benchmark)
+add_subdirectory(kernels)

@@ -321,6 +321,32 @@ def crack_section(rows, out):
            for r in rows])
 
 
+def threads_section(rows, out):
+    out.append("## Threads against ranks (assembly kernels)\n")
+    out.append("Command: `benchmarks/run_threads.sh` (2D all-PD grid of 1e6 nodes, m = 3, moment-matched weights; "
+               "Kokkos 3.4 from Debian's source package built with OpenMP and with Threads by "
+               "`scripts/kokkos_threads.sh`, the main build's Serial Kokkos, and `fempd_bench_assembly` on MPI "
+               "ranks; rounds alternate the configurations, each figure the median over rounds of medians of 5). "
+               "assembly = graph + values (Tpetra's wrap is not a kernel and is left out); x STREAM: against a "
+               "STREAM write of the matrix's bytes by the same configuration in the same run.\n")
+    machine_lines(out, "threads")
+    base = {}
+    for r in rows:
+        if r["threads"] == "1" and r["ranks"] == "1":
+            base[r["backend"]] = float(r["assembly_s"])
+    table(out, ["backend", "threads", "ranks", "neighbours s", "graph s", "values s", "assembly s", "x STREAM",
+                "refill s", "ordered apply s", "speed-up on 2"],
+          [[r["backend"], r["threads"], r["ranks"], f(r["neighbors_s"]), f(r["graph_s"]), f(r["values_s"]),
+            f(r["assembly_s"]), f(r["assembly_over_stream"]), f(r["refill_s"]),
+            f(r["apply_s"]) if r["apply_s"] != "nan" else "-",
+            f(base[r["backend"]] / float(r["assembly_s"]), "%.2f") if r["backend"] in base and
+            (r["threads"] == "2" or r["ranks"] == "2") else ""]
+           for r in rows])
+    notes = os.path.join(ROOT, "benchmarks", "threads_notes.md")
+    if os.path.exists(notes):
+        out += [open(notes).read().strip(), ""]
+
+
 def peer_section(rows, out):
     out.append("## Peer solvers: PETSc on fempd's own matrix\n")
     out.append("Command: `benchmarks/run_peer.sh` (benchmarks/peer_petsc.py). The coupled Table 1 plate, one rank: "
@@ -473,7 +499,8 @@ def main():
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section),
-                          ("output", output_section), ("crack", crack_section), ("peer", peer_section),
+                          ("output", output_section), ("crack", crack_section), ("threads", threads_section),
+                          ("peer", peer_section),
                           ("muelu", muelu_section)]:
         rows = load(name)
         if rows:

@@ -11,7 +11,7 @@ struct ColumnLayout {
   GO n0 = 0, n_owned = 0;              // owned node range [n0, n0 + n_owned)
   GO lo = 0, hi = 0;                   // window of reachable nodes [lo, hi)
   DeviceView<LO*> window_local;        // local column of node lo + k, -1 if unused
-  DeviceView<int*> marks;              // build-time only: 1 where a row uses node lo + k
+  DeviceView<int*> marks;              // build-time only: 1 where a row uses ghost node lo + k
   DeviceView<GO*> ghosts;              // ghost node ids, ascending
 
   KOKKOS_INLINE_FUNCTION LO local(GO g) const { return window_local(g - lo); }

@@ -24,17 +24,25 @@ ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>&
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned;
   const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.complement && in.stencil.extent(0) > 0);
-  ColumnLayout cols = make_column_window(n0, n_owned, grid.num_nodes(),
-                                         column_reach(grid, in.horizon_ratio, any_pd));
+  const GO reach = column_reach(grid, in.horizon_ratio, any_pd);
+  ColumnLayout cols = make_column_window(n0, n_owned, grid.num_nodes(), reach);
   auto marks = cols.marks;
-  const GO lo = cols.lo;
+  const GO lo = cols.lo, n1 = n0 + n_owned;
   const bool counting = node_ptr.extent(0) > 0;
   Kokkos::parallel_for(
       "fempd::coupled::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
         size_t count = 0;
+        // Only ghosts need a mark: every owned node is a column (its own diagonal), and
+        // finalize_column_layout numbers the owned range without reading marks. Only
+        // rows within reach of the owned range's ends can have ghosts, so the bulk
+        // tests nothing per column. Rows share ghosts, so the mark is atomic - and
+        // rare: an atomic per column made a threaded build's graph phase 5x the Serial
+        // build's (2D, 4e4 nodes; Serial Kokkos compiles atomics to plain stores;
+        // docs/threads.md).
+        const bool edge_row = g - n0 < reach || n1 - g <= reach;
         auto mark = [&](GO col) {
-          Kokkos::atomic_exchange(&marks(col - lo), 1);
+          if (edge_row && (col < n0 || col >= n1)) Kokkos::atomic_exchange(&marks(col - lo), 1);
           ++count;
         };
         if (rules.bond_row(n)) {

@@ -14,6 +14,11 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_coupled_csr.cpp
           kokkos_kernels/test_material_zones.cpp
           kokkos_kernels/test_bond_state.cpp)
+# The kernels alone, on Kokkos without MPI (the same tests run on threads:
+# scripts/kokkos_threads.sh).
+add_subdirectory(kokkos_kernels/direct)
+add_test(NAME kernels.direct COMMAND $<TARGET_FILE:test_kernels_direct>)
+set_tests_properties(kernels.direct PROPERTIES LABELS quick)
 fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
   SOURCES scene/test_scene_loader.cpp
           scene/test_scene_docs.cpp)
@@ -44,8 +49,11 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_fracture.cpp)
 
 # Stress tier: not in the default run (`ctest -L stress`, or tests/stress/run_stress.sh).
-fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress
-  SOURCES stress/test_stress_roundoff.cpp stress/test_stress_conditioning.cpp stress/dense_spectrum.cpp)
+# The sanitizer tier never runs it (tests/sanitize.sh), so its build skips it.
+if(NOT FEMPD_SANITIZE)
+  fempd_add_gtest(NAME test_stress RANKS 2 LABELS stress
+    SOURCES stress/test_stress_roundoff.cpp stress/test_stress_conditioning.cpp stress/dense_spectrum.cpp)
+endif()
 file(MAKE_DIRECTORY ${PROJECT_SOURCE_DIR}/build/stress)
 
 # Every shipped scene runs, alone and on two ranks.
