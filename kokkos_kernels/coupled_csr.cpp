@@ -45,7 +45,9 @@ ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>&
           if (edge_row && (col < n0 || col >= n1)) Kokkos::atomic_exchange(&marks(col - lo), 1);
           ++count;
         };
-        if (rules.bond_row(n)) {
+        if (!edge_row && rules.bond_row(n) && !rules.complement) {
+          count = rules.fam_off(n + 1) - rules.fam_off(n) + 1;  // the family and the diagonal
+        } else if (rules.bond_row(n)) {
           mark(g);
           rules.for_each_bond<false>(n, [&](GO col, int, double) { mark(col); });
         } else {
@@ -118,11 +120,16 @@ CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* r
 
 namespace {
 
-template <bool Scaled>
-void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+// Dim and ValuesOnly are template parameters so that the block loops have fixed
+// trip counts and the column writes drop out of a refill at compile time: as
+// run-time values they cost the threaded builds 1.46x the instructions of Serial's
+// fill (callgrind, 4e4 nodes, m = 3), where the backends' outlined loops call the
+// row lambda instead of inlining it into one loop that hoists the tests.
+template <bool Scaled, int Dim, bool ValuesOnly>
+void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
   const RowRules rules(in);
   const GridDesc grid = in.grid;
-  const int dim = grid.dim;
+  constexpr int dim = Dim;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const fem::ElementMatrix Ke = in.element;
   const bool complement = in.complement;
@@ -143,11 +150,12 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) 
         auto write_block = [&](int slot, GO col_node, double b00, double b01, double b10, double b11) {
           const double blk[2][2] = {{b00, b01}, {b10, b11}};
           LO lc = 0;
-          if (!values_only) lc = col_node >= n0 && col_node < n1 ? LO(col_node - n0) : local_col.local(col_node);
+          if constexpr (!ValuesOnly)
+            lc = col_node >= n0 && col_node < n1 ? LO(col_node - n0) : local_col.local(col_node);
           for (int r = 0; r < dim; ++r) {
             const size_t base = size_t(dim) * (size_t(dim) * begin + size_t(r) * ncols) + size_t(slot) * dim;
             for (int cc = 0; cc < dim; ++cc) {
-              if (!values_only) colv(base + cc) = lc * dim + cc;
+              if constexpr (!ValuesOnly) colv(base + cc) = lc * dim + cc;
               valv(base + cc) = blk[r][cc];
             }
           }
@@ -205,11 +213,20 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) 
       });
 }
 
+template <bool Scaled, bool ValuesOnly>
+void fill_rows_of_dim(const CoupledRowsInput& in, CoupledRows& rows) {
+  if (in.grid.dim == 1) fill_rows<Scaled, 1, ValuesOnly>(in, rows);
+  else fill_rows<Scaled, 2, ValuesOnly>(in, rows);
+}
+
 }  // namespace
 
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
-  if (scaled_rows(in)) fill_rows<true>(in, rows, values_only);
-  else fill_rows<false>(in, rows, values_only);
+  const bool scaled = scaled_rows(in);
+  if (scaled && values_only) fill_rows_of_dim<true, true>(in, rows);
+  else if (scaled) fill_rows_of_dim<true, false>(in, rows);
+  else if (values_only) fill_rows_of_dim<false, true>(in, rows);
+  else fill_rows_of_dim<false, false>(in, rows);
 }
 
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
