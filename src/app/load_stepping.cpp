@@ -8,6 +8,7 @@
 #include "bond_failure.hpp"
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
+#include "diagnostics/equilibrium.hpp"
 #include "ordered_apply.hpp"
 
 namespace fempd {
@@ -20,15 +21,15 @@ DeviceView<double*> scaled_copy(const DeviceView<const double*>& v, double s) {
 
 std::string history_header() {
   return "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
-         "stored_energy,external_work,iterations,setups,seconds";
+         "imbalance_x,imbalance_y,stored_energy,external_work,iterations,setups,seconds";
 }
 
 std::string history_row(const LoadStep& s, int dim) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.6g", s.step,
-                s.load_factor, s.rounds, s.broken_step, s.broken_total, s.load[0], dim == 2 ? s.load[1] : 0.0,
-                s.reaction[0], dim == 2 ? s.reaction[1] : 0.0, s.load_measure, s.stored_energy, s.external_work,
-                s.iterations, s.setups, s.seconds);
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.17g,%.17g,%d,%d,%.6g",
+                s.step, s.load_factor, s.rounds, s.broken_step, s.broken_total, s.load[0], dim == 2 ? s.load[1] : 0.0,
+                s.reaction[0], dim == 2 ? s.reaction[1] : 0.0, s.load_measure, s.imbalance[0],
+                dim == 2 ? s.imbalance[1] : 0.0, s.stored_energy, s.external_work, s.iterations, s.setups, s.seconds);
   return buf;
 }
 
@@ -50,7 +51,8 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
 
   FractureResult out;
   DeviceView<double*> f("fempd::fracture::f", n_dofs), f_prev("fempd::fracture::f_prev", n_dofs),
-      u_prev("fempd::fracture::u_prev", n_dofs), last("fempd::fracture::last", n_dofs);
+      u_prev("fempd::fracture::u_prev", n_dofs), last("fempd::fracture::last", n_dofs),
+      reactions("fempd::fracture::reactions", n_dofs);
   const auto fixed = bc.fixed;
   long long broken_total = 0;
   double grip_max = 0;  // the largest prescribed |g| at load factor 1
@@ -167,6 +169,13 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
           lx, ly, rx, ry, e2, w2, rg);
       const double mine[7] = {lx, ly, rx, ry, e2, w2, rg};
       MPI_Allreduce(mine, sums, 7, MPI_DOUBLE, MPI_SUM, comm);
+    }
+    {
+      BoundaryConditions step_bc = bc;  // this step's loads; reactions come out of f
+      step_bc.value = value;
+      step_bc.loads = loads;
+      const EquilibriumReport eq = static_equilibrium(f, step_bc, model, comm, reactions);
+      for (int c = 0; c < dim; ++c) step.imbalance[c] = eq.imbalance[size_t(c)];
     }
     work += 0.5 * sums[5];
     step.load[0] = sums[0], step.load[1] = sums[1];

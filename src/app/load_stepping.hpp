@@ -28,6 +28,10 @@ struct LoadStep {
   // prescribed g_d != 0 (at load factor 1): the grip force of a test pulled by one
   // grip (the other fixed); without prescribed displacements, |lambda sum F|.
   double load_measure = 0;
+  // Overall equilibrium at the end of the step, per component: (sum F + sum R) over the
+  // force scale (static_equilibrium, diagnostics/equilibrium.hpp). Round-off for a
+  // balanced model; the coupling's out-of-balance force otherwise.
+  double imbalance[2] = {0, 0};
   double stored_energy = 0;        // 1/2 u . K u
   double external_work = 0;        // sum of 1/2 (f_k + f_k-1) . (u_k - u_k-1) over the steps
   int iterations = 0;              // solver iterations at this load factor, all rounds

@@ -39,6 +39,29 @@ double face_damage(double m) {
 
 }  // namespace
 
+// PD everywhere: every bond acts on both its ends, so the reactions balance the
+// applied displacements at every step, broken bonds or not - to the solver's
+// accuracy (relative residual 1e-10; the imbalance sums the residuals of ~5e3 dofs).
+// The imbalance is relative to the step's own force scale, which at complete failure
+// is a fraction of a percent of the peak's while the solver's residual is not: the
+// net force is held against the peak load's scale.
+TEST(Fracture, PdOnlyPlateStaysInOverallEquilibriumAtEveryStep) {
+  SceneOptions o = coarse();
+  o.overrides[2] = "regions.pd=all";
+  const RunResult r = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  ASSERT_TRUE(r.fracture.has_value());
+  const FractureResult& fr = *r.fracture;
+  ASSERT_GT(fr.broken, 0);
+  for (const LoadStep& s : fr.history) {
+    const double of_peak = std::fabs(s.load_measure) / fr.peak_load;
+    EXPECT_LT(std::fabs(s.imbalance[0]) * of_peak, 1e-8) << "step " << s.step;
+    EXPECT_LT(std::fabs(s.imbalance[1]) * of_peak, 1e-8) << "step " << s.step;
+    if (s.step <= fr.peak_step) {
+      EXPECT_LT(std::fabs(s.imbalance[1]), 1e-8) << "step " << s.step;
+    }
+  }
+}
+
 TEST(Fracture, CentreCrackGrowsThroughThePlate) {
   const RunResult r = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", coarse());
   ASSERT_TRUE(r.fracture.has_value());
@@ -65,6 +88,23 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
     // (to the solver's accuracy: each solve stops at a relative residual of 1e-10)
     EXPECT_NEAR((s.load_measure / fr.history[0].load_measure) / (s.load_factor / fr.history[0].load_factor), 1.0,
                 1e-8);
+  }
+  // Overall equilibrium through the history: while the plate is elastic the
+  // imbalance is the coupling's own, the same at every step (the load scales out) to
+  // the solver's accuracy, and small (moment-matched weights, docs/balance.md).
+  const double elastic = fr.history[0].imbalance[1];
+  EXPECT_GT(std::fabs(elastic), 0.0);
+  EXPECT_LT(std::fabs(elastic), 1e-4);
+  for (size_t k = 0; k < first_break; ++k)
+    EXPECT_NEAR(fr.history[k].imbalance[1], elastic, 1e-4 * std::fabs(elastic)) << "step " << k + 1;
+  // Once bonds with a FEM end are stretched past s0 the crack has reached the
+  // transition, where a PD row's bond to a FEM node has no partner in the FEM row:
+  // the imbalance says so, by orders of magnitude.
+  if (fr.reached_fem) {
+    double after = 0;
+    for (size_t k = size_t(fr.reached_fem_step - 1); k < fr.history.size(); ++k)
+      after = std::max(after, std::fabs(fr.history[k].imbalance[1]));
+    EXPECT_GT(after, 100 * std::fabs(elastic));
   }
   // Breaking dissipates: external work never falls below the stored energy.
   for (const LoadStep& s : fr.history) EXPECT_GE(s.external_work, s.stored_energy * (1 - 1e-9)) << s.step;
