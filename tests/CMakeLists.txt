@@ -222,6 +222,11 @@ fempd_add_shell_test(NAME output.read_with_vtk RANKS 1 2 3
 fempd_add_shell_test(NAME output.fracture_history RANKS 1 2
   SCRIPT "d=@BUILD@/cli_runs/fracture_history-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_fracture.yaml --quiet --out $d --set domain.spacing=0.2 --set 'domain.y=[-5.1, 5.1]' --set 'regions.pd=[{x: [-5, 5], y: [-0.8, 0.8]}]' --set 'job.constraints=[{segment: [[-5, 5.1], [5, 5.1]], v: 0.3}, {segment: [[-5, -5.1], [5, -5.1]], v: 0}, {point: [0, -5.1], u: 0}]' && /usr/bin/python3 tests/output/check_history.py $d @NP@"
   EXPECT_OUTPUT "history-ok")
+# A load step that breaks more than 1 % of the bonds is named in a warning (the coarse
+# plate's crack runs through the width in one step at its peak).
+fempd_add_shell_test(NAME cli.fracture_large_step RANKS 2
+  SCRIPT "@MPIRUN@ @FEMPD@ run inputs/plate2d_fracture.yaml --out @BUILD@/cli_runs/fracture_large_step --set domain.spacing=0.2 --set 'domain.y=[-5.1, 5.1]' --set 'regions.pd=[{x: [-5, 5], y: [-0.8, 0.8]}]' --set 'job.constraints=[{segment: [[-5, 5.1], [5, 5.1]], v: 0.3}, {segment: [[-5, -5.1], [5, -5.1]], v: 0}, {point: [0, -5.1], u: 0}]' && grep -A1 large_steps @BUILD@/cli_runs/fracture_large_step/summary.json | grep -q '[0-9]' && echo summary-names-them"
+  EXPECT_OUTPUT "warning: load step.s. [0-9, ]+ each broke more than 1 % of the bonds.*summary-names-them")
 # A pre-cracked plate's damage field, in the VTU and the Exodus files.
 fempd_add_shell_test(NAME output.damage_with_vtk RANKS 1 2
   SCRIPT "d=@BUILD@/cli_runs/vtk_damage-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_precrack.yaml --quiet --out $d && /usr/bin/python3 tests/output/read_damage_with_vtk.py $d @NP@"

@@ -55,6 +55,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       reactions("fempd::fracture::reactions", n_dofs);
   const auto fixed = bc.fixed;
   long long broken_total = 0;
+  const long long all_bonds = sum_over_ranks((long long)families.list.num_bonds(), comm);
   double grip_max = 0;  // the largest prescribed |g| at load factor 1
   {
     const auto g = bc.value;
@@ -189,6 +190,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     step.load_measure = grip_max > 0 ? sums[6] / grip_max : std::hypot(step.load[0], step.load[1]);
     const double measure = step.load_measure;
     if (measure > out.peak_load) out.peak_load = measure, out.peak_step = step.step;
+    if (double(step.broken_step) > spec.step_warning_fraction * double(all_bonds)) out.large_steps.push_back(step.step);
     out.history.push_back(step);
     if (out.stop.empty() && out.peak_load > 0 && measure < spec.failure_fraction * out.peak_load) {
       out.failed = true;

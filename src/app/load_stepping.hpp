@@ -48,6 +48,9 @@ struct FractureResult {
   int peak_step = 0;
   double dissipated = 0;  // external work minus stored energy at the end
   long long broken = 0;   // bonds broken under load, a failed last step's included
+  // Load steps (1-based) that broke more than fracture.step_warning_fraction of the PD
+  // bonds: too coarse to follow the crack there (or the crack ran unstably).
+  std::vector<int> large_steps;
   bool reached_fem = false;  // a bond with a FEM end was stretched past s0 (it does not break)
   int reached_fem_step = 0;  // the first step where it was (1-based), 0 if never
   SolveReport last_solve;

@@ -37,6 +37,13 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 res.fracture->peak_step, res.broken_bonds, res.fracture->dissipated,
                 res.fracture->reached_fem ? " (warning: bonds with a FEM end were stretched past s0 and kept: "
                                             "widen regions.pd)" : "");
+  if (res.fracture && !res.fracture->large_steps.empty()) {
+    std::string steps;
+    for (int s : res.fracture->large_steps) steps += (steps.empty() ? "" : ", ") + std::to_string(s);
+    std::printf("fracture: warning: load step(s) %s each broke more than %.3g %% of the bonds (refine the load "
+                "factors there, or the crack ran unstably; fracture.step_warning_fraction)\n",
+                steps.c_str(), 100 * scene.fracture->step_warning_fraction);
+  }
   if (res.solve)
     std::printf("solve: %s, %d iteration(s), true relative residual %.3e, backward error %.1e%s%s%s\n",
                 res.solve->method.c_str(), res.solve->iterations, res.solve->relative_residual,

@@ -98,6 +98,7 @@ struct FractureSpec {
   enum class Break { All, MostStretched } rule = Break::All;
   int max_rounds = 1000;                  // breaking rounds per load step
   double failure_fraction = 0.05;         // stop when the load falls below this share of its peak
+  double step_warning_fraction = 0.01;    // warn of a load step that breaks more than this share of the bonds
   int output_every = 1;                   // an Exodus step every this many load steps
 };
 

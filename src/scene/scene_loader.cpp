@@ -439,6 +439,10 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
   if (!(spec.failure_fraction > 0 && spec.failure_fraction < 1))
     throw Error("scene key 'fracture.failure_fraction': must lie in (0, 1), got " +
                 format_number(spec.failure_fraction));
+  spec.step_warning_fraction = f->number_or("step_warning_fraction", spec.step_warning_fraction);
+  if (!(spec.step_warning_fraction > 0 && spec.step_warning_fraction <= 1))
+    throw Error("scene key 'fracture.step_warning_fraction': must lie in (0, 1], got " +
+                format_number(spec.step_warning_fraction));
   return spec;
 }
 

@@ -106,6 +106,13 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
       after = std::max(after, std::fabs(fr.history[k].imbalance[1]));
     EXPECT_GT(after, 100 * std::fabs(elastic));
   }
+  // The steps that broke more than 1 % of the bonds (fracture.step_warning_fraction)
+  // are named, and only those; the run through the width has at least one.
+  std::vector<int> large;
+  for (const LoadStep& s : fr.history)
+    if (double(s.broken_step) > 0.01 * double(r.bonds)) large.push_back(s.step);
+  EXPECT_EQ(fr.large_steps, large);
+  EXPECT_FALSE(large.empty());
   // Breaking dissipates: external work never falls below the stored energy.
   for (const LoadStep& s : fr.history) EXPECT_GE(s.external_work, s.stored_energy * (1 - 1e-9)) << s.step;
   // Complete failure: the load fell below 5 % of its peak, and the run said so.

@@ -78,7 +78,7 @@ domain: {dimension: 1, x: [0, 1], spacing: 0.1}
 material: {E: 1}
 regions: {pd: all}
 peridynamics: {m: 2}
-fracture: {critical_stretch: 0.01, load_factors: [0.5, 1], break: most_stretched, max_rounds: 5, failure_fraction: 0.1, output_every: 2}
+fracture: {critical_stretch: 0.01, load_factors: [0.5, 1], break: most_stretched, max_rounds: 5, failure_fraction: 0.1, output_every: 2, step_warning_fraction: 0.5}
 job: {type: static, constraints: [{point: [0], u: 0}, {point: [1], u: 0.02}]}
 )");
   scenes.push_back(R"(

@@ -260,6 +260,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_zero_rounds", kFracture, {"fracture.max_rounds=0"}, "'fracture.max_rounds': must be between 1 and 1000000, got 0"},
         BadScene{"fracture_output_every", kFracture, {"fracture.output_every=0"}, "'fracture.output_every': must be between 1 and 100000, got 0"},
         BadScene{"fracture_fraction", kFracture, {"fracture.failure_fraction=1.5"}, "'fracture.failure_fraction': must lie in (0, 1), got 1.5"},
+        BadScene{"fracture_step_warning", kFracture, {"fracture.step_warning_fraction=0"}, "'fracture.step_warning_fraction': must lie in (0, 1], got 0"},
         BadScene{"crack_in_fem", kCracked, {"cracks=[{segment: [[0.25, 0.25], [0.75, 0.3]]}]"},
                  "'cracks[0].segment': the crack runs through the finite element with lower-left node (0, 0)"},
         BadScene{"crack_near_fem", kCracked, {"cracks=[{segment: [[1, 3.25], [2, 3.25]]}]"},
