@@ -8,7 +8,8 @@ add_executable(test_kernels_direct
   test_direct_families.cpp
   test_direct_rows.cpp
   test_direct_bonds.cpp
-  test_direct_sums.cpp)
+  test_direct_sums.cpp
+  test_direct_utilities.cpp)
 target_link_libraries(test_kernels_direct PRIVATE fempd_kernels GTest::gtest)
 target_include_directories(test_kernels_direct PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
