@@ -35,6 +35,12 @@ find_library(EXODUS_LIBRARY exoIIv2c REQUIRED)
 add_library(fempd_trilinos INTERFACE)
 target_include_directories(fempd_trilinos SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
 target_link_libraries(fempd_trilinos INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
+# A Trilinos whose Kokkos runs on OpenMP (scripts/trilinos_threads.sh) needs OpenMP in
+# every file that includes Kokkos; Debian's has the Serial space only.
+if("OPENMP" IN_LIST Kokkos_DEVICES)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_link_libraries(fempd_trilinos INTERFACE OpenMP::OpenMP_CXX)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -88,7 +94,10 @@ add_subdirectory(benchmarks)
 
 # `cmake --install build --prefix P`: the program, the libraries, the headers and a
 # CMake package, so that find_package(fempd) works for programs of one's own
-# (tests/install/ builds one).
+# (tests/install/ builds one). Off for builds against a Trilinos inside this tree
+# (scripts/trilinos_threads.sh), whose include paths an installed package cannot name.
+option(FEMPD_INSTALL_RULES "Define the install rules and the exported CMake package" ON)
+if(FEMPD_INSTALL_RULES)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS fempd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -102,6 +111,7 @@ configure_package_config_file(cmake/fempdConfig.cmake.in ${CMAKE_BINARY_DIR}/fem
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/fempdConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/fempdConfig.cmake ${CMAKE_BINARY_DIR}/fempdConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fempd)
+endif()
 
 if(FEMPD_BUILD_TESTS)
   enable_testing()

@@ -347,6 +347,19 @@ def threads_section(rows, out):
         out += [open(notes).read().strip(), ""]
 
 
+def threads_program_section(rows, out):
+    out.append("## The whole program on threads\n")
+    out.append("Command: `benchmarks/run_threads_program.sh` (the coupled Table 1 plate at dx = 0.08, about 1e6 dofs, "
+               "GMRES + MueLu, no output files; fempd built against Trilinos with OpenMP by "
+               "`scripts/trilinos_threads.sh`, beside Debian's Serial build). Times from summary.json's `timing_s` "
+               "(slowest rank); wall is the whole command.\n")
+    machine_lines(out, "threads_program")
+    table(out, ["build", "ranks", "threads", "dofs", "iterations", "relative residual", "imbalance y", "assembly s",
+                "solve s", "total s", "wall s", "peak RSS MB (largest rank)"],
+          [[r["build"], r["ranks"], r["threads"], r["dofs"], r["iterations"], r["relative_residual"], r["imbalance_y"],
+            r["assembly_s"], r["solve_s"], r["total_s"], r["wall_s"], r["peak_rss_mb"]] for r in rows])
+
+
 def peer_section(rows, out):
     out.append("## Peer solvers: PETSc on fempd's own matrix\n")
     out.append("Command: `benchmarks/run_peer.sh` (benchmarks/peer_petsc.py). The coupled Table 1 plate, one rank: "
@@ -500,6 +513,7 @@ def main():
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section),
                           ("output", output_section), ("crack", crack_section), ("threads", threads_section),
+                          ("threads_program", threads_program_section),
                           ("peer", peer_section),
                           ("muelu", muelu_section)]:
         rows = load(name)

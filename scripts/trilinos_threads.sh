@@ -61,6 +61,6 @@ fi
 
 # fempd against it (the Exodus, YAML, JSON, CLI11, muparser libraries stay Debian's).
 cmake -S . -B build-openmp -DCMAKE_BUILD_TYPE=Release -DTrilinos_DIR="$prefix/lib/cmake/Trilinos" \
-      -DCMAKE_CXX_COMPILER=mpicxx > /dev/null
+      -DCMAKE_CXX_COMPILER=mpicxx -DFEMPD_INSTALL_RULES=OFF -DFEMPD_BUILD_TESTS=OFF > /dev/null
 cmake --build build-openmp -j "$jobs" --target fempd
 echo "trilinos_threads: build-openmp/bin/fempd ($(build-openmp/bin/fempd --version))"
