@@ -24,6 +24,10 @@ cd "$(dirname "$0")/.."
 root=$PWD
 top=$root/build/threads
 mode=${1:-test}
+case "$mode" in
+  kokkos|build|test) ;;
+  *) echo "kokkos_threads: unknown mode '$mode' (kokkos, build or test)" >&2; exit 2 ;;
+esac
 jobs=$(nproc)
 mkdir -p "$top"
 
