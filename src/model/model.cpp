@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "host_vector.hpp"
 #include "model/crack_checks.hpp"
 
 namespace fempd {
@@ -12,16 +13,6 @@ namespace fempd {
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// A small host array (boxes, scales) as a device View.
-template <class T>
-DeviceView<T*> to_device(const std::string& label, const std::vector<T>& values) {
-  DeviceView<T*> view(label, values.size());
-  auto host = Kokkos::create_mirror_view(view);
-  for (size_t k = 0; k < values.size(); ++k) host(k) = values[k];
-  Kokkos::deep_copy(view, host);
-  return view;
 }
 }  // namespace
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/mpi_utils.hpp"
-#include "output/host_vector.hpp"
+#include "host_vector.hpp"
 
 namespace fempd {
 

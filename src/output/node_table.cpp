@@ -6,7 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
-#include "output/host_vector.hpp"
+#include "host_vector.hpp"
 
 namespace fempd {
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "bond_state.hpp"
+#include "host_vector.hpp"
 #include "core/mpi_utils.hpp"
 #include "model/model.hpp"
 #include "test_support.hpp"
@@ -33,12 +34,8 @@ bool segments_meet(double ax, double ay, double bx, double by, const pd::CrackSe
   return t >= 0.0 && t <= 1.0 && s >= 0.0 && s <= 1.0;
 }
 
-DeviceView<pd::CrackSegment*> to_device(const std::vector<pd::CrackSegment>& cracks) {
-  DeviceView<pd::CrackSegment*> v("test::cracks", cracks.size());
-  auto h = Kokkos::create_mirror_view(v);
-  for (size_t k = 0; k < cracks.size(); ++k) h(k) = cracks[k];
-  Kokkos::deep_copy(v, h);
-  return v;
+DeviceView<pd::CrackSegment*> cracks_view(const std::vector<pd::CrackSegment>& cracks) {
+  return to_device("test::cracks", cracks);
 }
 
 struct Lattice {
@@ -69,7 +66,7 @@ TEST(BondState, CracksBreakExactlyTheBondsThatCrossThem) {
   // starting outside the grid, and a short one inside a single horizon.
   const std::vector<pd::CrackSegment> cracks = {
       {-0.61, 2.013, 2.37, 3.291}, {-2.0, 4.4031, 0.3317, 4.2}, {2.9013, 1.5, 3.0521, 1.77}};
-  const auto factor = host_copy(pd::bond_factors(L.grid, L.own.first, L.list, MaterialZones{}, 0.0, to_device(cracks)));
+  const auto factor = host_copy(pd::bond_factors(L.grid, L.own.first, L.list, MaterialZones{}, 0.0, cracks_view(cracks)));
   const auto off = host_copy(L.list.offsets);
   const auto nbr = host_copy(L.list.neighbor);
   ASSERT_EQ(factor.extent(0), nbr.extent(0));
@@ -100,7 +97,7 @@ TEST(BondState, ACrackThroughARowOfNodesLeavesNoBondAcrossIt) {
   const GridDesc& g = L.grid;
   const double yc = g.y0 + 8 * g.dx, xa = g.x0 + 4 * g.dx, xb = g.x0 + 15 * g.dx;
   const auto factor = host_copy(pd::bond_factors(g, L.own.first, L.list, MaterialZones{}, 0.0,
-                                                 to_device({{xa, yc, xb, yc}})));
+                                                 cracks_view({{xa, yc, xb, yc}})));
   const auto off = host_copy(L.list.offsets);
   const auto nbr = host_copy(L.list.neighbor);
   for (GO n = 0; n < L.own.count; ++n)
@@ -170,7 +167,7 @@ TEST(BondState, DamageByHand) {
   const double y = g.y0 + 2.5 * g.dx;
   pd::NeighborList list = L.list;
   list.factor = pd::bond_factors(g, L.own.first, list, MaterialZones{}, 0.0,
-                                 to_device({{g.x0 + 1.5 * g.dx, y, g.x0 + 3.5 * g.dx, y}}));
+                                 cracks_view({{g.x0 + 1.5 * g.dx, y, g.x0 + 3.5 * g.dx, y}}));
   const auto phi = host_copy(pd::node_damage(list, L.stencil));
   for (GO n = 0; n < L.own.count; ++n) {
     const GO gid = L.own.first + n, i = g.ix(gid), j = g.iy(gid);

@@ -41,15 +41,15 @@ RankPart make_part(const PlateSpec& spec, GO n0, GO n_owned) {
   p.n_owned = n_owned;
   p.regions.grid = p.grid;
   p.regions.tol = region_tolerance(p.grid);
-  p.regions.boxes = device_copy("direct::pd_box", std::vector<Box>{spec.pd});
+  p.regions.boxes = to_device("direct::pd_box", std::vector<Box>{spec.pd});
   std::vector<std::uint8_t> flags(static_cast<size_t>(n_owned));
   for (GO n = 0; n < n_owned; ++n) flags[size_t(n)] = spec.is_pd(n0 + n) ? 1 : 0;
-  p.owned_is_pd = device_copy("direct::owned_is_pd", flags);
+  p.owned_is_pd = to_device("direct::owned_is_pd", flags);
   p.stencil = pd::make_stencil(spec.dim, spec.m, spec.rule, spec.moment);
   p.families = pd::build_neighbor_list(p.grid, n0, n_owned, p.owned_is_pd, p.stencil);
   const double reach = double(pd::stencil_radius(spec.m)) * spec.dx;
   p.families.factor = pd::bond_factors(p.grid, n0, p.families, MaterialZones{}, reach,
-                                       device_copy("direct::cracks", spec.cracks), spec.stateful);
+                                       to_device("direct::cracks", spec.cracks), spec.stateful);
   return p;
 }
 
@@ -107,7 +107,7 @@ DenseMatrix dense_rows(const PlateSpec& spec, bool complement, const std::functi
   K.n = N * dim;
   K.a.assign(size_t(K.n * K.n), 0.0);
   const double c = spec.micromodulus(), V = spec.node_volume(), dx = spec.dx;
-  const auto stencil = host_vector(pd::make_stencil(dim, spec.m, spec.rule, spec.moment));
+  const auto stencil = to_host_vector(pd::make_stencil(dim, spec.m, spec.rule, spec.moment));
   // Bond i -> j acting on node `row` (= i): + block on the diagonal, - block on j.
   auto add_bond = [&](GO row, GO other) {
     const GO di = grid.ix(other) - grid.ix(row), dj = grid.iy(other) - grid.iy(row);
@@ -164,11 +164,11 @@ std::vector<double> test_field(const GridDesc& grid) {
 }
 
 DeviceView<double*> on_columns(const ColumnLayout& cols, int dim, const std::vector<double>& global) {
-  const std::vector<GO> ghosts = host_vector(cols.ghosts);
+  const std::vector<GO> ghosts = to_host_vector(cols.ghosts);
   std::vector<double> local(size_t(cols.num_columns() * dim));
   for (LO lc = 0; lc < cols.num_columns(); ++lc)
     for (int c = 0; c < dim; ++c) local[size_t(lc * dim + c)] = global[size_t(column_node(cols, ghosts, lc) * dim + c)];
-  return device_copy("direct::u_col", local);
+  return to_device("direct::u_col", local);
 }
 
 }  // namespace fempd::direct

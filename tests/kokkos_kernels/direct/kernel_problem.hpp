@@ -11,23 +11,9 @@
 
 #include "bond_state.hpp"
 #include "coupled_csr.hpp"
+#include "host_vector.hpp"
 
 namespace fempd::direct {
-
-template <class T>
-std::vector<T> host_vector(const DeviceView<T*>& v) {
-  const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  return std::vector<T>(h.data(), h.data() + h.extent(0));
-}
-
-template <class T>
-DeviceView<T*> device_copy(const std::string& label, const std::vector<T>& values) {
-  DeviceView<T*> v(label, values.size());
-  auto h = Kokkos::create_mirror_view(v);
-  for (size_t k = 0; k < values.size(); ++k) h(k) = values[k];
-  Kokkos::deep_copy(v, h);
-  return v;
-}
 
 struct PlateSpec {
   int dim = 2;

@@ -22,12 +22,12 @@ TEST(DirectBonds, CrackFactorsAndDamageMatchAHandCount) {
   long long broken = 0;
   int part_no = 0;
   for (const RankPart& p : make_partition(spec, 3)) {
-    const auto off = host_vector(p.families.offsets);
-    const auto nbr = host_vector(p.families.neighbor);
-    const auto st = host_vector(p.families.stencil);
-    const auto factor = host_vector(p.families.factor);
-    const auto stencil = host_vector(p.stencil);
-    const auto phi = host_vector(pd::node_damage(p.families, p.stencil));
+    const auto off = to_host_vector(p.families.offsets);
+    const auto nbr = to_host_vector(p.families.neighbor);
+    const auto st = to_host_vector(p.families.stencil);
+    const auto factor = to_host_vector(p.families.factor);
+    const auto stencil = to_host_vector(p.stencil);
+    const auto phi = to_host_vector(pd::node_damage(p.families, p.stencil));
     for (GO n = 0; n < p.n_owned; ++n) {
       const GO g = p.n0 + n;
       double all = 0, intact = 0;
@@ -79,8 +79,8 @@ TEST(DirectBonds, UniformStrainBreaksExactlyTheBondsPastTheCriticalStretch) {
     in.columns = rows.columns;
     in.u_col = on_columns(rows.columns, 2, u);
     const pd::StretchPeak before = pd::peak_stretch_ratio(in, s0);
-    const auto off = host_vector(p.families.offsets);
-    const auto nbr = host_vector(p.families.neighbor);
+    const auto off = to_host_vector(p.families.offsets);
+    const auto nbr = to_host_vector(p.families.neighbor);
     bool any_pd_pair = false, any_fem_end = false;
     for (GO n = 0; n < p.n_owned; ++n)
       for (size_t q = off[size_t(n)]; q < off[size_t(n + 1)]; ++q) {

@@ -28,10 +28,10 @@ void expect_all_pairs_families(const PlateSpec& spec, const std::string& tag) {
   int part_no = 0;
   for (int parts : {1, 3}) {
     for (const RankPart& p : make_partition(spec, parts)) {
-      const auto off = host_vector(p.families.offsets);
-      const auto nbr = host_vector(p.families.neighbor);
-      const auto st = host_vector(p.families.stencil);
-      const auto stencil = host_vector(p.stencil);
+      const auto off = to_host_vector(p.families.offsets);
+      const auto nbr = to_host_vector(p.families.neighbor);
+      const auto st = to_host_vector(p.families.stencil);
+      const auto stencil = to_host_vector(p.stencil);
       ASSERT_EQ(off.size(), size_t(p.n_owned + 1));
       for (GO n = 0; n < p.n_owned; ++n) {
         const GO g = p.n0 + n;
@@ -80,11 +80,11 @@ TEST(DirectFamilies, CellListGivesTheStencilFamiliesWithTheirBetas) {
   for (const RankPart& p : make_partition(spec, 3)) {
     const pd::PointFamilies cells = pd::build_neighbor_list_cells(spec.dim, points, p.n0, p.n_owned, p.owned_is_pd,
                                                                   spec.dx, spec.m, spec.rule);
-    const auto off = host_vector(p.families.offsets), coff = host_vector(cells.offsets);
-    const auto nbr = host_vector(p.families.neighbor), cnbr = host_vector(cells.neighbor);
-    const auto st = host_vector(p.families.stencil);
-    const auto cbeta = host_vector(cells.beta);
-    const auto stencil = host_vector(p.stencil);
+    const auto off = to_host_vector(p.families.offsets), coff = to_host_vector(cells.offsets);
+    const auto nbr = to_host_vector(p.families.neighbor), cnbr = to_host_vector(cells.neighbor);
+    const auto st = to_host_vector(p.families.stencil);
+    const auto cbeta = to_host_vector(cells.beta);
+    const auto stencil = to_host_vector(p.stencil);
     ASSERT_EQ(off, coff);
     ASSERT_EQ(nbr, cnbr);
     for (size_t q = 0; q < nbr.size(); ++q) EXPECT_NEAR(cbeta[q], stencil[size_t(st[q])].beta, 1e-12);

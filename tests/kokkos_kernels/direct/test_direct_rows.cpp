@@ -33,10 +33,10 @@ std::function<double(GO, GO)> horizontal_crack(const GridDesc& grid, double yc, 
 void expect_rows_equal_dense(const RankPart& p, const CoupledRows& rows, const DenseMatrix& K,
                              const std::string& tag) {
   const int dim = p.spec.dim;
-  const auto row_ptr = host_vector(rows.csr.row_ptr);
-  const auto col = host_vector(rows.csr.col);
-  const auto val = host_vector(rows.csr.val);
-  const auto ghosts = host_vector(rows.columns.ghosts);
+  const auto row_ptr = to_host_vector(rows.csr.row_ptr);
+  const auto col = to_host_vector(rows.csr.col);
+  const auto val = to_host_vector(rows.csr.val);
+  const auto ghosts = to_host_vector(rows.columns.ghosts);
   ASSERT_TRUE(std::is_sorted(ghosts.begin(), ghosts.end())) << tag;
   std::set<GO> used_ghosts;
   double scale = 0;
@@ -106,8 +106,8 @@ TEST(DirectRows, RefillAfterACrackEqualsAFreshAssemblyAndTheDenseRows) {
       Kokkos::deep_copy(refilled.families.factor, broken[k].families.factor);
       fill_coupled_rows(refilled.input(false), rows, true);
       const CoupledRows fresh = assemble_coupled_rows(broken[k].input(false));
-      EXPECT_EQ(host_vector(rows.csr.col), host_vector(fresh.csr.col));
-      EXPECT_EQ(host_vector(rows.csr.val), host_vector(fresh.csr.val));  // bit for bit
+      EXPECT_EQ(to_host_vector(rows.csr.col), to_host_vector(fresh.csr.col));
+      EXPECT_EQ(to_host_vector(rows.csr.val), to_host_vector(fresh.csr.val));  // bit for bit
       const std::string tag = "refill.part" + std::to_string(part_no++);
       expect_rows_equal_dense(broken[k], rows, K, tag);
       record_exact(tag + ".val", rows.csr.val);
@@ -135,9 +135,9 @@ TEST(DirectRows, OrderedAndMatrixFreeProductsEqualTheDenseProduct) {
       DeviceView<double*> y("direct::y", p.n_owned * dim), y_mf("direct::y_mf", p.n_owned * dim);
       ordered_apply(rows, dim, u_col, y);
       const MatrixFreeRows op = make_matrix_free_rows(in);
-      ASSERT_EQ(host_vector(op.columns.ghosts), host_vector(rows.columns.ghosts));
+      ASSERT_EQ(to_host_vector(op.columns.ghosts), to_host_vector(rows.columns.ghosts));
       matrix_free_apply(op, on_columns(op.columns, dim, u), y_mf);
-      const auto hy = host_vector(y), hmf = host_vector(y_mf);
+      const auto hy = to_host_vector(y), hmf = to_host_vector(y_mf);
       assembled.insert(assembled.end(), hy.begin(), hy.end());
       const std::string tag = "apply.part" + std::to_string(part_no++);
       record_exact(tag + ".ordered", y);

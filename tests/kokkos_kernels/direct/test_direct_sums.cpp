@@ -19,7 +19,7 @@ const char* kReordered = "parallel_reduce joins partial double-double sums in th
 TEST(DirectSums, ComponentSumsEqualALongDoubleSum) {
   const PlateSpec spec;
   const std::vector<double> u = test_field(spec.grid());
-  const auto v = device_copy("direct::v", u);
+  const auto v = to_device("direct::v", u);
   for (int comp = 0; comp < 2; ++comp) {
     long double sum = 0, abs_sum = 0;
     for (size_t k = size_t(comp); k < u.size(); k += 2) {

@@ -20,7 +20,7 @@ const double kPi = 3.14159265358979323846;
 // The lattice sums the weights are built to match (moment_weights.hpp), in units of dx.
 TEST(DirectMoments, StencilMomentsEqualTheContinuumIntegrals) {
   for (double m : {2.0, 3.0, 4.5}) {
-    const auto st = host_vector(pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, true));
+    const auto st = to_host_vector(pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, true));
     double sxxxx = 0, sxxyy = 0;
     for (const pd::StencilEntry& e : st) {
       const double x2 = double(e.di) * e.di, y2 = double(e.dj) * e.dj, s3 = e.s * e.s * e.s;
@@ -29,7 +29,7 @@ TEST(DirectMoments, StencilMomentsEqualTheContinuumIntegrals) {
     }
     EXPECT_NEAR(sxxxx, kPi * m * m * m / 4, 1e-12 * m * m * m) << "m = " << m;
     EXPECT_NEAR(sxxyy, kPi * m * m * m / 12, 1e-12 * m * m * m) << "m = " << m;
-    const auto bar = host_vector(pd::make_stencil(1, m, pd::PartialVolumeRule::HHB, true));
+    const auto bar = to_host_vector(pd::make_stencil(1, m, pd::PartialVolumeRule::HHB, true));
     double s1 = 0;
     for (const pd::StencilEntry& e : bar) s1 += e.beta * e.s;
     EXPECT_NEAR(s1, m * m, 1e-12 * m * m) << "m = " << m;
@@ -100,7 +100,7 @@ TEST(DirectCompensatedSum, DoubleDoubleSumsKeepWhatDoubleLoses) {
   std::vector<double> v(static_cast<size_t>(n));
   const double pattern[4] = {1e16, 1.0, -1e16, 1.0};
   for (GO k = 0; k < n; ++k) v[size_t(k)] = pattern[k % 4];
-  const ComponentSums s = component_sums(device_copy("direct::cancel", v), 1, 0);
+  const ComponentSums s = component_sums(to_device("direct::cancel", v), 1, 0);
   EXPECT_EQ(s.sum.value(), double(n / 2));
   record_close("compensated.sum", s.sum.value(), s.sum_abs.value(), 1e-15,
                "parallel_reduce joins partial double-double sums in the schedule's order");
