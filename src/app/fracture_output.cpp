@@ -25,18 +25,10 @@ void FractureOutput::record(const LoadStep& step, const StepState& state) {
   const int every = scene_.fracture->output_every;
   if (dir_.empty() || !scene_.output.exodus || (step.step % every != 0 && step.step != 1 && !state.last)) return;
   // The fields of the final output (run_scene.cpp), for this step's state.
-  const GO n = GO(state.u.extent(0));
-  DeviceView<double*> reactions("fempd::fracture::reactions", n);
-  {
-    const auto f = state.f, loads = state.loads;
-    const auto fixed = state.fixed;
-    Kokkos::parallel_for("fempd::fracture::reactions", RangePolicy(0, n),
-                         KOKKOS_LAMBDA(const GO d) { reactions(d) = fixed(d) ? f(d) - loads(d) : 0.0; });
-  }
   if (!out_of_balance_) out_of_balance_ = std::make_unique<OutOfBalanceForce>(model_, families_, comm_);
   const DeviceView<double*> oob = (*out_of_balance_)(state.u);
   const DeviceView<double*> damage = pd::node_damage(families_.list, families_.stencil);
-  const NodePiece piece = make_node_piece(model_, state.u, state.f, state.loads, reactions, oob, damage, comm_);
+  const NodePiece piece = make_node_piece(model_, state.u, state.f, state.loads, state.reactions, oob, damage, comm_);
   if (!exodus_) exodus_ = std::make_unique<ExodusSeries>(dir_, model_.grid, piece, comm_);
   exodus_->write_step(step.load_factor, piece);
 }

@@ -200,7 +200,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       out.stop = why;
     }
     const bool last = !out.stop.empty() || k + 1 == spec.load_factors.size();
-    if (sink) sink(step, StepState{u, f, loads, fixed, last});
+    if (sink) sink(step, StepState{u, f, loads, reactions, fixed, last});
   }
   out.broken = broken_total;
   if (out.stop.empty()) out.stop = "all " + std::to_string(spec.load_factors.size()) + " load factors applied";

@@ -56,10 +56,11 @@ struct FractureResult {
   SolveReport last_solve;
 };
 
-// The state at the end of a load step: u, f = K u and the applied loads lambda F
-// (owned dofs); views valid during the call.
+// The state at the end of a load step: u, f = K u, the applied loads lambda F and the
+// reactions f - lambda F at prescribed dofs, 0 elsewhere (owned dofs); views valid
+// during the call.
 struct StepState {
-  DeviceView<const double*> u, f, loads;
+  DeviceView<const double*> u, f, loads, reactions;
   DeviceView<const std::uint8_t*> fixed;
   bool last = false;  // no step follows (after a failed solve none is known to be last)
 };
