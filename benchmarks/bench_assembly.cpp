@@ -13,7 +13,6 @@
 // --set key=value (repeatable) overrides the benchmark scene, e.g.
 //   --set "material.zones=[{x: [200, 600], y: [100, 500], E: 1e3}]"
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -25,6 +24,7 @@
 #include "core/runtime.hpp"
 #include "linalg/linear_system.hpp"
 #include "model/model.hpp"
+#include "bench_timing.hpp"
 #include "naive_assembly.hpp"
 
 using namespace fempd;
@@ -49,23 +49,13 @@ std::vector<double> parse_list(const std::string& s) {
   return out;
 }
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+using bench::median;
 
+// The slowest rank's time, all ranks starting together.
 template <class F>
 double timed(MPI_Comm comm, F&& f) {
   MPI_Barrier(comm);
-  const double t0 = now();
-  f();
-  Kokkos::fence();
-  return max_over_ranks(now() - t0, comm);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  return max_over_ranks(bench::timed_here(f), comm);
 }
 
 // A STREAM-like write of `bytes` with a Kokkos kernel into `buffer` (resized as needed).

@@ -7,12 +7,12 @@
 //
 // Usage: fempd_bench_kernels [--kokkos-threads=N] [--nodes N] [--m M] [--repeats R] [--csv FILE]
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "bench_timing.hpp"
 #include "coupled_csr.hpp"
 #include "ordered_apply.hpp"
 
@@ -20,21 +20,8 @@ using namespace fempd;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-template <class F>
-double timed(F&& f) {
-  Kokkos::fence();
-  const double t0 = now();
-  f();
-  Kokkos::fence();
-  return now() - t0;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using bench::median;
+using bench::timed_here;
 
 int run(int argc, char** argv) {
   long long nodes = 1000000;
@@ -82,14 +69,14 @@ int run(int argc, char** argv) {
   size_t matrix_bytes = 0, nnz = 0, bonds = 0;
   for (int r = 0; r <= repeats; ++r) {  // r = 0: first touch of every array, not counted
     const pd::NeighborList old_families = families;
-    const double tn = timed([&] {
+    const double tn = timed_here([&] {
       families = pd::build_neighbor_list(in.grid, 0, in.n_owned, in.owned_is_pd, in.stencil, &old_families);
     });
     in.families = families;
     const CoupledRows old_rows = rows;
-    const double tg = timed([&] { rows = build_coupled_graph(in, &old_rows); });
-    const double tv = timed([&] { fill_coupled_rows(in, rows, false); });
-    const double tr = timed([&] { fill_coupled_rows(in, rows, true); });
+    const double tg = timed_here([&] { rows = build_coupled_graph(in, &old_rows); });
+    const double tv = timed_here([&] { fill_coupled_rows(in, rows, false); });
+    const double tr = timed_here([&] { fill_coupled_rows(in, rows, true); });
     nnz = rows.csr.nnz();
     bonds = families.num_bonds();
     matrix_bytes = rows.csr.row_ptr.extent(0) * sizeof(size_t) + nnz * (sizeof(LO) + sizeof(double));
@@ -101,11 +88,11 @@ int run(int argc, char** argv) {
       Kokkos::deep_copy(x, 1e-3);
     }
     auto s = stream;
-    const double ts = timed([&] {
+    const double ts = timed_here([&] {
       Kokkos::parallel_for("bench::stream_write", RangePolicy(0, n_stream),
                            KOKKOS_LAMBDA(const size_t i) { s(i) = 1.0 + double(i); });
     });
-    const double ta = timed([&] { ordered_apply(rows, 2, x, y); });
+    const double ta = timed_here([&] { ordered_apply(rows, 2, x, y); });
     if (r == 0) continue;
     t_nbr.push_back(tn);
     t_graph.push_back(tg);
