@@ -29,6 +29,14 @@ inline long long sum_over_ranks(long long v, MPI_Comm comm) {
   MPI_Allreduce(&v, &out, 1, MPI_LONG_LONG, MPI_SUM, comm);
   return out;
 }
+// A double would silently become a count above; its sum depends on the rank count
+// unless compensated (compensated_sum_over_ranks), so it is asked for by name.
+long long sum_over_ranks(double v, MPI_Comm comm) = delete;
+inline double plain_sum_over_ranks(double v, MPI_Comm comm) {
+  double out = v;
+  MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_SUM, comm);
+  return out;
+}
 
 // Rank-count independent global sum: every rank's double-double partial is
 // gathered and added in rank order in double-double arithmetic.

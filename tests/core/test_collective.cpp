@@ -22,7 +22,7 @@ TEST(Collective, FailureOnTheLastRankReachesEveryRank) {
   });
   EXPECT_EQ(seen, "only the last rank saw this");
   // The communicator is still usable by everyone (nobody is stuck).
-  EXPECT_EQ(sum_over_ranks(1, comm), mpi_size(comm));
+  EXPECT_EQ(sum_over_ranks(1LL, comm), mpi_size(comm));
 }
 
 TEST(Collective, LowestFailingRankWins) {
