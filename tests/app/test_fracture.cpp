@@ -149,6 +149,36 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
   EXPECT_TRUE(r.solve && r.solve->converged);
 }
 
+// The crack path does not depend on the partition: the run on all ranks and on each
+// rank alone (MPI_COMM_SELF) break the same number of bonds in the same rounds of the
+// same steps. Each solve stops at a relative residual of 1e-10 along a rank-dependent
+// path, so the loads agree to that accuracy; a bond whose stretch were within that of
+// s0 could break on one partition and not on another (none does here).
+TEST(Fracture, CrackPathIsTheSameOnAnyNumberOfRanks) {
+  if (mpi_size(testkit::world()) == 1) GTEST_SKIP() << "one rank: the two runs are the same";
+  const Scene scene = load_scene("inputs/plate2d_fracture.yaml", coarse());
+  RunOptions quiet;
+  quiet.quiet = true;
+  const RunResult all = run_scene(scene, MPI_COMM_WORLD, quiet);
+  const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
+  ASSERT_TRUE(all.fracture && one.fracture);
+  const FractureResult &a = *all.fracture, &b = *one.fracture;
+  ASSERT_EQ(a.history.size(), b.history.size());
+  EXPECT_GT(a.broken, 1000);
+  EXPECT_EQ(a.broken, b.broken);
+  EXPECT_EQ(a.peak_step, b.peak_step);
+  EXPECT_NEAR(a.peak_load, b.peak_load, 1e-8 * a.peak_load);
+  EXPECT_NEAR(a.dissipated, b.dissipated, 1e-6 * a.dissipated);
+  for (size_t k = 0; k < a.history.size(); ++k) {
+    const LoadStep &x = a.history[k], &y = b.history[k];
+    EXPECT_EQ(x.rounds, y.rounds) << "step " << x.step;
+    EXPECT_EQ(x.broken_step, y.broken_step) << "step " << x.step;
+    EXPECT_NEAR(x.load_measure, y.load_measure, 1e-8 * a.peak_load) << "step " << x.step;
+  }
+  EXPECT_EQ(all.broken_bonds, one.broken_bonds);
+  EXPECT_EQ(all.max_damage, one.max_damage);
+}
+
 TEST(Fracture, UniformBarBreaksWhereItsStrainPassesTheCriticalStretch) {
   // FEM | PD | FEM bar (E = A = 1) pulled to u(1) = lambda 0.02: a uniform strain
   // 0.02 lambda, every PD bond stretched alike (integer m: the PD flux is exact on a
