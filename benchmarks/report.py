@@ -321,6 +321,23 @@ def crack_section(rows, out):
            for r in rows])
 
 
+def resolve_section(rows, out):
+    out.append("## Re-solves after a breaking round\n")
+    out.append("Command: `benchmarks/run_resolve.sh` (benchmarks/bench_resolve.cpp: inputs/plate2d_fracture.yaml, the "
+               "coupled centre-cracked plate, at three spacings, 2 ranks, GMRES + MueLu, relative tolerance 1e-10). "
+               "At the load factor where the most stretched bond reaches 1.02 s0, one round breaks every bond past "
+               "s0; then, alternating, medians of 5: a fresh solve of the new system (new MueLu hierarchy, zero "
+               "start) and the re-solve the load stepping does (warm start from the state before the round, the "
+               "unbroken matrix's hierarchy). \"starts at\": the true relative residual of the re-solve's starting "
+               "point (the tolerance is relative to the load, as in every solve). Both pass the true-residual check and agree to the solver's "
+               "accuracy. docs/fracture.md discusses it.\n")
+    machine_lines(out, "resolve")
+    table(out, ["dofs", "bonds broken", "fresh s", "of which setup s", "fresh iterations", "re-solve s",
+                "re-solve iterations", "re-solve starts at", "re-solve / fresh"],
+          [[r["dofs"], r["broken"], f(r["fresh_s"]), f(r["setup_s"]), r["fresh_iterations"], f(r["resolve_s"]),
+            r["resolve_iterations"], f(r.get("start_residual"), "%.1e"), f(r["ratio"], "%.2f")] for r in rows])
+
+
 def threads_section(rows, out):
     out.append("## Threads against ranks (assembly kernels)\n")
     out.append("Command: `benchmarks/run_threads.sh` (2D all-PD grid of 1e6 nodes, m = 3, moment-matched weights; "
@@ -512,7 +529,7 @@ def main():
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section),
-                          ("output", output_section), ("crack", crack_section), ("threads", threads_section),
+                          ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
                           ("muelu", muelu_section)]:

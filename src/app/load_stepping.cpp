@@ -1,5 +1,7 @@
 #include "app/load_stepping.hpp"
 
+#include <KokkosBlas1_scal.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -72,6 +74,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
   double work = 0;
   bool have_solution = false, solve_failed = false;
   int fresh_iterations = -1;  // iterations of the last solve with a new preconditioner
+  double solved_lambda = 0;   // the load factor the current u solves
   bool rebuild = false;       // the next solve builds a new one
   for (size_t k = 0; k < spec.load_factors.size() && out.stop.empty(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -81,6 +84,12 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     LoadStep step;
     step.step = int(k) + 1;
     step.load_factor = lambda;
+    // Every prescribed displacement and load is the load factor times its scene value,
+    // and the last round broke nothing, so K is the one u solves: by linearity
+    // u (lambda / solved_lambda) solves this step's system before any bond breaks. The
+    // elastic steps then start converged, and a step that breaks bonds starts from the
+    // elastic solution at its own load rather than the last step's.
+    if (have_solution && solved_lambda != 0.0 && lambda != solved_lambda) KokkosBlas::scal(u, lambda / solved_lambda, u);
     while (true) {
       Kokkos::deep_copy(last, u);  // the state to fall back on
       // After the first solve: start from the last u, and keep the preconditioner
@@ -128,6 +137,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
         break;
       }
       have_solution = true;
+      solved_lambda = lambda;
       stretch.u_col = system.to_columns(u);
       const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
       const double peak = max_over_ranks(local.breakable, comm);
