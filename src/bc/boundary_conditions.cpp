@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "bc/node_selection.hpp"
 #include "core/error.hpp"
+#include "scene/expression.hpp"
 
 namespace fempd {
 
@@ -65,22 +67,29 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
   // Global view first (identical on every rank), so checks fail everywhere alike.
   std::map<GO, double> fixed;            // dof -> value
   std::map<GO, std::string> fixed_from;  // dof -> scene key
-  for (const Constraint& con : scene.constraints)
+  for (const Constraint& con : scene.constraints) {
+    std::optional<Expression> expr[kMaxDim];  // a value that varies with x, y (scene.hpp)
+    for (int c = 0; c < dim; ++c)
+      if (!con.expression[c].empty())
+        expr[c].emplace(con.expression[c], scene.parameters, "scene key '" + con.where[c] + "'");
     for (GO n : select_nodes(grid, con.at))
       for (int c = 0; c < dim; ++c) {
         if (!con.value[c]) continue;
+        // (Expression throws, naming the key, where the value is not finite.)
+        const double value = expr[c] ? (*expr[c])(grid.x(n), grid.y(n)) : *con.value[c];
         const GO dof = n * dim + c;
         const auto it = fixed.find(dof);
-        if (it != fixed.end() && it->second != *con.value[c]) {
+        if (it != fixed.end() && it->second != value) {
           std::ostringstream os;
           os << "conflicting constraints on node " << n << " (" << kComp[c] << "): "
-             << it->second << " from '" << fixed_from[dof] << "' and " << *con.value[c]
+             << it->second << " from '" << fixed_from[dof] << "' and " << value
              << " from '" << con.at.where << "'";
           throw Error(os.str());
         }
-        fixed[dof] = *con.value[c];
+        fixed[dof] = value;
         fixed_from[dof] = con.at.where;
       }
+  }
   check_rigid_body_modes(grid, fixed);
 
   BoundaryConditions bc;

@@ -66,6 +66,10 @@ struct NodeSelector {
 struct Constraint {
   NodeSelector at;
   std::optional<double> value[kMaxDim];  // prescribed u, v
+  // Where the value is an expression of x and y (a grip that opens a wedge, a linear
+  // profile): its text, evaluated at each selected node; empty for a number.
+  std::string expression[kMaxDim];
+  std::string where[kMaxDim];           // its scene key, for messages
 };
 
 struct PointLoad {

@@ -16,6 +16,16 @@ namespace fempd {
 
 namespace {
 
+// Whether text names the coordinate x or y as a variable (not inside another name).
+bool mentions_coordinates(const std::string& text) {
+  for (size_t k = 0; k < text.size(); ++k) {
+    if (text[k] != 'x' && text[k] != 'y') continue;
+    const auto part_of_name = [&](size_t q) { return std::isalnum((unsigned char)text[q]) || text[q] == '_'; };
+    if ((k == 0 || !part_of_name(k - 1)) && (k + 1 == text.size() || !part_of_name(k + 1))) return true;
+  }
+  return false;
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -511,7 +521,16 @@ void read_job(const SceneNode& root, Scene& scene) {
         bool any = false;
         for (int c = 0; c < dim; ++c)
           if (item.has(comp_names[c])) {
-            con.value[c] = item.number(comp_names[c]);
+            con.where[c] = item.key_path(comp_names[c]);
+            // A number (of the parameters), or an expression that names x or y.
+            const SceneNode value = item.child(comp_names[c]);
+            if (value.is_scalar() && mentions_coordinates(value.as_text())) {
+              Expression(value.as_text(), scene.parameters, "scene key '" + con.where[c] + "'");
+              con.value[c] = 0.0;
+              con.expression[c] = value.as_text();
+            } else {
+              con.value[c] = value.as_number();
+            }
             any = true;
           }
         if (!any)

@@ -157,6 +157,41 @@ TEST(Table1, MueLuWithAnotherSmootherSolvesTheSamePlate) {
   }
 }
 
+// Constraint values that are expressions of x and y (docs/scenes.md): a linear field
+// prescribed on the whole boundary of the coupled plate. FEM passes the patch test and
+// the moment-matched PD rows are exact on linear fields (docs/balance.md), so the
+// solution is that field at every node, to the solver's accuracy.
+TEST(Plate2dInput, ConstraintExpressionsPrescribeALinearFieldThatTheCoupledPlateReproduces) {
+  const std::string u = "\"1e-3 * (x + 2 * y)\"", v = "\"1e-3 * (3 * x - y)\"";
+  const std::string edge = "u: " + u + ", v: " + v;
+  const std::string scene = R"(
+domain: {dimension: 2, x: [0, 8], y: [0, 4], spacing: 0.25}
+material: {E: 1, nu: 0.3333333333333333, plane: stress}
+regions: {pd: [{x: [2, 6], y: [1, 3]}]}
+peridynamics: {m: 3, partial_volume: moment}
+job:
+  type: static
+  constraints:
+    - {segment: [[0, 0], [8, 0]], )" + edge + R"(}
+    - {segment: [[8, 0], [8, 4]], )" + edge + R"(}
+    - {segment: [[0, 4], [8, 4]], )" + edge + R"(}
+    - {segment: [[0, 0], [0, 4]], )" + edge + R"(}
+)";
+  const RunResult r = testkit::run_quiet(scene);
+  ASSERT_TRUE(r.solve && r.solve->converged);
+  ASSERT_GT(r.pd_nodes, 100);
+  if (!is_root()) return;
+  const NodeTable& t = r.nodes_table;
+  int fixed = 0;
+  for (size_t n = 0; n < t.x.size(); ++n) {
+    const double ue = 1e-3 * (t.x[n] + 2 * t.y[n]), ve = 1e-3 * (3 * t.x[n] - t.y[n]);
+    EXPECT_NEAR(t.u[2 * n], ue, 1e-12) << "node " << n;
+    EXPECT_NEAR(t.u[2 * n + 1], ve, 1e-12) << "node " << n;
+    fixed += t.fixed[2 * n] + t.fixed[2 * n + 1];
+  }
+  EXPECT_EQ(fixed, 2 * (2 * 33 + 2 * 15));  // every boundary node, both components
+}
+
 TEST(Plate2dInput, BadGeometryAndConstraints) {
   const std::string base = R"(
 domain: {dimension: 2, x: [0, 8], y: [0, 4], spacing: 1}
@@ -192,6 +227,10 @@ job:
                "conflicting constraints on node 0 (v)");
   expect_error({"job.constraints=[{box: {x: [8.5, 9], y: [0, 1]}, u: 0}]"}, "lies outside the domain");
   expect_error({"job.tractions=[{segment: [[0, 4], [8, 3]], ty: 1}]"}, "a traction segment must run along a grid line");
+  expect_error({"job.constraints=[{segment: [[0, 0], [8, 0]], u: \"q * x\", v: 0}]"},
+               "scene key 'job.constraints[0].u': cannot parse");
+  expect_error({"job.constraints=[{segment: [[0, 0], [8, 0]], u: \"1 / x\", v: 0}]"},
+               "scene key 'job.constraints[0].u': expression '1 / x' is not finite at x = 0.000000, y = 0.000000");
   expect_error({"job.tractions=[{segment: [[0.5, 0.5], [0.5, 0.7]], ty: 1}]"}, "no node lies on the segment");
   expect_error({"job.loads=[{box: {x: [1.2, 1.8], y: [1.2, 1.8]}, fy: 1}]"}, "the box contains no node");
 }
