@@ -15,17 +15,7 @@ packages=(g++ cmake make pkg-config
           python3)  # python3: benchmark sweeps (their smoke runs are tests)
 # The tests also open fempd's output with VTK's readers (tests/output/read_with_vtk.py).
 [ -z "${FEMPD_TARGETS:-}" ] && packages+=(python3-vtk9)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "bootstrap: installing ${missing[*]}"
-  if [ "$(id -u)" -eq 0 ]; then sudo=""; elif command -v sudo >/dev/null; then sudo="sudo"; else
-    echo "bootstrap: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; fi
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
-fi
+bash scripts/apt_install.sh bootstrap "${packages[@]}"
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 if [ -n "${FEMPD_TARGETS:-}" ]; then

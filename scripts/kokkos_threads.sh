@@ -31,17 +31,8 @@ esac
 jobs=$(nproc)
 mkdir -p "$top"
 
-need=(dpkg-dev patch clang-14 libomp-14-dev libclang-rt-14-dev)  # dpkg-source; the TSan build
-missing=()
-for p in "${need[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  if [ "$(id -u)" -eq 0 ]; then sudo=""; elif command -v sudo >/dev/null; then sudo="sudo"; else
-    echo "kokkos_threads: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; fi
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
-fi
+# dpkg-source; the TSan build
+bash scripts/apt_install.sh kokkos_threads dpkg-dev patch clang-14 libomp-14-dev libclang-rt-14-dev
 
 # 1. Debian's source package of Trilinos (the one trilinos-all-dev is built from),
 #    through a deb-src list of our own: the machine's apt sources are left alone.
