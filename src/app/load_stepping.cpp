@@ -2,9 +2,11 @@
 
 #include <KokkosBlas1_scal.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "bond_failure.hpp"
@@ -21,17 +23,43 @@ DeviceView<double*> scaled_copy(const DeviceView<const double*>& v, double s) {
   return out;
 }
 
+namespace {
+
+// The stored energy 1/2 u . f and the potential energy 1/2 u . f - loads . u, f = K u
+// (owned dofs; plain sums over ranks: the energy rise they feed is judged against the
+// solver's accuracy, not round-off).
+struct Energies {
+  double stored = 0, potential = 0;
+};
+Energies energies(const DeviceView<const double*>& u, const DeviceView<const double*>& f,
+                  const DeviceView<const double*>& loads, MPI_Comm comm) {
+  double stored = 0, work = 0;
+  Kokkos::parallel_reduce(
+      "fempd::fracture::energies", RangePolicy(0, u.extent(0)),
+      KOKKOS_LAMBDA(const GO d, double& e, double& w) {
+        e += 0.5 * u(d) * f(d);
+        w += loads(d) * u(d);
+      },
+      stored, work);
+  Energies out;
+  out.stored = plain_sum_over_ranks(stored, comm);
+  out.potential = out.stored - plain_sum_over_ranks(work, comm);
+  return out;
+}
+
+}  // namespace
+
 std::string history_header() {
   return "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
-         "imbalance_x,imbalance_y,stored_energy,external_work,iterations,setups,seconds";
+         "imbalance_x,imbalance_y,stored_energy,external_work,energy_rise,iterations,setups,seconds";
 }
 
 std::string history_row(const LoadStep& s, int dim) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.17g,%.17g,%d,%d,%.6g",
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.17g,%.17g,%.3e,%d,%d,%.6g",
                 s.step, s.load_factor, s.rounds, s.broken_step, s.broken_total, s.load[0], dim == 2 ? s.load[1] : 0.0,
                 s.reaction[0], dim == 2 ? s.reaction[1] : 0.0, s.load_measure, s.imbalance[0],
-                dim == 2 ? s.imbalance[1] : 0.0, s.stored_energy, s.external_work, s.iterations, s.setups, s.seconds);
+                dim == 2 ? s.imbalance[1] : 0.0, s.stored_energy, s.external_work, s.energy_rise, s.iterations, s.setups, s.seconds);
   return buf;
 }
 
@@ -54,6 +82,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
   FractureResult out;
   DeviceView<double*> f("fempd::fracture::f", n_dofs), f_prev("fempd::fracture::f_prev", n_dofs),
       u_prev("fempd::fracture::u_prev", n_dofs), last("fempd::fracture::last", n_dofs),
+      f_first("fempd::fracture::f_first", n_dofs), u_first("fempd::fracture::u_first", n_dofs),
       reactions("fempd::fracture::reactions", n_dofs);
   const auto fixed = bc.fixed;
   long long broken_total = 0;
@@ -82,6 +111,8 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     const DeviceView<double*> value = scaled_copy(bc.value, lambda);
     const DeviceView<double*> loads = scaled_copy(bc.loads, lambda);
     LoadStep step;
+    // The potential energy of the last solve; the largest change from one solve to the next.
+    double potential = 0, rise = -std::numeric_limits<double>::infinity(), first_stored = 0;
     step.step = int(k) + 1;
     step.load_factor = lambda;
     // Every prescribed displacement and load is the load factor times its scene value,
@@ -139,6 +170,17 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       have_solution = true;
       solved_lambda = lambda;
       stretch.u_col = system.to_columns(u);
+      {
+        system.apply(u, f);  // f is the step's scratch until its end
+        const Energies e = energies(u, f, loads, comm);
+        if (step.rounds > 0) rise = std::max(rise, e.potential - potential);
+        else {
+          first_stored = e.stored;
+          Kokkos::deep_copy(f_first, f);  // the end of the step's elastic increment
+          Kokkos::deep_copy(u_first, u);
+        }
+        potential = e.potential;
+      }
       const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
       const double peak = max_over_ranks(local.breakable, comm);
       if (!out.reached_fem && max_over_ranks(local.fem_end, comm) >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
@@ -162,7 +204,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     {
       const auto loads_v = loads;
       const auto value_v = value;
-      const auto fv = f, fp = f_prev, uv = u, up = u_prev;
+      const auto fv = f, fp = f_prev, uv = u, up = u_prev, f1 = f_first, u1 = u_first;
       const auto grip = bc.value;
       double lx = 0, ly = 0, rx = 0, ry = 0, e2 = 0, w2 = 0, rg = 0;
       Kokkos::parallel_reduce(
@@ -175,7 +217,10 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
               p += (fv(d) - loads_v(d)) * grip(d);
             }
             g += uv(d) * fv(d);
-            h += (fv(d) + fp(d)) * (uv(d) - up(d));
+            // The work of the step: the elastic increment to its first solve (linear,
+            // so the trapezoid is exact), then the breaking rounds at fixed load, where
+            // prescribed displacements stay put and the applied loads do loads . du.
+            h += (f1(d) + fp(d)) * (u1(d) - up(d)) + 2.0 * loads_v(d) * (uv(d) - u1(d));
           },
           lx, ly, rx, ry, e2, w2, rg);
       const double mine[7] = {lx, ly, rx, ry, e2, w2, rg};
@@ -192,6 +237,8 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     step.load[0] = sums[0], step.load[1] = sums[1];
     step.reaction[0] = sums[2], step.reaction[1] = sums[3];
     step.stored_energy = 0.5 * sums[4];
+    if (step.rounds == 0) rise = 0;
+    step.energy_rise = first_stored > 0 ? rise / first_stored : rise;
     step.external_work = work;
     step.broken_total = broken_total;
     step.seconds = max_over_ranks(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), comm);

@@ -33,7 +33,16 @@ struct LoadStep {
   // balanced model; the coupling's out-of-balance force otherwise.
   double imbalance[2] = {0, 0};
   double stored_energy = 0;        // 1/2 u . K u
-  double external_work = 0;        // sum of 1/2 (f_k + f_k-1) . (u_k - u_k-1) over the steps
+  // The work of the loads and grips, summed over the steps: each step's elastic increment
+  // to its first solve, 1/2 (f_first + f_k-1) . (u_first - u_k-1) (linear: exact), plus
+  // lambda F . (u_k - u_first) over its breaking rounds (the grips stay put).
+  double external_work = 0;
+  // The largest change (a rise if positive) of the potential energy 1/2 u . K u -
+  // lambda F . u from one solve of this step to the next (its breaking rounds), over the
+  // stored energy of the step's first solve; 0 without rounds. Breaking a bond at a fixed load can only lower the minimum of the potential
+  // energy of a symmetric K, so above the solver's accuracy a rise says the rounds do not
+  // dissipate (the coupled K is not symmetric at the transition).
+  double energy_rise = 0;
   int iterations = 0;              // solver iterations at this load factor, all rounds
   int setups = 0;                  // preconditioners built (the others reused the last)
   double seconds = 0;

@@ -179,6 +179,56 @@ TEST(Fracture, CrackPathIsTheSameOnAnyNumberOfRanks) {
   EXPECT_EQ(all.max_damage, one.max_damage);
 }
 
+// inputs/strip2d_stable_crack.yaml (dx = 0.1, delta = 0.3): an edge crack in a strip
+// whose grips open less along its length grows stably and straight. Its energy: the
+// potential energy falls in every breaking round, and the dissipated energy lies
+// between G0 and 1.7 G0 per unit of new crack (1.58 measured; docs/fracture.md).
+TEST(Fracture, TaperedStripGrowsItsCrackStablyAndStraight) {
+  const RunResult r = testkit::run_file_quiet("inputs/strip2d_stable_crack.yaml");
+  ASSERT_TRUE(r.fracture.has_value());
+  const FractureResult& fr = *r.fracture;
+  ASSERT_EQ(fr.history.size(), 100u) << fr.stop;
+  EXPECT_FALSE(fr.failed);
+  EXPECT_FALSE(fr.reached_fem);
+  // Stable: no load step breaks more than 1 % of the bonds, and growth starts where
+  // G = 1.07 g^2 (the strip's steady-state release rate, g = 0.1 lambda 0.8 at the
+  // pre-crack's tip) is G0 to within the lattice's extra resistance: lambda in 0.37-0.5.
+  EXPECT_TRUE(fr.large_steps.empty());
+  size_t first = 0;
+  while (first < fr.history.size() && fr.history[first].broken_step == 0) ++first;
+  ASSERT_LT(first, fr.history.size());
+  EXPECT_GT(fr.history[first].load_factor, 0.37);
+  EXPECT_LT(fr.history[first].load_factor, 0.5);
+  // Breaking a bond at fixed grips can only lower the potential energy (PD rows and
+  // FEM rows symmetric away from the transition, which the crack does not reach).
+  for (const LoadStep& s : fr.history) {
+    EXPECT_LT(s.energy_rise, 1e-9) << "step " << s.step;
+    if (s.rounds > 0) EXPECT_LT(s.energy_rise, 0.0) << "step " << s.step;
+  }
+  // The crack: where the nodes next to y = 0 have lost every bond across it (the
+  // damage of the pre-crack's face nodes); nothing damaged beyond a family's reach.
+  const double dx = 0.1;
+  double tip = 0, farthest = 0;
+  if (mpi_rank(testkit::world()) == 0) {
+    const NodeTable& t = r.nodes_table;
+    double face = 0;
+    for (size_t n = 0; n < t.x.size(); ++n)
+      if (std::fabs(t.y[n]) < dx && t.x[n] < 1.5) face = std::max(face, t.damage[n]);
+    for (size_t n = 0; n < t.x.size(); ++n) {
+      if (std::fabs(t.y[n]) < dx && t.damage[n] >= 0.9 * face) tip = std::max(tip, t.x[n]);
+      if (t.damage[n] > 0) farthest = std::max(farthest, std::fabs(t.y[n]));
+    }
+  }
+  MPI_Bcast(&tip, 1, MPI_DOUBLE, 0, testkit::world());
+  MPI_Bcast(&farthest, 1, MPI_DOUBLE, 0, testkit::world());
+  EXPECT_GT(tip, 5.5);
+  EXPECT_LT(tip, 7.0);  // x_tip = 10 (1 - 0.31 / lambda) at G = G0: 6.9 at lambda = 1
+  EXPECT_LE(farthest, 3.5 * dx + 1e-9) << "the crack stays on y = 0";
+  const double G0 = 1e-3, new_area = (tip - 2.0) * 1.0;
+  EXPECT_GT(fr.dissipated, G0 * new_area);
+  EXPECT_LT(fr.dissipated, 1.7 * G0 * new_area);
+}
+
 TEST(Fracture, UniformBarBreaksWhereItsStrainPassesTheCriticalStretch) {
   // FEM | PD | FEM bar (E = A = 1) pulled to u(1) = lambda 0.02: a uniform strain
   // 0.02 lambda, every PD bond stretched alike (integer m: the PD flux is exact on a
