@@ -156,6 +156,9 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
 // s0 could break on one partition and not on another (none does here).
 TEST(Fracture, CrackPathIsTheSameOnAnyNumberOfRanks) {
   if (mpi_size(testkit::world()) == 1) GTEST_SKIP() << "one rank: the two runs are the same";
+  // Every rank runs the whole plate alone: four of them oversubscribe two cores, and 2
+  // and 3 ranks already cover an even and an uneven split.
+  if (mpi_size(testkit::world()) > 3) GTEST_SKIP() << "covered at 2 and 3 ranks";
   const Scene scene = load_scene("inputs/plate2d_fracture.yaml", coarse());
   RunOptions quiet;
   quiet.quiet = true;

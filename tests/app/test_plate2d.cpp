@@ -160,7 +160,8 @@ TEST(Table1, MueLuWithAnotherSmootherSolvesTheSamePlate) {
 // Constraint values that are expressions of x and y (docs/scenes.md): a linear field
 // prescribed on the whole boundary of the coupled plate. FEM passes the patch test and
 // the moment-matched PD rows are exact on linear fields (docs/balance.md), so the
-// solution is that field at every node, to the solver's accuracy.
+// solution is that field at every node, to the solver's accuracy (relative residual
+// 1e-12 here: u to ~1e-14 of its largest value, 0.02).
 TEST(Plate2dInput, ConstraintExpressionsPrescribeALinearFieldThatTheCoupledPlateReproduces) {
   const std::string u = "\"1e-3 * (x + 2 * y)\"", v = "\"1e-3 * (3 * x - y)\"";
   const std::string edge = "u: " + u + ", v: " + v;
@@ -169,6 +170,7 @@ domain: {dimension: 2, x: [0, 8], y: [0, 4], spacing: 0.25}
 material: {E: 1, nu: 0.3333333333333333, plane: stress}
 regions: {pd: [{x: [2, 6], y: [1, 3]}]}
 peridynamics: {m: 3, partial_volume: moment}
+solver: {tolerance: 1.0e-12}
 job:
   type: static
   constraints:
