@@ -136,7 +136,6 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
   Kokkos::deep_copy(bc.fixed, h_fixed);
   Kokkos::deep_copy(bc.value, h_value);
   Kokkos::deep_copy(bc.loads, h_loads);
-  bc.num_fixed = (long long)fixed.size();
   return bc;
 }
 

@@ -11,7 +11,6 @@ struct BoundaryConditions {
   DeviceView<std::uint8_t*> fixed;  // 1 where the dof is prescribed
   DeviceView<double*> value;        // prescribed value there
   DeviceView<double*> loads;        // applied nodal forces F
-  long long num_fixed = 0;          // global
 };
 
 // Throws Error for conflicting constraints on one dof and for constraints that

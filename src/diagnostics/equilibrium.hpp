@@ -1,4 +1,4 @@
-// Overall-equilibrium diagnostics (seed Sec. 3-4, shared/CONVENTIONS.md):
+// Overall-equilibrium diagnostics (seed Sec. 3-4; docs/theory.md, "Out-of-balance diagnostics"):
 // sums of nodal forces, out-of-balance error e_r per component, and the FEM
 // force and PD force flux across every FEM/PD transition.
 #pragma once

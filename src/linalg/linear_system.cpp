@@ -4,7 +4,6 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -126,7 +125,6 @@ struct LinearSystem::Impl {
   CoupledRows rows;  // shares its Views with the matrix (no copy of the values)
   RCP<const Map> row_map, col_map;
   RCP<Matrix> K;
-  double construct_s = 0;
   mutable RCP<Operator> preconditioner;  // the last iterative solve's (SolveOptions)
 
   // Owned-dof vector <-> Tpetra vector on the row map.
@@ -166,7 +164,6 @@ struct LinearSystem::Impl {
 
 LinearSystem::LinearSystem(MPI_Comm comm, int dim, long long num_nodes, const CoupledRows& rows)
     : impl_(std::make_unique<Impl>()) {
-  const auto t0 = std::chrono::steady_clock::now();
   Impl& I = *impl_;
   I.comm = comm;
   I.dim = dim;
@@ -177,12 +174,9 @@ LinearSystem::LinearSystem(MPI_Comm comm, int dim, long long num_nodes, const Co
 
   I.K = rcp(new Matrix(I.row_map, I.col_map, rows.csr.row_ptr, rows.csr.col, rows.csr.val));
   I.K->expertStaticFillComplete(I.row_map, I.row_map);
-  I.construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 LinearSystem::~LinearSystem() = default;
-
-double LinearSystem::construction_seconds() const { return impl_->construct_s; }
 
 long long LinearSystem::global_nnz() const { return (long long)impl_->K->getGlobalNumEntries(); }
 

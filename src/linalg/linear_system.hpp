@@ -82,7 +82,6 @@ class LinearSystem {
   // x on the column layout (owned then ghosts), imported from owners.
   DeviceView<double*> to_columns(const DeviceView<const double*>& x) const;
   long long global_nnz() const;
-  double construction_seconds() const;
 
   // Solves K u = f with u prescribed on the dofs flagged in `fixed` (values in
   // `fixed_value`). Constrained rows are replaced on a copy of K; K stays whole

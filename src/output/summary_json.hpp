@@ -1,4 +1,4 @@
-// summary.json: the output contract of shared/CONVENTIONS.md (scripts read it).
+// summary.json: the output contract listed in docs/scenes.md, "Outputs" (scripts read it).
 #pragma once
 
 #include <mpi.h>

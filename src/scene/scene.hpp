@@ -45,7 +45,7 @@ struct MaterialSpec {
 struct PeridynamicsSpec {
   double m = 0;      // horizon ratio delta / dx
   double delta = 0;  // horizon
-  std::optional<double> micromodulus;  // default: from E (CONVENTIONS.md)
+  std::optional<double> micromodulus;  // default: from E (docs/theory.md, "Peridynamics")
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;  // the base rule with `moment`
   // Rescale beta to the continuum moments (docs/theory.md): the default where a scene
   // names no rule, because it balances the 2D coupling (docs/balance.md) at no cost,

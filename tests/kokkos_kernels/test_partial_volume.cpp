@@ -1,4 +1,4 @@
-// Partial-volume factors against their definitions (Seleson 2014; CONVENTIONS.md).
+// Partial-volume factors against their definitions (Seleson 2014; docs/theory.md, "Partial volumes").
 #include <gtest/gtest.h>
 
 #include <cmath>
