@@ -5,8 +5,9 @@
 # no_sanitize (a SIGTERM campaign, the Python benchmark sweeps) are left to scripts/test.sh.
 # To keep CI short, the scenes run here on two ranks only (their one-rank runs take the
 # same code paths; plate2d_fracture alone took 80 s under ASan) and test_app runs at two
-# and three ranks (four oversubscribe two cores, three already splits unevenly; one rank
-# takes the paths of two without their ghosts, and runs unsanitized in scripts/test.sh).
+# and three ranks, the crack-growth tests at two only (four oversubscribe two cores,
+# three already splits unevenly; one rank takes the paths of two without their ghosts,
+# and runs unsanitized in scripts/test.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh >/dev/null   # packages (and the normal build)
@@ -14,4 +15,8 @@ source scripts/mpi_env.sh
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFEMPD_SANITIZE=ON >/dev/null
 cmake --build build-asan -j "$(nproc)"
 cd build-asan
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j "$(nproc)" -LE "stress|no_sanitize" -E '^scene\..*\.np1$|^test_app\.np[14]$'
+export ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1
+ctest --output-on-failure -j "$(nproc)" -LE "stress|no_sanitize" -E '^scene\..*\.np1$|^test_app\.np[134]$'
+# Three ranks (an uneven split) without the crack-growth runs, which take the same
+# code paths at two ranks and are most of test_app's time at three (128 s of it).
+GTEST_FILTER='-Fracture.*' ctest --output-on-failure -R '^test_app\.np3$'
