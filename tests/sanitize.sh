@@ -18,5 +18,5 @@ cd build-asan
 export ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1
 ctest --output-on-failure -j "$(nproc)" -LE "stress|no_sanitize" -E '^scene\..*\.np1$|^test_app\.np[134]$'
 # Three ranks (an uneven split) without the crack-growth runs, which take the same
-# code paths at two ranks and are most of test_app's time at three (128 s of it).
+# code paths at two ranks and were about 100 s of test_app's 128 s at three.
 GTEST_FILTER='-Fracture.*' ctest --output-on-failure -R '^test_app\.np3$'
