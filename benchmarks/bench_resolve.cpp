@@ -116,13 +116,7 @@ int main(int argc, char** argv) {
     keep.keep_preconditioner = true;
     const SolveReport first = stepping.solve(spec, bc.fixed, bc.value, bc.loads, u1, keep);
     require(first.converged, "the elastic solve failed: " + first.solver_status);
-    pd::StretchInput stretch;
-    stretch.grid = model.grid;
-    stretch.n0 = model.owned.first;
-    stretch.families = families.list;
-    stretch.stencil = families.stencil;
-    stretch.regions = model.regions;
-    stretch.columns = rows.columns;
+    pd::StretchInput stretch = stretch_input(model, families, rows.columns);
     stretch.u_col = stepping.to_columns(u1);
     const double peak1 = max_over_ranks(pd::peak_stretch_ratio(stretch, s0).breakable, comm);
     require(peak1 > 0, "no breakable bond is stretched at load factor 1");

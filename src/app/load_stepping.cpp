@@ -71,13 +71,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
   const int dim = model.dim();
   const GO n_dofs = model.owned_dofs();
   const CoupledRowsInput input = rows_input(model, families, false);  // shares the bond factors
-  pd::StretchInput stretch;
-  stretch.grid = model.grid;
-  stretch.n0 = model.owned.first;
-  stretch.families = families.list;
-  stretch.stencil = families.stencil;
-  stretch.regions = model.regions;
-  stretch.columns = rows.columns;
+  pd::StretchInput stretch = stretch_input(model, families, rows.columns);
 
   FractureResult out;
   DeviceView<double*> f("fempd::fracture::f", n_dofs), f_prev("fempd::fracture::f_prev", n_dofs),

@@ -89,6 +89,17 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   return model;
 }
 
+pd::StretchInput stretch_input(const Model& model, const Families& families, const ColumnLayout& columns) {
+  pd::StretchInput in;
+  in.grid = model.grid;
+  in.n0 = model.owned.first;
+  in.families = families.list;
+  in.stencil = families.stencil;
+  in.regions = model.regions;
+  in.columns = columns;
+  return in;
+}
+
 CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement) {
   CoupledRowsInput in;
   in.grid = model.grid;

@@ -6,6 +6,7 @@
 
 #include "coupled_csr.hpp"
 #include "core/mpi_utils.hpp"
+#include "bond_failure.hpp"
 #include "bond_state.hpp"
 #include "fem_elements.hpp"
 #include "neighbor_list.hpp"
@@ -53,6 +54,10 @@ Families build_families(const Model& model, MPI_Comm comm);
 
 // The kernel input for the model's coupled rows, or its complement rows.
 CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement);
+
+// The bond-failure kernels' input (kokkos_kernels/bond_failure.hpp) for the model's
+// families on the rows' column layout; u_col is left for the caller to set.
+pd::StretchInput stretch_input(const Model& model, const Families& families, const ColumnLayout& columns);
 
 struct AssembledRows {
   pd::NeighborList families;
