@@ -24,7 +24,7 @@
 #include "core/runtime.hpp"
 #include "linalg/linear_system.hpp"
 #include "model/model.hpp"
-#include "bench_timing.hpp"
+#include "bench_ranks.hpp"
 #include "naive_assembly.hpp"
 
 using namespace fempd;
@@ -50,13 +50,7 @@ std::vector<double> parse_list(const std::string& s) {
 }
 
 using bench::median;
-
-// The slowest rank's time, all ranks starting together.
-template <class F>
-double timed(MPI_Comm comm, F&& f) {
-  MPI_Barrier(comm);
-  return max_over_ranks(bench::timed_here(f), comm);
-}
+using bench::timed;
 
 // A STREAM-like write of `bytes` with a Kokkos kernel into `buffer` (resized as needed).
 double stream_write(MPI_Comm comm, DeviceView<double*>& buffer, size_t bytes, bool fresh) {

@@ -18,7 +18,8 @@
 #include <vector>
 
 #include "bc/boundary_conditions.hpp"
-#include "bench_timing.hpp"
+#include "app/load_stepping.hpp"
+#include "bench_ranks.hpp"
 #include "bond_failure.hpp"
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
@@ -30,24 +31,14 @@ using namespace fempd;
 
 namespace {
 
+using bench::timed;
+
 struct Options {
   std::string scene;
   int repeats = 5;
   std::string csv;
   std::vector<std::string> sets;
 };
-
-template <class F>
-double timed(MPI_Comm comm, F&& f) {
-  MPI_Barrier(comm);
-  return max_over_ranks(bench::timed_here(f), comm);
-}
-
-DeviceView<double*> scaled(const DeviceView<double*>& v, double s) {
-  DeviceView<double*> out("bench::scaled", v.extent(0));
-  Kokkos::parallel_for("bench::scale", RangePolicy(0, v.extent(0)), KOKKOS_LAMBDA(const GO d) { out(d) = s * v(d); });
-  return out;
-}
 
 double norm2(const DeviceView<double*>& v, MPI_Comm comm) {
   double local = 0;
@@ -121,8 +112,8 @@ int main(int argc, char** argv) {
     const double peak1 = max_over_ranks(pd::peak_stretch_ratio(stretch, s0).breakable, comm);
     require(peak1 > 0, "no breakable bond is stretched at load factor 1");
     const double lambda = 1.02 / peak1;
-    const DeviceView<double*> value = scaled(bc.value, lambda), loads = scaled(bc.loads, lambda);
-    const DeviceView<double*> before = scaled(u1, lambda);  // the state the round starts from
+    const DeviceView<double*> value = scaled_copy(bc.value, lambda), loads = scaled_copy(bc.loads, lambda);
+    const DeviceView<double*> before = scaled_copy(u1, lambda);  // the state the round starts from
     stretch.u_col = stepping.to_columns(before);
     long long broken = 0;
     const double round_s = timed(comm, [&] {
