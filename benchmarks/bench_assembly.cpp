@@ -12,6 +12,7 @@
 // pages fempd asks for); later ones recycle the arrays of the one before.
 // --set key=value (repeatable) overrides the benchmark scene, e.g.
 //   --set "material.zones=[{x: [200, 600], y: [100, 500], E: 1e3}]"
+//   --set peridynamics.model=lps   (state-based rows: graph and values in one phase, no refill)
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -23,6 +24,7 @@
 #include "core/mpi_utils.hpp"
 #include "core/runtime.hpp"
 #include "linalg/linear_system.hpp"
+#include "lps_rows.hpp"
 #include "model/model.hpp"
 #include "bench_ranks.hpp"
 #include "naive_assembly.hpp"
@@ -146,12 +148,19 @@ int main(int argc, char** argv) {
       timed_families.stencil = stencil;
       const CoupledRowsInput in = rows_input(model, timed_families, false);
       const CoupledRows old_rows = rows;
-      const double tg = timed(comm, [&] { rows = build_coupled_graph(in, &old_rows); });
-      const double tv = timed(comm, [&] { fill_coupled_rows(in, rows, false); });
+      double tg = 0, tv = 0, tr = 0;
+      if (model.state_based) {
+        // State-based rows are assembled in one go (kokkos_kernels/lps_rows.hpp): the
+        // whole of it is reported as the values phase, and there is no refill.
+        tv = timed(comm, [&] { rows = assemble_lps_rows(in, &old_rows); });
+      } else {
+        tg = timed(comm, [&] { rows = build_coupled_graph(in, &old_rows); });
+        tv = timed(comm, [&] { fill_coupled_rows(in, rows, false); });
+      }
       const double tt = timed(comm, [&] {
         system = std::make_unique<LinearSystem>(comm, model.dim(), model.num_nodes(), rows);
       });
-      const double tr = timed(comm, [&] { fill_coupled_rows(in, rows, true); });
+      if (!model.state_based) tr = timed(comm, [&] { fill_coupled_rows(in, rows, true); });
       const size_t local_matrix = rows.csr.row_ptr.extent(0) * sizeof(size_t) +
                                   rows.csr.col.extent(0) * sizeof(LO) + rows.csr.val.extent(0) * sizeof(double);
       const size_t local_nbr = families.offsets.extent(0) * sizeof(size_t) +

@@ -11,6 +11,7 @@ summary.json into CSV files in benchmarks/results/. Timings are medians of
   balance   e_r of the coupled plate per partial-volume rule against dx and m
   output    the coupled plate on 2 ranks: output time against solve time per format
   crack     a centre crack's opening against fracture mechanics, coupled and PD, against dx
+  lps       the Table 1 plate at nu = 0.3 with state-based PD: e_r and deflection error against dx
   smoke     every study at a tiny size (a ctest)
 """
 import argparse
@@ -23,7 +24,7 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FEMPD = os.path.join(ROOT, "build", "bin", "fempd")
+FEMPD = os.environ.get("FEMPD_BIN", os.path.join(ROOT, "build", "bin", "fempd"))  # another build: FEMPD_BIN
 RESULTS = os.environ.get("FEMPD_BENCH_RESULTS", os.path.join(ROOT, "benchmarks", "results"))
 PLATE = os.path.join(ROOT, "inputs", "plate2d_table1.yaml")
 BAR4 = os.path.join(ROOT, "inputs", "bar1d_table4.yaml")
@@ -109,10 +110,10 @@ def plate_run(sets, ranks):
         return summary, plate_deflection(out)
 
 
-def plate_reference(spacings):
+def plate_reference(spacings, extra=()):
     """The converged elastic w: Richardson's extrapolation of FEM-only runs at two
     spacings (Q4: error ~ dx^2), on 2 ranks."""
-    it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-11"]
+    it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-11"] + list(extra)
     coarse, fine = spacings
     w = [plate_run(["parameters.model=fem", "domain.spacing=%g" % dx] + it, 2)[1] for dx in (coarse, fine)]
     ref = w[1] + (w[1] - w[0]) / ((coarse / fine) ** 2 - 1)
@@ -341,10 +342,44 @@ def study_crack(args):
     write("crack" + args.suffix, rows)
 
 
+def study_lps(args):
+    """The Table 1 plate at nu = 0.3 (plane stress) with state-based PD (peridynamics.model:
+    lps): per partial-volume rule and dx at m = 3, the coupled plate's e_r and the error of
+    its deflection w against the converged FEM value; PD only likewise; and bond-based PD
+    coupled to the same FEM (nu = 1/3 in its PD region), whose e_r cannot vanish. With the
+    assembly time and nonzeros of each."""
+    nu = ["material.nu=0.3"]
+    it = ["solver.type=iterative", "solver.preconditioner=MueLu", "solver.tolerance=1e-12",
+          "solver.max_iterations=3000"]
+    w_ref = plate_reference(args.reference_spacings, nu)
+    rows = []
+    runs = [("lps", rule, model) for rule in ("hhb", "moment") for model in ("coupled", "pd")]
+    runs += [("bond", "moment", "coupled")]
+    for pd_model, rule, model in runs:
+        for dx in args.lps_spacings:
+            if model == "pd" and dx < args.lps_pd_min_spacing:
+                continue
+            sets = nu + it + ["parameters.model=" + model, "domain.spacing=%g" % dx, "peridynamics.m=3",
+                              "peridynamics.model=" + pd_model, "peridynamics.partial_volume=" + rule]
+            s, w = plate_run(sets, 2)
+            row = dict(pd_model=pd_model, rule=rule, model=model, spacing=dx)
+            if "error" in s:
+                row.update(dofs="", nnz="", e_r="", displacement_error="", assembly_s="", solve_s="",
+                           iterations="", note=s["error"][:120])
+            else:
+                row.update(dofs=s["model"]["dofs"], nnz=s["model"]["nnz"], e_r=s["equilibrium"]["e_r"][1],
+                           displacement_error=abs(w - w_ref) / abs(w_ref),
+                           assembly_s=round(s["timing_s"]["assembly"], 4), solve_s=round(s["timing_s"]["solve"], 4),
+                           iterations=s["solver"]["iterations"], note="")
+            rows.append(row)
+            print(row, flush=True)
+    write("lps" + args.suffix, rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "balance", "output",
-                                     "crack", "smoke"])
+                                     "crack", "lps", "smoke"])
     p.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
     args.suffix = ""
@@ -363,6 +398,7 @@ def main():
     args.reference_spacings = [0.0625, 0.03125]
     args.output_spacing = 0.08
     args.crack_spacings, args.crack_pd_levels = [0.1, 0.05, 0.025], 2
+    args.lps_spacings, args.lps_pd_min_spacing = [1, 0.5, 0.25, 0.125], 0.25
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
         args.suffix, args.repeats = "_smoke", 1
@@ -373,13 +409,14 @@ def main():
         args.memory_spacing = args.output_spacing = 1
         args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]
         args.crack_spacings, args.crack_pd_levels = [0.2], 1
+        args.lps_spacings, args.lps_pd_min_spacing = [2], 2
         for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance,
-                      study_output, study_crack):
+                      study_output, study_crack, study_lps):
             study(args)
         return 0
     {"solver": study_solver, "models": study_models, "scaling": study_scaling,
      "accuracy": study_accuracy, "memory": study_memory, "balance": study_balance,
-     "output": study_output, "crack": study_crack}[args.study](args)
+     "output": study_output, "crack": study_crack, "lps": study_lps}[args.study](args)
     return 0
 
 

@@ -2,6 +2,7 @@
 
 #include "bond_law.hpp"
 #include "coupled_rows_detail.hpp"
+#include "lps_rows.hpp"
 #include "offsets.hpp"
 #include "streaming_alloc.hpp"
 
@@ -12,8 +13,8 @@ namespace fempd {
 
 using namespace detail;
 
-GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd) {
-  const GO r = any_pd ? std::max<GO>(1, pd::stencil_radius(horizon_ratio)) : 1;
+GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, bool state_based) {
+  const GO r = any_pd ? std::max<GO>(1, (state_based ? 2 : 1) * pd::stencil_radius(horizon_ratio)) : 1;
   return grid.dim == 1 ? r : r * grid.nx + r;
 }
 
@@ -90,16 +91,11 @@ DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in) {
 
 }  // namespace detail
 
-CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle) {
-  const GridDesc grid = in.grid;
-  const int dim = grid.dim;
-  const GO n_owned = in.n_owned;
+namespace detail {
 
-  CoupledRows out;
-  out.grid = grid;
-  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", n_owned + 1);
+void allocate_rows(CoupledRows& out, GO n_owned, const CoupledRows* recycle) {
+  const int dim = out.grid.dim;
   auto node_ptr = out.node_ptr;
-  out.columns = mark_columns(in, node_ptr);
   const size_t node_entries = counts_to_offsets(node_ptr, "fempd::coupled::scan_columns");
   const size_t nnz = node_entries * size_t(dim * dim);
   const LocalCsr old = recycle ? recycle->csr : LocalCsr{};
@@ -115,6 +111,18 @@ CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* r
         for (int r = 0; r < dim; ++r)
           row_ptr(n * dim + r + 1) = size_t(dim) * (size_t(dim) * begin + size_t(r + 1) * ncols);
       });
+}
+
+}  // namespace detail
+
+CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle) {
+  if (in.state_based)
+    throw std::logic_error("fempd: state-based rows are assembled whole (assemble_lps_rows, lps_rows.hpp)");
+  CoupledRows out;
+  out.grid = in.grid;
+  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
+  out.columns = mark_columns(in, out.node_ptr);
+  allocate_rows(out, in.n_owned, recycle);
   return out;
 }
 
@@ -129,7 +137,6 @@ template <bool Scaled, int Dim, bool ValuesOnly>
 void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
   const RowRules rules(in);
   const GridDesc grid = in.grid;
-  constexpr int dim = Dim;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const fem::ElementMatrix Ke = in.element;
   const bool complement = in.complement;
@@ -145,21 +152,8 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
   Kokkos::parallel_for(
       "fempd::coupled::fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
-        const size_t begin = node_ptr(n);
-        const int ncols = int(node_ptr(n + 1) - begin);
-        auto write_block = [&](int slot, GO col_node, double b00, double b01, double b10, double b11) {
-          const double blk[2][2] = {{b00, b01}, {b10, b11}};
-          LO lc = 0;
-          if constexpr (!ValuesOnly)
-            lc = col_node >= n0 && col_node < n1 ? LO(col_node - n0) : local_col.local(col_node);
-          for (int r = 0; r < dim; ++r) {
-            const size_t base = size_t(dim) * (size_t(dim) * begin + size_t(r) * ncols) + size_t(slot) * dim;
-            for (int cc = 0; cc < dim; ++cc) {
-              if constexpr (!ValuesOnly) colv(base + cc) = lc * dim + cc;
-              valv(base + cc) = blk[r][cc];
-            }
-          }
-        };
+        const RowWriter<Dim, ValuesOnly> write{local_col, colv, valv, n0, n1, node_ptr(n),
+                                               int(node_ptr(n + 1) - node_ptr(n))};
         if (rules.bond_row(n)) {
           // Columns in global order are: partners below g, g, partners above. Local
           // order puts owned columns first; rows whose partners are all owned (the
@@ -188,27 +182,13 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
             s00 += b00;
             s01 += b01;
             s11 += b11;
-            write_block(slot_of(q, col), col, -b00, -b01, -b01, -b11);
+            write(slot_of(q, col), col, -b00, -b01, -b01, -b11);
             ++q;
           });
           if (!self_placed) self_q = q;
-          write_block(slot_of(self_q, g), g, s00, s01, s01, s11);
+          write(slot_of(self_q, g), g, s00, s01, s01, s11);
         } else {
-          double acc[9][kMaxDim][kMaxDim];
-          const GO i = grid.ix(g), j = grid.iy(g);
-          fem_row_blocks<Scaled>(grid, Ke, rules.zones, i, j, complement, regions, acc);
-          int n_left = 0, n_mine = 0;
-          for_each_box_node(grid, i, j, [&](int, GO col) {
-            if (col < n0) ++n_left;
-            else if (col < n1) ++n_mine;
-          });
-          int q = 0;
-          for_each_box_node(grid, i, j, [&](int p, GO col) {
-            write_block(sorted_slot(q, col, n0, n1, n_left, n_mine), col, acc[p][0][0],
-                        dim == 2 ? acc[p][0][1] : 0.0, dim == 2 ? acc[p][1][0] : 0.0,
-                        dim == 2 ? acc[p][1][1] : 0.0);
-            ++q;
-          });
+          write_fem_row<Scaled>(grid, Ke, rules.zones, g, complement, regions, n0, n1, write);
         }
       });
 }
@@ -222,6 +202,8 @@ void fill_rows_of_dim(const CoupledRowsInput& in, CoupledRows& rows) {
 }  // namespace
 
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+  if (in.state_based)
+    throw std::logic_error("fempd: state-based rows are assembled whole (assemble_lps_rows, lps_rows.hpp)");
   const bool scaled = scaled_rows(in);
   if (scaled && values_only) fill_rows_of_dim<true, true>(in, rows);
   else if (scaled) fill_rows_of_dim<true, false>(in, rows);
@@ -230,6 +212,7 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
 }
 
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
+  if (in.state_based) return assemble_lps_rows(in);
   CoupledRows rows = build_coupled_graph(in);
   fill_coupled_rows(in, rows, false);
   return rows;

@@ -17,6 +17,7 @@
 #include "column_layout.hpp"
 #include "fem_elements.hpp"
 #include "grid.hpp"
+#include "lps_law.hpp"
 #include "material_zones.hpp"
 #include "neighbor_list.hpp"
 
@@ -39,6 +40,11 @@ struct CoupledRowsInput {
   double micromodulus = 0.0;
   double node_volume = 0.0;                  // V_i = A dx (1D) or t dx^2 (2D)
   double horizon_ratio = 0.0;                // m = delta / dx (sets the window reach)
+  // State-based rows (lps_rows.hpp) instead of bond-based ones: every node is a
+  // material point of the PD kinematics, the rows reach two horizons. Intact bonds
+  // only (no factors, zones or cracks: the model refuses those with LPS).
+  bool state_based = false;
+  pd::LpsMaterial lps;
   // Finite elements (used by FEM rows only).
   fem::ElementMatrix element;
   // Zones of another modulus (empty: one material). Scale elements and bonds.
@@ -55,7 +61,7 @@ struct CoupledRows {
   LocalCsr csr;
 };
 
-// Graph and values in one go.
+// Graph and values in one go (bond-based here, state-based in lps_rows.cpp).
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in);
 
 // The two phases apart (timed apart by the benchmarks): the graph - column layout,
@@ -66,7 +72,8 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in);
 CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only);
 
-// Farthest global-id distance between a row node and any of its columns.
-GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd);
+// Farthest global-id distance between a row node and any of its columns: one
+// stencil radius (bond-based), or two (state-based).
+GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, bool state_based = false);
 
 }  // namespace fempd

@@ -65,6 +65,59 @@ KOKKOS_INLINE_FUNCTION int sorted_slot(int q, GO gid, GO n0, GO n1, int n_left, 
   return q;
 }
 
+// Writes dim x dim blocks of one node row into the local CSR (the layout
+// build_coupled_graph makes): the row's first entry `begin`, its column count.
+// ValuesOnly leaves the column indices as they are (a refill).
+template <int Dim, bool ValuesOnly>
+struct RowWriter {
+  ColumnLayout local_col;
+  DeviceView<LO*> colv;
+  DeviceView<double*> valv;
+  GO n0, n1;
+  size_t begin;
+  int ncols;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int slot, GO col_node, double b00, double b01, double b10,
+                                         double b11) const {
+    const double blk[2][2] = {{b00, b01}, {b10, b11}};
+    LO lc = 0;
+    if constexpr (!ValuesOnly) lc = col_node >= n0 && col_node < n1 ? LO(col_node - n0) : local_col.local(col_node);
+    for (int r = 0; r < Dim; ++r) {
+      const size_t base = size_t(Dim) * (size_t(Dim) * begin + size_t(r) * ncols) + size_t(slot) * Dim;
+      for (int cc = 0; cc < Dim; ++cc) {
+        if constexpr (!ValuesOnly) colv(base + cc) = lc * Dim + cc;
+        valv(base + cc) = blk[r][cc];
+      }
+    }
+  }
+};
+
+// The element row of node g (fem_row_blocks) written through `write`, a RowWriter.
+template <bool Zoned, class Write>
+KOKKOS_INLINE_FUNCTION void write_fem_row(const GridDesc& grid, const fem::ElementMatrix& Ke,
+                                          const MaterialZones& zones, GO g, bool check_cells,
+                                          const RegionMap& regions, GO n0, GO n1, const Write& write) {
+  double acc[9][kMaxDim][kMaxDim];
+  const GO i = grid.ix(g), j = grid.iy(g);
+  fem_row_blocks<Zoned>(grid, Ke, zones, i, j, check_cells, regions, acc);
+  int n_left = 0, n_mine = 0;
+  for_each_box_node(grid, i, j, [&](int, GO col) {
+    if (col < n0) ++n_left;
+    else if (col < n1) ++n_mine;
+  });
+  const bool two = grid.dim == 2;
+  int q = 0;
+  for_each_box_node(grid, i, j, [&](int p, GO col) {
+    write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, acc[p][0][0], two ? acc[p][0][1] : 0.0,
+          two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
+    ++q;
+  });
+}
+
+// Row pointers and storage for rows whose node column counts sit at node_ptr(n + 1)
+// (turned into offsets here); recycle as in build_coupled_graph.
+void allocate_rows(CoupledRows& out, GO n_owned, const CoupledRows* recycle);
+
 // Which columns a row has, shared by the graph and the fill kernels.
 struct RowRules {
   GridDesc grid;

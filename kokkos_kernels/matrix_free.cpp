@@ -1,5 +1,7 @@
 #include "matrix_free.hpp"
 
+#include <stdexcept>
+
 #include "coupled_rows_detail.hpp"
 #include "equilibrium_kernels.hpp"
 #include "mirror_pairs.hpp"
@@ -9,6 +11,8 @@ namespace fempd {
 using namespace detail;
 
 MatrixFreeRows make_matrix_free_rows(const CoupledRowsInput& in) {
+  if (in.state_based)
+    throw std::logic_error("fempd: state-based rows have no matrix-free operator yet (the model refuses it)");
   MatrixFreeRows op;
   op.input = in;
   op.columns = mark_columns(in, DeviceView<size_t*>());

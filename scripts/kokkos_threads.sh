@@ -11,22 +11,32 @@
 #     (volatile spin-waits) can be seen through: TSan reports every kernel there.
 #     Suppressions, each argued: tests/kokkos_kernels/direct/tsan.supp. A kernel
 #     written to race (race_demo) must be reported, so the check is known to bite.
-# Idempotent: the source, each Kokkos and each build are cached under build/threads/.
+# Idempotent. The source and the three Kokkos installs depend on Debian's Trilinos
+# source package alone, not on this tree, so they are cached outside it, per version, in
+# $FEMPD_CACHE (default /var/cache/fempd, or ~/.cache/fempd when that is not writable):
+# a clean clone (CI) rebuilds only the kernels. Those builds are under build/threads/.
 #
 # Usage: scripts/kokkos_threads.sh [kokkos|build|test]   (default: test)
 #   kokkos only the source and the three Kokkos installs
 #   build  those, and the kernels, their tests and fempd_bench_kernels against each
 #          (benchmarks/run_threads.sh times them)
 #   test   everything above (what CI runs; a few minutes after the first time)
+#   where  fetch the source package if needed, then print the folder that holds it
+#          (scripts/trilinos_threads.sh builds the rest of Trilinos from it)
 # The Serial reference comes from the main build (built here if missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 top=$root/build/threads
 mode=${1:-test}
+trilinos_version=$(dpkg-query -W -f='${source:Version}' trilinos-all-dev 2>/dev/null || true)
+cache_root=${FEMPD_CACHE:-/var/cache/fempd}
+mkdir -p "$cache_root" 2>/dev/null && [ -w "$cache_root" ] || cache_root=$HOME/.cache/fempd
+cache=$cache_root/kokkos-threads-${trilinos_version:-unknown}
+mkdir -p "$cache"
 case "$mode" in
-  kokkos|build|test) ;;
-  *) echo "kokkos_threads: unknown mode '$mode' (kokkos, build or test)" >&2; exit 2 ;;
+  kokkos|build|test|where) ;;
+  *) echo "kokkos_threads: unknown mode '$mode' (kokkos, build, test or where)" >&2; exit 2 ;;
 esac
 jobs=$(nproc)
 mkdir -p "$top"
@@ -36,10 +46,10 @@ bash scripts/apt_install.sh kokkos_threads dpkg-dev patch clang-14 libomp-14-dev
 
 # 1. Debian's source package of Trilinos (the one trilinos-all-dev is built from),
 #    through a deb-src list of our own: the machine's apt sources are left alone.
-src=$top/src/kokkos
-if [ ! -f "$top/src/.stamp" ]; then
-  apt_dir=$top/apt
-  mkdir -p "$apt_dir/lists/partial" "$apt_dir/archives/partial" "$top/src"
+src=$cache/src/kokkos
+if [ ! -f "$cache/src/.stamp" ]; then
+  apt_dir=$cache/apt
+  mkdir -p "$apt_dir/lists/partial" "$apt_dir/archives/partial" "$cache/src"
   cat > "$apt_dir/sources.list" <<'EOF'
 deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main
 EOF
@@ -48,34 +58,34 @@ EOF
   echo "kokkos_threads: fetching Debian's source package of trilinos"
   apt-get "${apt_opts[@]}" update -qq
   # The version the installed Trilinos was built from (13.2.0-4 on Debian 12).
-  version=$(dpkg-query -W -f='${source:Version}' trilinos-all-dev 2>/dev/null || true)
-  (cd "$top/src" && apt-get "${apt_opts[@]}" source --download-only -qq "trilinos${version:+=$version}")
+  (cd "$cache/src" && apt-get "${apt_opts[@]}" source --download-only -qq "trilinos${trilinos_version:+=$trilinos_version}")
   # Only packages/kokkos is needed (the full tree is 1 GB): extract it, with the
   # Debian patches that touch it.
-  rm -rf "$top/src/tree" && mkdir -p "$top/src/tree"
-  tar xzf "$top"/src/trilinos_*.orig.tar.gz -C "$top/src/tree" --strip-components=1 --wildcards '*/packages/kokkos/*'
-  tar xJf "$top"/src/trilinos_*.debian.tar.xz -C "$top/src/tree"
+  rm -rf "$cache/src/tree" && mkdir -p "$cache/src/tree"
+  tar xzf "$cache"/src/trilinos_*.orig.tar.gz -C "$cache/src/tree" --strip-components=1 --wildcards '*/packages/kokkos/*'
+  tar xJf "$cache"/src/trilinos_*.debian.tar.xz -C "$cache/src/tree"
   while read -r p; do
     case "$p" in ''|'#'*) continue;; esac
-    if grep -q '^+++ b/packages/kokkos/' "$top/src/tree/debian/patches/$p"; then
-      patch -s -d "$top/src/tree" -p1 < "$top/src/tree/debian/patches/$p"
+    if grep -q '^+++ b/packages/kokkos/' "$cache/src/tree/debian/patches/$p"; then
+      patch -s -d "$cache/src/tree" -p1 < "$cache/src/tree/debian/patches/$p"
     fi
-  done < "$top/src/tree/debian/patches/series"
-  rm -rf "$src" && mv "$top/src/tree/packages/kokkos" "$src" && rm -rf "$top/src/tree"
-  touch "$top/src/.stamp"
+  done < "$cache/src/tree/debian/patches/series"
+  rm -rf "$src" && mv "$cache/src/tree/packages/kokkos" "$src" && rm -rf "$cache/src/tree"
+  touch "$cache/src/.stamp"
 fi
+if [ "$mode" = where ]; then echo "$cache/src"; exit 0; fi
 
 # 2. Kokkos installs: <name> <extra cmake options...>
 build_kokkos() {
   local name=$1; shift
-  local prefix=$top/kokkos-$name
+  local prefix=$cache/kokkos-$name
   [ -f "$prefix/.stamp" ] && return 0
   echo "kokkos_threads: building Kokkos ($name)"
   local t0=$SECONDS
-  cmake -S "$src" -B "$top/kokkos-build-$name" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
+  cmake -S "$src" -B "$cache/kokkos-build-$name" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
         -DCMAKE_CXX_STANDARD=17 -DKokkos_ENABLE_SERIAL=ON "$@" >/dev/null
-  cmake --build "$top/kokkos-build-$name" -j "$jobs" >/dev/null
-  cmake --install "$top/kokkos-build-$name" >/dev/null
+  cmake --build "$cache/kokkos-build-$name" -j "$jobs" >/dev/null
+  cmake --install "$cache/kokkos-build-$name" >/dev/null
   echo "kokkos_threads: Kokkos ($name) built in $((SECONDS - t0)) s"
   touch "$prefix/.stamp"
 }
@@ -90,7 +100,7 @@ build_kokkos tsan -DKokkos_ENABLE_OPENMP=ON "${tsan[@]}"
 build_kernels() {
   local name=$1; shift
   cmake -S "$root/kokkos_kernels/standalone" -B "$top/kernels-$name" -DCMAKE_BUILD_TYPE=Release \
-        -DKokkos_ROOT="$top/kokkos-$name" "$@" >/dev/null
+        -DKokkos_ROOT="$cache/kokkos-$name" "$@" >/dev/null
   cmake --build "$top/kernels-$name" -j "$jobs" >/dev/null
 }
 build_kernels openmp

@@ -14,13 +14,13 @@ root=$PWD
 top=$root/build/trilinos-openmp
 jobs=$(nproc)
 # The source package (scripts/kokkos_threads.sh fetches it the same way).
-bash scripts/kokkos_threads.sh kokkos >/dev/null
+package=$(bash scripts/kokkos_threads.sh where | tail -1)
 src=$top/src
 if [ ! -f "$src/.stamp" ]; then
   rm -rf "$src" && mkdir -p "$src"
   echo "trilinos_threads: unpacking the source package"
-  tar xzf "$root"/build/threads/src/trilinos_*.orig.tar.gz -C "$src" --strip-components=1
-  tar xJf "$root"/build/threads/src/trilinos_*.debian.tar.xz -C "$src"
+  tar xzf "$package"/trilinos_*.orig.tar.gz -C "$src" --strip-components=1
+  tar xJf "$package"/trilinos_*.debian.tar.xz -C "$src"
   while read -r p; do
     case "$p" in ''|'#'*) continue;; esac
     patch -s -d "$src" -p1 < "$src/debian/patches/$p" || echo "trilinos_threads: patch $p not applied"

@@ -12,6 +12,7 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_bond_law_and_elements.cpp
           kokkos_kernels/test_neighbor_list.cpp
           kokkos_kernels/test_coupled_csr.cpp
+          kokkos_kernels/test_lps_rows.cpp
           kokkos_kernels/test_material_zones.cpp
           kokkos_kernels/test_bond_state.cpp)
 # The kernels alone, on Kokkos without MPI (the same tests run on threads:
@@ -47,6 +48,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_adversarial.cpp
           app/test_cracks.cpp
           app/test_fracture.cpp)
+fempd_add_gtest(NAME test_state_based RANKS 1 2 3 LABELS quick
+  SOURCES app/test_state_based.cpp)
 
 # Stress tier: not in the default run (`ctest -L stress`, or tests/stress/run_stress.sh).
 # The sanitizer tier never runs it (tests/sanitize.sh), so its build skips it.

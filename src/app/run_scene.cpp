@@ -137,9 +137,8 @@ RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options
   DeviceView<double*> u, u_columns, f("fempd::f", n_dofs), reactions("fempd::reactions", n_dofs);
   BoundaryConditions bc;
   // The force across a cut, from the stored matrix or from bonds and elements; rows
-  // farther from the cut than the longest bond (half a cell past the horizon) or
-  // element have no columns across it.
-  const double reach = (std::max(model.m, 1.0) + 1.0) * model.grid.dx;
+  // farther from the cut than their reach have no columns across it.
+  const double reach = model.row_reach();
   std::function<DoubleDouble(bool, double)> crossing;
   std::optional<MatrixFreeRows> matrix_free;
   CoupledRows rows;

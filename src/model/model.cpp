@@ -82,6 +82,9 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
     model.moment = p.moment;
     model.cracks = scene.cracks;
     model.bonds_break = scene.fracture.has_value();
+    model.state_based = p.model == PeridynamicsSpec::Model::Lps;
+    if (model.state_based)
+      model.lps = d.dim == 1 ? pd::lps_material_1d(mat.E) : pd::lps_material_2d(mat.E, mat.nu, mat.plane);
     model.micromodulus = p.micromodulus ? *p.micromodulus
                          : d.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, p.delta)
                                         : pd::micromodulus_2d(mat.E, mat.thickness, p.delta, mat.plane);
@@ -115,6 +118,8 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, bool c
   in.zones = model.zones;
   in.complement = complement;
   in.regions = model.regions;
+  in.state_based = model.state_based;
+  in.lps = model.lps;
   return in;
 }
 

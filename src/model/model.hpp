@@ -4,6 +4,8 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+
 #include "coupled_csr.hpp"
 #include "core/mpi_utils.hpp"
 #include "bond_failure.hpp"
@@ -26,12 +28,17 @@ struct Model {
   double m = 0, delta = 0, micromodulus = 0;
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
   bool moment = false;  // moment-matched weights on top of `rule`
+  bool state_based = false;                 // LPS rows (lps_rows.hpp) instead of bond-based
+  pd::LpsMaterial lps;
   fem::ElementMatrix element;               // of the base material
   MaterialZones zones;                      // other moduli, as scales of element and bonds
   std::vector<CrackSpec> cracks;            // pre-cracks (host), checked by build_families
   bool bonds_break = false;                 // fracture: bonds need a state even when all are intact
 
   int dim() const { return grid.dim; }
+  // How far a row's columns reach, in grid spacings: the longest bond (half a cell
+  // past the horizon) or element, twice for state-based rows (a partner's partners).
+  double row_reach() const { return (state_based ? 2.0 : 1.0) * (std::max(m, 1.0) + 1.0) * grid.dx; }
   long long num_nodes() const { return grid.num_nodes(); }
   long long num_dofs() const { return grid.num_nodes() * grid.dim; }
   long long owned_dofs() const { return owned.count * grid.dim; }

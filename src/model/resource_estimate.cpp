@@ -78,7 +78,10 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   e.bonds = e.pd_nodes * family;
   const long long fem_blocks = dim == 1 ? 3 : 9;  // a node and its element neighbours
   const long long fem_nodes = e.nodes - e.pd_nodes;
-  e.nnz = (e.pd_nodes * (family + 1) + fem_nodes * std::min(fem_blocks, e.nodes)) * dim * dim;
+  // A state-based PD row reaches a partner's partners: offsets within 2 (m + 1/2).
+  const bool lps = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
+  const long long pd_row = lps ? std::min(stencil_size(dim, 2.0 * scene.peridynamics->m + 0.5), e.nodes - 1) : family;
+  e.nnz = (e.pd_nodes * (pd_row + 1) + fem_nodes * std::min(fem_blocks, e.nodes)) * dim * dim;
 
   // Per rank (the block partition: at most ceil(N / ranks) nodes).
   const double share = 1.0 / ranks;

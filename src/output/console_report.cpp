@@ -24,10 +24,15 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
               res.dim, res.nodes, res.fem_nodes, res.pd_nodes, res.dofs, res.elements, res.bonds);
   if (res.nnz >= 0) std::printf("%lld nonzeros\n", res.nnz);
   else std::printf("matrix-free\n");
-  if (res.pd_nodes > 0)
-    std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s\n", res.horizon,
-                res.m, res.micromodulus,
-                ((scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule)).c_str());
+  if (res.pd_nodes > 0) {
+    const std::string rule = (scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule);
+    if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
+      std::printf("peridynamics: state-based (LPS, nu = %.6g), delta = %.6g (m = %.6g), partial volume %s\n",
+                  scene.material.nu, res.horizon, res.m, rule.c_str());
+    else
+      std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s\n", res.horizon, res.m,
+                  res.micromodulus, rule.c_str());
+  }
   if (!scene.cracks.empty())
     std::printf("cracks: %zu, %lld bonds broken, largest node damage %.3f\n", res.bonds_cut.size(),
                 res.broken_bonds, res.max_damage);

@@ -30,10 +30,12 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                 {"fem_nodes", res.fem_nodes}, {"pd_nodes", res.pd_nodes},
                 {"dofs", res.dofs},          {"elements", res.elements},
                 {"bonds", res.bonds},        {"nnz", res.nnz >= 0 ? json(res.nnz) : json(nullptr)}};
+  const bool lps = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
   if (res.pd_nodes > 0 || scene.peridynamics)
-    j["model"]["peridynamics"] = {{"horizon", res.horizon},
+    j["model"]["peridynamics"] = {{"model", lps ? "lps" : "bond"},
+                                  {"horizon", res.horizon},
                                   {"m", res.m},
-                                  {"micromodulus", res.micromodulus},
+                                  {"micromodulus", lps ? json(nullptr) : json(res.micromodulus)},
                                   {"partial_volume", (scene.peridynamics->moment ? "moment:" : "") + to_string(scene.peridynamics->rule)}};
   if (!scene.cracks.empty())
     j["model"]["cracks"] = {{"bonds_cut", res.bonds_cut},

@@ -43,6 +43,9 @@ struct MaterialSpec {
 };
 
 struct PeridynamicsSpec {
+  // bond: bond-based PMB (nu fixed at 1/3 or 1/4); lps: linearised state-based PD,
+  // any nu (kokkos_kernels/lps_law.hpp, docs/theory.md).
+  enum class Model { Bond, Lps } model = Model::Bond;
   double m = 0;      // horizon ratio delta / dx
   double delta = 0;  // horizon
   std::optional<double> micromodulus;  // default: from E (docs/theory.md, "Peridynamics")

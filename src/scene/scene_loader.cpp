@@ -330,9 +330,19 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
   if (spec.m > 50)
     throw Error("scene key 'peridynamics': horizon ratio m = " + format_number(spec.m) +
                 " exceeds the supported maximum of 50");
+  const std::string model = lower(p.text_or("model", "bond"));
+  if (model == "lps") spec.model = PeridynamicsSpec::Model::Lps;
+  else if (model != "bond")
+    throw Error("scene key 'peridynamics.model': unknown model '" + brief(model) + "' (expected bond or lps)");
   if (p.has("micromodulus")) {
+    if (spec.model == PeridynamicsSpec::Model::Lps)
+      throw Error("scene key 'peridynamics.micromodulus': only with model: bond (lps takes material.E and nu)");
     spec.micromodulus = positive_modulus(p, "micromodulus");
   }
+  // The state-based rows sum each row in a box on the stack (kokkos_kernels/lps_rows.cpp).
+  if (spec.model == PeridynamicsSpec::Model::Lps && spec.m > 6.0 + 1e-12)
+    throw Error("scene key 'peridynamics': model: lps supports horizon ratios m <= 6, got m = " +
+                format_number(spec.m));
   if (p.has("partial_volume")) {
     const std::string rule = lower(p.text("partial_volume"));
     spec.moment = rule == "moment";
@@ -503,7 +513,9 @@ void read_job(const SceneNode& root, Scene& scene) {
   const char* force_names[2] = {"fx", "fy"};
   if (type == "imposed_displacement" || type == "imposed") {
     scene.job = JobType::ImposedDisplacement;
-    scene.matrix_free = job.flag_or("matrix_free", true);
+    // State-based rows are assembled only (kokkos_kernels/lps_rows.hpp).
+    const bool lps = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
+    scene.matrix_free = job.flag_or("matrix_free", !lps);
     const SceneNode disp = job.child("displacement");
     for (int c = 0; c < dim; ++c) {
       const std::string text = disp.has(comp_names[c]) ? disp.text(comp_names[c]) : "0";
@@ -623,6 +635,25 @@ SolverSpec read_solver(const SceneNode& root, int dim) {
   return s;
 }
 
+// What the state-based model does not do yet, refused by the key that asks for it.
+void state_based_checks(Scene& scene) {
+  if (!scene.peridynamics || scene.peridynamics->model != PeridynamicsSpec::Model::Lps) return;
+  const char* why = " is not available with peridynamics.model: lps yet (bond-based only)";
+  if (scene.fracture) throw Error(std::string("scene key 'fracture'") + why);
+  if (!scene.cracks.empty()) throw Error(std::string("scene key 'cracks'") + why);
+  if (!scene.material.zones.empty()) throw Error(std::string("scene key 'material.zones'") + why);
+  if (scene.job == JobType::ImposedDisplacement && scene.matrix_free)
+    throw Error("scene key 'job.matrix_free': the state-based rows (peridynamics.model: lps) are assembled only");
+  // Plane strain stiffens without bound as nu -> 1/2 (kappa = lambda + mu): the PD
+  // rows' dilatation term dominates and the system's condition number grows with it.
+  const MaterialSpec& mat = scene.material;
+  if (scene.domain.dim == 2 && mat.plane == pd::PlaneModel::Strain && mat.nu > 0.45)
+    scene.warnings.push_back("material.nu = " + format_number(mat.nu) +
+                             " in plane strain with peridynamics.model: lps: the in-plane bulk modulus is " +
+                             format_number(1 / (2 * (1 + mat.nu) * (1 - 2 * mat.nu))) +
+                             " times E, and the system is ill-conditioned as nu nears 1/2");
+}
+
 // Legal choices under which the coupled model is not one material, or the PD
 // region cannot do its job; the equilibrium sums alone would not show them.
 void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
@@ -642,7 +673,7 @@ void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
                          format_number(from_E) + "): the PD region is a different material from the FEM region, "
                          "which the sums of forces do not show; compare the transitions' FEM force and PD flux");
   }
-  if (dom.dim == 2) {
+  if (dom.dim == 2 && pd.model == PeridynamicsSpec::Model::Bond) {
     const double nu_pd = mat.plane == pd::PlaneModel::Stress ? 1.0 / 3.0 : 0.25;
     if (std::fabs(mat.nu - nu_pd) > 1e-9)
       warnings.push_back("material.nu = " + format_number(mat.nu) + ", but bond-based PD in plane " +
@@ -713,6 +744,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   scene.cracks = read_cracks(top, scene);
   read_job(top, scene);
   scene.fracture = read_fracture(top, scene);
+  state_based_checks(scene);
   scene.solver = read_solver(top, scene.domain.dim);
   coupling_warnings(scene, scene.warnings);
   if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative &&

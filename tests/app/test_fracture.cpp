@@ -206,7 +206,9 @@ TEST(Fracture, TaperedStripGrowsItsCrackStablyAndStraight) {
   // FEM rows symmetric away from the transition, which the crack does not reach).
   for (const LoadStep& s : fr.history) {
     EXPECT_LT(s.energy_rise, 1e-9) << "step " << s.step;
-    if (s.rounds > 0) EXPECT_LT(s.energy_rise, 0.0) << "step " << s.step;
+    if (s.rounds > 0) {
+      EXPECT_LT(s.energy_rise, 0.0) << "step " << s.step;
+    }
   }
   // The crack: where the nodes next to y = 0 have lost every bond across it (the
   // damage of the pre-crack's face nodes); nothing damaged beyond a family's reach.

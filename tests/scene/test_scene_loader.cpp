@@ -191,6 +191,11 @@ job: {type: imposed_displacement, displacement: {u: x}}
 )";
   EXPECT_TRUE(has(warnings_of(plate, {}), "material.nu = 0.3, but bond-based PD in plane stress has nu = 1/3"));
   EXPECT_TRUE(warnings_of(plate, {"material.nu=0.3333333333333333"}).empty());
+  // State-based PD takes material.nu: no Poisson-ratio warning; plane strain near 1/2 warns.
+  EXPECT_TRUE(warnings_of(plate, {"peridynamics.model=lps"}).empty());
+  EXPECT_TRUE(has(warnings_of(plate, {"peridynamics.model=lps", "material.plane=strain", "material.nu=0.49"}),
+                  "the in-plane bulk modulus is 16.7"));  // 1 / (2 (1 + nu) (1 - 2 nu)) = 16.78
+  EXPECT_TRUE(warnings_of(plate, {"peridynamics.model=lps", "material.plane=strain", "material.nu=0.45"}).empty());
   // A tolerance no double-precision residual reaches.
   EXPECT_TRUE(has(warnings_of(kStatic, {"solver.tolerance=1e-300"}), "below what double-precision residuals reach"));
 }
@@ -247,6 +252,15 @@ INSTANTIATE_TEST_SUITE_P(
     Table, MalformedScene,
     ::testing::Values(
         BadScene{"empty", "", {}, "is empty"},
+        // State-based PD (peridynamics.model: lps): what it does not do yet, and its limits.
+        BadScene{"lps_unknown_model", kStatic, {"peridynamics.model=ordinary"}, "'peridynamics.model': unknown model 'ordinary' (expected bond or lps)"},
+        BadScene{"lps_micromodulus", kStatic, {"peridynamics.model=lps", "peridynamics.micromodulus=5"}, "'peridynamics.micromodulus': only with model: bond"},
+        BadScene{"lps_large_m", kStatic, {"peridynamics.model=lps", "peridynamics.m=7"}, "model: lps supports horizon ratios m <= 6, got m = 7"},
+        BadScene{"lps_fracture", kFracture, {"peridynamics.model=lps"}, "'fracture' is not available with peridynamics.model: lps yet"},
+        BadScene{"lps_cracks", kCracked, {"peridynamics.model=lps"}, "'cracks' is not available with peridynamics.model: lps yet"},
+        BadScene{"lps_zones", kStatic, {"peridynamics.model=lps", "material.zones=[{x: [0, 0.5], E: 2}]"}, "'material.zones' is not available with peridynamics.model: lps yet"},
+        BadScene{"lps_matrix_free", kGood, {"peridynamics.model=lps", "job.matrix_free=true"}, "'job.matrix_free': the state-based rows (peridynamics.model: lps) are assembled only"},
+        BadScene{"lps_nu_half", kCracked, {"peridynamics.model=lps", "material.nu=0.5", "material.plane=strain"}, "'material.nu': must lie in (-1, 0.5), got 0.5"},
         BadScene{"fracture_imposed", kGood + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bonds break under load: it needs job.type: static"},
         BadScene{"fracture_no_pd", kFracture, {"regions.pd=[]"}, "'fracture': the scene has no PD region"},
         BadScene{"fracture_s0_and_g0", kFracture, {"fracture.fracture_energy=1"}, "give exactly one of 'critical_stretch' (s0) or 'fracture_energy' (G0)"},
