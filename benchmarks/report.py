@@ -280,19 +280,27 @@ def accuracy_section(rows, out):
 
 def memory_section(rows, out):
     out.append("## Matrix-free imposed-displacement runs\n")
-    out.append("Command: `benchmarks/run_memory.sh` (the quadratic patch test on a 20 x 10 coupled plate at "
-               "dx = 0.02, about 1e6 dofs, one rank; `job.matrix_free` true against false).\n")
+    out.append("Command: `benchmarks/run_memory.sh` (the quadratic patch test on a 20 x 10 plate at dx = 0.02, "
+               "about 1e6 dofs, one rank, medians of 3; coupled (the scene's PD box, 12 % of the plate) or PD "
+               "everywhere; bond-based or state-based (`peridynamics.model: lps`) PD; `job.matrix_free` true "
+               "against false).\n")
     machine_lines(out, "memory")
-    out.append("| matrix-free | dofs | bonds | nonzeros | total s | peak RSS MB | e_r x |")
-    out.append("|---|---|---|---|---|---|---|")
+    table(out, ["PD model", "region", "matrix-free", "dofs", "bonds", "nonzeros", "total s", "peak RSS MB", "e_r x"],
+          [[r.get("pd_model", "bond"), r.get("region", "coupled"), r["matrix_free"], r["dofs"], r["bonds"], r["nnz"],
+            r["total_s"], r["peak_rss_mb"], f(r["e_r_x"])] for r in rows])
+    groups = {}
     for r in rows:
-        out.append("| %s | %s | %s | %s | %s | %s | %s |" % (r["matrix_free"], r["dofs"], r["bonds"], r["nnz"],
-                   r["total_s"], r["peak_rss_mb"], f(r["e_r_x"])))
-    by = {r["matrix_free"]: r for r in rows}
-    if "true" in by and "false" in by:
-        out.append("\nMatrix-free: %.2fx the peak memory and %.2fx the time of the assembled path." % (
-            float(by["true"]["peak_rss_mb"]) / float(by["false"]["peak_rss_mb"]),
-            float(by["true"]["total_s"]) / float(by["false"]["total_s"])))
+        groups.setdefault((r.get("pd_model", "bond"), r.get("region", "coupled")), {})[r["matrix_free"]] = r
+    for (pd_model, region), by in groups.items():
+        if "true" in by and "false" in by:
+            out.append("- %s, %s: matrix-free takes %.2fx the peak memory and %.2fx the time of the assembled path."
+                       % (pd_model, region, float(by["true"]["peak_rss_mb"]) / float(by["false"]["peak_rss_mb"]),
+                          float(by["true"]["total_s"]) / float(by["false"]["total_s"])))
+    out.append("\nImposed-displacement jobs therefore default to matrix-free (`job.matrix_free: true`) for both models; "
+               "static solves need the stored matrix (MueLu). The patch field u = x^2, v = x y probes only the lattice "
+               "sum S_xxxx + S_xxyy, which the state-based rows' normalisation by m makes exact for any weights: hence "
+               "the LPS e_r at round-off with the scene's PA-HHB (a general quadratic field shows the PA-HHB error, "
+               "tests/app/test_state_based.cpp).")
     out.append("")
 
 
@@ -518,6 +526,36 @@ def micro_section(out):
     out.append("")
 
 
+def lps_section(rows, out):
+    out.append("## State-based PD (LPS) beside bond-based\n")
+    out.append("Command: `benchmarks/run_lps.sh`. docs/theory.md (\"State-based peridynamics\") derives the rows.\n")
+    machine_lines(out, "lps")
+    asm = load("lps_assembly")
+    if asm:
+        out.append("Assembly, all-PD grid of 1e6 nodes, m = 3, PA-HHB, 2 ranks, medians of 5, the STREAM write of the "
+                   "same bytes in the same run (`fempd_bench_assembly --set peridynamics.model=...`). State-based rows "
+                   "reach two horizons; they are built in one pass (no separate graph phase, no values-only refill).\n")
+        table(out, ["model", "bonds", "nonzeros", "matrix MB", "assembly s", "x STREAM", "cold assembly s"],
+              [[r["model"], r["bonds"], r["nnz"], f(float(r["matrix_bytes"]) / 1e6, "%.0f"), f(r["assembly_s"]),
+                f(r["assembly_over_stream"], "%.2f"), f(r["cold_assembly_s"])] for r in asm])
+        if len(asm) == 2:
+            out.append("State-based rows hold %.2fx the nonzeros of bond-based ones and take %.1fx their assembly "
+                       "time.\n" % (float(asm[1]["nnz"]) / float(asm[0]["nnz"]),
+                                     float(asm[1]["assembly_s"]) / float(asm[0]["assembly_s"])))
+    out.append("The Table 1 plate at nu = 0.3 (plane stress), m = 3, 2 ranks, GMRES + MueLu to 1e-12 "
+               "(`benchmarks/sweep.py lps`): e_r, and the error of the deflection w (the accuracy study's measure) "
+               "against the converged FEM value (Richardson from dx = 0.0625 and 0.03125). `bond` is bond-based PD "
+               "(nu = 1/3) coupled to the same FEM: two materials, so its e_r cannot vanish.\n")
+    table(out, ["PD model", "rule", "model", "dx", "dofs", "nonzeros", "e_r", "w error", "iterations", "solve s"],
+          [[r["pd_model"], r["rule"], r["model"], r["spacing"], r["dofs"], r["nnz"], f(r["e_r"], "%.3e"),
+            f(r["displacement_error"], "%.3e"), r["iterations"], f(r["solve_s"])] for r in rows])
+    coupled = [r for r in rows if r["pd_model"] == "lps" and r["rule"] == "moment" and r["model"] == "coupled"]
+    if len(coupled) > 1:
+        ratios = ["%.2f" % (abs(float(a["e_r"])) / abs(float(b["e_r"]))) for a, b in zip(coupled, coupled[1:])]
+        out.append("With the moment-matched weights the coupled plate's |e_r| falls by %s per halving of dx (dx^2 "
+                   "gives 4).\n" % ", ".join(ratios))
+
+
 def main():
     os.makedirs(FIG, exist_ok=True)
     out = ["# Benchmarks", "",
@@ -532,7 +570,7 @@ def main():
                           ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
-                          ("muelu", muelu_section)]:
+                          ("muelu", muelu_section), ("lps", lps_section)]:
         rows = load(name)
         if rows:
             section(rows, out)

@@ -7,7 +7,7 @@ summary.json into CSV files in benchmarks/results/. Timings are medians of
   models    coupled versus PD-only versus FEM-only on the same plate and grid
   scaling   strong (same plate, 1 -> 2 ranks) and weak (2x the plate on 2 ranks)
   accuracy  run time against error: horizon refinement in 1D (case c) and 2D
-  memory    imposed-displacement runs, matrix-free against assembled: peak memory
+  memory    imposed-displacement runs, matrix-free against assembled (bond and lps): time, peak memory
   balance   e_r of the coupled plate per partial-volume rule against dx and m
   output    the coupled plate on 2 ranks: output time against solve time per format
   crack     a centre crack's opening against fracture mechanics, coupled and PD, against dx
@@ -207,15 +207,23 @@ def study_accuracy(args):
 
 
 def study_memory(args):
+    """Imposed-displacement runs, matrix-free against assembled, for bond-based and
+    state-based PD, on the coupled patch plate and with PD everywhere."""
     rows = []
     patch = os.path.join(ROOT, "inputs", "plate2d_patch.yaml")
-    for mf in ["true", "false"]:
-        sets = ["parameters.field=quadratic", "domain.spacing=%g" % args.memory_spacing, "job.matrix_free=" + mf]
-        s, total, _ = run(patch, sets, 1, args.repeats)
-        rows.append(dict(matrix_free=mf, dofs=s["model"]["dofs"], bonds=s["model"]["bonds"],
-                         nnz=s["model"]["nnz"], total_s=round(total, 4),
-                         peak_rss_mb=round(max(s["memory"]["peak_rss_mb"]), 1), e_r_x=s["equilibrium"]["e_r"][0]))
-        print(rows[-1], flush=True)
+    for pd_model in ["bond", "lps"]:
+        for region in ["coupled", "pd"]:
+            for mf in ["true", "false"]:
+                sets = ["parameters.field=quadratic", "domain.spacing=%g" % args.memory_spacing,
+                        "job.matrix_free=" + mf, "peridynamics.model=" + pd_model]
+                if region == "pd":
+                    sets.append("regions.pd=all")
+                s, total, _ = run(patch, sets, 1, args.repeats)
+                rows.append(dict(pd_model=pd_model, region=region, matrix_free=mf, dofs=s["model"]["dofs"],
+                                 bonds=s["model"]["bonds"], nnz=s["model"]["nnz"], total_s=round(total, 4),
+                                 peak_rss_mb=round(max(s["memory"]["peak_rss_mb"]), 1),
+                                 e_r_x=s["equilibrium"]["e_r"][0]))
+                print(rows[-1], flush=True)
     write("memory" + args.suffix, rows)
 
 

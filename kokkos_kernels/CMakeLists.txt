@@ -8,6 +8,7 @@ add_library(fempd_kernels STATIC
   column_layout.cpp
   coupled_csr.cpp
   equilibrium_kernels.cpp
+  lps_matrix_free.cpp
   lps_rows.cpp
   matrix_free.cpp
   moment_weights.cpp

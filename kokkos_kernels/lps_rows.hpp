@@ -12,6 +12,7 @@
 // to every sum. Weighted volumes are taken over each horizon's nodes inside the grid.
 #pragma once
 
+#include "compensated_sum.hpp"
 #include "coupled_csr.hpp"
 
 namespace fempd {
@@ -19,6 +20,15 @@ namespace fempd {
 // Graph and values (in.state_based must be set). Columns in global order per row.
 // recycle: storage of an earlier assembly to write into, as build_coupled_graph.
 CoupledRows assemble_lps_rows(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
+
+// Without a stored matrix (lps_matrix_free.cpp; matrix_free.hpp dispatches here): the
+// rows' column layout, f = K u on owned dofs from u on it, and the force across x = cut
+// (as crossing_force in equilibrium_kernels.hpp).
+ColumnLayout lps_column_layout(const CoupledRowsInput& in);
+void lps_matrix_free_apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u_col,
+                           const DeviceView<double*>& f);
+DoubleDouble lps_crossing_force(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
+                                const DeviceView<const double*>& u_col, double cut, double reach, int comp);
 
 // Weighted volume m of nodes [lo, hi) (lps_law.hpp), for tests and the model's checks.
 DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi);

@@ -1,9 +1,8 @@
 #include "matrix_free.hpp"
 
-#include <stdexcept>
-
 #include "coupled_rows_detail.hpp"
 #include "equilibrium_kernels.hpp"
+#include "lps_rows.hpp"
 #include "mirror_pairs.hpp"
 
 namespace fempd {
@@ -11,10 +10,12 @@ namespace fempd {
 using namespace detail;
 
 MatrixFreeRows make_matrix_free_rows(const CoupledRowsInput& in) {
-  if (in.state_based)
-    throw std::logic_error("fempd: state-based rows have no matrix-free operator yet (the model refuses it)");
   MatrixFreeRows op;
   op.input = in;
+  if (in.state_based) {  // lps_matrix_free.cpp
+    op.columns = lps_column_layout(in);
+    return op;
+  }
   op.columns = mark_columns(in, DeviceView<size_t*>());
   op.bond_blocks = bond_block_table(in);
   return op;
@@ -170,6 +171,7 @@ DoubleDouble crossing_force(const MatrixFreeRows& op, bool pd_rows, const Device
 
 void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
                        const DeviceView<double*>& f) {
+  if (op.input.state_based) return lps_matrix_free_apply(op.input, op.columns, u_col, f);
   if (scaled_rows(op.input)) apply_rows<true>(op, u_col, f);
   else apply_rows<false>(op, u_col, f);
 }
@@ -177,6 +179,7 @@ void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>
 DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
                                         const DeviceView<const double*>& u_col, double cut, double reach,
                                         int comp) {
+  if (op.input.state_based) return lps_crossing_force(op.input, op.columns, pd_rows, u_col, cut, reach, comp);
   return scaled_rows(op.input) ? crossing_force<true>(op, pd_rows, u_col, cut, reach, comp)
                                : crossing_force<false>(op, pd_rows, u_col, cut, reach, comp);
 }

@@ -12,12 +12,13 @@ packages=(g++ cmake make pkg-config
           trilinos-all-dev libptscotch-dev libscotch-dev
           libopenmpi-dev openmpi-bin
           libexodusii-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev libmuparser-dev nlohmann-json3-dev libcli11-dev
-          python3)  # python3: benchmark sweeps (their smoke runs are tests)
+          python3 ccache)  # python3: benchmark sweeps (their smoke runs are tests); ccache: scripts/ccache_env.sh
 # The tests also open fempd's output with VTK's readers (tests/output/read_with_vtk.py).
 [ -z "${FEMPD_TARGETS:-}" ] && packages+=(python3-vtk9)
 bash scripts/apt_install.sh bootstrap "${packages[@]}"
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+source scripts/ccache_env.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" >/dev/null
 if [ -n "${FEMPD_TARGETS:-}" ]; then
   # shellcheck disable=SC2086
   cmake --build build -j "$(nproc)" --target ${FEMPD_TARGETS}

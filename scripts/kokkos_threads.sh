@@ -97,10 +97,11 @@ build_kokkos tsan -DKokkos_ENABLE_OPENMP=ON "${tsan[@]}"
 [ "$mode" = kokkos ] && exit 0
 
 # 3. kokkos_kernels/ with its direct tests and the kernel benchmark, against each.
+source scripts/ccache_env.sh
 build_kernels() {
   local name=$1; shift
   cmake -S "$root/kokkos_kernels/standalone" -B "$top/kernels-$name" -DCMAKE_BUILD_TYPE=Release \
-        -DKokkos_ROOT="$cache/kokkos-$name" "$@" >/dev/null
+        -DKokkos_ROOT="$cache/kokkos-$name" "${launcher[@]}" "$@" >/dev/null
   cmake --build "$top/kernels-$name" -j "$jobs" >/dev/null
 }
 build_kernels openmp

@@ -12,7 +12,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh >/dev/null   # packages (and the normal build)
 source scripts/mpi_env.sh
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFEMPD_SANITIZE=ON >/dev/null
+source scripts/ccache_env.sh
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFEMPD_SANITIZE=ON "${launcher[@]}" >/dev/null
 cmake --build build-asan -j "$(nproc)"
 cd build-asan
 export ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1

@@ -1,7 +1,6 @@
 // The out-of-balance force of every node, o = -K_c u (docs/theory.md): the terms the
 // coupling rule drops, applied matrix-free (kokkos_kernels/matrix_free.hpp, the
-// complement rows), or from stored complement rows where the model has no
-// matrix-free operator (state-based, kokkos_kernels/lps_rows.hpp). Zero unless the model has both FEM and PD nodes. Built once,
+// complement rows; state-based ones in kokkos_kernels/lps_matrix_free.cpp). Zero unless the model has both FEM and PD nodes. Built once,
 // applied to as many displacements as a run has (its end, or each load step).
 #pragma once
 
@@ -25,7 +24,6 @@ class OutOfBalanceForce {
  private:
   GO n_dofs_ = 0;
   std::optional<MatrixFreeRows> complement_;
-  std::optional<CoupledRows> stored_;  // instead of complement_
   std::unique_ptr<ColumnImporter> importer_;
 };
 

@@ -513,9 +513,7 @@ void read_job(const SceneNode& root, Scene& scene) {
   const char* force_names[2] = {"fx", "fy"};
   if (type == "imposed_displacement" || type == "imposed") {
     scene.job = JobType::ImposedDisplacement;
-    // State-based rows are assembled only (kokkos_kernels/lps_rows.hpp).
-    const bool lps = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
-    scene.matrix_free = job.flag_or("matrix_free", !lps);
+    scene.matrix_free = job.flag_or("matrix_free", true);
     const SceneNode disp = job.child("displacement");
     for (int c = 0; c < dim; ++c) {
       const std::string text = disp.has(comp_names[c]) ? disp.text(comp_names[c]) : "0";
@@ -642,8 +640,6 @@ void state_based_checks(Scene& scene) {
   if (scene.fracture) throw Error(std::string("scene key 'fracture'") + why);
   if (!scene.cracks.empty()) throw Error(std::string("scene key 'cracks'") + why);
   if (!scene.material.zones.empty()) throw Error(std::string("scene key 'material.zones'") + why);
-  if (scene.job == JobType::ImposedDisplacement && scene.matrix_free)
-    throw Error("scene key 'job.matrix_free': the state-based rows (peridynamics.model: lps) are assembled only");
   // Plane strain stiffens without bound as nu -> 1/2 (kappa = lambda + mu): the PD
   // rows' dilatation term dominates and the system's condition number grows with it.
   const MaterialSpec& mat = scene.material;

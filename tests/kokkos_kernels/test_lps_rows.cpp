@@ -11,7 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "equilibrium_kernels.hpp"
+#include "linalg/linear_system.hpp"
 #include "lps_rows.hpp"
+#include "matrix_free.hpp"
+#include "ordered_apply.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;
@@ -186,5 +190,66 @@ TEST(LpsRows, PdRowsEqualADirectEvaluationOfTheStateBasedForce) {
       if (key.first == mid * dim) reach = std::max<GO>(reach, std::abs(GO(key.second / dim % nx) - GO(mid % nx)));
     EXPECT_EQ(stencil_reach, 2);
     EXPECT_EQ(reach, 2 * stencil_reach);
+  }
+}
+
+// The matrix-free state-based operator (lps_matrix_free.cpp) against the assembled
+// rows applied in global column order (ordered_apply), coupled and complement, 1D and
+// 2D, with the PD region at the grid's edge and in its bulk; and the force across a
+// 1D transition from both.
+TEST(LpsRows, MatrixFreeApplyEqualsTheAssembledRows) {
+  for (int dim : {1, 2}) {
+    SCOPED_TRACE("dim " + std::to_string(dim));
+    const std::string yaml =
+        dim == 1 ? "domain: {dimension: 1, x: [0, 29.5], spacing: 0.5}\n"
+                   "material: {E: 3, area: 0.6}\n"
+                   "regions: {pd: [{x: [0, 6]}, {x: [12, 20]}]}\n"
+                   "peridynamics: {m: 2.5, model: lps, partial_volume: moment}\n"
+                   "job: {type: imposed_displacement, displacement: {u: \"0\"}}\n"
+                 : "domain: {dimension: 2, x: [0, 11.5], y: [0, 10.5], spacing: 0.5}\n"
+                   "material: {E: 3, nu: 0.2, thickness: 0.4, plane: stress}\n"
+                   "regions: {pd: [{x: [0, 8], y: [3, 10.5]}]}\n"
+                   "peridynamics: {m: 3, model: lps, partial_volume: moment}\n"
+                   "job: {type: imposed_displacement, displacement: {u: \"0\", v: \"0\"}}\n";
+    const Model model = build_model(testkit::scene_from(yaml), testkit::world());
+    const Families families = build_families(model, testkit::world());
+    const GO n_dofs = model.owned_dofs();
+    for (bool complement : {false, true}) {
+      SCOPED_TRACE(complement ? "complement" : "coupled");
+      const CoupledRowsInput in = rows_input(model, families, complement);
+      const CoupledRows rows = assemble_coupled_rows(in);
+      const MatrixFreeRows op = make_matrix_free_rows(in);
+      DeviceView<double*> u("u", n_dofs);
+      auto hu = Kokkos::create_mirror_view(u);
+      for (GO n = 0; n < model.owned.count; ++n) {
+        const GO g = model.owned.first + n;
+        const double x = model.grid.x(g), y = model.grid.y(g);
+        hu(n * dim) = 0.01 * std::sin(0.7 * x + 0.3 * y) + 0.002 * x * y;
+        if (dim == 2) hu(n * dim + 1) = 0.01 * std::cos(0.4 * x - 0.9 * y) - 0.001 * x * x;
+      }
+      Kokkos::deep_copy(u, hu);
+      const ColumnImporter assembled_cols(testkit::world(), dim, model.num_nodes(), rows.columns);
+      const ColumnImporter free_cols(testkit::world(), dim, model.num_nodes(), op.columns);
+      const auto u_rows = assembled_cols.to_columns(u), u_free = free_cols.to_columns(u);
+      DeviceView<double*> f_rows("f_rows", n_dofs), f_free("f_free", n_dofs);
+      ordered_apply(rows, dim, u_rows, f_rows);
+      matrix_free_apply(op, u_free, f_free);
+      const auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f_rows);
+      const auto b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f_free);
+      double scale = 0;
+      for (GO d = 0; d < n_dofs; ++d) scale = std::max(scale, std::fabs(a(d)));
+      EXPECT_GT(plain_sum_over_ranks(scale, testkit::world()), 0.0);
+      for (GO d = 0; d < n_dofs; ++d) EXPECT_NEAR(b(d), a(d), 1e-13 * scale) << "dof " << d;
+      if (dim == 1 && !complement) {
+        const double reach = model.row_reach();
+        for (double cut : {6.25, 11.75, 20.25})
+          for (bool pd_rows : {false, true}) {
+            const DoubleDouble from_rows =
+                crossing_force(model.grid, rows, model.owned_is_pd, pd_rows, u_rows, cut, reach, 0);
+            const DoubleDouble free = matrix_free_crossing_force(op, pd_rows, u_free, cut, reach, 0);
+            EXPECT_NEAR(free.hi + free.lo, from_rows.hi + from_rows.lo, 1e-13 * scale) << "cut " << cut;
+          }
+      }
+    }
   }
 }

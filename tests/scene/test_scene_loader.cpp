@@ -259,7 +259,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"lps_fracture", kFracture, {"peridynamics.model=lps"}, "'fracture' is not available with peridynamics.model: lps yet"},
         BadScene{"lps_cracks", kCracked, {"peridynamics.model=lps"}, "'cracks' is not available with peridynamics.model: lps yet"},
         BadScene{"lps_zones", kStatic, {"peridynamics.model=lps", "material.zones=[{x: [0, 0.5], E: 2}]"}, "'material.zones' is not available with peridynamics.model: lps yet"},
-        BadScene{"lps_matrix_free", kGood, {"peridynamics.model=lps", "job.matrix_free=true"}, "'job.matrix_free': the state-based rows (peridynamics.model: lps) are assembled only"},
         BadScene{"lps_nu_half", kCracked, {"peridynamics.model=lps", "material.nu=0.5", "material.plane=strain"}, "'material.nu': must lie in (-1, 0.5), got 0.5"},
         BadScene{"fracture_imposed", kGood + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bonds break under load: it needs job.type: static"},
         BadScene{"fracture_no_pd", kFracture, {"regions.pd=[]"}, "'fracture': the scene has no PD region"},

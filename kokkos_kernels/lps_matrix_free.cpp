@@ -1,0 +1,178 @@
+// The state-based rows without a stored matrix (lps_rows.hpp): f = K u from the LPS
+// force itself. First the dilatation theta and weighted volume m of every column node
+// whose partners are all columns (those of every partner of a row, by the layout's
+// construction), then each row's force from them. Per row that is one pass over the
+// partners, where the assembly does one over the partners' partners.
+#include <cmath>
+#include <limits>
+
+#include "lps_rows_detail.hpp"
+
+namespace fempd {
+
+using namespace detail;
+
+namespace {
+
+// Local column of node gid, or -1 where the layout has none.
+KOKKOS_INLINE_FUNCTION LO column_of(const ColumnLayout& cols, GO gid) {
+  if (gid >= cols.n0 && gid < cols.n0 + cols.n_owned) return LO(gid - cols.n0);
+  if (gid < cols.lo || gid >= cols.hi) return -1;
+  return cols.window_local(gid - cols.lo);
+}
+
+template <int Dim>
+void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u,
+           const DeviceView<double*>& f) {
+  const LpsRowKernel<Dim> k = make_lps_kernel<Dim>(in);
+  const GridDesc grid = in.grid;
+  const GO n0 = in.n0, n_owned = in.n_owned;
+  const LO n_cols = cols.num_columns();
+  DeviceView<double*> theta("fempd::lps::theta", n_cols), m_col("fempd::lps::m", n_cols);
+  const auto offsets = k.offsets;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Kokkos::parallel_for(
+      "fempd::lps::dilatation", RangePolicy(0, n_cols), KOKKOS_LAMBDA(const LO c) {
+        const GO g = c < n_owned ? n0 + c : cols.ghosts(c - n_owned);
+        const GO i = grid.ix(g), j = grid.iy(g);
+        double m = 0.0, sum = 0.0;
+        bool whole = true;  // every partner is a column
+        for (int s = 0; s < int(offsets.extent(0)); ++s) {
+          const LpsOffset& o = offsets(s);
+          if (!grid.inside(i + o.di, j + o.dj)) continue;
+          const LO lk = column_of(cols, grid.node(i + o.di, j + o.dj));
+          m += o.volume_moment;
+          if (lk < 0) {
+            whole = false;
+            continue;
+          }
+          double e = o.n0 * (u(lk * Dim) - u(c * Dim));
+          if constexpr (Dim == 2) e += o.n1 * (u(lk * Dim + 1) - u(c * Dim + 1));
+          sum += o.gradient * e;
+        }
+        m_col(c) = m;
+        theta(c) = whole ? sum / m : nan;  // a NaN here would show in f: never read
+      });
+  const fem::ElementMatrix Ke = in.element;
+  const MaterialZones zones = in.zones;
+  const RegionMap regions = in.regions;
+  const bool complement = in.complement;
+  const auto is_pd = in.owned_is_pd;
+  const pd::LpsMaterial mat = in.lps;
+  Kokkos::parallel_for(
+      "fempd::lps::matrix_free_apply", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+        double f0 = 0.0, f1 = 0.0;
+        if ((is_pd(n) != 0) != complement) {
+          const double m_i = m_col(n), a_i = mat.A / m_i, b_i = mat.B / m_i, th_i = theta(n);
+          for (int s = 0; s < int(offsets.extent(0)); ++s) {
+            const LpsOffset& o = offsets(s);
+            if (!grid.inside(i + o.di, j + o.dj)) continue;
+            const GO pj = grid.node(i + o.di, j + o.dj);
+            if (complement && !regions.is_pd(pj)) continue;
+            const LO lj = column_of(cols, pj);
+            double e = o.n0 * (u(lj * Dim) - u(n * Dim));
+            if constexpr (Dim == 2) e += o.n1 * (u(lj * Dim + 1) - u(n * Dim + 1));
+            const double m_j = m_col(lj);
+            // K u = -V F: -(pair (b_i + b_j) e + dilatation (a_i theta_i + a_j theta_j)) n.
+            const double t = o.pair * (b_i + mat.B / m_j) * e + o.dilatation * (a_i * th_i + mat.A / m_j * theta(lj));
+            f0 -= t * o.n0;
+            f1 -= t * o.n1;
+          }
+        } else {
+          double acc[9][kMaxDim][kMaxDim];
+          fem_row_blocks<false>(grid, Ke, zones, i, j, complement, regions, acc);
+          for_each_box_node(grid, i, j, [&](int p, GO col) {
+            const LO lc = column_of(cols, col);
+            const double d0 = u(lc * Dim) - u(n * Dim), d1 = Dim == 2 ? u(lc * Dim + 1) - u(n * Dim + 1) : 0.0;
+            f0 += acc[p][0][0] * d0 + (Dim == 2 ? acc[p][0][1] * d1 : 0.0);
+            if constexpr (Dim == 2) f1 += acc[p][1][0] * d0 + acc[p][1][1] * d1;
+          });
+        }
+        f(n * Dim) = f0;
+        if constexpr (Dim == 2) f(n * Dim + 1) = f1;
+      });
+}
+
+// The force across x = cut (crossing_force in equilibrium_kernels.hpp) from each
+// row's blocks, computed as the assembly does, for the rows near the cut.
+template <int Dim>
+struct LpsCrossing : DoubleDoubleReduceBase {
+  LpsRowKernel<Dim> k;
+  ColumnLayout cols;
+  fem::ElementMatrix Ke;
+  MaterialZones zones;
+  RegionMap regions;
+  DeviceView<std::uint8_t*> is_pd;
+  DeviceView<const double*> u;
+  bool pd_rows;
+  double cut;
+  int comp;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const GO n, value_type& acc) const {
+    if ((is_pd(n) != 0) != pd_rows) return;
+    const GridDesc& grid = k.grid;
+    const GO g = k.n0 + n;
+    const bool right = grid.x(g) > cut;
+    const double side = right ? 1.0 : -1.0;
+    auto add = [&](GO col, const double b[2][2]) {
+      if ((grid.x(col) > cut) == right) return;
+      const LO lc = column_of(cols, col);
+      double t = 0;
+      for (int c = 0; c < Dim; ++c) t += b[comp][c] * (u(n * Dim + c) - u(lc * Dim + c));
+      acc.add(-side * t);  // the force col exerts on g, tension positive
+    };
+    if ((is_pd(n) != 0) != k.complement) {
+      constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
+      bool touched[kBox];
+      double blk[kBox][2][2];
+      for (int p = 0; p < k.box_entries(); ++p) {
+        touched[p] = false;
+        blk[p][0][0] = blk[p][0][1] = blk[p][1][0] = blk[p][1][1] = 0.0;
+      }
+      k.template row<true, false>(g, touched, blk);
+      k.for_each_touched(g, touched, [&](int p, GO col) { add(col, blk[p]); });
+      return;
+    }
+    double box[9][kMaxDim][kMaxDim];
+    fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.complement, regions, box);
+    for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int p, GO col) {
+      const double b[2][2] = {{box[p][0][0], Dim == 2 ? box[p][0][1] : 0.0},
+                              {Dim == 2 ? box[p][1][0] : 0.0, Dim == 2 ? box[p][1][1] : 0.0}};
+      add(col, b);
+    });
+  }
+};
+
+template <int Dim>
+DoubleDouble crossing(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
+                      const DeviceView<const double*>& u, double cut, double reach, int comp) {
+  const LpsCrossing<Dim> functor{{}, make_lps_kernel<Dim>(in), cols, in.element, in.zones, in.regions,
+                                 in.owned_is_pd, u, pd_rows, cut, comp};
+  DoubleDouble out;
+  const RowWindow w = rows_near_cut(in.grid, in.n0, in.n_owned, cut, reach);
+  Kokkos::parallel_reduce("fempd::lps::crossing_force", RangePolicy(w.first, w.last), functor, out);
+  return out;
+}
+
+}  // namespace
+
+ColumnLayout lps_column_layout(const CoupledRowsInput& in) {
+  const DeviceView<size_t*> no_counts;
+  return in.grid.dim == 1 ? lps_mark_columns(make_lps_kernel<1>(in), in, no_counts)
+                          : lps_mark_columns(make_lps_kernel<2>(in), in, no_counts);
+}
+
+void lps_matrix_free_apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u_col,
+                           const DeviceView<double*>& f) {
+  if (in.grid.dim == 1) apply<1>(in, cols, u_col, f);
+  else apply<2>(in, cols, u_col, f);
+}
+
+DoubleDouble lps_crossing_force(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
+                                const DeviceView<const double*>& u_col, double cut, double reach, int comp) {
+  return in.grid.dim == 1 ? crossing<1>(in, cols, pd_rows, u_col, cut, reach, comp)
+                          : crossing<2>(in, cols, pd_rows, u_col, cut, reach, comp);
+}
+
+}  // namespace fempd
