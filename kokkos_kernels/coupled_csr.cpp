@@ -33,28 +33,16 @@ ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>&
   Kokkos::parallel_for(
       "fempd::coupled::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
-        size_t count = 0;
-        // Only ghosts need a mark: every owned node is a column (its own diagonal), and
-        // finalize_column_layout numbers the owned range without reading marks. Only
-        // rows within reach of the owned range's ends can have ghosts, so the bulk
-        // tests nothing per column. Rows share ghosts, so the mark is atomic - and
-        // rare: an atomic per column made a threaded build's graph phase 5x the Serial
-        // build's (2D, 4e4 nodes; Serial Kokkos compiles atomics to plain stores;
-        // docs/threads.md).
-        const bool edge_row = g - n0 < reach || n1 - g <= reach;
-        auto mark = [&](GO col) {
-          if (edge_row && (col < n0 || col >= n1)) Kokkos::atomic_exchange(&marks(col - lo), 1);
-          ++count;
-        };
-        if (!edge_row && rules.bond_row(n) && !rules.complement) {
-          count = rules.fam_off(n + 1) - rules.fam_off(n) + 1;  // the family and the diagonal
+        ColumnMarker mark{marks.data(), lo, n0, n1, g - n0 < reach || n1 - g <= reach};
+        if (!mark.edge_row && rules.bond_row(n) && !rules.complement) {
+          mark.count = rules.fam_off(n + 1) - rules.fam_off(n) + 1;  // the family and the diagonal
         } else if (rules.bond_row(n)) {
           mark(g);
           rules.for_each_bond<false>(n, [&](GO col, int, double) { mark(col); });
         } else {
           for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
         }
-        if (counting) node_ptr(n + 1) = count;
+        if (counting) node_ptr(n + 1) = mark.count;
       });
   finalize_column_layout(cols);
   return cols;

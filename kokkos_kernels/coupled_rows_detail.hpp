@@ -65,6 +65,25 @@ KOKKOS_INLINE_FUNCTION int sorted_slot(int q, GO gid, GO n0, GO n1, int n_left, 
   return q;
 }
 
+// Counts one row's columns and marks its ghost columns in a column window. Only
+// ghosts need a mark: every owned node is a column (its own diagonal), and
+// finalize_column_layout numbers the owned range without reading marks. Only rows
+// within reach of the owned range's ends (edge_row) can have ghosts, so the bulk
+// tests nothing per column. Rows share ghosts, so the mark is atomic - and rare: an
+// atomic per column made a threaded build's graph phase 5x the Serial build's (2D,
+// 4e4 nodes; Serial Kokkos compiles atomics to plain stores; docs/threads.md).
+struct ColumnMarker {
+  int* marks;  // the window's marks (ColumnLayout::marks.data())
+  GO lo, n0, n1;
+  bool edge_row;
+  size_t count = 0;
+
+  KOKKOS_INLINE_FUNCTION void operator()(GO col) {
+    if (edge_row && (col < n0 || col >= n1)) Kokkos::atomic_exchange(&marks[col - lo], 1);
+    ++count;
+  }
+};
+
 // Writes dim x dim blocks of one node row into the local CSR (the layout
 // build_coupled_graph makes): the row's first entry `begin`, its column count.
 // ValuesOnly leaves the column indices as they are (a refill).

@@ -126,11 +126,7 @@ struct LpsCrossing : DoubleDoubleReduceBase {
       constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
       bool touched[kBox];
       double blk[kBox][2][2];
-      for (int p = 0; p < k.box_entries(); ++p) {
-        touched[p] = false;
-        blk[p][0][0] = blk[p][0][1] = blk[p][1][0] = blk[p][1][1] = 0.0;
-      }
-      k.template row<true, false>(g, touched, blk);
+      k.general_row(g, touched, blk);
       k.for_each_touched(g, touched, [&](int p, GO col) { add(col, blk[p]); });
       return;
     }

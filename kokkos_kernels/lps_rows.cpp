@@ -26,6 +26,7 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
   out.grid = grid;
   out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", n_owned + 1);
   out.columns = lps_mark_columns(k, in, out.node_ptr);
+  const GO reach = column_reach(grid, in.horizon_ratio, true, true);
   const auto node_ptr = out.node_ptr;
   constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
   allocate_rows(out, n_owned, recycle);
@@ -45,12 +46,17 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
           return;
         }
         if (k.bulk(g)) {
-          // Columns in bulk_pattern order, which is global order.
+          // Columns in bulk_pattern order, which is global order; local order too
+          // where they are all owned (rows farther than the reach from the ends).
           int n_left = 0, n_mine = 0;
-          k.for_each_bulk_entry(g, [&](int, GO col) {
-            if (col < n0) ++n_left;
-            else if (col < n1) ++n_mine;
-          });
+          const bool all_owned = g - n0 >= reach && n1 - g > reach;
+          if (!all_owned)
+            k.for_each_bulk_entry(g, [&](int, GO col) {
+              if (col < n0) ++n_left;
+              else if (col < n1) ++n_mine;
+            });
+          else
+            n_mine = int(k.bulk_pattern.extent(0));
           int q = 0;
           k.for_each_bulk_entry(g, [&](int, GO col) {
             const int slot = sorted_slot(q, col, n0, n1, n_left, n_mine);
@@ -61,11 +67,7 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
         }
         bool touched[kBox];
         double blk[kBox][2][2];
-        for (int p = 0; p < k.box_entries(); ++p) {
-          touched[p] = false;
-          blk[p][0][0] = blk[p][0][1] = blk[p][1][0] = blk[p][1][1] = 0.0;
-        }
-        k.template row<true, false>(g, touched, blk);
+        k.general_row(g, touched, blk);
         int n_left = 0, n_mine = 0;
         k.for_each_touched(g, touched, [&](int, GO col) {
           if (col < n0) ++n_left;

@@ -126,6 +126,16 @@ struct LpsRowKernel {
     add(self, h0 * sum_c0, h0 * sum_c1, h1 * sum_c0, h1 * sum_c1);
   }
 
+  // Any row's flags and blocks (the general path: edge rows, complement rows), into
+  // the caller's arrays, cleared here.
+  KOKKOS_INLINE_FUNCTION void general_row(GO g, bool touched[], double blk[][2][2]) const {
+    for (int p = 0; p < box_entries(); ++p) {
+      touched[p] = false;
+      blk[p][0][0] = blk[p][0][1] = blk[p][1][0] = blk[p][1][1] = 0.0;
+    }
+    row<true, false>(g, touched, blk);
+  }
+
   // The touched entries in increasing global id, as (box index, node).
   template <class F>
   KOKKOS_INLINE_FUNCTION void for_each_touched(GO g, const bool touched[], F&& f) const {
@@ -250,17 +260,10 @@ ColumnLayout lps_mark_columns(const LpsRowKernel<Dim>& k, const CoupledRowsInput
   Kokkos::parallel_for(
       "fempd::lps::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
-        size_t count = 0;
-        // Only ghosts need a mark, and only rows within reach of the owned range's
-        // ends have any (as the bond-based count, coupled_csr.cpp).
-        const bool edge_row = g - n0 < reach || n1 - g <= reach;
-        auto mark = [&](GO col) {
-          if (edge_row && (col < n0 || col >= n1)) Kokkos::atomic_exchange(&marks(col - lo), 1);
-          ++count;
-        };
+        ColumnMarker mark{marks.data(), lo, n0, n1, g - n0 < reach || n1 - g <= reach};
         if (bond_row(n) && k.bulk(g)) {
-          if (edge_row) k.for_each_bulk_entry(g, [&](int, GO col) { mark(col); });
-          count = bulk_count;
+          if (mark.edge_row) k.for_each_bulk_entry(g, [&](int, GO col) { mark(col); });
+          mark.count = bulk_count;
         } else if (bond_row(n)) {
           bool touched[kBox];
           for (int p = 0; p < k.box_entries(); ++p) touched[p] = false;
@@ -269,7 +272,7 @@ ColumnLayout lps_mark_columns(const LpsRowKernel<Dim>& k, const CoupledRowsInput
         } else {
           for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
         }
-        if (counting) node_ptr(n + 1) = count;
+        if (counting) node_ptr(n + 1) = mark.count;
       });
   finalize_column_layout(cols);
   return cols;
