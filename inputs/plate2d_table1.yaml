@@ -9,13 +9,24 @@
 #   fempd run inputs/plate2d_table1.yaml --set parameters.model=coupled
 # Expected e_r[1] = (sum F_y + sum R_y) / |sum F_y| (paper: FEM only 2.52e-14, PD only
 # 4.27e-14, coupled 6.99e-3): fem and pd at round-off, coupled of order 1e-3.
+# material = nu03 (beyond the paper): nu = 0.3 with state-based PD (peridynamics.model:
+# lps) and moment-matched weights, which bond-based PD cannot model (its nu is 1/3).
+#   fempd run inputs/plate2d_table1.yaml --set parameters.material=nu03
+# Expected: fem and pd balanced (imbalance 1e-13 and 1e-12, the direct solve's accuracy),
+# coupled e_r[1] = -1.1e-4 (falling as dx^2 under
+# refinement at fixed m: docs/benchmarks.md, "State-based PD"); bond-based PD coupled to
+# this FEM gives 4.6e-2 (two materials).
 parameters:
   model: coupled   # fem | pd | coupled
+  material: paper  # paper | nu03
 variants:
   model:
     fem: {regions.pd: []}
     pd: {regions.pd: all}
     coupled: {}
+  material:
+    paper: {}
+    nu03: {material.nu: 0.3, peridynamics.model: lps, peridynamics.partial_volume: moment}
 domain:
   dimension: 2
   x: [0, 80]

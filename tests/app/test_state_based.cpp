@@ -149,15 +149,16 @@ job:
   }
 }
 
-// The Table 1 plate at nu = 0.3 (benchmarks/sweep.py lps has the whole table): FEM
-// only, and coupled with LPS. The deflection measure w = v(40, 20) - (v(20, 20) +
-// v(60, 20)) / 2 of the coupled plate approaches FEM's; with the moment weights e_r
-// falls with dx (as dx^2 from dx = 0.5 on), with PA-HHB it stays near 1e-2, and
-// bond-based PD (nu = 1/3) coupled to this FEM is two materials, e_r about 0.04.
+// The Table 1 plate's nu = 0.3 variant (inputs/plate2d_table1.yaml, material: nu03:
+// LPS with moment weights; benchmarks/sweep.py lps has the whole table): FEM only,
+// and coupled. The deflection measure w = v(40, 20) - (v(20, 20) + v(60, 20)) / 2 of
+// the coupled plate approaches FEM's; with the moment weights e_r falls with dx (as
+// dx^2 from dx = 0.5 on), with PA-HHB it stays near 1e-2, and bond-based PD
+// (nu = 1/3) coupled to this FEM is two materials, e_r about 0.04.
 TEST(StateBased, Table1PlateAtNuPointThreeMatchesFemAndIsBalanced) {
   auto run = [](const std::string& model, double dx, std::vector<std::string> extra) {
     SceneOptions o;
-    o.overrides = {"parameters.model=" + model, "material.nu=0.3", "domain.spacing=" + std::to_string(dx),
+    o.overrides = {"parameters.material=nu03", "parameters.model=" + model, "domain.spacing=" + std::to_string(dx),
                    "output.csv=true", "solver.type=iterative", "solver.tolerance=1e-12"};
     o.overrides.insert(o.overrides.end(), extra.begin(), extra.end());
     return testkit::run_file_quiet("inputs/plate2d_table1.yaml", o);
@@ -170,11 +171,10 @@ TEST(StateBased, Table1PlateAtNuPointThreeMatchesFemAndIsBalanced) {
         if (std::fabs(t.y[n] - 20) < 1e-9 && std::fabs(t.x[n] - 20 * (k + 1)) < 1e-9) v[k] = t.u[2 * n + 1];
     return v[1] - 0.5 * (v[0] + v[2]);
   };
-  const std::vector<std::string> lps = {"peridynamics.model=lps", "peridynamics.partial_volume=moment"};
   double e_r[2] = {0, 0};
   for (int level = 0; level < 2; ++level) {
     const double dx = level == 0 ? 1.0 : 0.5;
-    const RunResult fem = run("fem", dx, {}), coupled = run("coupled", dx, lps);
+    const RunResult fem = run("fem", dx, {}), coupled = run("coupled", dx, {});
     ASSERT_TRUE(coupled.solve && coupled.solve->converged);
     e_r[level] = coupled.equilibrium.e_r[1];
     if (!is_root()) continue;
@@ -185,9 +185,9 @@ TEST(StateBased, Table1PlateAtNuPointThreeMatchesFemAndIsBalanced) {
   }
   EXPECT_LT(std::fabs(e_r[0]), 2e-4);
   EXPECT_LT(std::fabs(e_r[1]), std::fabs(e_r[0]) / 2);
-  const RunResult hhb = run("coupled", 1.0, {"peridynamics.model=lps", "peridynamics.partial_volume=hhb"});
+  const RunResult hhb = run("coupled", 1.0, {"peridynamics.partial_volume=hhb"});
   EXPECT_GT(std::fabs(hhb.equilibrium.e_r[1]), 5e-3);
-  const RunResult bond = run("coupled", 1.0, {"peridynamics.partial_volume=moment"});
+  const RunResult bond = run("coupled", 1.0, {"peridynamics.model=bond"});
   EXPECT_GT(std::fabs(bond.equilibrium.e_r[1]), 0.03);
 }
 
