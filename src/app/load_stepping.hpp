@@ -14,56 +14,9 @@
 #include "bc/boundary_conditions.hpp"
 #include "linalg/linear_system.hpp"
 #include "model/model.hpp"
+#include "results/fracture_result.hpp"
 
 namespace fempd {
-
-struct LoadStep {
-  int step = 0;
-  double load_factor = 0;
-  int rounds = 0;                  // solves at this load factor after the first
-  long long broken_step = 0, broken_total = 0;  // (node, member) pairs, global
-  double load[2] = {0, 0};         // sum of the applied forces, lambda F
-  double reaction[2] = {0, 0};     // sum of the reactions at dofs prescribed non-zero
-  // The load conjugate to the load factor: sum_d R_d g_d / max |g| over the dofs
-  // prescribed g_d != 0 (at load factor 1): the grip force of a test pulled by one
-  // grip (the other fixed); without prescribed displacements, |lambda sum F|.
-  double load_measure = 0;
-  // Overall equilibrium at the end of the step, per component: (sum F + sum R) over the
-  // force scale (static_equilibrium, diagnostics/equilibrium.hpp). Round-off for a
-  // balanced model; the coupling's out-of-balance force otherwise.
-  double imbalance[2] = {0, 0};
-  double stored_energy = 0;        // 1/2 u . K u
-  // The work of the loads and grips, summed over the steps: each step's elastic increment
-  // to its first solve, 1/2 (f_first + f_k-1) . (u_first - u_k-1) (linear: exact), plus
-  // lambda F . (u_k - u_first) over its breaking rounds (the grips stay put).
-  double external_work = 0;
-  // The largest change (a rise if positive) of the potential energy 1/2 u . K u -
-  // lambda F . u from one solve of this step to the next (its breaking rounds), over the
-  // stored energy of the step's first solve; 0 without rounds. Breaking a bond at a fixed load can only lower the minimum of the potential
-  // energy of a symmetric K, so above the solver's accuracy a rise says the rounds do not
-  // dissipate (the coupled K is not symmetric at the transition).
-  double energy_rise = 0;
-  int iterations = 0;              // solver iterations at this load factor, all rounds
-  int setups = 0;                  // preconditioners built (the others reused the last)
-  double seconds = 0;
-};
-
-struct FractureResult {
-  std::vector<LoadStep> history;
-  std::string stop;       // why the stepping ended ("all load factors applied", ...)
-  bool failed = false;    // complete failure: the load fell below failure_fraction of its peak, or
-                          // the body came apart (a solve failed after breaking)
-  double peak_load = 0;   // the load measure's largest value, and the step (1-based) where
-  int peak_step = 0;
-  double dissipated = 0;  // external work minus stored energy at the end
-  long long broken = 0;   // bonds broken under load, a failed last step's included
-  // Load steps (1-based) that broke more than fracture.step_warning_fraction of the PD
-  // bonds: too coarse to follow the crack there (or the crack ran unstably).
-  std::vector<int> large_steps;
-  bool reached_fem = false;  // a bond with a FEM end was stretched past s0 (it does not break)
-  int reached_fem_step = 0;  // the first step where it was (1-based), 0 if never
-  SolveReport last_solve;
-};
 
 // The state at the end of a load step: u, f = K u, the applied loads lambda F and the
 // reactions f - lambda F at prescribed dofs, 0 elsewhere (owned dofs); views valid

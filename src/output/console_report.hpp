@@ -3,7 +3,8 @@
 
 #include <string>
 
-#include "app/run_scene.hpp"
+#include "results/run_result.hpp"
+#include "scene/scene.hpp"
 
 namespace fempd {
 

@@ -6,7 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "app/run_scene.hpp"
+#include "results/run_result.hpp"
+#include "scene/scene.hpp"
 #include "model/model.hpp"
 
 namespace fempd {

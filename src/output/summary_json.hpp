@@ -6,7 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "app/run_scene.hpp"
+#include "results/run_result.hpp"
+#include "scene/scene.hpp"
 
 namespace fempd {
 

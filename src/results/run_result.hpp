@@ -1,0 +1,51 @@
+// What one run of a scene produced (src/app/run_scene.hpp makes it; the writers in
+// src/output/ and the tests read it), apart from the run itself, so that output does
+// not include app.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics/equilibrium.hpp"
+#include "linalg/linear_system.hpp"
+#include "results/fracture_result.hpp"
+
+namespace fempd {
+
+// Seconds, the slowest rank's. `output`: the result files but summary.json; `total`:
+// the whole run up to summary.json (output included).
+struct Timings {
+  double neighbors = 0, assembly = 0, solve = 0, output = 0, total = 0;
+};
+
+// Node data gathered on rank 0 (empty elsewhere), node-major dofs.
+struct NodeTable {
+  std::vector<double> x, y, u, f, external, reaction, out_of_balance;
+  std::vector<double> damage;  // one per node (bond_state.hpp)
+  std::vector<int> is_pd, fixed;
+};
+
+struct RunResult {
+  int ranks = 1;
+  int dim = 1;
+  long long nodes = 0, fem_nodes = 0, pd_nodes = 0, dofs = 0, elements = 0, bonds = 0, nnz = 0;
+  double horizon = 0, m = 0, micromodulus = 0;
+  // Pre-cracks: the bonds each cuts and all broken bonds ((PD node, member) pairs,
+  // as `bonds`), and the largest node damage phi.
+  std::vector<long long> bonds_cut;
+  long long broken_bonds = 0;
+  double max_damage = 0;
+  EquilibriumReport equilibrium;
+  OutOfBalanceReport out_of_balance;  // where the imbalance sits (per region)
+  std::vector<TransitionReport> transitions;
+  Verdict verdict;  // overall equilibrium, from e_r and the transitions
+  std::optional<SolveReport> solve;
+  std::optional<FractureResult> fracture;  // scenes with fracture: the load steps
+  Timings timing;
+  std::vector<double> peak_rss_mb;  // per rank, at the end of the run
+  long long matrix_bytes = 0;       // global: row pointers + column indices + values
+  NodeTable nodes_table;  // rank 0 only
+};
+
+}  // namespace fempd
