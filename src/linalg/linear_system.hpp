@@ -9,7 +9,7 @@
 #include <string>
 
 #include "coupled_csr.hpp"
-#include "scene/scene.hpp"
+#include "linalg/solver_spec.hpp"
 
 namespace fempd {
 

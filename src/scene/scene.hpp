@@ -12,6 +12,7 @@
 #include "bond_law.hpp"
 #include "grid.hpp"
 #include "partial_volume.hpp"
+#include "linalg/solver_spec.hpp"
 #include "scene/expression.hpp"
 
 namespace fempd {
@@ -110,23 +111,6 @@ struct FractureSpec {
 };
 
 enum class JobType { ImposedDisplacement, Static };
-
-// Relative residuals below this are not reached in double precision in general.
-inline constexpr double kRoundOffTolerance = 1e-15;
-
-struct SolverSpec {
-  enum class Kind { Iterative, Direct } kind = Kind::Iterative;
-  std::string method = "GMRES";        // Belos solver name
-  std::string preconditioner;            // Ifpack2 name, "MueLu" or "none" (default by dimension)
-  std::string direct = "KLU2";         // Amesos2 solver name
-  double tolerance = 1e-10;
-  int max_iterations = 5000;
-  int restart = 200;
-  double residual_check = 0;           // accepted true relative residual
-  // Called on every rank with a progress line during long solves (rank 0 prints).
-  std::function<void(const std::string&)> progress;
-  YAML::Node belos, ifpack2, amesos2, muelu;  // passed through to Trilinos
-};
 
 // What a run writes (docs/output.md). Exodus always, unless turned off; the text
 // formats (nodes.csv, and VTU pieces) by default only for small runs.
