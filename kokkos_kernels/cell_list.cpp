@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "grid.hpp"
 #include "offsets.hpp"
 
 namespace fempd::pd {
@@ -21,7 +22,7 @@ PointFamilies build_neighbor_list_cells(int dim, const DeviceView<double* [2]>& 
         d = points(k, 1) > d ? points(k, 1) : d;
       },
       Kokkos::Min<double>(xmin), Kokkos::Max<double>(xmax), Kokkos::Min<double>(ymin), Kokkos::Max<double>(ymax));
-  const double h = (m + 0.5 + 1e-9) * dx;
+  const double h = (m + 0.5 + kOnGridTolerance) * dx;
   const GO ncx = GO(std::floor((xmax - xmin) / h)) + 1;
   const GO ncy = dim == 2 ? GO(std::floor((ymax - ymin) / h)) + 1 : 1;
   auto cell_of = KOKKOS_LAMBDA(double x, double y, GO& cx, GO& cy) {

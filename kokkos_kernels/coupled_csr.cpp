@@ -134,14 +134,18 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
   const auto colv = rows.csr.col;
   const auto valv = rows.csr.val;
 
+  const RowWriter<Dim, ValuesOnly> writer{local_col, colv, valv, n0, n1};
   // Bond blocks per stencil offset, computed once: the fill only copies and sums them.
   const auto coef = bond_block_table(in);
 
   Kokkos::parallel_for(
       "fempd::coupled::fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
-        const RowWriter<Dim, ValuesOnly> write{local_col, colv, valv, n0, n1, node_ptr(n),
-                                               int(node_ptr(n + 1) - node_ptr(n))};
+        const size_t begin = node_ptr(n);
+        const int ncols = int(node_ptr(n + 1) - begin);
+        auto write = [&](int slot, GO col, double b00, double b01, double b10, double b11) {
+          writer(begin, ncols, slot, col, b00, b01, b10, b11);
+        };
         if (rules.bond_row(n)) {
           // Columns in global order are: partners below g, g, partners above. Local
           // order puts owned columns first; rows whose partners are all owned (the

@@ -84,20 +84,21 @@ struct ColumnMarker {
   }
 };
 
-// Writes dim x dim blocks of one node row into the local CSR (the layout
-// build_coupled_graph makes): the row's first entry `begin`, its column count.
-// ValuesOnly leaves the column indices as they are (a refill).
+// Writes dim x dim blocks of node rows into the local CSR (the layout
+// build_coupled_graph makes): a row's first entry `begin`, its column count `ncols`.
+// ValuesOnly leaves the column indices as they are (a refill). Made once per kernel
+// and captured: made per row, it copied its Views (reference counts) per row, and the
+// bond refill took 1.16-1.74x the build before it (fempd_bench_assembly, 1e6 nodes,
+// m = 3, 2 ranks, three alternating pairs); made once, 0.80-1.06x in four pairs.
 template <int Dim, bool ValuesOnly>
 struct RowWriter {
   ColumnLayout local_col;
   DeviceView<LO*> colv;
   DeviceView<double*> valv;
   GO n0, n1;
-  size_t begin;
-  int ncols;
 
-  KOKKOS_INLINE_FUNCTION void operator()(int slot, GO col_node, double b00, double b01, double b10,
-                                         double b11) const {
+  KOKKOS_INLINE_FUNCTION void operator()(size_t begin, int ncols, int slot, GO col_node, double b00, double b01,
+                                         double b10, double b11) const {
     const double blk[2][2] = {{b00, b01}, {b10, b11}};
     LO lc = 0;
     if constexpr (!ValuesOnly) lc = col_node >= n0 && col_node < n1 ? LO(col_node - n0) : local_col.local(col_node);

@@ -27,6 +27,17 @@ struct GridDesc {
   KOKKOS_INLINE_FUNCTION double y(GO g) const { return y0 + dx * double(iy(g)); }
 };
 
+// Geometric tolerances, as fractions of the grid spacing, one name per purpose:
+//   kOnGridTolerance       a coordinate counts as on a grid line or node (regions, box
+//                          and zone edges, dx = dy, crack ends, a horizon's reach);
+//   kCoordinateResolution  coordinates must resolve this much (scene loader), and
+//                          selectors match nodes within it (a point on a node, a
+//                          segment through nodes, an edge's element length);
+//   kUnbounded             the extent of a box side that has none (y of a 1D box).
+inline constexpr double kOnGridTolerance = 1e-9;
+inline constexpr double kCoordinateResolution = 1e-6;
+inline constexpr double kUnbounded = 1e300;
+
 // How coarsely double precision resolves this grid's coordinates: eps times the
 // largest coordinate magnitude (a node's x0 + dx i carries about that error).
 inline double coordinate_resolution(const GridDesc& g) {
@@ -40,11 +51,11 @@ inline double coordinate_resolution(const GridDesc& g) {
   return m * 2.220446049250313e-16;
 }
 
-// The tolerance of region membership: 1e-9 dx, or four times the coordinates'
+// The tolerance of region membership: kOnGridTolerance dx, or four times the coordinates'
 // resolution where that is coarser (domains far from the origin; the scene
 // loader refuses those where even this cannot place nodes, docs/stability.md).
 inline double region_tolerance(const GridDesc& g) {
-  const double t = 1e-9 * g.dx, r = 4.0 * coordinate_resolution(g);
+  const double t = kOnGridTolerance * g.dx, r = 4.0 * coordinate_resolution(g);
   return t > r ? t : r;
 }
 

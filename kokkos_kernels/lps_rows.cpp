@@ -37,10 +37,15 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
   const fem::ElementMatrix Ke = in.element;
   const MaterialZones zones = in.zones;
   const RegionMap regions = in.regions;
+  const RowWriter<Dim, false> writer{local_col, colv, valv, n0, n1};
   Kokkos::parallel_for(
       "fempd::lps::fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
-        const RowWriter<Dim, false> write{local_col, colv, valv, n0, n1, node_ptr(n), int(node_ptr(n + 1) - node_ptr(n))};
+        const size_t begin = node_ptr(n);
+        const int ncols = int(node_ptr(n + 1) - begin);
+        auto write = [&](int slot, GO col, double b00, double b01, double b10, double b11) {
+          writer(begin, ncols, slot, col, b00, b01, b10, b11);
+        };
         if (!bond_row(n)) {
           write_fem_row<false>(grid, Ke, zones, g, complement, regions, n0, n1, write);
           return;

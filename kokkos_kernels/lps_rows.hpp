@@ -30,7 +30,7 @@ void lps_matrix_free_apply(const CoupledRowsInput& in, const ColumnLayout& cols,
 DoubleDouble lps_crossing_force(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
                                 const DeviceView<const double*>& u_col, double cut, double reach, int comp);
 
-// Weighted volume m of nodes [lo, hi) (lps_law.hpp), for tests and the model's checks.
+// Weighted volume m of nodes [lo, hi) (lps_law.hpp), as the rows take it (lps_rows_detail.hpp).
 DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi);
 
 }  // namespace fempd

@@ -48,7 +48,7 @@ struct MaterialZones {
 
   // Series mean along the segment between nodes a and b. In 2D a bond may run
   // along a zone's edge (an interface on a grid line): the mean is taken on both
-  // sides of the bond, a hair (1e-6 dx) off its line, and averaged - the two
+  // sides of the bond, a hair (kCoordinateResolution dx) off its line, and averaged - the two
   // materials then act side by side, as the elements on both sides of that line do.
   KOKKOS_INLINE_FUNCTION double bond_scale(const GridDesc& grid, GO a, GO b) const {
     if (boxes.extent(0) == 0) return 1.0;
@@ -70,7 +70,7 @@ struct MaterialZones {
     }
     // Only an axis-parallel bond can lie along an edge: the others need one mean.
     if (grid.dim == 1 || (ex != 0.0 && ey != 0.0)) return series_mean(grid.dim, xa, ya, ex, ey);
-    const double len = Kokkos::Experimental::sqrt(ex * ex + ey * ey), h = 1e-6 * grid.dx;
+    const double len = Kokkos::Experimental::sqrt(ex * ex + ey * ey), h = kCoordinateResolution * grid.dx;
     const double nx = -ey / len * h, ny = ex / len * h;
     return 0.5 * (series_mean(2, xa + nx, ya + ny, ex, ey) + series_mean(2, xa - nx, ya - ny, ex, ey));
   }

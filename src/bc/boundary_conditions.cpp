@@ -124,7 +124,7 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
       throw Error("scene key '" + tr.at.where + "': a traction needs a segment covering at least one grid edge");
     for (size_t k = 0; k + 1 < nodes.size(); ++k) {
       const double len = std::hypot(grid.x(nodes[k + 1]) - grid.x(nodes[k]), grid.y(nodes[k + 1]) - grid.y(nodes[k]));
-      if (std::fabs(len - grid.dx) > 1e-6 * grid.dx)
+      if (std::fabs(len - grid.dx) > kCoordinateResolution * grid.dx)
         throw Error("scene key '" + tr.at.where + "': a traction segment must run along a grid line");
       for (GO n : {nodes[k], nodes[k + 1]})
         for (int c = 0; c < dim; ++c) {

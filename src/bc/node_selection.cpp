@@ -29,7 +29,7 @@ GO last_index(double coordinate, double origin, double dx, double tol, GO n) {
 }  // namespace
 
 std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
-  const double tol = 1e-6 * grid.dx;
+  const double tol = kCoordinateResolution * grid.dx;
   const double x1 = grid.x0 + grid.dx * double(grid.nx - 1);
   const double y1 = grid.y0 + grid.dx * double(grid.ny - 1);
   std::vector<GO> nodes;

@@ -9,7 +9,7 @@
 namespace fempd {
 
 // Global ids of the selected nodes: ascending for a box, in order along a segment.
-// A point must coincide with a node (within 1e-6 dx); a segment or box must hold
+// A point must coincide with a node (within kCoordinateResolution dx, grid.hpp); a segment or box must hold
 // at least one node. Otherwise Error naming the scene key.
 std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel);
 

@@ -12,6 +12,10 @@ namespace fempd {
 // Relative residuals below this are not reached in double precision in general.
 inline constexpr double kRoundOffTolerance = 1e-15;
 
+// The true relative residual a direct solve must reach unless the scene sets
+// solver.residual_check (iterative solves: 10 times their tolerance).
+inline constexpr double kDirectResidualCheck = 1e-9;
+
 struct SolverSpec {
   enum class Kind { Iterative, Direct } kind = Kind::Iterative;
   std::string method = "GMRES";        // Belos solver name

@@ -39,7 +39,7 @@ GO element_on_crack(const GridDesc& grid, const RegionMap& regions, const CrackS
   };
   const auto [i0, i1] = cell_range(c.x0, c.x1, grid.x0, grid.nx - 1);
   const auto [j0, j1] = cell_range(c.y0, c.y1, grid.y0, grid.ny - 1);
-  const double shrink = 1e-9 * grid.dx;  // a crack along a cell's edge or through its corner misses it
+  const double shrink = kOnGridTolerance * grid.dx;  // a crack along a cell's edge or through its corner misses it
   for (GO j = j0; j < j1; ++j)
     for (GO i = i0; i < i1; ++i) {
       if (is_pd(i, j) && is_pd(i + 1, j) && is_pd(i, j + 1) && is_pd(i + 1, j + 1)) continue;

@@ -21,7 +21,7 @@ namespace {
 // Stencil offsets within reach of a node: |offset| <= m + 1/2 cells (partial
 // volumes reach half a cell past the horizon).
 long long stencil_size(int dim, double m) {
-  const double reach = m + 0.5 + 1e-9;
+  const double reach = m + 0.5 + kOnGridTolerance;
   const long long R = (long long)std::floor(reach);
   if (dim == 1) return 2 * R;
   long long count = 0;

@@ -17,8 +17,6 @@
 
 namespace fempd {
 
-// Coordinates must be resolved to this fraction of the spacing (scene loader).
-inline constexpr double kCoordinateResolution = 1e-6;
 
 struct DomainSpec {
   int dim = 1;
@@ -57,8 +55,8 @@ struct PeridynamicsSpec {
   bool moment = true;
 };
 
-// Nodes picked by coordinate: the node at a point (within 1e-6 dx), the nodes on
-// a line segment (within 1e-6 dx of it), or all nodes inside a box.
+// Nodes picked by coordinate: the node at a point (within kCoordinateResolution dx), the nodes on
+// a line segment (within that of it), or all nodes inside a box.
 struct NodeSelector {
   enum class Kind { Point, Segment, Box } kind = Kind::Point;
   double x = 0, y = 0;    // point, or the segment's first end
@@ -161,7 +159,7 @@ inline GridDesc grid_of(const DomainSpec& d) {
   return g;
 }
 
-// Grid nodes inside a box, edges included (within 1e-9 spacings), from index
+// Grid nodes inside a box, edges included (within kOnGridTolerance spacings), from index
 // ranges clamped as doubles before any integer conversion.
 long long nodes_in_box(const Box& b, const DomainSpec& dom);
 

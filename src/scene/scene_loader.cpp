@@ -59,7 +59,7 @@ bool whole_spacings(double a, double b, double dx, double rel_tol) {
 long long spacing_count(double a, double b, double dx, const std::string& where) {
   const double n = (b - a) / dx;
   const double r = std::round(n);
-  if (!whole_spacings(a, b, dx, 1e-6))
+  if (!whole_spacings(a, b, dx, kCoordinateResolution))
     throw Error(where + ": the length " + format_number(b - a) + " is not a whole number of spacings " +
                 format_number(dx) + " (" + format_number(n) + ")");
   return static_cast<long long>(r);
@@ -180,12 +180,12 @@ DomainSpec read_domain(const SceneNode& root) {
     dom.ny = (long long)n[1];
     dom.spacing = (dom.xmax - dom.xmin) / double(dom.nx - 1);
     const double dy = (dom.ymax - dom.ymin) / double(dom.ny - 1);
-    if (std::fabs(dy - dom.spacing) > 1e-9 * dom.spacing)
+    if (std::fabs(dy - dom.spacing) > kOnGridTolerance * dom.spacing)
       throw Error("scene key 'domain.nodes': the grid must be square (dx = dy); got dx = " +
                   format_number(dom.spacing) + ", dy = " + format_number(dy));
   }
-  // Regions and selectors are matched to nodes within 1e-9 dx (regions) and 1e-6 dx
-  // (points): coordinates must resolve a small fraction of the spacing. Far from the
+  // Regions and selectors are matched to nodes within kOnGridTolerance dx (regions) and
+  // kCoordinateResolution dx (points; kokkos_kernels/grid.hpp): coordinates must resolve a small fraction of the spacing. Far from the
   // origin they do not (x near 1e15 is resolved to 0.125), and nodes would be
   // assigned to the wrong region without a sign.
   const double resolution = coordinate_resolution(grid_of(dom));
@@ -200,7 +200,7 @@ DomainSpec read_domain(const SceneNode& root) {
 
 // A box read from `node` (x, and y in 2D), checked to lie inside the domain.
 Box read_box_inside(const SceneNode& node, const DomainSpec& dom, const std::string& what) {
-  const double big = 1e300, tol = 1e-9 * dom.spacing;
+  const double big = kUnbounded, tol = kOnGridTolerance * dom.spacing;
   Box box{};
   std::tie(box.xmin, box.xmax) = read_range(node, "x");
   if (dom.dim == 2) std::tie(box.ymin, box.ymax) = read_range(node, "y");
@@ -229,7 +229,7 @@ std::vector<MaterialZone> read_material_zones(const SceneNode& m, const DomainSp
   const auto list = m.optional_child("zones");
   if (!list) return zones;
   if (!list->is_sequence()) throw Error("scene key 'material.zones': expected a list of boxes with E");
-  const double tol = 1e-9 * dom.spacing;
+  const double tol = kOnGridTolerance * dom.spacing;
   for (size_t i = 0; i < list->size(); ++i) {
     const SceneNode z = list->element(i);
     MaterialZone zone;
@@ -239,7 +239,7 @@ std::vector<MaterialZone> read_material_zones(const SceneNode& m, const DomainSp
       if (boxes_overlap(zone.box, zones[k].box, dom.dim, tol))
         throw Error("scene key '" + z.path() + "': overlaps material.zones[" + std::to_string(k) +
                     "]; zones must not overlap");
-    auto off_grid = [&](double v, double origin) { return !whole_spacings(origin, v, dom.spacing, 1e-9); };
+    auto off_grid = [&](double v, double origin) { return !whole_spacings(origin, v, dom.spacing, kOnGridTolerance); };
     bool off = off_grid(zone.box.xmin, dom.xmin) || off_grid(zone.box.xmax, dom.xmin);
     if (dom.dim == 2) off = off || off_grid(zone.box.ymin, dom.ymin) || off_grid(zone.box.ymax, dom.ymin);
     if (off)
@@ -281,7 +281,7 @@ std::vector<Box> read_regions(const SceneNode& root, const DomainSpec& dom) {
   if (!regions) return boxes;
   const auto pd = regions->optional_child("pd");
   if (!pd) return boxes;
-  const double big = 1e300;
+  const double big = kUnbounded;
   if (pd->is_scalar()) {
     if (lower(pd->as_text()) != "all")
       throw Error("scene key 'regions.pd': expected a list of boxes or 'all', got '" +
@@ -499,7 +499,7 @@ NodeSelector read_selector(const SceneNode& item, const DomainSpec& dom) {
     // A selector box may be flat (a line of nodes): min = max is allowed.
     std::tie(sel.box.xmin, sel.box.xmax) = read_range(b, "x", true);
     if (dom.dim == 2) std::tie(sel.box.ymin, sel.box.ymax) = read_range(b, "y", true);
-    else sel.box.ymin = -1e300, sel.box.ymax = 1e300;
+    else sel.box.ymin = -kUnbounded, sel.box.ymax = kUnbounded;
     sel.where = b.path();
   }
   return sel;
@@ -619,7 +619,7 @@ SolverSpec read_solver(const SceneNode& root, int dim) {
   if (!(restart >= 1 && restart <= 1e5 && restart == std::floor(restart)))
     throw Error("scene key 'solver.restart': must be a whole number >= 1");
   s.restart = int(restart);
-  const double fallback_check = s.kind == SolverSpec::Kind::Direct ? 1e-9 : 10.0 * s.tolerance;
+  const double fallback_check = s.kind == SolverSpec::Kind::Direct ? kDirectResidualCheck : 10.0 * s.tolerance;
   s.residual_check = node->number_or("residual_check", fallback_check);
   if (!(s.residual_check > 0))
     throw Error("scene key 'solver.residual_check': must be positive");
@@ -663,7 +663,8 @@ void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
   if (pd.micromodulus && coupled) {
     const double from_E = dom.dim == 1 ? pd::micromodulus_1d(mat.E, mat.area, pd.delta)
                                        : pd::micromodulus_2d(mat.E, mat.thickness, pd.delta, mat.plane);
-    if (std::fabs(*pd.micromodulus / from_E - 1.0) > 1e-6)
+    constexpr double same_modulus = 1e-6;  // relative: a micromodulus typed with 7 digits matches
+    if (std::fabs(*pd.micromodulus / from_E - 1.0) > same_modulus)
       warnings.push_back("peridynamics.micromodulus = " + format_number(*pd.micromodulus) + " is " +
                          format_number(*pd.micromodulus / from_E) + " times the value that matches material.E (" +
                          format_number(from_E) + "): the PD region is a different material from the FEM region, "
@@ -671,7 +672,8 @@ void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
   }
   if (dom.dim == 2 && pd.model == PeridynamicsSpec::Model::Bond) {
     const double nu_pd = mat.plane == pd::PlaneModel::Stress ? 1.0 / 3.0 : 0.25;
-    if (std::fabs(mat.nu - nu_pd) > 1e-9)
+    constexpr double same_nu = 1e-9;  // 0.3333333333 (ten digits) is bond-based PD's 1/3
+    if (std::fabs(mat.nu - nu_pd) > same_nu)
       warnings.push_back("material.nu = " + format_number(mat.nu) + ", but bond-based PD in plane " +
                          (mat.plane == pd::PlaneModel::Stress ? "stress has nu = 1/3" : "strain has nu = 1/4") +
                          (coupled ? ": the FEM and PD regions are different materials and the coupled model is "
@@ -684,8 +686,8 @@ void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
     const double wx = b.xmax - b.xmin, wy = dom.dim == 2 ? b.ymax - b.ymin : wx;
     const bool full_x = b.xmin <= dom.xmin && b.xmax >= dom.xmax;
     const bool full_y = dom.dim == 1 || (b.ymin <= dom.ymin && b.ymax >= dom.ymax);
-    const double narrow = std::min(full_x ? 1e300 : wx, full_y ? 1e300 : wy);
-    if (narrow < 2.0 * pd.delta * (1 - 1e-9))
+    const double narrow = std::min(full_x ? kUnbounded : wx, full_y ? kUnbounded : wy);
+    if (narrow < 2.0 * pd.delta * (1 - kOnGridTolerance))
       warnings.push_back("regions.pd[" + std::to_string(i) + "] is " + format_number(narrow) +
                          " wide, less than two horizons (2 delta = " + format_number(2 * pd.delta) +
                          "): no PD node in it has a family clear of the FEM region, and the FEM force and the PD "
@@ -768,7 +770,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
 }  // namespace
 
 long long nodes_in_box(const Box& b, const DomainSpec& dom) {
-  const double tol = 1e-9;
+  const double tol = kOnGridTolerance;
   auto count = [&](double lo, double hi, double origin, long long n) {
     const double first = std::max(0.0, std::ceil((lo - origin) / dom.spacing - tol));
     const double last = std::min(double(n - 1), std::floor((hi - origin) / dom.spacing + tol));
