@@ -543,10 +543,11 @@ def lps_section(rows, out):
                        "time.\n" % (float(asm[1]["nnz"]) / float(asm[0]["nnz"]),
                                      float(asm[1]["assembly_s"]) / float(asm[0]["assembly_s"])))
         out.append("The ratio to STREAM moves with the VM's memory bandwidth more than the assembly does: in "
-                   "the runs of 2026-12-16 (same code) STREAM wrote the 6.2 GB in 0.13-0.15 s and the state-based "
-                   "assembly took 3.3-3.45x that; an earlier build, at 0.23-0.36 s, took 2.2-3.0x. The rows near "
-                   "the grid's edges (3 % here) take the general path, about a third of the time: the next thing "
-                   "to make faster.\n")
+                   "three runs of this code on 2026-12-16 STREAM wrote the 6.2 GB in 0.13-0.15 s and the state-based "
+                   "assembly took 3.3-3.45x that (0.45-0.48 s); earlier builds of the same day, with a slower fill, "
+                   "took 0.69-0.79 s, 2.2-3.0x a STREAM then at 0.23-0.36 s. The rows near "
+                   "the grid's edges (3 % here) take the general path, |S|^2 work each where a bulk row copies a "
+                   "template; how much of the time they take is not measured yet.\n")
     out.append("The Table 1 plate at nu = 0.3 (plane stress), m = 3, 2 ranks, GMRES + MueLu to 1e-12 "
                "(`benchmarks/sweep.py lps`): e_r, and the error of the deflection w (the accuracy study's measure) "
                "against the converged FEM value (Richardson from dx = 0.0625 and 0.03125). `bond` is bond-based PD "
