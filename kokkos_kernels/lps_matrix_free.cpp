@@ -24,12 +24,13 @@ KOKKOS_INLINE_FUNCTION LO column_of(const ColumnLayout& cols, GO gid) {
 template <int Dim>
 void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u,
            const DeviceView<double*>& f) {
-  const LpsRowKernel<Dim> k = make_lps_kernel<Dim>(in);
+  // Only the offsets: this computes its own weighted volumes, and has no bulk rows.
+  const auto offsets = to_device("fempd::lps::offsets", lps_offset_table<Dim>(in, 0));
+  const RowRules rules(in);
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned;
   const LO n_cols = cols.num_columns();
   DeviceView<double*> theta("fempd::lps::theta", n_cols), m_col("fempd::lps::m", n_cols);
-  const auto offsets = k.offsets;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Kokkos::parallel_for(
       "fempd::lps::dilatation", RangePolicy(0, n_cols), KOKKOS_LAMBDA(const LO c) {
@@ -57,13 +58,12 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
   const MaterialZones zones = in.zones;
   const RegionMap regions = in.regions;
   const bool complement = in.complement;
-  const auto is_pd = in.owned_is_pd;
   const pd::LpsMaterial mat = in.lps;
   Kokkos::parallel_for(
       "fempd::lps::matrix_free_apply", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
         double f0 = 0.0, f1 = 0.0;
-        if ((is_pd(n) != 0) != complement) {
+        if (rules.bond_row(n)) {
           const double m_i = m_col(n), a_i = mat.A / m_i, b_i = mat.B / m_i, th_i = theta(n);
           for (int s = 0; s < int(offsets.extent(0)); ++s) {
             const LpsOffset& o = offsets(s);
@@ -103,14 +103,14 @@ struct LpsCrossing : DoubleDoubleReduceBase {
   fem::ElementMatrix Ke;
   MaterialZones zones;
   RegionMap regions;
-  DeviceView<std::uint8_t*> is_pd;
+  RowRules rules;
   DeviceView<const double*> u;
   bool pd_rows;
   double cut;
   int comp;
 
   KOKKOS_INLINE_FUNCTION void operator()(const GO n, value_type& acc) const {
-    if ((is_pd(n) != 0) != pd_rows) return;
+    if ((rules.is_pd(n) != 0) != pd_rows) return;
     const GridDesc& grid = k.grid;
     const GO g = k.n0 + n;
     const bool right = grid.x(g) > cut;
@@ -122,7 +122,7 @@ struct LpsCrossing : DoubleDoubleReduceBase {
       for (int c = 0; c < Dim; ++c) t += b[comp][c] * (u(n * Dim + c) - u(lc * Dim + c));
       acc.add(-side * t);  // the force col exerts on g, tension positive
     };
-    if ((is_pd(n) != 0) != k.complement) {
+    if (rules.bond_row(n)) {
       constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
       bool touched[kBox];
       double blk[kBox][2][2];
@@ -144,7 +144,7 @@ template <int Dim>
 DoubleDouble crossing(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
                       const DeviceView<const double*>& u, double cut, double reach, int comp) {
   const LpsCrossing<Dim> functor{{}, make_lps_kernel<Dim>(in), cols, in.element, in.zones, in.regions,
-                                 in.owned_is_pd, u, pd_rows, cut, comp};
+                                 RowRules(in), u, pd_rows, cut, comp};
   DoubleDouble out;
   const RowWindow w = rows_near_cut(in.grid, in.n0, in.n_owned, cut, reach);
   Kokkos::parallel_reduce("fempd::lps::crossing_force", RangePolicy(w.first, w.last), functor, out);

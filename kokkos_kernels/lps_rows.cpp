@@ -18,9 +18,8 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const LpsRowKernel<Dim> k = make_lps_kernel<Dim>(in);
-  const auto is_pd = in.owned_is_pd;
+  const RowRules rules(in);
   const bool complement = in.complement;
-  auto bond_row = [=] KOKKOS_FUNCTION(GO n) { return (is_pd(n) != 0) != complement; };
 
   CoupledRows out;
   out.grid = grid;
@@ -46,7 +45,7 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
         auto write = [&](int slot, GO col, double b00, double b01, double b10, double b11) {
           writer(begin, ncols, slot, col, b00, b01, b10, b11);
         };
-        if (!bond_row(n)) {
+        if (!rules.bond_row(n)) {
           write_fem_row<false>(grid, Ke, zones, g, complement, regions, n0, n1, write);
           return;
         }

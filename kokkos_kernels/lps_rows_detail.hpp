@@ -154,8 +154,9 @@ struct LpsRowKernel {
 };
 
 // The offsets' table and the bulk pattern, on the host (a few hundred entries).
+// The offsets' table on the host; `side` is the row box's (box_step).
 template <int Dim>
-void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
+std::vector<LpsOffset> lps_offset_table(const CoupledRowsInput& in, int side) {
   const auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), in.stencil);
   const double dx = in.grid.dx, V = in.node_volume;
   std::vector<LpsOffset> table;
@@ -165,7 +166,7 @@ void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
     LpsOffset o;
     o.di = e.di;
     o.dj = e.dj;
-    o.box_step = e.di + (Dim == 1 ? 0 : k.side * e.dj);
+    o.box_step = e.di + (Dim == 1 ? 0 : side * e.dj);
     o.n0 = e.di * dx / r;
     o.n1 = Dim == 2 ? e.dj * dx / r : 0.0;
     o.pair = w * e.beta * V * V;
@@ -174,6 +175,12 @@ void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
     o.volume_moment = pd::lps_influence(r) * e.beta * V * r * r;  // as lps_weighted_volumes sums it
     table.push_back(o);
   }
+  return table;
+}
+
+template <int Dim>
+void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
+  const std::vector<LpsOffset> table = lps_offset_table<Dim>(in, k.side);
   std::vector<char> in_pattern(size_t(k.box_entries()), 0);
   const int self = k.box(0, 0);
   in_pattern[size_t(self)] = 1;
@@ -193,10 +200,7 @@ void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
   k.bulk_delta = to_device("fempd::lps::bulk_delta", delta);
   // m of a whole horizon, summed as lps_weighted_volumes sums it.
   k.m_bulk = 0.0;
-  for (size_t s = 0; s < st.extent(0); ++s) {
-    const double r = st(s).s * dx;
-    k.m_bulk += pd::lps_influence(r) * st(s).beta * V * r * r;
-  }
+  for (const LpsOffset& o : table) k.m_bulk += o.volume_moment;
   // The bulk row, once (a single-iteration kernel: the row function is device code).
   k.bulk_values = DeviceView<double* [4]>("fempd::lps::bulk_values", pattern.size());
   const LpsRowKernel<Dim> kernel = k;
@@ -247,9 +251,7 @@ ColumnLayout lps_mark_columns(const LpsRowKernel<Dim>& k, const CoupledRowsInput
                               const DeviceView<size_t*>& node_ptr) {
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
-  const auto is_pd = in.owned_is_pd;
-  const bool complement = in.complement;
-  auto bond_row = [=] KOKKOS_FUNCTION(GO n) { return (is_pd(n) != 0) != complement; };
+  const RowRules rules(in);
   const GO reach = column_reach(grid, in.horizon_ratio, true, true);
   ColumnLayout cols = make_column_window(n0, n_owned, grid.num_nodes(), reach);
   const auto marks = cols.marks;
@@ -261,10 +263,10 @@ ColumnLayout lps_mark_columns(const LpsRowKernel<Dim>& k, const CoupledRowsInput
       "fempd::lps::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
         ColumnMarker mark{marks.data(), lo, n0, n1, g - n0 < reach || n1 - g <= reach};
-        if (bond_row(n) && k.bulk(g)) {
+        if (rules.bond_row(n) && k.bulk(g)) {
           if (mark.edge_row) k.for_each_bulk_entry(g, [&](int, GO col) { mark(col); });
           mark.count = bulk_count;
-        } else if (bond_row(n)) {
+        } else if (rules.bond_row(n)) {
           bool touched[kBox];
           for (int p = 0; p < k.box_entries(); ++p) touched[p] = false;
           k.template row<false, false>(g, touched, nullptr);
