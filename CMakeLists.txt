@@ -65,6 +65,7 @@ add_library(fempd_lib STATIC
   src/linalg/precond_muelu.cpp
   src/linalg/solve_direct.cpp
   src/linalg/solve_iterative.cpp
+  src/model/bond_window.cpp
   src/model/crack_checks.cpp
   src/model/finite_checks.cpp
   src/model/model.cpp

@@ -6,9 +6,12 @@
 #   Pre-crack 2a = 4 along y = 0 (a / W = 0.2, W the full width). PD band
 #   y in [-0.55, 0.55] across the width, m = 3 (delta = 0.3), moment-matched weights;
 #   fracture energy G0 = 1e-3, so s0 = sqrt(4 pi G0 / (9 E delta)) = 0.0682.
-#   Top edge v = +d, bottom edge v = -d, d = lambda * 0.08 over 40 load steps; u = 0
-#   at the bottom edge's centre.
+#   Top edge v = lambda 0.3, bottom edge v = 0, over 60 load steps; u = 0 at the
+#   bottom edge's centre.
 #   fempd run inputs/plate2d_fracture.yaml
+# pd_model = lps: state-based PD (peridynamics.model: lps) at nu = 0.2, which
+# bond-based PD cannot model; s0 from G0 by kokkos_kernels/lps_law.hpp (0.0676).
+#   fempd run inputs/plate2d_fracture.yaml --set parameters.pd_model=lps
 # Expected (LEFM, Feddersen's finite-width factor): the crack starts to grow at the
 # nominal stress sigma_c = sqrt(E G0 / (pi a sec(pi a / W))) = 0.01135, i.e. the
 # reaction on the top edge peaks near sigma_c W = 0.1135; then the crack runs to
@@ -16,10 +19,14 @@
 # fempd: docs/fracture.md.
 parameters:
   model: coupled   # coupled | pd
+  pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.2)
 variants:
   model:
     pd: {regions.pd: all}
     coupled: {}
+  pd_model:
+    bond: {}
+    lps: {peridynamics.model: lps, material.nu: 0.2}
 domain:
   dimension: 2
   x: [-5, 5]

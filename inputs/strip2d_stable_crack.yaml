@@ -25,12 +25,22 @@
 # dissipated energy is 1.58 G0 times the new crack area (1.45 and 1.48 at dx = 0.05
 # and 0.025: a lattice of brittle bonds releases more than their stored energy each time
 # one snaps).
+# pd_model = lps: state-based PD at nu = 0.2 (s0 = 0.0676 from G0, kokkos_kernels/
+# lps_law.hpp), G = 2 E g^2 / (H (1 - nu^2)) = 0.99 g^2.
+#   fempd run inputs/strip2d_stable_crack.yaml --set parameters.pd_model=lps
+# Expected (docs/fracture.md, "State-based fracture"): growth starts at lambda = 0.38
+# (G = 0.92 G0), straight, to x = 6.4 at lambda = 1 (G = 1.29 G0); no step breaks more
+# than 1 % of the bonds; dissipated 1.39 G0 times the new crack area.
 parameters:
   model: coupled   # coupled | pd
+  pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.2)
 variants:
   model:
     pd: {regions.pd: all}
     coupled: {}
+  pd_model:
+    bond: {}
+    lps: {peridynamics.model: lps, material.nu: 0.2}
 domain:
   dimension: 2
   x: [0, 10]

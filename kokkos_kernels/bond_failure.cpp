@@ -1,5 +1,7 @@
 #include "bond_failure.hpp"
 
+#include <algorithm>
+
 namespace fempd::pd {
 
 namespace {
@@ -66,6 +68,34 @@ double cut_energy_2d(const DeviceView<StencilEntry*>& stencil, double c, double 
   for (size_t k = 0; k < h.extent(0); ++k)
     if (h(k).dj > 0) sum += double(h(k).dj) * h(k).s * h(k).beta;
   return 0.5 * c * s0 * s0 * thickness * dx * dx * dx * dx * sum;
+}
+
+double lps_cut_energy(const DeviceView<StencilEntry*>& stencil, const LpsMaterial& mat, int dim, double s0,
+                      double node_volume, double cut_area, double dx) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
+  const double V = node_volume;
+  // across(e): how many node rows the offset spans across the cut (dj in 2D, di in 1D).
+  auto across = [&](const StencilEntry& e) { return dim == 1 ? e.di : e.dj; };
+  double m = 0, pair = 0;
+  int rows = 0;
+  for (size_t k = 0; k < h.extent(0); ++k) {
+    const double r = h(k).s * dx;
+    m += lps_influence(r) * h(k).beta * V * r * r;
+    if (across(h(k)) > 0) pair += double(across(h(k))) * h(k).beta * r;
+    rows = std::max(rows, across(h(k)));
+  }
+  // Pair energy: each crossing bond stores (B / m) w (s0 r)^2 beta V^2 (half at each end).
+  double energy = mat.B / m * s0 * s0 * V * V * pair;
+  // Dilatation energy of the nodes k rows from the cut, on both sides:
+  // theta_k = (d / m) sum_{across > k} w beta V r (s0 r).
+  for (int k = 0; k < rows; ++k) {
+    double sum = 0;
+    for (size_t q = 0; q < h.extent(0); ++q)
+      if (across(h(q)) > k) sum += h(q).beta * V * h(q).s * dx;
+    const double theta = double(mat.theta_factor) / m * s0 * sum;
+    energy += 2.0 * V * mat.A / (2.0 * mat.theta_factor) * theta * theta;
+  }
+  return energy / cut_area;
 }
 
 }  // namespace fempd::pd

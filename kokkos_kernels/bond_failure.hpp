@@ -8,6 +8,7 @@
 
 #include "bond_state.hpp"
 #include "column_layout.hpp"
+#include "lps_law.hpp"
 
 namespace fempd::pd {
 
@@ -38,5 +39,13 @@ long long break_stretched_bonds(const StretchInput& in, double s0, double ratio_
 // of cut and unit thickness: 1/2 c s0^2 t dx^4 sum_{dj > 0} dj |xi|/dx beta (2D);
 // what G0 is in the continuum (docs/theory.md, "Critical stretch").
 double cut_energy_2d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double thickness, double dx);
+
+// The same for the state-based model (lps_law.hpp), per unit cut area: every bond
+// crossing the cut at stretch s0, every other bond unstretched, in the whole
+// horizons of an infinite grid: the pair energy of the crossing bonds and the
+// dilatation energy A / (2 d) theta^2 V of each node whose horizon the cut crosses.
+// node_volume V; cut_area: the cut's area per node column (t dx in 2D, A in 1D).
+double lps_cut_energy(const DeviceView<StencilEntry*>& stencil, const LpsMaterial& mat, int dim, double s0,
+                      double node_volume, double cut_area, double dx);
 
 }  // namespace fempd::pd

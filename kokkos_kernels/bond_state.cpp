@@ -50,4 +50,30 @@ DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<Stenc
   return phi;
 }
 
+BondWindow make_bond_window(GO lo, GO hi, int width) {
+  BondWindow w;
+  w.lo = lo;
+  w.hi = hi;
+  w.width = width;
+  w.factor = DeviceView<double*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "fempd::pd::bond_window"),
+                                 size_t(hi - lo) * size_t(width));
+  Kokkos::deep_copy(w.factor, 1.0);
+  return w;
+}
+
+void copy_owned_bonds(const NeighborList& list, GO n0, const BondWindow& window) {
+  const auto off = list.offsets;
+  const auto factor = list.factor;
+  const auto which = list.stencil;
+  const GO n_owned = GO(off.extent(0)) - 1;
+  if (factor.extent(0) == 0 || n_owned == 0) return;
+  const BondWindow w = window;
+  Kokkos::parallel_for(
+      "fempd::pd::copy_owned_bonds", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n;
+        if (!w.holds(g)) return;
+        for (size_t q = off(n); q < off(n + 1); ++q) w.factor((g - w.lo) * w.width + which(q)) = factor(q);
+      });
+}
+
 }  // namespace fempd::pd

@@ -49,4 +49,26 @@ DeviceView<double*> bond_factors(const GridDesc& grid, GO n0, const NeighborList
 // phi of each owned node (see above); all zeros without factors.
 DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);
 
+// The bond factors of the nodes [lo, hi) as a dense table, one entry per stencil
+// offset s: what state-based rows read, since a row's dilatations take its partners'
+// bonds too, ghost nodes' included (src/model/bond_window.hpp fills the ghosts from
+// their owners). A FEM node's bonds, and every bond with a FEM end, are 1: they
+// never break (model/crack_checks.hpp, bond_failure.hpp). Empty: every bond intact.
+struct BondWindow {
+  DeviceView<double*> factor;  // (g - lo) * width + s
+  GO lo = 0, hi = 0;
+  int width = 0;               // the stencil's offsets
+
+  bool empty() const { return factor.extent(0) == 0; }
+  KOKKOS_INLINE_FUNCTION bool holds(GO g) const { return g >= lo && g < hi; }
+  KOKKOS_INLINE_FUNCTION double operator()(GO g, int s) const { return factor((g - lo) * width + s); }
+};
+
+// A window over [lo, hi) for the stencil's offsets, every factor 1.
+BondWindow make_bond_window(GO lo, GO hi, int width);
+
+// Copies the factors of the list's nodes (owned from n0) that the window holds into
+// it; FEM nodes' entries, and those of nodes the list does not have, stay as they are.
+void copy_owned_bonds(const NeighborList& list, GO n0, const BondWindow& window);
+
 }  // namespace fempd::pd

@@ -194,6 +194,7 @@ void fill_rows_of_dim(const CoupledRowsInput& in, CoupledRows& rows) {
 }  // namespace
 
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+  if (in.state_based && values_only) return refill_lps_rows(in, rows);
   if (in.state_based)
     throw std::logic_error("fempd: state-based rows are assembled whole (assemble_lps_rows, lps_rows.hpp)");
   const bool scaled = scaled_rows(in);

@@ -17,6 +17,7 @@
 #include "column_layout.hpp"
 #include "fem_elements.hpp"
 #include "grid.hpp"
+#include "bond_state.hpp"
 #include "lps_law.hpp"
 #include "material_zones.hpp"
 #include "neighbor_list.hpp"
@@ -41,10 +42,13 @@ struct CoupledRowsInput {
   double node_volume = 0.0;                  // V_i = A dx (1D) or t dx^2 (2D)
   double horizon_ratio = 0.0;                // m = delta / dx (sets the window reach)
   // State-based rows (lps_rows.hpp) instead of bond-based ones: every node is a
-  // material point of the PD kinematics, the rows reach two horizons. Intact bonds
-  // only (no factors, zones or cracks: the model refuses those with LPS).
+  // material point of the PD kinematics, the rows reach two horizons. One material
+  // (no zones: the model refuses them with LPS). Bonds with a state (families.factor,
+  // 0 or 1: cracks, fracture) come in bond_window, over the nodes lps_partner_range
+  // names, ghosts included.
   bool state_based = false;
   pd::LpsMaterial lps;
+  pd::BondWindow bond_window;
   // Finite elements (used by FEM rows only).
   fem::ElementMatrix element;
   // Zones of another modulus (empty: one material). Scale elements and bonds.
@@ -66,8 +70,9 @@ CoupledRows assemble_coupled_rows(const CoupledRowsInput& in);
 
 // The two phases apart (timed apart by the benchmarks): the graph - column layout,
 // row pointers, storage - and the fill of columns and values. values_only refills
-// the values of an existing graph in place (same pattern, e.g. a new material).
-// recycle: storage of an earlier assembly of the same problem to write into (its
+// the values of an existing graph in place (same pattern, e.g. a new material);
+// for state-based rows, whose graph only assemble_lps_rows builds, it is the one
+// fill there is (refill_lps_rows). recycle: storage of an earlier assembly of the same problem to write into (its
 // matrix must be gone); arrays of another length are allocated afresh.
 CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only);

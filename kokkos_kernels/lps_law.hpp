@@ -39,4 +39,16 @@ inline LpsMaterial lps_material_1d(double E) { return {E, 0.0, 1}; }
 // that make the bond-based lattice sums continuum-exact do the same here.
 KOKKOS_INLINE_FUNCTION double lps_influence(double r) { return 1.0 / r; }
 
+// G0 / (s0^2 delta): the energy per unit crack area that breaking the bonds across
+// a straight cut releases, each crossing bond at the critical stretch s0 and every
+// other bond unstretched, in the continuum (docs/theory.md, "Critical stretch with
+// the state-based model"): the pair term gives 3 B / (4 pi) (9 E / (4 pi) at
+// nu = 1/3, the bond-based value), the dilatation term 9 A J / (2 pi^2) with
+// J = int_0^1 I(z)^2 dz and I(z) = int_z^1 2 r^2 acos(z / r) dr. In 1D, 2 A / 15.
+inline double lps_fracture_energy_factor(const LpsMaterial& mat, int dim) {
+  constexpr double pi = 3.14159265358979323846, J = 0.35377020854741;
+  if (dim == 1) return 2.0 * mat.A / 15.0;
+  return 3.0 * mat.B / (4.0 * pi) + 9.0 * mat.A * J / (2.0 * pi * pi);
+}
+
 }  // namespace fempd::pd

@@ -1,7 +1,8 @@
 // The state-based rows without a stored matrix (lps_rows.hpp): f = K u from the LPS
 // force itself. First the dilatation theta and weighted volume m of every column node
 // whose partners are all columns (those of every partner of a row, by the layout's
-// construction), then each row's force from them. Per row that is one pass over the
+// construction), then each row's force from them. Broken bonds (in.bond_window)
+// drop out of both. Per row that is one pass over the
 // partners, where the assembly does one over the partners' partners.
 #include <cmath>
 #include <limits>
@@ -32,24 +33,28 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
   const LO n_cols = cols.num_columns();
   DeviceView<double*> theta("fempd::lps::theta", n_cols), m_col("fempd::lps::m", n_cols);
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  const pd::BondWindow bonds = in.bond_window;
+  const bool has_state = !bonds.empty();
+  // The factor of bond (g, s); the window holds every node whose theta a row reads.
+  auto mu = [=] KOKKOS_FUNCTION(GO g, int s) { return has_state ? bonds(g, s) : 1.0; };
   Kokkos::parallel_for(
       "fempd::lps::dilatation", RangePolicy(0, n_cols), KOKKOS_LAMBDA(const LO c) {
         const GO g = c < n_owned ? n0 + c : cols.ghosts(c - n_owned);
         const GO i = grid.ix(g), j = grid.iy(g);
         double m = 0.0, sum = 0.0;
-        bool whole = true;  // every partner is a column
+        bool whole = !has_state || bonds.holds(g);  // every partner is a column, every bond known
         for (int s = 0; s < int(offsets.extent(0)); ++s) {
           const LpsOffset& o = offsets(s);
           if (!grid.inside(i + o.di, j + o.dj)) continue;
           const LO lk = column_of(cols, grid.node(i + o.di, j + o.dj));
           m += o.volume_moment;
-          if (lk < 0) {
+          if (lk < 0 || !whole) {
             whole = false;
             continue;
           }
           double e = o.n0 * (u(lk * Dim) - u(c * Dim));
           if constexpr (Dim == 2) e += o.n1 * (u(lk * Dim + 1) - u(c * Dim + 1));
-          sum += o.gradient * e;
+          sum += mu(g, s) * o.gradient * e;
         }
         m_col(c) = m;
         theta(c) = whole ? sum / m : nan;  // a NaN here would show in f: never read
@@ -75,7 +80,8 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
             if constexpr (Dim == 2) e += o.n1 * (u(lj * Dim + 1) - u(n * Dim + 1));
             const double m_j = m_col(lj);
             // K u = -V F: -(pair (b_i + b_j) e + dilatation (a_i theta_i + a_j theta_j)) n.
-            const double t = o.pair * (b_i + mat.B / m_j) * e + o.dilatation * (a_i * th_i + mat.A / m_j * theta(lj));
+            const double t = mu(g, s) * (o.pair * (b_i + mat.B / m_j) * e +
+                                         o.dilatation * (a_i * th_i + mat.A / m_j * theta(lj)));
             f0 -= t * o.n0;
             f1 -= t * o.n1;
           }

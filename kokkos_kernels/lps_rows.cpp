@@ -13,23 +13,17 @@ using namespace detail;
 
 namespace {
 
+// Columns and values of every owned row into the graph of `out` (which the marking
+// pass sized): a refill writes the same columns again.
 template <int Dim>
-CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
+void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& out) {
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
-  const LpsRowKernel<Dim> k = make_lps_kernel<Dim>(in);
   const RowRules rules(in);
   const bool complement = in.complement;
-
-  CoupledRows out;
-  out.grid = grid;
-  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", n_owned + 1);
-  out.columns = lps_mark_columns(k, in, out.node_ptr);
   const GO reach = column_reach(grid, in.horizon_ratio, true, true);
   const auto node_ptr = out.node_ptr;
   constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
-  allocate_rows(out, n_owned, recycle);
-
   const ColumnLayout local_col = out.columns;
   const auto colv = out.csr.col;
   const auto valv = out.csr.val;
@@ -83,7 +77,25 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
                 blk[p][1][1]);
         });
       });
+}
+
+template <int Dim>
+CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
+  const LpsRowKernel<Dim> k = make_lps_kernel<Dim>(in);
+  CoupledRows out;
+  out.grid = in.grid;
+  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
+  out.columns = lps_mark_columns(k, in, out.node_ptr);
+  allocate_rows(out, in.n_owned, recycle);
+  fill(k, in, out);
   return out;
+}
+
+void check_input(const CoupledRowsInput& in) {
+  if (!in.state_based) throw std::logic_error("fempd: the state-based rows need in.state_based");
+  if (!in.zones.empty()) throw std::logic_error("fempd: state-based rows take one material only");
+  if (in.families.factor.extent(0) > 0 && in.bond_window.empty())
+    throw std::logic_error("fempd: state-based rows with bond factors need them in in.bond_window");
 }
 
 }  // namespace
@@ -108,11 +120,24 @@ DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO h
   return m;
 }
 
+NodeRange lps_partner_range(const GridDesc& grid, double horizon_ratio, GO n0, GO n_owned) {
+  const GO R = pd::stencil_radius(horizon_ratio), n1 = n0 + n_owned;
+  const GO reach = grid.dim == 1 ? R : R * grid.nx + R;
+  NodeRange r;
+  r.lo = n0 > reach ? n0 - reach : 0;
+  r.hi = n1 + reach < grid.num_nodes() ? n1 + reach : grid.num_nodes();
+  return r;
+}
+
 CoupledRows assemble_lps_rows(const CoupledRowsInput& in, const CoupledRows* recycle) {
-  if (!in.state_based) throw std::logic_error("fempd: assemble_lps_rows needs in.state_based");
-  if (in.families.factor.extent(0) > 0 || !in.zones.empty())
-    throw std::logic_error("fempd: state-based rows take intact bonds of one material only");
+  check_input(in);
   return in.grid.dim == 1 ? assemble<1>(in, recycle) : assemble<2>(in, recycle);
+}
+
+void refill_lps_rows(const CoupledRowsInput& in, CoupledRows& rows) {
+  check_input(in);
+  if (in.grid.dim == 1) fill(make_lps_kernel<1>(in), in, rows);
+  else fill(make_lps_kernel<2>(in), in, rows);
 }
 
 }  // namespace fempd

@@ -8,8 +8,12 @@
 // node in the row of FEM node n, and the elements of PD nodes' rows - the terms the
 // rule drops, so that K + K_c is balanced (coupled_csr.hpp).
 //
-// Intact bonds only; the stencil's partial volumes (hhb, fa, ..., moment) apply
-// to every sum. Weighted volumes are taken over each horizon's nodes inside the grid.
+// The stencil's partial volumes (hhb, fa, ..., moment) apply to every sum. Weighted
+// volumes are the reference ones, over each horizon's nodes inside the grid, broken
+// bonds included (as Peridigm keeps them: docs/theory.md); a broken bond (factor 0 in
+// in.bond_window) drops out of the pair force and of both ends' dilatations. A row
+// keeps the columns of its intact neighbourhood, so that a refill after bonds break
+// writes into the same graph.
 #pragma once
 
 #include "compensated_sum.hpp"
@@ -20,6 +24,16 @@ namespace fempd {
 // Graph and values (in.state_based must be set). Columns in global order per row.
 // recycle: storage of an earlier assembly to write into, as build_coupled_graph.
 CoupledRows assemble_lps_rows(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
+
+// New values on the graph of assemble_lps_rows (after bonds broke: in.bond_window).
+void refill_lps_rows(const CoupledRowsInput& in, CoupledRows& rows);
+
+// The nodes whose bonds a rank's rows read: those within one horizon, in global id,
+// of the owned nodes [n0, n0 + n_owned) (a row's partners), clipped to the grid.
+struct NodeRange {
+  GO lo = 0, hi = 0;
+};
+NodeRange lps_partner_range(const GridDesc& grid, double horizon_ratio, GO n0, GO n_owned);
 
 // Without a stored matrix (lps_matrix_free.cpp; matrix_free.hpp dispatches here): the
 // rows' column layout, f = K u on owned dofs from u on it, and the force across x = cut

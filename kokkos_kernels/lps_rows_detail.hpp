@@ -45,6 +45,11 @@ struct LpsRowKernel {
   GO m_lo;
   RegionMap regions;
   pd::LpsMaterial mat;
+  // Bonds with a state: their factors over the partners' range, and which owned rows
+  // have an intact neighbourhood (their own and their partners' bonds), as bulk needs.
+  bool has_state = false;
+  pd::BondWindow bonds;
+  DeviceView<std::uint8_t*> whole_rows;
   bool complement;
   int R2, side;  // two stencil radii; the box's side
 
@@ -55,23 +60,27 @@ struct LpsRowKernel {
   KOKKOS_INLINE_FUNCTION int box(int oi, int oj) const { return (oi + R2) + (Dim == 1 ? 0 : side * (oj + R2)); }
   KOKKOS_INLINE_FUNCTION double m_of(GO g) const { return m_window(g - m_lo); }
 
-  // A coupled row whose partners' horizons all lie inside the grid: every partner is
-  // held, every weighted volume is m_bulk, theta_i's and each theta_j's own terms
-  // vanish (their factors sum to zero over a whole horizon), and the columns are
-  // bulk_pattern. With one material and intact bonds (what lps_rows.hpp takes) all
-  // such rows are the same: they are computed once, into bulk_values, and copied.
+  // A coupled row whose partners' horizons all lie inside the grid, with every bond
+  // in them intact: every partner is held, every weighted volume is m_bulk, theta_i's
+  // and each theta_j's own terms vanish (their factors sum to zero over a whole
+  // horizon), and the columns are bulk_pattern. In one material (what lps_rows.hpp
+  // takes) all such rows are the same: they are computed once, into bulk_values, and
+  // copied.
   KOKKOS_INLINE_FUNCTION bool bulk(GO g) const {
-    if (complement) return false;
+    if (complement || (has_state && !whole_rows(g - n0))) return false;
     const GO i = grid.ix(g), j = grid.iy(g);
     return i >= R2 && i + R2 < grid.nx && (Dim == 1 || (j >= R2 && j + R2 < grid.ny));
   }
 
   // The row of node g: flags of the box entries it touches (unless Bulk) and, when
-  // Values, their blocks K_g,k (K u = -V_g F_g).
+  // Values, their blocks K_g,k (K u = -V_g F_g). Broken bonds touch their entries
+  // too (with nothing), so that the graph is the intact one.
   template <bool Values, bool Bulk>
   KOKKOS_INLINE_FUNCTION void row(GO g, bool touched[], double blk[][2][2]) const {
     const GO i = grid.ix(g), j = grid.iy(g);
     const int self = box(0, 0), n_off = int(offsets.extent(0));
+    // The factor of bond (node, offset s): 1 unless bonds have a state.
+    auto mu = [&](GO node, int s) { return Bulk || !Values || !has_state ? 1.0 : bonds(node, s); };
     auto add = [&](int p, double b00, double b01, double b10, double b11) {
       if constexpr (!Bulk) touched[p] = true;
       if constexpr (Values) blk[p][0][0] += b00, blk[p][0][1] += b01, blk[p][1][0] += b10, blk[p][1][1] += b11;
@@ -88,10 +97,10 @@ struct LpsRowKernel {
       if (!Bulk && complement && !regions.is_pd(pj)) continue;
       any = true;
       const int pb = self + e.box_step;
-      const double m_j = Bulk ? m_bulk : m_of(pj), a_j = mat.A / m_j;
+      const double m_j = Bulk ? m_bulk : m_of(pj), a_j = mat.A / m_j, mu_ij = mu(g, s);
       // Pair term (b_i + b_j) w beta V^2 n n^T (u_j - u_i).
       if constexpr (Values) {
-        const double kp = (b_i + mat.B / m_j) * e.pair;
+        const double kp = mu_ij * (b_i + mat.B / m_j) * e.pair;
         const double p00 = kp * e.n0 * e.n0, p01 = kp * e.n0 * e.n1, p11 = kp * e.n1 * e.n1;
         add(pb, -p00, -p01, -p01, -p11);
         add(self, p00, p01, p01, p11);
@@ -99,15 +108,15 @@ struct LpsRowKernel {
         add(pb, 0, 0, 0, 0);
       }
       // Dilatation terms: d = w beta V^2 r n times a_i theta_i and a_j theta_j; the
-      // latter's gradient is sum_k (grad_k / m_j) n_jk (u_k - u_j).
-      const double d0 = e.dilatation * e.n0, d1 = e.dilatation * e.n1;
+      // latter's gradient is sum_k mu_jk (grad_k / m_j) n_jk (u_k - u_j).
+      const double d0 = mu_ij * e.dilatation * e.n0, d1 = mu_ij * e.dilatation * e.n1;
       D[0] += a_i * d0, D[1] += a_i * d1;
       const double g0 = a_j / m_j * d0, g1 = a_j / m_j * d1;
       double sum_c0 = 0.0, sum_c1 = 0.0;
       for (int s2 = 0; s2 < n_off; ++s2) {
         const LpsOffset& f = offsets(s2);
         if (!inside(i + e.di + f.di, j + e.dj + f.dj)) continue;
-        const double c0 = f.gradient * f.n0, c1 = f.gradient * f.n1;
+        const double mu_jk = mu(pj, s2), c0 = mu_jk * f.gradient * f.n0, c1 = mu_jk * f.gradient * f.n1;
         if constexpr (!Bulk) sum_c0 += c0, sum_c1 += c1;
         add(pb + f.box_step, -g0 * c0, -g0 * c1, -g1 * c0, -g1 * c1);
       }
@@ -119,7 +128,7 @@ struct LpsRowKernel {
     for (int s2 = 0; s2 < n_off; ++s2) {
       const LpsOffset& f = offsets(s2);
       if (!inside(i + f.di, j + f.dj)) continue;
-      const double c0 = f.gradient * f.n0, c1 = f.gradient * f.n1;
+      const double mu_ik = mu(g, s2), c0 = mu_ik * f.gradient * f.n0, c1 = mu_ik * f.gradient * f.n1;
       sum_c0 += c0, sum_c1 += c1;
       add(self + f.box_step, -h0 * c0, -h0 * c1, -h1 * c0, -h1 * c1);
     }
@@ -215,8 +224,37 @@ void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
       });
 }
 
-// The kernel for the rows of `in` (in.state_based), with its tables and the weighted
-// volumes of the nodes within one horizon of the owned ones.
+// Which owned rows have every bond of their node and of its partners intact.
+template <int Dim>
+DeviceView<std::uint8_t*> intact_neighbourhoods(const LpsRowKernel<Dim>& k) {
+  const pd::BondWindow w = k.bonds;
+  const GridDesc grid = k.grid;
+  const auto offsets = k.offsets;
+  const int n_off = int(offsets.extent(0));
+  DeviceView<std::uint8_t*> intact("fempd::lps::intact_family", size_t(w.hi - w.lo));
+  Kokkos::parallel_for(
+      "fempd::lps::intact_families", RangePolicy(0, w.hi - w.lo), KOKKOS_LAMBDA(const GO q) {
+        bool all = true;
+        for (int s = 0; s < n_off; ++s) all = all && w.factor(q * w.width + s) != 0.0;
+        intact(q) = all ? 1 : 0;
+      });
+  const GO n0 = k.n0, n_owned = k.n1 - k.n0;
+  DeviceView<std::uint8_t*> whole("fempd::lps::whole_rows", size_t(n_owned));
+  Kokkos::parallel_for(
+      "fempd::lps::whole_rows", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+        bool all = intact(g - w.lo) != 0;
+        for (int s = 0; s < n_off && all; ++s) {
+          const LpsOffset& e = offsets(s);
+          if (grid.inside(i + e.di, j + e.dj)) all = intact(grid.node(i + e.di, j + e.dj) - w.lo) != 0;
+        }
+        whole(n) = all ? 1 : 0;
+      });
+  return whole;
+}
+
+// The kernel for the rows of `in` (in.state_based), with its tables, the weighted
+// volumes of the nodes within one horizon of the owned ones and their bonds' state.
 template <int Dim>
 LpsRowKernel<Dim> make_lps_kernel(const CoupledRowsInput& in) {
   const GridDesc grid = in.grid;
@@ -236,11 +274,17 @@ LpsRowKernel<Dim> make_lps_kernel(const CoupledRowsInput& in) {
   k.side = 4 * R + 1;
   set_offsets(k, in);
   // Weighted volumes of the nodes within one horizon of the owned ones.
-  const GO reach1 = Dim == 1 ? R : GO(R) * grid.nx + R;
-  k.m_lo = n0 > reach1 ? n0 - reach1 : 0;
-  const GO m_hi = n1 + reach1 < grid.num_nodes() ? n1 + reach1 : grid.num_nodes();
-  k.m_window = lps_weighted_volumes(in, k.m_lo, m_hi);
-
+  const NodeRange partners = lps_partner_range(grid, in.horizon_ratio, n0, n_owned);
+  k.m_lo = partners.lo;
+  k.m_window = lps_weighted_volumes(in, partners.lo, partners.hi);
+  k.has_state = !in.bond_window.empty();
+  if (k.has_state) {
+    const pd::BondWindow& w = in.bond_window;
+    if (w.lo > partners.lo || w.hi < partners.hi || w.width != int(k.offsets.extent(0)))
+      throw std::logic_error("fempd: the bond window does not cover the state-based rows' partners");
+    k.bonds = w;
+    k.whole_rows = intact_neighbourhoods(k);
+  }
   return k;
 }
 

@@ -46,8 +46,11 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_stability.cpp
           app/test_material_zones.cpp
           app/test_adversarial.cpp
-          app/test_cracks.cpp
-          app/test_fracture.cpp)
+          app/test_cracks.cpp)
+# Crack growth, bond-based and state-based: load-stepped runs of seconds each, on their
+# own time budget (the rank-invariance check skips above 3 ranks).
+fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick
+  SOURCES app/test_fracture.cpp)
 fempd_add_gtest(NAME test_state_based RANKS 1 2 3 LABELS quick
   SOURCES app/test_state_based.cpp)
 

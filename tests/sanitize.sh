@@ -5,9 +5,10 @@
 # no_sanitize (a SIGTERM campaign, the Python benchmark sweeps) are left to scripts/test.sh.
 # To keep CI short, the scenes run here on two ranks only (their one-rank runs take the
 # same code paths; plate2d_fracture alone took 80 s under ASan) and test_app runs at two
-# and three ranks, the crack-growth tests at two only (four oversubscribe two cores,
-# three already splits unevenly; one rank takes the paths of two without their ghosts,
-# and runs unsanitized in scripts/test.sh).
+# and three ranks, the crack-growth tests (test_fracture) at two only (four oversubscribe
+# two cores, three already splits unevenly; one rank takes the paths of two without their
+# ghosts, and runs unsanitized in scripts/test.sh), without the state-based strip, whose
+# code paths the state-based centre crack takes in a fifth of its time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh >/dev/null   # packages (and the normal build)
@@ -17,7 +18,5 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFEMPD_SANITIZE=ON "
 cmake --build build-asan -j "$(nproc)"
 cd build-asan
 export ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1
-ctest --output-on-failure -j "$(nproc)" -LE "stress|no_sanitize" -E '^scene\..*\.np1$|^test_app\.np[134]$'
-# Three ranks (an uneven split) without the crack-growth runs, which take the same
-# code paths at two ranks and were about 100 s of test_app's 128 s at three.
-GTEST_FILTER='-Fracture.*' ctest --output-on-failure -R '^test_app\.np3$'
+ctest --output-on-failure -j "$(nproc)" -LE "stress|no_sanitize" -E '^scene\..*\.np1$|^test_app\.np[14]$|^test_fracture\.'
+GTEST_FILTER='-Fracture/TaperedStrip.GrowsItsCrackStablyAndStraight/lps' ctest --output-on-failure -R '^test_fracture\.np2$'

@@ -188,6 +188,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       const long long broken = sum_over_ranks(pd::break_stretched_bonds(stretch, spec.critical_stretch, floor), comm);
       step.broken_step += broken;
       broken_total += broken;
+      bonds_changed(model, families, comm);
       fill_coupled_rows(input, rows, true);
       ++step.rounds;
     }

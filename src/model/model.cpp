@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "host_vector.hpp"
+#include "model/bond_window.hpp"
 #include "model/crack_checks.hpp"
 
 namespace fempd {
@@ -120,7 +121,12 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, bool c
   in.regions = model.regions;
   in.state_based = model.state_based;
   in.lps = model.lps;
+  in.bond_window = families.window;
   return in;
+}
+
+void bonds_changed(const Model& model, const Families& families, MPI_Comm comm) {
+  if (!families.window.empty()) refresh_bond_window(model, families.list, families.window, comm);
 }
 
 Families build_families(const Model& model, MPI_Comm comm) {
@@ -141,6 +147,10 @@ Families build_families(const Model& model, MPI_Comm comm) {
     fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, model.zones, reach,
                                        to_device("fempd::cracks", segments), model.bonds_break);
     fam.bonds_cut = check_cracks(model, fam.list, comm);
+    // Decided from the model, not from this rank's factors: a rank without PD nodes has
+    // none, but its rows may read its neighbours', and the gather is collective.
+    if (model.state_based && (model.bonds_break || !model.cracks.empty()))
+      fam.window = gather_bond_window(model, fam.list, int(fam.stencil.extent(0)), comm);
     if (!model.cracks.empty()) {
       const auto factor = fam.list.factor;
       long long broken = 0;

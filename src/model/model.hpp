@@ -55,9 +55,16 @@ struct Families {
   long long bonds = 0;         // global number of (PD node, family member) pairs
   long long broken_bonds = 0;  // of those, broken (global)
   std::vector<long long> bonds_cut;  // per crack (global pairs)
+  // State-based rows with bond state: the factors their rows read, ghosts' included
+  // (model/bond_window.hpp); refresh it after bonds break (bonds_changed).
+  pd::BondWindow window;
   double seconds = 0;
 };
 Families build_families(const Model& model, MPI_Comm comm);
+
+// After bonds broke (families.list.factor): brings what the rows read up to date.
+// Collective.
+void bonds_changed(const Model& model, const Families& families, MPI_Comm comm);
 
 // The kernel input for the model's coupled rows, or its complement rows.
 CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement);

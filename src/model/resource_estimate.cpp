@@ -91,8 +91,13 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   const double csr = stored ? 8.0 * dofs_r + 12.0 * nnz_r : 0.0;
   // A factor per bond where zones, cracks or fracture give bonds a state (bond_state.hpp).
   const double bond_state = scene.material.zones.empty() && scene.cracks.empty() && !scene.fracture ? 0.0 : 8.0;
+  // State-based rows with bond state read a dense table of factors, one per stencil
+  // offset, over the owned nodes and a horizon of ghosts on each side (model/bond_window.hpp).
+  const double ghost_row = dim == 2 ? double(d.nx) : 1.0;
+  const double window =
+      lps && bond_state > 0 ? 8.0 * double(stencil) * (nodes_r + 2.0 * ghost_row * (scene.peridynamics->m + 1)) : 0.0;
   double bytes = nodes_r                       // region flags
-                 + 8.0 * nodes_r + (12.0 + bond_state) * bonds_r  // families
+                 + 8.0 * nodes_r + (12.0 + bond_state) * bonds_r + window  // families
                  + csr + 8.0 * dofs_r           // matrix and its column map
                  + 160.0 * dofs_r;              // ~20 vectors of dofs (u, f, loads, ghosts, Tpetra copies)
   double rank0_extra = 0;

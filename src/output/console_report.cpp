@@ -26,7 +26,10 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
   else std::printf("matrix-free\n");
   if (res.pd_nodes > 0) {
     const std::string rule = (scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule);
-    if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
+    if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps && res.dim == 1)  // 1D: no nu
+      std::printf("peridynamics: state-based (LPS), delta = %.6g (m = %.6g), partial volume %s\n", res.horizon,
+                  res.m, rule.c_str());
+    else if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
       std::printf("peridynamics: state-based (LPS, nu = %.6g), delta = %.6g (m = %.6g), partial volume %s\n",
                   scene.material.nu, res.horizon, res.m, rule.c_str());
     else

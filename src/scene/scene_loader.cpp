@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "lps_law.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_node.hpp"
 #include "scene/yaml_checks.hpp"
@@ -414,12 +415,16 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
       throw Error("scene key 'fracture.fracture_energy': must be a positive number, got " + format_number(G0));
     spec.fracture_energy = G0;
     const double pi = 3.14159265358979323846;
-    // G0 = E s0^2 delta / 3 (1D), 9 E s0^2 delta / (4 pi) (plane stress),
-    // 12 E s0^2 delta / (5 pi) (plane strain), with fempd's micromoduli.
-    const double k = scene.domain.dim == 1                        ? 1.0 / 3.0
-                     : scene.material.plane == pd::PlaneModel::Stress ? 9.0 / (4.0 * pi)
-                                                                      : 12.0 / (5.0 * pi);
-    spec.critical_stretch = std::sqrt(G0 / (k * E * delta));
+    // Bond-based: G0 = E s0^2 delta / 3 (1D), 9 E s0^2 delta / (4 pi) (plane
+    // stress), 12 E s0^2 delta / (5 pi) (plane strain), with fempd's micromoduli.
+    // State-based: lps_fracture_energy_factor (kokkos_kernels/lps_law.hpp).
+    const MaterialSpec& mat = scene.material;
+    const int dim = scene.domain.dim;
+    double k = dim == 1 ? E / 3.0 : mat.plane == pd::PlaneModel::Stress ? 9.0 * E / (4.0 * pi) : 12.0 * E / (5.0 * pi);
+    if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
+      k = pd::lps_fracture_energy_factor(dim == 1 ? pd::lps_material_1d(E) : pd::lps_material_2d(E, mat.nu, mat.plane),
+                                         dim);
+    spec.critical_stretch = std::sqrt(G0 / (k * delta));
   }
   const bool has_steps = f->has("load_steps"), has_factors = f->has("load_factors");
   if (has_steps == has_factors)
@@ -637,8 +642,6 @@ SolverSpec read_solver(const SceneNode& root, int dim) {
 void state_based_checks(Scene& scene) {
   if (!scene.peridynamics || scene.peridynamics->model != PeridynamicsSpec::Model::Lps) return;
   const char* why = " is not available with peridynamics.model: lps yet (bond-based only)";
-  if (scene.fracture) throw Error(std::string("scene key 'fracture'") + why);
-  if (!scene.cracks.empty()) throw Error(std::string("scene key 'cracks'") + why);
   if (!scene.material.zones.empty()) throw Error(std::string("scene key 'material.zones'") + why);
   // Plane strain stiffens without bound as nu -> 1/2 (kappa = lambda + mu): the PD
   // rows' dilatation term dominates and the system's condition number grows with it.

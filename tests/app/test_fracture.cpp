@@ -8,6 +8,7 @@
 #include <map>
 
 #include "bond_failure.hpp"
+#include "lps_law.hpp"
 #include "core/mpi_utils.hpp"
 #include "neighbor_list.hpp"
 #include "test_support.hpp"
@@ -62,17 +63,42 @@ TEST(Fracture, PdOnlyPlateStaysInOverallEquilibriumAtEveryStep) {
   }
 }
 
+// Fracture mechanics (Feddersen) for the centre-cracked plate: the grip force at
+// sigma_c = sqrt(E G0 / (pi a sec(pi a / W))), a = 2, W = 10, E = 1, G0 = 1e-3, is
+// sigma_c W t (plane stress: independent of nu).
+double lefm_peak() {
+  const double pi = 3.14159265358979323846, a = 2, W = 10;
+  return std::sqrt(1e-3 / (pi * a / std::cos(pi * a / W))) * W;
+}
+
+// The state-based model at nu = 0.2 (the scene's pd_model = lps): breaking bonds
+// drops them from both ends' dilatations (tests/kokkos_kernels/test_lps_rows.cpp);
+// here the whole path, against fracture mechanics: the peak grip force 6 % above
+// sigma_c W at this spacing (3 % for the bond-based model), and complete failure
+// with the crack through the width.
+TEST(Fracture, StateBasedCentreCrackPeaksAtFractureMechanicsAndRunsThrough) {
+  SceneOptions o = coarse();
+  o.overrides.push_back("parameters.pd_model=lps");
+  const RunResult r = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  ASSERT_TRUE(r.fracture.has_value());
+  const FractureResult& fr = *r.fracture;
+  EXPECT_GT(fr.peak_load / lefm_peak(), 0.95);
+  EXPECT_LT(fr.peak_load / lefm_peak(), 1.10);
+  EXPECT_TRUE(fr.failed) << fr.stop;
+  EXPECT_NE(fr.stop.find("complete failure"), std::string::npos) << fr.stop;
+  EXPECT_GT(r.broken_bonds, 2000);
+  for (const LoadStep& s : fr.history) EXPECT_LT(s.energy_rise, 1e-9) << "step " << s.step;
+}
+
 TEST(Fracture, CentreCrackGrowsThroughThePlate) {
   const RunResult r = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", coarse());
   ASSERT_TRUE(r.fracture.has_value());
   const FractureResult& fr = *r.fracture;
   ASSERT_GE(fr.history.size(), 10u);
-  // Fracture mechanics (Feddersen): sigma_c = sqrt(E G0 / (pi a sec(pi a / W))),
-  // a = 2, W = 10, E = 1, G0 = 1e-3; the grip force at it is sigma_c W t. At this
-  // spacing (delta = 0.6 = 0.3 a) the PD peak is 3 % above it (docs/fracture.md):
-  // bounds around the coarse figure, not the target of the refined study.
-  const double pi = 3.14159265358979323846, a = 2, W = 10;
-  const double lefm = std::sqrt(1e-3 / (pi * a / std::cos(pi * a / W))) * W;
+  // At this spacing (delta = 0.6 = 0.3 a) the PD peak is 3 % above fracture
+  // mechanics (docs/fracture.md): bounds around the coarse figure, not the target
+  // of the refined study.
+  const double lefm = lefm_peak();
   EXPECT_GT(fr.peak_load / lefm, 0.95);
   EXPECT_LT(fr.peak_load / lefm, 1.15);
   // Before the first bond breaks the plate is linear elastic: the external work
@@ -154,12 +180,18 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
 // same steps. Each solve stops at a relative residual of 1e-10 along a rank-dependent
 // path, so the loads agree to that accuracy; a bond whose stretch were within that of
 // s0 could break on one partition and not on another (none does here).
-TEST(Fracture, CrackPathIsTheSameOnAnyNumberOfRanks) {
+// Bond-based, and state-based, whose rows read the ghost nodes' bonds
+// (src/model/bond_window.hpp).
+class CrackPath : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
   if (mpi_size(testkit::world()) == 1) GTEST_SKIP() << "one rank: the two runs are the same";
   // Every rank runs the whole plate alone: four of them oversubscribe two cores, and 2
   // and 3 ranks already cover an even and an uneven split.
   if (mpi_size(testkit::world()) > 3) GTEST_SKIP() << "covered at 2 and 3 ranks";
-  const Scene scene = load_scene("inputs/plate2d_fracture.yaml", coarse());
+  SceneOptions o = coarse();
+  o.overrides.push_back(std::string("parameters.pd_model=") + GetParam());
+  const Scene scene = load_scene("inputs/plate2d_fracture.yaml", o);
   RunOptions quiet;
   quiet.quiet = true;
   const RunResult all = run_scene(scene, MPI_COMM_WORLD, quiet);
@@ -181,27 +213,42 @@ TEST(Fracture, CrackPathIsTheSameOnAnyNumberOfRanks) {
   EXPECT_EQ(all.broken_bonds, one.broken_bonds);
   EXPECT_EQ(all.max_damage, one.max_damage);
 }
+INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps"));
 
 // inputs/strip2d_stable_crack.yaml (dx = 0.1, delta = 0.3): an edge crack in a strip
 // whose grips open less along its length grows stably and straight. Its energy: the
 // potential energy falls in every breaking round, and the dissipated energy lies
-// between G0 and 1.7 G0 per unit of new crack (1.58 measured; docs/fracture.md).
-TEST(Fracture, TaperedStripGrowsItsCrackStablyAndStraight) {
-  const RunResult r = testkit::run_file_quiet("inputs/strip2d_stable_crack.yaml");
+// between G0 and 1.7 G0 per unit of new crack (docs/fracture.md). Bond-based
+// (nu = 1/3) and state-based at nu = 0.2 (the scene's pd_model), each with where its
+// growth starts and where its tip ends, as measured there.
+struct StripCase {
+  const char* pd_model;
+  double nu;
+  double tip_lo, tip_hi;  // the tip at lambda = 1
+};
+class TaperedStrip : public ::testing::TestWithParam<StripCase> {};
+
+TEST_P(TaperedStrip, GrowsItsCrackStablyAndStraight) {
+  const StripCase& c = GetParam();
+  SceneOptions o;
+  o.overrides = {std::string("parameters.pd_model=") + c.pd_model};
+  const RunResult r = testkit::run_file_quiet("inputs/strip2d_stable_crack.yaml", o);
   ASSERT_TRUE(r.fracture.has_value());
   const FractureResult& fr = *r.fracture;
   ASSERT_EQ(fr.history.size(), 100u) << fr.stop;
   EXPECT_FALSE(fr.failed);
   EXPECT_FALSE(fr.reached_fem);
   // Stable: no load step breaks more than 1 % of the bonds, and growth starts where
-  // G = 1.07 g^2 (the strip's steady-state release rate, g = 0.1 lambda 0.8 at the
-  // pre-crack's tip) is G0 to within the lattice's extra resistance: lambda in 0.37-0.5.
+  // G = 2 g^2 / (H (1 - nu^2)) (the strip's steady-state release rate, H = 2.1,
+  // g = 0.1 lambda 0.8 at the pre-crack's tip) is G0 to within 15 % (bond-based
+  // 0.99 G0, state-based 0.92 G0 at their first breaking step).
   EXPECT_TRUE(fr.large_steps.empty());
   size_t first = 0;
   while (first < fr.history.size() && fr.history[first].broken_step == 0) ++first;
   ASSERT_LT(first, fr.history.size());
-  EXPECT_GT(fr.history[first].load_factor, 0.37);
-  EXPECT_LT(fr.history[first].load_factor, 0.5);
+  const double g = 0.08 * fr.history[first].load_factor, G = 2 * g * g / (2.1 * (1 - c.nu * c.nu));
+  EXPECT_GT(G / 1e-3, 0.85);
+  EXPECT_LT(G / 1e-3, 1.15);
   // Breaking a bond at fixed grips can only lower the potential energy (PD rows and
   // FEM rows symmetric away from the transition, which the crack does not reach).
   for (const LoadStep& s : fr.history) {
@@ -226,15 +273,21 @@ TEST(Fracture, TaperedStripGrowsItsCrackStablyAndStraight) {
   }
   MPI_Bcast(&tip, 1, MPI_DOUBLE, 0, testkit::world());
   MPI_Bcast(&farthest, 1, MPI_DOUBLE, 0, testkit::world());
-  EXPECT_GT(tip, 5.5);
-  EXPECT_LT(tip, 7.0);  // x_tip = 10 (1 - 0.31 / lambda) at G = G0: 6.9 at lambda = 1
+  EXPECT_GT(tip, c.tip_lo);
+  EXPECT_LT(tip, c.tip_hi);  // x_tip = 10 (1 - sqrt(G0 H (1 - nu^2) / 2) / 0.1) at G = G0: 6.9, 6.8
   EXPECT_LE(farthest, 3.5 * dx + 1e-9) << "the crack stays on y = 0";
   const double G0 = 1e-3, new_area = (tip - 2.0) * 1.0;
   EXPECT_GT(fr.dissipated, G0 * new_area);
   EXPECT_LT(fr.dissipated, 1.7 * G0 * new_area);
 }
+INSTANTIATE_TEST_SUITE_P(Fracture, TaperedStrip,
+                         ::testing::Values(StripCase{"bond", 1.0 / 3.0, 5.5, 7.0}, StripCase{"lps", 0.2, 5.7, 6.9}),
+                         [](const auto& info) { return std::string(info.param.pd_model); });
 
-TEST(Fracture, UniformBarBreaksWhereItsStrainPassesTheCriticalStretch) {
+// Bond-based and state-based (whose coupled 1D bar is exact on linear fields too).
+class UniformBar : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(UniformBar, BreaksWhereItsStrainPassesTheCriticalStretch) {
   // FEM | PD | FEM bar (E = A = 1) pulled to u(1) = lambda 0.02: a uniform strain
   // 0.02 lambda, every PD bond stretched alike (integer m: the PD flux is exact on a
   // linear field). Load factors 0.2 .. 1: at 0.6 the strain 0.012 passes s0 = 0.01,
@@ -244,7 +297,7 @@ TEST(Fracture, UniformBarBreaksWhereItsStrainPassesTheCriticalStretch) {
 domain: {dimension: 1, x: [0, 1], spacing: 0.05}
 material: {E: 1, area: 1}
 regions: {pd: [{x: [0.3, 0.7]}]}
-peridynamics: {m: 3, partial_volume: hhb}
+peridynamics: {m: 3, partial_volume: hhb, model: )" + std::string(GetParam()) + R"(}
 fracture: {critical_stretch: 0.01, load_steps: 5}
 solver: {type: direct}
 job:
@@ -269,6 +322,7 @@ job:
   EXPECT_TRUE(fr.reached_fem);
   EXPECT_EQ(r.max_damage, 1.0) << "the middle PD node has lost every bond";
 }
+INSTANTIATE_TEST_SUITE_P(Fracture, UniformBar, ::testing::Values("bond", "lps"));
 
 TEST(Fracture, CriticalStretchReleasesTheFractureEnergyAcrossACut) {
   // G0 = 9 E s0^2 delta / (4 pi) in plane stress (docs/theory.md): the energy of the
@@ -284,5 +338,45 @@ TEST(Fracture, CriticalStretchReleasesTheFractureEnergyAcrossACut) {
       std::printf("cut energy / G0, m = %g %s: %.6f\n", m, moment ? "moment" : "hhb", released / G0);
       EXPECT_NEAR(released / G0, 1.0, moment ? 0.03 : 0.05) << "m = " << m << (moment ? " moment" : " hhb");
     }
+  }
+}
+
+// The state-based model's G0 = s0^2 delta lps_fracture_energy_factor (lps_law.hpp,
+// docs/theory.md): its pair term is the bond-based value at nu = 1/3, checked here
+// against 9 E / (4 pi); its dilatation term (the constant J) against the lattice sum
+// of lps_cut_energy, which converges to it as the horizon spans more spacings.
+// Plane stress and strain at nu = 0.2 and 0.3 (A < 0 and > 0 in plane stress).
+TEST(Fracture, StateBasedCriticalStretchReleasesTheFractureEnergyAcrossACut) {
+  const double pi = 3.14159265358979323846, E = 1, t = 1, dx = 0.1;
+  EXPECT_NEAR(pd::lps_fracture_energy_factor(pd::lps_material_2d(E, 1.0 / 3.0, pd::PlaneModel::Stress), 2),
+              9 * E / (4 * pi), 1e-12);
+  EXPECT_NEAR(pd::lps_fracture_energy_factor(pd::lps_material_2d(E, 0.25, pd::PlaneModel::Strain), 2),
+              12 * E / (5 * pi), 1e-12);
+  for (const auto plane : {pd::PlaneModel::Stress, pd::PlaneModel::Strain})
+    for (double nu : {0.2, 0.3}) {
+      const pd::LpsMaterial mat = pd::lps_material_2d(E, nu, plane);
+      double previous = 1;
+      for (double m : {3.0, 6.0, 12.0}) {
+        const double delta = m * dx, s0 = 0.01;
+        const double G0 = pd::lps_fracture_energy_factor(mat, 2) * s0 * s0 * delta;
+        const auto stencil = pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, true);
+        const double ratio = pd::lps_cut_energy(stencil, mat, 2, s0, t * dx * dx, t * dx, dx) / G0;
+        std::printf("lps cut energy / G0, %s nu = %.1f, m = %g: %.6f\n", plane == pd::PlaneModel::Stress ? "stress" : "strain",
+                    nu, m, ratio);
+        EXPECT_NEAR(ratio, 1.0, m == 3.0 ? 0.025 : m == 6.0 ? 0.005 : 0.0015) << "nu " << nu << " m " << m;
+        if (m > 3.0) EXPECT_LT(std::fabs(ratio - 1), previous) << "the lattice sum converges to the continuum";
+        previous = std::fabs(ratio - 1);
+      }
+    }
+  // 1D: G0 = 2 E s0^2 delta / 15 (no pair term); the lattice error falls as 1 / m^2.
+  for (double m : {3.0, 6.0, 12.0}) {
+    const double delta = m * dx, s0 = 0.01, area = 0.3;
+    const double G0 = 2 * E * s0 * s0 * delta / 15;
+    EXPECT_NEAR(pd::lps_fracture_energy_factor(pd::lps_material_1d(E), 1) * s0 * s0 * delta, G0, 1e-15);
+    const double ratio =
+        pd::lps_cut_energy(pd::make_stencil(1, m, pd::PartialVolumeRule::HHB, true), pd::lps_material_1d(E), 1, s0,
+                           area * dx, area, dx) / G0;
+    std::printf("lps cut energy / G0, 1D, m = %g: %.6f\n", m, ratio);
+    EXPECT_NEAR(ratio, 1.0, m == 3.0 ? 0.08 : m == 6.0 ? 0.02 : 0.005) << "1D m " << m;
   }
 }

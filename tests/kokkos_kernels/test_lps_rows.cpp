@@ -5,8 +5,10 @@
 // than from the stiffness, on a coupled grid with a non-integer horizon ratio.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,6 +45,125 @@ Matrix matrix_of(const std::string& yaml) {
 double entry(const Matrix& K, GO r, GO c) {
   const auto it = K.find({r, c});
   return it == K.end() ? 0.0 : it->second;
+}
+
+// The LPS force density of lps_law.hpp on a whole grid (every node a material
+// point), written from the formulas - dilatation, force state, force density -
+// rather than from the stiffness: F_i = sum_j mu_ij beta V (t_ij + t_ji) n_ij with
+// theta_i = (d / m_i) sum_j mu_ij w beta V r e_ij and the reference m_i (broken
+// bonds included). mu(g, k): 1 for an intact bond, 0 for a broken one.
+struct DirectLps {
+  GO nx, ny;
+  int dim;
+  double dx, V, A, B;
+  std::function<double(GO, GO)> mu;
+  Kokkos::View<pd::StencilEntry*, Kokkos::HostSpace> st;
+  std::vector<double> m, theta;
+
+  bool inside(GO i, GO j) const { return i >= 0 && i < nx && j >= 0 && j < ny; }
+  template <class F>
+  void for_each_bond(GO g, const std::vector<double>& u, F&& f) const {
+    const GO i = g % nx, j = g / nx;
+    for (size_t s = 0; s < st.extent(0); ++s) {
+      if (!inside(i + st(s).di, j + st(s).dj)) continue;
+      const GO k = g + st(s).di + nx * st(s).dj;
+      const double r = st(s).s * dx, n0 = st(s).di * dx / r, n1 = st(s).dj * dx / r;
+      const double e = n0 * (u[k * dim] - u[g * dim]) + (dim == 2 ? n1 * (u[k * dim + 1] - u[g * dim + 1]) : 0.0);
+      f(k, r, st(s).beta, n0, n1, e);
+    }
+  }
+  void dilatations(const std::vector<double>& u) {
+    m.assign(size_t(nx * ny), 0.0);
+    theta.assign(size_t(nx * ny), 0.0);
+    for (GO g = 0; g < nx * ny; ++g) {
+      for_each_bond(g, u, [&](GO k, double r, double beta, double, double, double e) {
+        m[g] += beta * V * r;  // w r^2, w = 1 / r
+        theta[g] += mu(g, k) * beta * V * e;
+      });
+      theta[g] *= double(dim) / m[g];
+    }
+  }
+  std::array<double, 2> force(GO g, const std::vector<double>& u) const {
+    std::array<double, 2> F = {0, 0};
+    for_each_bond(g, u, [&](GO k, double r, double beta, double n0, double n1, double e) {
+      const double w = 1 / r;
+      const double t_gk = A / m[g] * w * r * theta[g] + B / m[g] * w * e;
+      const double t_kg = A / m[k] * w * r * theta[k] + B / m[k] * w * e;
+      F[0] += mu(g, k) * beta * V * (t_gk + t_kg) * n0;
+      F[1] += mu(g, k) * beta * V * (t_gk + t_kg) * n1;
+    });
+    return F;
+  }
+};
+
+// A smooth non-polynomial field with a linear part, on a grid of spacing dx.
+std::vector<double> wavy_field(GO nx, GO ny, int dim, double dx) {
+  std::vector<double> u(size_t(nx * ny * dim));
+  for (GO g = 0; g < nx * ny; ++g) {
+    const double x = dx * double(g % nx), y = dx * double(g / nx);
+    u[g * dim] = 0.01 * std::sin(0.7 * x + 0.3 * y) + 0.002 * x * y;
+    if (dim == 2) u[g * dim + 1] = 0.01 * std::cos(0.4 * x - 0.9 * y) - 0.001 * x * x;
+  }
+  return u;
+}
+
+// Checks K u = -V F on every PD row of K against `direct`, and that every row
+// annihilates rigid motions (translations and, in 2D, the rotation); returns the
+// rows checked and, in bulk_rows, those whose partners' horizons are whole.
+int expect_pd_rows_match(const Matrix& K, const Model& model, const DirectLps& direct, const std::vector<double>& u,
+                         int* bulk_rows = nullptr) {
+  const int dim = direct.dim;
+  const GO nx = direct.nx, ny = direct.ny, R2 = 2 * pd::stencil_radius(model.m);
+  const double dx = direct.dx;
+  int pd_rows = 0;
+  for (GO g = 0; g < nx * ny; ++g) {
+    const GO i = g % nx, j = g / nx;
+    if (!model.regions.is_pd(g)) continue;
+    if (bulk_rows) *bulk_rows += i >= R2 && i + R2 < nx && (dim == 1 || (j >= R2 && j + R2 < ny));
+    const std::array<double, 2> F = direct.force(g, u);
+    for (int a = 0; a < dim; ++a) {
+      double Ku = 0, scale = 0, rigid_t[2] = {0, 0}, rigid_r = 0, max_entry = 0;
+      for (const auto& [key, value] : K) {
+        if (key.first != g * dim + a) continue;
+        const GO c = key.second / dim;
+        const int b = int(key.second % dim);
+        Ku += value * u[key.second];
+        scale += std::fabs(value) * std::fabs(u[key.second]);
+        max_entry = std::max(max_entry, std::fabs(value));
+        rigid_t[b] += value;  // u = 1 along axis b
+        if (dim == 2) rigid_r += value * (b == 0 ? -dx * double(c / nx) : dx * double(c % nx));
+      }
+      EXPECT_NEAR(Ku, -direct.V * F[size_t(a)], 1e-12 * scale) << "node " << g << " component " << a;
+      for (int b = 0; b < dim; ++b) EXPECT_NEAR(rigid_t[b], 0.0, 1e-12 * max_entry);
+      EXPECT_NEAR(rigid_r, 0.0, 1e-12 * max_entry * nx * dx);
+    }
+    ++pd_rows;
+  }
+  return pd_rows;
+}
+
+// A 2D coupled grid (dx = 0.5) with a PD region at its top-left edge and, when
+// `cracked`, a pre-crack along y = 6.25 (between two node rows) from x = 1.23 to
+// 5.31 inside it: a horizon of PD nodes all around the crack.
+const char* kCrackSegment = "cracks: [{segment: [[1.23, 6.25], [5.31, 6.25]]}]\n";
+std::string coupled_plate_2d(const std::string& plane, double m, const std::string& rule, bool cracked, bool stored) {
+  return "domain: {dimension: 2, x: [0, 11.5], y: [0, 10.5], spacing: 0.5}\n"
+         "material: {E: 3, nu: 0.2, thickness: 0.4, plane: " + plane + "}\n"
+         "regions: {pd: [{x: [0, 8], y: [3, 10.5]}]}\n"
+         "peridynamics: {m: " + std::to_string(m) + ", model: lps, partial_volume: " + rule + "}\n" +
+         (cracked ? kCrackSegment : "") +
+         "job: {type: imposed_displacement, matrix_free: " + (stored ? "false" : "true") +
+         ", displacement: {u: \"0\", v: \"0\"}}\n";
+}
+
+// Whether the bond between nodes a and b (grid of spacing 0.5, 24 nodes a row)
+// crosses kCrackSegment: its ends on two sides of y = 6.25, and its crossing
+// point within x in [1.23, 5.31].
+bool crosses_test_crack(GO a, GO b) {
+  const double xa = 0.5 * double(a % 24), ya = 0.5 * double(a / 24), xb = 0.5 * double(b % 24), yb = 0.5 * double(b / 24);
+  if ((ya < 6.25) == (yb < 6.25)) return false;
+  const double x = xa + (xb - xa) * (6.25 - ya) / (yb - ya);
+  return x >= 1.23 && x <= 5.31;
 }
 
 }  // namespace
@@ -105,11 +226,7 @@ TEST(LpsRows, PdRowsEqualADirectEvaluationOfTheStateBasedForce) {
                    "regions: {pd: [{x: [0, 6]}]}\n"
                    "peridynamics: {m: 2.5, model: lps, partial_volume: fa}\n"
                    "job: {type: imposed_displacement, matrix_free: false, displacement: {u: \"0\"}}\n"
-                 : "domain: {dimension: 2, x: [0, 11.5], y: [0, 10.5], spacing: 0.5}\n"
-                   "material: {E: 3, nu: 0.2, thickness: 0.4, plane: strain}\n"
-                   "regions: {pd: [{x: [0, 8], y: [3, 10.5]}]}\n"
-                   "peridynamics: {m: 2.5, model: lps, partial_volume: fa}\n"
-                   "job: {type: imposed_displacement, matrix_free: false, displacement: {u: \"0\", v: \"0\"}}\n";
+                 : coupled_plate_2d("strain", 2.5, "fa", false, true);
     const Scene scene = testkit::scene_from(yaml);
     const Model model = build_model(scene, testkit::world());
     ASSERT_EQ(model.grid.nx, nx);
@@ -117,68 +234,17 @@ TEST(LpsRows, PdRowsEqualADirectEvaluationOfTheStateBasedForce) {
 
     // The material constants of lps_law.hpp, from E and nu here.
     const double mu = E / (2 * (1 + nu)), lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
-    const double Ac = dim == 1 ? E : 2 * (lambda + mu) - 4 * mu, Bc = dim == 1 ? 0.0 : 8 * mu;
-    const double d = dim, V = dim == 1 ? A * dx : t * dx * dx;
-    const auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
-                                                        pd::make_stencil(dim, 2.5, pd::PartialVolumeRule::FullArea));
-    const GO N = nx * ny;
-    std::vector<double> u(N * dim);
-    for (GO g = 0; g < N; ++g) {
-      const double x = dx * double(g % nx), y = dx * double(g / nx);
-      u[g * dim] = 0.01 * std::sin(0.7 * x + 0.3 * y) + 0.002 * x * y;
-      if (dim == 2) u[g * dim + 1] = 0.01 * std::cos(0.4 * x - 0.9 * y) - 0.001 * x * x;
-    }
-    auto inside = [&](GO i, GO j) { return i >= 0 && i < nx && j >= 0 && j < ny; };
-    std::vector<double> m(N, 0.0), theta(N, 0.0);
-    for (GO g = 0; g < N; ++g) {
-      const GO i = g % nx, j = g / nx;
-      for (size_t s = 0; s < st.extent(0); ++s) {
-        if (!inside(i + st(s).di, j + st(s).dj)) continue;
-        const GO k = g + st(s).di + nx * st(s).dj;
-        const double r = st(s).s * dx, w = 1 / r, n0 = st(s).di * dx / r, n1 = st(s).dj * dx / r;
-        const double e = n0 * (u[k * dim] - u[g * dim]) + (dim == 2 ? n1 * (u[k * dim + 1] - u[g * dim + 1]) : 0.0);
-        m[g] += w * st(s).beta * V * r * r;
-        theta[g] += w * st(s).beta * V * r * e;
-      }
-      theta[g] *= d / m[g];
-    }
-    int pd_rows = 0, bulk_rows = 0;
-    const GO R2 = 2 * pd::stencil_radius(2.5);
-    for (GO g = 0; g < N; ++g) {
-      const GO i = g % nx, j = g / nx;
-      if (!model.regions.is_pd(g)) continue;
-      bulk_rows += i >= R2 && i + R2 < nx && (dim == 1 || (j >= R2 && j + R2 < ny));
-      double F[2] = {0, 0};
-      for (size_t s = 0; s < st.extent(0); ++s) {
-        if (!inside(i + st(s).di, j + st(s).dj)) continue;
-        const GO k = g + st(s).di + nx * st(s).dj;
-        const double r = st(s).s * dx, w = 1 / r, n0 = st(s).di * dx / r, n1 = st(s).dj * dx / r;
-        const double e = n0 * (u[k * dim] - u[g * dim]) + (dim == 2 ? n1 * (u[k * dim + 1] - u[g * dim + 1]) : 0.0);
-        const double t_gk = Ac / m[g] * w * r * theta[g] + Bc / m[g] * w * e;
-        const double t_kg = Ac / m[k] * w * r * theta[k] + Bc / m[k] * w * e;
-        F[0] += st(s).beta * V * (t_gk + t_kg) * n0;
-        F[1] += st(s).beta * V * (t_gk + t_kg) * n1;
-      }
-      for (int a = 0; a < dim; ++a) {
-        double Ku = 0, scale = 0, rigid_t[2] = {0, 0}, rigid_r = 0;
-        for (const auto& [key, value] : K) {
-          if (key.first != g * dim + a) continue;
-          const GO c = key.second / dim;
-          const int b = int(key.second % dim);
-          Ku += value * u[key.second];
-          scale += std::fabs(value) * std::fabs(u[key.second]);
-          rigid_t[b] += value;  // u = 1 along axis b
-          if (dim == 2) rigid_r += value * (b == 0 ? -dx * double(c / nx) : dx * double(c % nx));
-        }
-        EXPECT_NEAR(Ku, -V * F[a], 1e-12 * scale) << "node " << g << " component " << a;
-        double max_entry = 0;
-        for (const auto& [key, value] : K)
-          if (key.first == g * dim + a) max_entry = std::max(max_entry, std::fabs(value));
-        for (int b = 0; b < dim; ++b) EXPECT_NEAR(rigid_t[b], 0.0, 1e-12 * max_entry);
-        EXPECT_NEAR(rigid_r, 0.0, 1e-12 * max_entry * nx * dx);
-      }
-      ++pd_rows;
-    }
+    DirectLps direct{nx, ny, dim, dx, dim == 1 ? A * dx : t * dx * dx,
+                     dim == 1 ? E : 2 * (lambda + mu) - 4 * mu, dim == 1 ? 0.0 : 8 * mu,
+                     [](GO, GO) { return 1.0; },
+                     Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                         pd::make_stencil(dim, 2.5, pd::PartialVolumeRule::FullArea)),
+                     {}, {}};
+    const std::vector<double> u = wavy_field(nx, ny, dim, dx);
+    direct.dilatations(u);
+    int bulk_rows = 0;
+    const int pd_rows = expect_pd_rows_match(K, model, direct, u, &bulk_rows);
+    const auto& st = direct.st;
     EXPECT_GT(pd_rows, dim == 1 ? 10 : 30);
     EXPECT_GT(bulk_rows, dim == 1 ? 3 : 20);
     // A PD row reaches its partners' partners: twice the stencil's reach to each side.
@@ -195,22 +261,20 @@ TEST(LpsRows, PdRowsEqualADirectEvaluationOfTheStateBasedForce) {
 
 // The matrix-free state-based operator (lps_matrix_free.cpp) against the assembled
 // rows applied in global column order (ordered_apply), coupled and complement, 1D and
-// 2D, with the PD region at the grid's edge and in its bulk; and the force across a
-// 1D transition from both.
+// 2D (intact and cracked), with the PD region at the grid's edge and in its bulk;
+// and the force across a 1D transition from both.
 TEST(LpsRows, MatrixFreeApplyEqualsTheAssembledRows) {
-  for (int dim : {1, 2}) {
-    SCOPED_TRACE("dim " + std::to_string(dim));
+  for (int variant : {1, 2, 3}) {  // 1D, 2D, 2D with a pre-crack
+    const int dim = variant == 1 ? 1 : 2;
+    const bool cracked = variant == 3;
+    SCOPED_TRACE("dim " + std::to_string(dim) + (cracked ? " cracked" : ""));
     const std::string yaml =
         dim == 1 ? "domain: {dimension: 1, x: [0, 29.5], spacing: 0.5}\n"
                    "material: {E: 3, area: 0.6}\n"
                    "regions: {pd: [{x: [0, 6]}, {x: [12, 20]}]}\n"
                    "peridynamics: {m: 2.5, model: lps, partial_volume: moment}\n"
                    "job: {type: imposed_displacement, displacement: {u: \"0\"}}\n"
-                 : "domain: {dimension: 2, x: [0, 11.5], y: [0, 10.5], spacing: 0.5}\n"
-                   "material: {E: 3, nu: 0.2, thickness: 0.4, plane: stress}\n"
-                   "regions: {pd: [{x: [0, 8], y: [3, 10.5]}]}\n"
-                   "peridynamics: {m: 3, model: lps, partial_volume: moment}\n"
-                   "job: {type: imposed_displacement, displacement: {u: \"0\", v: \"0\"}}\n";
+                 : coupled_plate_2d("stress", 3, "moment", cracked, false);
     const Model model = build_model(testkit::scene_from(yaml), testkit::world());
     const Families families = build_families(model, testkit::world());
     const GO n_dofs = model.owned_dofs();
@@ -252,4 +316,72 @@ TEST(LpsRows, MatrixFreeApplyEqualsTheAssembledRows) {
       }
     }
   }
+}
+
+// A pre-crack in the PD region of a coupled grid, across rank boundaries at 2 and 3
+// ranks: the broken bonds leave the pair force and the dilatations of both their
+// ends (the direct evaluation's mu), ghost nodes' dilatations included. The graph
+// is the intact one, so that a refill after bonds break fits it.
+TEST(LpsRows, BrokenBondsLeaveThePairForceAndBothEndsDilatations) {
+  const Model model = build_model(testkit::scene_from(coupled_plate_2d("stress", 3, "moment", true, true)), testkit::world());
+  const Families families = build_families(model, testkit::world());
+  ASSERT_FALSE(families.window.empty());
+  EXPECT_GT(families.broken_bonds, 100);
+  const Matrix K = testkit::gather_matrix(assemble_coupled_rows(rows_input(model, families, false)), 2, testkit::world());
+  const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
+  DirectLps direct{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
+                   [](GO a, GO b) { return crosses_test_crack(a, b) ? 0.0 : 1.0; },
+                   Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                       pd::make_stencil(2, 3, pd::PartialVolumeRule::HHB, true)),
+                   {}, {}};
+  const std::vector<double> u = wavy_field(24, 22, 2, dx);
+  direct.dilatations(u);
+  EXPECT_GT(expect_pd_rows_match(K, model, direct, u), 250);
+  // The crack matters: the intact force differs at its faces by far more than the tolerance.
+  DirectLps intact = direct;
+  intact.mu = [](GO, GO) { return 1.0; };
+  intact.dilatations(u);
+  const GO face = 6 + 24 * 12;  // (3, 6): below the crack
+  EXPECT_GT(std::fabs(intact.force(face, u)[1] - direct.force(face, u)[1]), 1e-3 * std::fabs(intact.force(face, u)[1]));
+  const Matrix K_intact = matrix_of(coupled_plate_2d("stress", 3, "moment", false, true));
+  EXPECT_EQ(K.size(), K_intact.size());
+  for (const auto& [key, value] : K_intact) EXPECT_TRUE(K.count(key)) << "entry missing from the cracked graph";
+}
+
+// The values-only refill (fill_coupled_rows, refill_lps_rows) after the factors
+// change and the window is refreshed from the owners (bonds_changed): mending every
+// bond gives the intact grid's matrix, breaking them again the cracked one, on the
+// same storage.
+TEST(LpsRows, RefillAfterTheBondsChangeEqualsAFreshAssembly) {
+  const std::string cracked = coupled_plate_2d("stress", 3, "moment", true, true);
+  const Model model = build_model(testkit::scene_from(cracked), testkit::world());
+  const Families families = build_families(model, testkit::world());
+  const CoupledRowsInput in = rows_input(model, families, false);
+  CoupledRows rows = assemble_coupled_rows(in);
+  const Matrix K_cracked = testkit::gather_matrix(rows, 2, testkit::world());
+  const Matrix K_intact = matrix_of(coupled_plate_2d("stress", 3, "moment", false, true));
+  auto expect_same = [](const Matrix& a, const Matrix& b) {
+    double scale = 0;
+    for (const auto& [key, value] : b) scale = std::max(scale, std::fabs(value));
+    size_t differing = 0;
+    for (const auto& [key, value] : b) {
+      EXPECT_NEAR(entry(a, key.first, key.second), value, 1e-14 * scale);
+      differing += std::fabs(entry(a, key.first, key.second) - value) > 1e-14 * scale;
+    }
+    for (const auto& [key, value] : a) EXPECT_NEAR(value, entry(b, key.first, key.second), 1e-14 * scale);
+    return differing;
+  };
+  const DeviceView<double*> saved("saved", families.list.factor.extent(0));
+  Kokkos::deep_copy(saved, families.list.factor);
+  Kokkos::deep_copy(families.list.factor, 1.0);
+  bonds_changed(model, families, testkit::world());
+  fill_coupled_rows(in, rows, true);
+  expect_same(testkit::gather_matrix(rows, 2, testkit::world()), K_intact);
+  Kokkos::deep_copy(families.list.factor, saved);
+  bonds_changed(model, families, testkit::world());
+  fill_coupled_rows(in, rows, true);
+  expect_same(testkit::gather_matrix(rows, 2, testkit::world()), K_cracked);
+  size_t changed = 0;
+  for (const auto& [key, value] : K_intact) changed += std::fabs(entry(K_cracked, key.first, key.second) - value) > 1e-10;
+  EXPECT_GT(changed, 1000u) << "the crack must change the matrix for the refill to be tested";
 }

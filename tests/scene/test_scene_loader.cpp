@@ -2,6 +2,8 @@
 // each with the message it must produce.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "test_support.hpp"
 
@@ -215,6 +217,23 @@ TEST(SceneLoader, ACrackInsideThePdRegionIsAccepted) {
   EXPECT_EQ(f.bonds_cut[0] % 2, 0) << "each PD-PD bond is broken from both of its ends";
 }
 
+// The fracture energy gives the critical stretch of the scene's model: for LPS the
+// factor of kokkos_kernels/lps_law.hpp (its value is tested against the lattice in
+// tests/app/test_fracture.cpp), here written out for E = 1, nu = 0.2, plane stress:
+// B = 8 mu = 10 / 3, A = 2 kappa - 4 mu = -5 / 12, G0 / (s0^2 delta) =
+// 3 B / (4 pi) + 9 A J / (2 pi^2) = 0.728561; bond-based 9 / (4 pi) in plane stress.
+TEST(SceneLoader, FractureEnergyGivesTheCriticalStretchOfTheModel) {
+  const std::string yaml = replace(replace(kCracked, "{m: 2}", "{m: 2, model: lps}"), "nu: 0.3333333333333333", "nu: 0.2") +
+                           "fracture: {fracture_energy: 0.002, load_steps: 2}\n";
+  const std::string statics = replace(yaml, "job: {type: imposed_displacement, displacement: {u: x}}",
+                                      "job: {type: static, constraints: [{point: [0, 0], u: 0, v: 0}]}");
+  const Scene lps = testkit::scene_from(statics);
+  ASSERT_TRUE(lps.fracture.has_value());
+  EXPECT_NEAR(lps.fracture->critical_stretch, std::sqrt(0.002 / (0.728561 * 1.0)), 1e-6);  // delta = 2 x 0.5
+  const Scene bond = testkit::scene_from(replace(statics, ", model: lps", ""));
+  EXPECT_NEAR(bond.fracture->critical_stretch, std::sqrt(0.002 * 4 * M_PI / 9), 1e-12);
+}
+
 TEST(SceneLoader, HorizonAsDelta) {
   const Scene s = testkit::scene_from(replace(kGood, "{m: 3}", "{delta: 0.05}"));
   EXPECT_NEAR(s.peridynamics->m, 2.5, 1e-12);
@@ -256,8 +275,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"lps_unknown_model", kStatic, {"peridynamics.model=ordinary"}, "'peridynamics.model': unknown model 'ordinary' (expected bond or lps)"},
         BadScene{"lps_micromodulus", kStatic, {"peridynamics.model=lps", "peridynamics.micromodulus=5"}, "'peridynamics.micromodulus': only with model: bond"},
         BadScene{"lps_large_m", kStatic, {"peridynamics.model=lps", "peridynamics.m=7"}, "model: lps supports horizon ratios m <= 6, got m = 7"},
-        BadScene{"lps_fracture", kFracture, {"peridynamics.model=lps"}, "'fracture' is not available with peridynamics.model: lps yet"},
-        BadScene{"lps_cracks", kCracked, {"peridynamics.model=lps"}, "'cracks' is not available with peridynamics.model: lps yet"},
         BadScene{"lps_zones", kStatic, {"peridynamics.model=lps", "material.zones=[{x: [0, 0.5], E: 2}]"}, "'material.zones' is not available with peridynamics.model: lps yet"},
         BadScene{"lps_nu_half", kCracked, {"peridynamics.model=lps", "material.nu=0.5", "material.plane=strain"}, "'material.nu': must lie in (-1, 0.5), got 0.5"},
         BadScene{"fracture_imposed", kGood + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bonds break under load: it needs job.type: static"},

@@ -1,9 +1,11 @@
 #include "kernel_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bond_law.hpp"
 #include "fem_elements.hpp"
+#include "lps_rows.hpp"
 
 namespace fempd::direct {
 
@@ -25,6 +27,10 @@ double PlateSpec::micromodulus() const {
   const double delta = m * dx;
   return dim == 1 ? pd::micromodulus_1d(E, thickness, delta)
                   : pd::micromodulus_2d(E, thickness, delta, pd::PlaneModel::Stress);
+}
+
+pd::LpsMaterial PlateSpec::lps() const {
+  return dim == 1 ? pd::lps_material_1d(E) : pd::lps_material_2d(E, nu, pd::PlaneModel::Stress);
 }
 
 double PlateSpec::node_volume() const { return dim == 1 ? thickness * dx : thickness * dx * dx; }
@@ -50,6 +56,13 @@ RankPart make_part(const PlateSpec& spec, GO n0, GO n_owned) {
   const double reach = double(pd::stencil_radius(spec.m)) * spec.dx;
   p.families.factor = pd::bond_factors(p.grid, n0, p.families, MaterialZones{}, reach,
                                        to_device("direct::cracks", spec.cracks), spec.stateful);
+  if (spec.state_based && (spec.stateful || !spec.cracks.empty())) {
+    const NodeRange r = lps_partner_range(p.grid, spec.m, n0, n_owned);
+    p.bond_window = pd::make_bond_window(r.lo, r.hi, int(p.stencil.extent(0)));
+    PlateSpec whole = spec;
+    whole.state_based = false;  // its families only
+    pd::copy_owned_bonds(make_part(whole, 0, p.grid.num_nodes()).families, 0, p.bond_window);
+  }
   return p;
 }
 
@@ -79,6 +92,9 @@ CoupledRowsInput RankPart::input(bool complement) const {
   in.element = spec.element();
   in.complement = complement;
   in.regions = regions;
+  in.state_based = spec.state_based;
+  if (spec.state_based) in.lps = spec.lps();
+  in.bond_window = bond_window;
   return in;
 }
 
@@ -150,6 +166,57 @@ DenseMatrix dense_rows(const PlateSpec& spec, bool complement, const std::functi
               K.at(nodes[a] * dim + r, nodes[b] * dim + s) += Ke.k[dim * a + r][dim * b + s];
       }
     }
+  return K;
+}
+
+DenseMatrix dense_lps_rows(const PlateSpec& spec, const std::function<double(GO, GO)>& bond_factor) {
+  const GridDesc grid = spec.grid();
+  const int dim = spec.dim;
+  const GO N = grid.num_nodes();
+  DenseMatrix K = dense_rows(spec, false, bond_factor);  // FEM rows; PD rows replaced below
+  const double V = spec.node_volume(), dx = spec.dx;
+  const pd::LpsMaterial mat = spec.lps();
+  const auto stencil = to_host_vector(pd::make_stencil(dim, spec.m, spec.rule, spec.moment));
+  // Each partner j of node i inside the grid: f(j, r, beta, unit vector).
+  auto for_each_partner = [&](GO i, auto&& f) {
+    for (const pd::StencilEntry& e : stencil) {
+      const GO a = grid.ix(i) + e.di, b = grid.iy(i) + e.dj;
+      if (a < 0 || a >= grid.nx || b < 0 || b >= grid.ny) continue;
+      const double r = std::sqrt(double(e.di * e.di + e.dj * e.dj)) * dx;
+      const double n[2] = {double(e.di) * dx / r, double(e.dj) * dx / r};
+      f(grid.node(a, b), r, offset_beta(spec, stencil, e.di, e.dj), n);
+    }
+  };
+  std::vector<double> m(size_t(N), 0.0), theta(size_t(N), 0.0), u(size_t(N * dim), 0.0);
+  for (GO i = 0; i < N; ++i)
+    for_each_partner(i, [&](GO, double r, double beta, const double*) { m[size_t(i)] += beta * V * r; });  // w r^2
+  auto extension = [&](GO i, GO j, const double* n) {
+    double e = 0;
+    for (int a = 0; a < dim; ++a) e += n[a] * (u[size_t(j * dim + a)] - u[size_t(i * dim + a)]);
+    return e;
+  };
+  for (GO c = 0; c < N * dim; ++c) {
+    std::fill(u.begin(), u.end(), 0.0);
+    u[size_t(c)] = 1.0;
+    for (GO i = 0; i < N; ++i) {
+      double sum = 0;
+      for_each_partner(i, [&](GO j, double, double beta, const double* n) {
+        sum += bond_factor(i, j) * beta * V * extension(i, j, n);  // w r e, w = 1 / r
+      });
+      theta[size_t(i)] = double(mat.theta_factor) * sum / m[size_t(i)];
+    }
+    for (GO i = 0; i < N; ++i) {
+      if (!spec.is_pd(i)) continue;
+      double F[2] = {0, 0};
+      for_each_partner(i, [&](GO j, double r, double beta, const double* n) {
+        const double w = 1 / r, e = extension(i, j, n);
+        const double t_ij = mat.A / m[size_t(i)] * w * r * theta[size_t(i)] + mat.B / m[size_t(i)] * w * e;
+        const double t_ji = mat.A / m[size_t(j)] * w * r * theta[size_t(j)] + mat.B / m[size_t(j)] * w * e;
+        for (int a = 0; a < dim; ++a) F[a] += bond_factor(i, j) * beta * V * (t_ij + t_ji) * n[a];
+      });
+      for (int a = 0; a < dim; ++a) K.at(i * dim + a, c) = -V * F[a];
+    }
+  }
   return K;
 }
 

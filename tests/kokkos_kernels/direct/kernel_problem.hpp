@@ -25,10 +25,12 @@ struct PlateSpec {
   double E = 1.0, nu = 1.0 / 3.0, thickness = 1.0;  // thickness: the bar's area in 1D
   std::vector<pd::CrackSegment> cracks;
   bool stateful = false;  // factors stored even without cracks (bonds that may break)
+  bool state_based = false;  // LPS rows (lps_rows.hpp) instead of bond-based ones
 
   GridDesc grid() const;
   bool is_pd(GO g) const;  // host-side region test
   double micromodulus() const;
+  pd::LpsMaterial lps() const;  // plane stress
   double node_volume() const;
   fem::ElementMatrix element() const;
 };
@@ -42,6 +44,10 @@ struct RankPart {
   DeviceView<std::uint8_t*> owned_is_pd;
   DeviceView<pd::StencilEntry*> stencil;
   pd::NeighborList families;  // factors when spec has cracks or is stateful
+  // State-based rows with bond state: the factors of the nodes within a horizon of
+  // the owned ones, ghosts' included, filled from a partition-free build here (what
+  // src/model/bond_window.cpp gathers from other ranks).
+  pd::BondWindow bond_window;
 
   CoupledRowsInput input(bool complement) const;
 };
@@ -68,6 +74,12 @@ struct DenseMatrix {
 // coming from the PD nodes whose horizon holds them.
 DenseMatrix dense_rows(const PlateSpec& spec, bool complement,
                        const std::function<double(GO, GO)>& bond_factor);
+
+// The state-based rows (spec.state_based), from the LPS formulas of lps_law.hpp
+// evaluated directly: column c of a PD row is -V F_i(u = e_c), with theta and F summed
+// over all nodes of the grid (each a material point) and bond_factor(i, j) taking a
+// broken bond out of the pair force and both dilatations. FEM rows as dense_rows.
+DenseMatrix dense_lps_rows(const PlateSpec& spec, const std::function<double(GO, GO)>& bond_factor);
 
 // A smooth field that is no polynomial (so no row of K u vanishes by accident).
 std::vector<double> test_field(const GridDesc& grid);

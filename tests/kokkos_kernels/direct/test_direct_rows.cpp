@@ -165,5 +165,64 @@ TEST(DirectRows, OrderedAndMatrixFreeProductsEqualTheDenseProduct) {
   }
 }
 
+// The state-based rows (lps_rows.cpp) against the dense LPS rows: intact and with a
+// crack (the bond window filled across parts), coupled, moment-matched weights, at
+// nu = 0.2 (A != 0), on 1 and 3 parts; then the values-only refill of the intact
+// graph with the crack's factors, and the matrix-free operator on the cracked rows.
+TEST(DirectRows, StateBasedRowsWithBrokenBondsEqualTheDenseLpsRows) {
+  const double yc = 0.85, xa = 0.7613, xb = 1.3387;
+  PlateSpec spec;
+  spec.state_based = true;
+  spec.moment = true;
+  spec.nu = 0.2;
+  spec.stateful = true;
+  PlateSpec cracked = spec;
+  cracked.cracks = {pd::CrackSegment{xa, yc, xb, yc}};
+  const GridDesc grid = spec.grid();
+  const DenseMatrix K_intact = dense_lps_rows(spec, unit_factor);
+  const DenseMatrix K_cracked = dense_lps_rows(cracked, horizontal_crack(grid, yc, xa, xb));
+  size_t changed = 0;
+  for (size_t q = 0; q < K_intact.a.size(); ++q) changed += std::abs(K_intact.a[q] - K_cracked.a[q]) > 1e-12;
+  EXPECT_GT(changed, 500u) << "the crack must change the rows";
+  const std::vector<double> u = test_field(grid);
+  int part_no = 0;
+  for (int parts : {1, 3}) {
+    const auto intact = make_partition(spec, parts);
+    const auto broken = make_partition(cracked, parts);
+    for (size_t k = 0; k < intact.size(); ++k) {
+      const std::string tag = "lps.part" + std::to_string(part_no++);
+      CoupledRows rows = assemble_coupled_rows(intact[k].input(false));
+      expect_rows_equal_dense(intact[k], rows, K_intact, tag + ".intact");
+      const CoupledRows fresh = assemble_coupled_rows(broken[k].input(false));
+      expect_rows_equal_dense(broken[k], fresh, K_cracked, tag + ".cracked");
+      // The refill: the crack's factors into the intact part's families and window.
+      RankPart refilled = intact[k];
+      Kokkos::deep_copy(refilled.families.factor, broken[k].families.factor);
+      Kokkos::deep_copy(refilled.bond_window.factor, broken[k].bond_window.factor);
+      fill_coupled_rows(refilled.input(false), rows, true);
+      EXPECT_EQ(to_host_vector(rows.csr.col), to_host_vector(fresh.csr.col)) << tag;
+      EXPECT_EQ(to_host_vector(rows.csr.val), to_host_vector(fresh.csr.val)) << tag;  // bit for bit
+      record_exact(tag + ".row_ptr", rows.csr.row_ptr);
+      record_exact(tag + ".col", rows.csr.col);
+      record_exact(tag + ".val", rows.csr.val);
+      // Matrix-free: f = K u on the cracked part, against the dense product.
+      const MatrixFreeRows op = make_matrix_free_rows(broken[k].input(false));
+      DeviceView<double*> y("direct::y_lps", broken[k].n_owned * spec.dim);
+      matrix_free_apply(op, on_columns(op.columns, spec.dim, u), y);
+      const auto hy = to_host_vector(y);
+      record_exact(tag + ".matrix_free", y);
+      for (GO r = 0; r < broken[k].n_owned * spec.dim; ++r) {
+        const GO grow = broken[k].n0 * spec.dim + r;
+        double dense = 0, mag = 0;
+        for (GO c = 0; c < K_cracked.n; ++c) {
+          dense += K_cracked.at(grow, c) * u[size_t(c)];
+          mag += std::abs(K_cracked.at(grow, c) * u[size_t(c)]);
+        }
+        ASSERT_NEAR(hy[size_t(r)], dense, 1e-12 * mag + 1e-300) << tag << " dof " << grow;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fempd::direct
