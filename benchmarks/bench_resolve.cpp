@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     long long broken = 0;
     const double round_s = timed(comm, [&] {
       broken = sum_over_ranks(pd::break_stretched_bonds(stretch, s0, 1.0), comm);
-      fill_coupled_rows(input, rows, true);
+      refill_after_breaking(model, families, rows, comm);
     });
     require(broken > 0, "the round broke no bond");
 

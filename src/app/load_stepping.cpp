@@ -70,7 +70,6 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
   const FractureSpec& spec = *scene.fracture;
   const int dim = model.dim();
   const GO n_dofs = model.owned_dofs();
-  const CoupledRowsInput input = rows_input(model, families, false);  // shares the bond factors
   pd::StretchInput stretch = stretch_input(model, families, rows.columns);
 
   FractureResult out;
@@ -188,8 +187,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       const long long broken = sum_over_ranks(pd::break_stretched_bonds(stretch, spec.critical_stretch, floor), comm);
       step.broken_step += broken;
       broken_total += broken;
-      bonds_changed(model, families, comm);
-      fill_coupled_rows(input, rows, true);
+      refill_after_breaking(model, families, rows, comm);
       ++step.rounds;
     }
     if (solve_failed) break;

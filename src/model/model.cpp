@@ -125,8 +125,9 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, bool c
   return in;
 }
 
-void bonds_changed(const Model& model, const Families& families, MPI_Comm comm) {
+void refill_after_breaking(const Model& model, const Families& families, CoupledRows& rows, MPI_Comm comm) {
   if (!families.window.empty()) refresh_bond_window(model, families.list, families.window, comm);
+  fill_coupled_rows(rows_input(model, families, false), rows, true);
 }
 
 Families build_families(const Model& model, MPI_Comm comm) {

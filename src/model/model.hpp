@@ -56,15 +56,17 @@ struct Families {
   long long broken_bonds = 0;  // of those, broken (global)
   std::vector<long long> bonds_cut;  // per crack (global pairs)
   // State-based rows with bond state: the factors their rows read, ghosts' included
-  // (model/bond_window.hpp); refresh it after bonds break (bonds_changed).
+  // (model/bond_window.hpp); refreshed by refill_after_breaking.
   pd::BondWindow window;
   double seconds = 0;
 };
 Families build_families(const Model& model, MPI_Comm comm);
 
-// After bonds broke (families.list.factor): brings what the rows read up to date.
-// Collective.
-void bonds_changed(const Model& model, const Families& families, MPI_Comm comm);
+// After bonds broke (families.list.factor): new values on the graph of `rows` (the
+// model's coupled rows), the ghost nodes' bond state that state-based rows read
+// brought up to date first. Collective. The one way to refill after breaking: a
+// refill without the refresh would leave state-based rows on their old ghosts.
+void refill_after_breaking(const Model& model, const Families& families, CoupledRows& rows, MPI_Comm comm);
 
 // The kernel input for the model's coupled rows, or its complement rows.
 CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement);

@@ -364,7 +364,9 @@ TEST(Fracture, StateBasedCriticalStretchReleasesTheFractureEnergyAcrossACut) {
         std::printf("lps cut energy / G0, %s nu = %.1f, m = %g: %.6f\n", plane == pd::PlaneModel::Stress ? "stress" : "strain",
                     nu, m, ratio);
         EXPECT_NEAR(ratio, 1.0, m == 3.0 ? 0.025 : m == 6.0 ? 0.005 : 0.0015) << "nu " << nu << " m " << m;
-        if (m > 3.0) EXPECT_LT(std::fabs(ratio - 1), previous) << "the lattice sum converges to the continuum";
+        if (m > 3.0) {
+          EXPECT_LT(std::fabs(ratio - 1), previous) << "the lattice sum converges to the continuum";
+        }
         previous = std::fabs(ratio - 1);
       }
     }

@@ -348,8 +348,8 @@ TEST(LpsRows, BrokenBondsLeaveThePairForceAndBothEndsDilatations) {
   for (const auto& [key, value] : K_intact) EXPECT_TRUE(K.count(key)) << "entry missing from the cracked graph";
 }
 
-// The values-only refill (fill_coupled_rows, refill_lps_rows) after the factors
-// change and the window is refreshed from the owners (bonds_changed): mending every
+// The values-only refill (refill_after_breaking: the window refreshed from the
+// owners, then fill_coupled_rows, refill_lps_rows) after the factors change: mending every
 // bond gives the intact grid's matrix, breaking them again the cracked one, on the
 // same storage.
 TEST(LpsRows, RefillAfterTheBondsChangeEqualsAFreshAssembly) {
@@ -374,12 +374,10 @@ TEST(LpsRows, RefillAfterTheBondsChangeEqualsAFreshAssembly) {
   const DeviceView<double*> saved("saved", families.list.factor.extent(0));
   Kokkos::deep_copy(saved, families.list.factor);
   Kokkos::deep_copy(families.list.factor, 1.0);
-  bonds_changed(model, families, testkit::world());
-  fill_coupled_rows(in, rows, true);
+  refill_after_breaking(model, families, rows, testkit::world());
   expect_same(testkit::gather_matrix(rows, 2, testkit::world()), K_intact);
   Kokkos::deep_copy(families.list.factor, saved);
-  bonds_changed(model, families, testkit::world());
-  fill_coupled_rows(in, rows, true);
+  refill_after_breaking(model, families, rows, testkit::world());
   expect_same(testkit::gather_matrix(rows, 2, testkit::world()), K_cracked);
   size_t changed = 0;
   for (const auto& [key, value] : K_intact) changed += std::fabs(entry(K_cracked, key.first, key.second) - value) > 1e-10;
