@@ -534,7 +534,8 @@ def lps_section(rows, out):
     if asm:
         out.append("Assembly, all-PD grid of 1e6 nodes, m = 3, PA-HHB, 2 ranks, medians of 5, the STREAM write of the "
                    "same bytes in the same run (`fempd_bench_assembly --set peridynamics.model=...`). State-based rows "
-                   "reach two horizons; they are built in one pass (no separate graph phase, no values-only refill).\n")
+                   "reach two horizons; they are built in one pass (no separate graph phase; after bonds break the "
+                   "values-only refill reruns the fill on the same graph).\n")
         table(out, ["model", "bonds", "nonzeros", "matrix MB", "assembly s", "x STREAM", "cold assembly s"],
               [[r["model"], r["bonds"], r["nnz"], f(float(r["matrix_bytes"]) / 1e6, "%.0f"), f(r["assembly_s"]),
                 f(r["assembly_over_stream"], "%.2f"), f(r["cold_assembly_s"])] for r in asm])
@@ -543,8 +544,8 @@ def lps_section(rows, out):
                        "time.\n" % (float(asm[1]["nnz"]) / float(asm[0]["nnz"]),
                                      float(asm[1]["assembly_s"]) / float(asm[0]["assembly_s"])))
         out.append("The ratio to STREAM moves with the VM's memory bandwidth more than the assembly does: in "
-                   "three runs of this code on 2026-12-16 STREAM wrote the 6.2 GB in 0.13-0.15 s and the state-based "
-                   "assembly took 3.3-3.45x that (0.45-0.48 s); earlier builds of the same day, with a slower fill, "
+                   "four runs of this code on 2026-12-16 STREAM wrote the 6.2 GB in 0.13-0.18 s and the state-based "
+                   "assembly took 2.5-3.45x that (0.45-0.48 s); earlier builds of the same day, with a slower fill, "
                    "took 0.69-0.79 s, 2.2-3.0x a STREAM then at 0.23-0.36 s. The rows near "
                    "the grid's edges (3 % here) take the general path, |S|^2 work each where a bulk row copies a "
                    "template; how much of the time they take is not measured yet.\n")
@@ -559,7 +560,9 @@ def lps_section(rows, out):
     if len(coupled) > 1:
         ratios = ["%.2f" % (abs(float(a["e_r"])) / abs(float(b["e_r"]))) for a, b in zip(coupled, coupled[1:])]
         out.append("With the moment-matched weights the coupled plate's |e_r| falls by %s per halving of dx (dx^2 "
-                   "gives 4).\n" % ", ".join(ratios))
+                   "gives 4). The first halving, from delta = 3 with the PD box under seven horizons wide, is "
+                   "short of the dx^2 law for bond-based PD too (2.4, then 3.4 and 3.7: docs/balance.md).\n"
+                   % ", ".join(ratios))
 
 
 def main():

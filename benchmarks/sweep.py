@@ -406,7 +406,7 @@ def main():
     args.reference_spacings = [0.0625, 0.03125]
     args.output_spacing = 0.08
     args.crack_spacings, args.crack_pd_levels = [0.1, 0.05, 0.025], 2
-    args.lps_spacings, args.lps_pd_min_spacing = [1, 0.5, 0.25, 0.125], 0.25
+    args.lps_spacings, args.lps_pd_min_spacing = [1, 0.5, 0.25, 0.125, 0.0625], 0.25
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
         args.suffix, args.repeats = "_smoke", 1
