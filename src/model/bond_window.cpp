@@ -38,9 +38,9 @@ void refresh_bond_window(const Model& model, const pd::NeighborList& list, const
   // Every rank's window follows from the block partition, so each rank knows what
   // to send where: its owned nodes inside each other rank's window.
   const int size = mpi_size(comm), me = mpi_rank(comm), w = window.width;
-  // MPI counts and displacements are ints: a rank's window must fit one (2^31 factors,
-  // 16 GB, far past what the resource estimate lets a rank allocate).
-  // Decided on the largest window, so that every rank throws alike.
+  // MPI counts and displacements are ints: every window must fit one (2^31 factors,
+  // 16 GB, far past what the resource estimate lets a rank allocate). Decided on the
+  // largest window, so that every rank throws alike.
   const double largest = max_over_ranks(double(window.factor.extent(0)), comm);
   if (largest > double(std::numeric_limits<int>::max()))
     throw Error("a bond-state window of " + std::to_string((long long)largest) +
