@@ -563,6 +563,15 @@ def lps_section(rows, out):
                    "gives 4). The first halving, from delta = 3 with the PD box under seven horizons wide, is "
                    "short of the dx^2 law for bond-based PD too (2.4, then 3.4 and 3.7: docs/balance.md).\n"
                    % ", ".join(ratios))
+    standard = {}
+    for r in rows:  # the finest coupled run of each standard rule
+        if r["pd_model"] == "lps" and r["model"] == "coupled" and r["rule"] != "moment" and r["e_r"]:
+            if r["rule"] not in standard or float(r["spacing"]) < float(standard[r["rule"]]["spacing"]):
+                standard[r["rule"]] = r
+    if standard:
+        out.append("The standard rules plateau, as with bond-based PD (docs/balance.md): |e_r| at the finest dx "
+                   "%s.\n" % ", ".join("%s %.2g (dx = %s)" % (k, abs(float(v["e_r"])), v["spacing"])
+                                         for k, v in standard.items()))
 
 
 def main():

@@ -353,7 +353,7 @@ def study_crack(args):
 def study_lps(args):
     """The Table 1 plate at nu = 0.3 (plane stress) with state-based PD (peridynamics.model:
     lps): per partial-volume rule and dx at m = 3, the coupled plate's e_r and the error of
-    its deflection w against the converged FEM value; PD only likewise; and bond-based PD
+    its deflection w against the converged FEM value; PD only likewise (PA-HHB and moment); and bond-based PD
     coupled to the same FEM (nu = 1/3 in its PD region), whose e_r cannot vanish. With the
     assembly time and nonzeros of each."""
     nu = ["material.nu=0.3"]
@@ -361,7 +361,8 @@ def study_lps(args):
           "solver.max_iterations=3000"]
     w_ref = plate_reference(args.reference_spacings, nu)
     rows = []
-    runs = [("lps", rule, model) for rule in ("hhb", "moment") for model in ("coupled", "pd")]
+    runs = [("lps", rule, "coupled") for rule in ("fa", "hhb", "pdlammps", "ac", "moment")]
+    runs += [("lps", rule, "pd") for rule in ("hhb", "moment")]
     runs += [("bond", "moment", "coupled")]
     for pd_model, rule, model in runs:
         for dx in args.lps_spacings:
