@@ -213,7 +213,8 @@ TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
   EXPECT_EQ(all.broken_bonds, one.broken_bonds);
   EXPECT_EQ(all.max_damage, one.max_damage);
 }
-INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps"));
+INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps"),
+                         [](const auto& info) { return std::string(info.param); });
 
 // inputs/strip2d_stable_crack.yaml (dx = 0.1, delta = 0.3): an edge crack in a strip
 // whose grips open less along its length grows stably and straight. Its energy: the
@@ -322,7 +323,8 @@ job:
   EXPECT_TRUE(fr.reached_fem);
   EXPECT_EQ(r.max_damage, 1.0) << "the middle PD node has lost every bond";
 }
-INSTANTIATE_TEST_SUITE_P(Fracture, UniformBar, ::testing::Values("bond", "lps"));
+INSTANTIATE_TEST_SUITE_P(Fracture, UniformBar, ::testing::Values("bond", "lps"),
+                         [](const auto& info) { return std::string(info.param); });
 
 TEST(Fracture, CriticalStretchReleasesTheFractureEnergyAcrossACut) {
   // G0 = 9 E s0^2 delta / (4 pi) in plane stress (docs/theory.md): the energy of the
