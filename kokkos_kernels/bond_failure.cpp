@@ -76,16 +76,16 @@ double lps_cut_energy(const DeviceView<StencilEntry*>& stencil, const LpsMateria
   const double V = node_volume;
   // across(e): how many node rows the offset spans across the cut (dj in 2D, di in 1D).
   auto across = [&](const StencilEntry& e) { return dim == 1 ? e.di : e.dj; };
-  double m = 0, pair = 0;
+  double m = 0;
   int rows = 0;
   for (size_t k = 0; k < h.extent(0); ++k) {
     const double r = h(k).s * dx;
     m += lps_influence(r) * h(k).beta * V * r * r;
-    if (across(h(k)) > 0) pair += double(across(h(k))) * h(k).beta * r;
     rows = std::max(rows, across(h(k)));
   }
-  // Pair energy: each crossing bond stores (B / m) w (s0 r)^2 beta V^2 (half at each end).
-  double energy = mat.B / m * s0 * s0 * V * V * pair;
+  // Pair energy: each crossing bond stores (B / m) w (s0 r)^2 beta V^2 (half at each
+  // end), a bond-based bond's with c = 2 B / m (none in 1D, where B = 0).
+  double energy = dim == 2 ? cut_energy_2d(stencil, 2.0 * mat.B / m, s0, cut_area / dx, dx) * cut_area : 0.0;
   // Dilatation energy of the nodes k rows from the cut, on both sides:
   // theta_k = (d / m) sum_{across > k} w beta V r (s0 r).
   for (int k = 0; k < rows; ++k) {

@@ -121,8 +121,8 @@ DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO h
 }
 
 NodeRange lps_partner_range(const GridDesc& grid, double horizon_ratio, GO n0, GO n_owned) {
-  const GO R = pd::stencil_radius(horizon_ratio), n1 = n0 + n_owned;
-  const GO reach = grid.dim == 1 ? R : R * grid.nx + R;
+  // A partner is as far, in global id, as a bond-based row's farthest column.
+  const GO reach = column_reach(grid, horizon_ratio, true), n1 = n0 + n_owned;
   NodeRange r;
   r.lo = n0 > reach ? n0 - reach : 0;
   r.hi = n1 + reach < grid.num_nodes() ? n1 + reach : grid.num_nodes();
