@@ -62,6 +62,8 @@ add_library(fempd_lib STATIC
   src/linalg/linear_system.cpp
   src/linalg/parameter_check.cpp
   src/linalg/parameter_list.cpp
+  src/linalg/grid_coarsening.cpp
+  src/linalg/precond_geometric.cpp
   src/linalg/precond_muelu.cpp
   src/linalg/solve_direct.cpp
   src/linalg/solve_iterative.cpp

@@ -1,17 +1,18 @@
 #!/usr/bin/python3
 """Peer study: the very system fempd solves, solved by PETSc 3.18 (python3-petsc4py,
-Debian), in the same run as fempd's own solves; and fempd's MueLu choices measured
-on it. Run by benchmarks/run_peer.sh; results in benchmarks/results/peer.csv and
-benchmarks/results/muelu.csv, tables in docs/benchmarks.md ("Peer solvers",
-"MueLu choices").
+Debian), in the same run as fempd's own solves; and fempd's preconditioner choices
+measured on it. Run by benchmarks/run_peer.sh; results in benchmarks/results/peer.csv and
+benchmarks/results/preconditioners.csv, tables in docs/benchmarks.md ("Peer solvers",
+"Preconditioner choices").
 
 For each grid spacing of the coupled Table 1 plate (inputs/plate2d_table1.yaml,
 parameters.model=coupled, one rank, GMRES(200), relative tolerance 1e-8):
   1. fempd writes the constrained system (output.matrix: K with Dirichlet rows,
      F, the rigid-body modes) as MatrixMarket;
-  2. fempd solves it REPEATS times per MueLu configuration (timing_s.solve: the
-     preconditioner setup, the Krylov iterations and fempd's true-residual check);
-  3. PETSc solves the same matrix, alternating with fempd's default, each solve in a
+  2. fempd solves it REPEATS times per preconditioner configuration (CONFIGS:
+     its geometric multigrid and MueLu, with one choice changed each; timing_s.solve:
+     the preconditioner setup, the Krylov iterations and fempd's true-residual check);
+  3. PETSc solves the same matrix, alternating with fempd's two multigrids, each solve in a
      fresh process as fempd's is (both pay for first-touching the memory their setup
      allocates; the matrix is loaded from PETSc's binary format first): GMRES(200) +
      GAMG with the rigid-body near-null space and block size 2; hypre BoomerAMG
@@ -51,19 +52,30 @@ PLATE = os.path.join(ROOT, "inputs", "plate2d_table1.yaml")
 BASE = ["parameters.model=coupled", "solver.type=iterative", "solver.tolerance=1e-8", "solver.restart=200",
         "output.csv=false", "output.vtu=false", "output.exodus=false"]
 
-# fempd's MueLu configurations: name -> solver.muelu overrides of the defaults in
-# src/linalg/precond_muelu.cpp (Chebyshev degree 2); sgs_1 is the earlier default.
-MUELU = {
-    "default": [],
-    "sgs_1": ['solver.muelu={"smoother: type": RELAXATION, "smoother: params": '
-              '{"relaxation: type": Symmetric Gauss-Seidel, "relaxation: sweeps": 1}}'],
-    "unsmoothed": ['solver.muelu={"multigrid algorithm": unsmoothed}'],
-    "chebyshev_3": ['solver.muelu={"smoother: type": CHEBYSHEV, "smoother: params": {"chebyshev: degree": 3}}'],
-    "drop_0.02": ['solver.muelu={"aggregation: drop tol": 0.02}'],
-    "pre_only": ['solver.muelu={"smoother: pre or post": pre}'],
-    "coarse_2000": ['solver.muelu={"coarse: max size": 2000}'],
-    "icgs": ['solver.belos={Orthogonalization: ICGS}'],
+# fempd's preconditioner configurations: name -> scene overrides. `geometric` is the
+# default (src/linalg/precond_geometric.cpp: Chebyshev degree 3, coarsest level 400
+# dofs by dense LU); the muelu ones are src/linalg/precond_muelu.cpp's defaults
+# (Chebyshev degree 2) with one choice changed; muelu_sgs_1 was its earlier default.
+MUELU_ON = ["solver.preconditioner=MueLu"]
+CONFIGS = {
+    "geometric": [],
+    "geometric_cheb_2": ['solver.multigrid={"smoother: params": {"chebyshev: degree": 2}}'],
+    "geometric_cheb_4": ['solver.multigrid={"smoother: params": {"chebyshev: degree": 4}}'],
+    "geometric_sgs_1": ['solver.multigrid={"smoother: type": RELAXATION, "smoother: params": '
+                        '{"relaxation: type": Symmetric Gauss-Seidel}}'],
+    "geometric_coarse_100": ['solver.multigrid={"coarse: max size": 100}'],
+    "muelu": MUELU_ON,
+    "muelu_sgs_1": MUELU_ON + ['solver.muelu={"smoother: type": RELAXATION, "smoother: params": '
+                               '{"relaxation: type": Symmetric Gauss-Seidel, "relaxation: sweeps": 1}}'],
+    "muelu_unsmoothed": MUELU_ON + ['solver.muelu={"multigrid algorithm": unsmoothed}'],
+    "muelu_chebyshev_3": MUELU_ON + ['solver.muelu={"smoother: type": CHEBYSHEV, "smoother: params": '
+                                     '{"chebyshev: degree": 3}}'],
+    "muelu_drop_0.02": MUELU_ON + ['solver.muelu={"aggregation: drop tol": 0.02}'],
+    "muelu_coarse_2000": MUELU_ON + ['solver.muelu={"coarse: max size": 2000}'],
+    "geometric_icgs": ['solver.belos={Orthogonalization: ICGS}'],
 }
+# The fempd rows of the peer table, alternated with PETSc's.
+FEMPD_PEERS = {"fempd GMRES + geometric multigrid": [], "fempd GMRES + MueLu": MUELU_ON}
 
 
 def fempd(spacing, sets, out=None):
@@ -199,14 +211,14 @@ def main():
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--mumps-max-dofs", type=float, default=5e5)
     p.add_argument("--boomeramg-max-dofs", type=float, default=5e5)
-    p.add_argument("--muelu", nargs="*", default=list(MUELU), help="MueLu configurations to measure")
+    p.add_argument("--configs", nargs="*", default=list(CONFIGS), help="fempd configurations to measure")
     p.add_argument("--suffix", default="")
     p.add_argument("--solve-one", nargs=2, metavar=("KIND", "CACHE"), help=argparse.SUPPRESS)
     args = p.parse_args()
     if args.solve_one:
         solve_one(*args.solve_one)
         return 0
-    peer_rows, muelu_rows = [], []
+    peer_rows, config_rows = [], []
     for dx in args.spacings:
         cache = tempfile.mkdtemp()
         with tempfile.TemporaryDirectory() as folder:
@@ -219,11 +231,11 @@ def main():
         print("dx %g: %d dofs, %d nonzeros" % (dx, dofs, M.getInfo()["nz_used"]), flush=True)
         save_system(M, b, Z, cache)
         M.destroy()
-        # fempd's MueLu configurations.
-        for name in args.muelu:
-            if name == "unsmoothed" and dofs > args.mumps_max_dofs:
+        # fempd's preconditioner configurations.
+        for name in args.configs:
+            if name == "muelu_unsmoothed" and dofs > args.mumps_max_dofs:
                 continue  # 5-7x the default's time at every size measured; once is enough
-            runs = [fempd(dx, MUELU[name]) for _ in range(args.repeats)]
+            runs = [fempd(dx, CONFIGS[name]) for _ in range(args.repeats)]
             ok = [r for r in runs if "error" not in r]
             row = dict(spacing=dx, dofs=dofs, config=name)
             if not ok:
@@ -233,24 +245,25 @@ def main():
                            setup_s=round(statistics.median(r["solver"]["setup_s"] for r in ok), 3),
                            solve_s=round(statistics.median(r["timing_s"]["solve"] for r in ok), 3),
                            relative_residual=ok[0]["solver"]["relative_residual"], note="")
-            muelu_rows.append(row)
+            config_rows.append(row)
             print(row, flush=True)
         # fempd's default and each PETSc solver, alternating, in the same run.
         # The slow ones (tens of times GAMG's time) once, and only where they finish.
         once = (["PETSc BoomerAMG"] if dofs <= args.boomeramg_max_dofs else []) + \
                (["PETSc MUMPS"] if dofs <= args.mumps_max_dofs else [])
-        times = {k: [] for k in ["fempd GMRES + MueLu", "PETSc GAMG"] + once}
+        times = {k: [] for k in list(FEMPD_PEERS) + ["PETSc GAMG"] + once}
         detail = {}
         for rep in range(args.repeats):
-            s = fempd(dx, [])
-            times["fempd GMRES + MueLu"].append(s["timing_s"]["solve"])
-            detail["fempd GMRES + MueLu"] = dict(iterations=s["solver"]["iterations"], setup_s=s["solver"]["setup_s"],
-                                                 relative_residual=s["solver"]["relative_residual"])
+            for k, sets in FEMPD_PEERS.items():
+                s = fempd(dx, sets)
+                times[k].append(s["timing_s"]["solve"])
+                detail[k] = dict(iterations=s["solver"]["iterations"], setup_s=s["solver"]["setup_s"],
+                                 relative_residual=s["solver"]["relative_residual"])
             for k in ["PETSc GAMG"] + (once if rep == 0 else []):
                 r = petsc_solve_fresh(k, cache)
                 times[k].append(r["solve_s"])
                 detail[k] = r
-        fempd_t = statistics.median(times["fempd GMRES + MueLu"])
+        fempd_t = statistics.median(times["fempd GMRES + geometric multigrid"])
         gamg_t = statistics.median(times["PETSc GAMG"])
         for k, ts in times.items():
             d = detail[k]
@@ -262,7 +275,7 @@ def main():
         print("dx %g: fempd / PETSc GAMG = %.3f" % (dx, fempd_t / gamg_t), flush=True)
         shutil.rmtree(cache)
     write("peer" + args.suffix, peer_rows)
-    write("muelu" + args.suffix, muelu_rows)
+    write("preconditioners" + args.suffix, config_rows)
     return 0
 
 

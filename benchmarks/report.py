@@ -402,24 +402,30 @@ def peer_section(rows, out):
     # Where the difference sits: setup, and the cost of one iteration.
     for dofs in sorted({r["dofs"] for r in rows}, key=int):
         by = {r["solver"]: r for r in rows if r["dofs"] == dofs}
-        a, g = by.get("fempd GMRES + MueLu"), by.get("PETSc GAMG")
-        if not (a and g):
-            continue
+        g = by.get("PETSc GAMG")
         per = lambda r: (float(r["solve_s"]) - float(r["setup_s"])) / max(1, int(r["iterations"])) * 1e3
-        out.append("At %s dofs fempd takes %sx PETSc GAMG's time: setup %s s against %s s, then %s against %s "
-                   "iterations at %.0f against %.0f ms each." % (dofs, a["over_gamg"], a["setup_s"], g["setup_s"],
-                                                                   a["iterations"], g["iterations"], per(a), per(g)))
+        for name in ["fempd GMRES + geometric multigrid", "fempd GMRES + MueLu"]:
+            a = by.get(name)
+            if not (a and g):
+                continue
+            out.append("At %s dofs %s takes %sx PETSc GAMG's time: setup %s s against %s s, then %s against %s "
+                       "iterations at %.0f against %.0f ms each." % (dofs, name, a["over_gamg"], a["setup_s"],
+                                                                       g["setup_s"], a["iterations"], g["iterations"],
+                                                                       per(a), per(g)))
     out.append("")
 
 
-def muelu_section(rows, out):
-    out.append("## MueLu choices on the same matrix\n")
-    out.append("Command: `benchmarks/run_peer.sh` (the same runs as the peer table). Each row: fempd's default "
-               "(src/linalg/precond_muelu.cpp: smoothed aggregation, Chebyshev smoother of degree 2, coarse "
-               "level smoothed) with one choice changed through `solver.muelu` or `solver.belos`; `sgs_1` is "
-               "the earlier default (one symmetric Gauss-Seidel sweep); medians of 3. The same configuration "
-               "varied by up to 40 % between runs of this study on this VM: read differences under 15 % as "
-               "noise.\n")
+def preconditioners_section(rows, out):
+    out.append("## Preconditioner choices on the same matrix\n")
+    out.append("Command: `benchmarks/run_peer.sh` (the same runs as the peer table). Each row: one of fempd's two "
+               "multigrids with one choice changed (benchmarks/peer_petsc.py, CONFIGS). `geometric` is the 2D "
+               "default (src/linalg/precond_geometric.cpp: the grid coarsened by two per level, linear "
+               "interpolation, Galerkin coarse operators, Chebyshev smoother of degree 3, coarsest level of at "
+               "most 400 dofs by dense LU), changed through `solver.multigrid` or `solver.belos`; `muelu` is "
+               "src/linalg/precond_muelu.cpp (smoothed aggregation, Chebyshev of degree 2, coarse level "
+               "smoothed), changed through `solver.muelu`; `muelu_sgs_1` is its earlier default. Medians of 3. "
+               "The same configuration varied by up to 40 % between runs of this study on this VM: read "
+               "differences under 15 % as noise.\n")
     machine_lines(out, "peer")
     table(out, ["dofs", "configuration", "iterations", "setup s", "solve s"],
           [[r["dofs"], r["config"], r.get("iterations", ""), r.get("setup_s", ""), r.get("solve_s", "") or r.get("note", "")]
@@ -588,7 +594,7 @@ def main():
                           ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
-                          ("muelu", muelu_section), ("lps", lps_section)]:
+                          ("preconditioners", preconditioners_section), ("lps", lps_section)]:
         rows = load(name)
         if rows:
             section(rows, out)

@@ -32,7 +32,9 @@ fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
           output/test_output_set.cpp
           output/test_exodus_writer.cpp
           linalg/test_write_system.cpp
-          linalg/test_solve_reuse.cpp)
+          linalg/test_solve_reuse.cpp
+          linalg/test_grid_coarsening.cpp
+          linalg/test_geometric_multigrid.cpp)
 # The Exodus test reads files back with the Exodus library's own API.
 target_include_directories(test_core SYSTEM PRIVATE ${EXODUS_INCLUDE_DIR})
 target_link_libraries(test_core PRIVATE ${EXODUS_LIBRARY})
@@ -79,7 +81,7 @@ fempd_add_cli_test(NAME cli.kokkos_help RANKS 1 ARGS --kokkos-help EXPECT_OUTPUT
 fempd_add_cli_test(NAME cli.version RANKS 1 ARGS --version
   EXPECT_OUTPUT "^fempd [0-9.]+ \\(Trilinos 13[.0-9]*, Kokkos [0-9.]+ [A-Za-z]+, [A-Za-z]")
 fempd_add_shell_test(NAME cli.no_belos_chatter RANKS 2
-  SCRIPT "mkdir -p @BUILD@/cli_runs && @MPIRUN@ @FEMPD@ run inputs/plate2d_table1.yaml --set parameters.model=coupled --set solver.type=iterative --out @BUILD@/cli_runs/quiet > @BUILD@/cli_runs/quiet.log 2>&1 && ! grep -qi belos @BUILD@/cli_runs/quiet.log && grep -q 'solve: GMRES + MueLu' @BUILD@/cli_runs/quiet.log && echo no-chatter"
+  SCRIPT "mkdir -p @BUILD@/cli_runs && @MPIRUN@ @FEMPD@ run inputs/plate2d_table1.yaml --set parameters.model=coupled --set solver.type=iterative --out @BUILD@/cli_runs/quiet > @BUILD@/cli_runs/quiet.log 2>&1 && ! grep -qi belos @BUILD@/cli_runs/quiet.log && grep -q 'solve: GMRES + geometric' @BUILD@/cli_runs/quiet.log && echo no-chatter"
   EXPECT_OUTPUT "no-chatter")
 fempd_add_cli_test(NAME cli.validate RANKS 1 2 ARGS validate inputs/bar1d_table2.yaml
   EXPECT_OUTPUT "scene OK")

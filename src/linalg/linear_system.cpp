@@ -317,7 +317,7 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   if (spec.kind == SolverSpec::Kind::Direct) solve_direct(A, X, B, spec, report);
   else {
     if (!options.reuse_preconditioner) I.preconditioner = Teuchos::null;
-    solve_iterative(A, X, B, I.near_null_space(), spec, report, &I.preconditioner);
+    solve_iterative(A, X, B, I.near_null_space(), I.rows.grid, spec, report, &I.preconditioner);
     if (!options.keep_preconditioner) I.preconditioner = Teuchos::null;
   }
 

@@ -78,6 +78,18 @@ void check_solver_parameters(const SolverSpec& spec) {
     for (const char* extra : {"user data", "level 0", "level 1", "level 2", "level 3", "level 4"}) valid.push_back(extra);
     check_names(spec.muelu, valid, "solver.muelu", "MueLu");
   }
+  if (spec.multigrid.IsDefined() && spec.multigrid.IsMap()) {
+    // fempd's own geometric multigrid (src/linalg/precond_geometric.cpp): MueLu's names
+    // for the same choices; its smoother is an Ifpack2 preconditioner.
+    check_names(spec.multigrid, {"smoother: type", "smoother: params", "coarse: max size"}, "solver.multigrid",
+                "fempd's geometric multigrid");
+    const YAML::Node smoother = spec.multigrid["smoother: params"];
+    if (smoother.IsDefined() && !smoother.IsMap())
+      throw Error("scene key 'solver.multigrid.smoother: params': expected a map of Ifpack2 parameters");
+    Teuchos::ParameterList valid;
+    Ifpack2::getValidParameters(valid);
+    check_names(smoother, names_of(valid), "solver.multigrid.smoother: params", "Ifpack2");
+  }
   if (spec.amesos2.IsDefined() && spec.amesos2.IsMap()) {
     if (!Amesos2::query(spec.direct))
       throw Error("scene key 'solver.direct': Amesos2 has no solver '" + brief(spec.direct) + "' in this Trilinos build");

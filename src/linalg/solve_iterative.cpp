@@ -63,7 +63,7 @@ std::string belos_failure(const std::string& method, const std::string& what) {
 }  // namespace
 
 void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const MV>& b,
-                     const RCP<MV>& near_null_space, const SolverSpec& spec, SolveReport& report,
+                     const RCP<MV>& near_null_space, const GridDesc& grid, const SolverSpec& spec, SolveReport& report,
                      RCP<Operator>* kept) {
   const int restart = std::max(1, std::min(spec.restart, spec.max_iterations));
   const int chunk = std::min(spec.max_iterations, std::max(restart, (kChunkIterations / restart) * restart));
@@ -87,7 +87,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
   const auto setup_start = std::chrono::steady_clock::now();
   if (kept && !kept->is_null()) {
     problem->setRightPrec(*kept);
-    report.method += prec_name == "MUELU" ? " + MueLu" : " + " + prec_name;
+    report.method += prec_name == "MUELU" ? " + MueLu" : prec_name == "GEOMETRIC" ? " + geometric multigrid" : " + " + prec_name;
     report.preconditioner_reused = true;
   } else if (prec_name == "MUELU") {
     try {
@@ -100,6 +100,17 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
       throw Error("MueLu setup failed: " + brief(e.what(), 200));
     }
     report.method += " + MueLu";
+  } else if (prec_name == "GEOMETRIC") {
+    try {
+      RCP<Operator> gmg = make_geometric_multigrid(A, grid, spec.multigrid);
+      problem->setRightPrec(gmg);
+      if (kept) *kept = gmg;
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw Error("geometric multigrid setup failed: " + brief(e.what(), 200));
+    }
+    report.method += " + geometric multigrid";
   } else if (prec_name != "NONE") {
     RCP<Ifpack2::Preconditioner<Scalar, LO, GO>> prec;
     try {

@@ -28,6 +28,7 @@ struct SolverSpec {
   // Called on every rank with a progress line during long solves (rank 0 prints).
   std::function<void(const std::string&)> progress;
   YAML::Node belos, ifpack2, amesos2, muelu;  // passed through to Trilinos
+  YAML::Node multigrid;  // fempd's geometric multigrid (src/linalg/precond_geometric.cpp)
 };
 
 }  // namespace fempd

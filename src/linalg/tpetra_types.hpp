@@ -45,13 +45,16 @@ void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
 // prec: where a preconditioner is kept between solves: used as it is when it holds
 // one (report.preconditioner_reused), else the new one is stored there.
 void solve_iterative(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>& x,
-                     const Teuchos::RCP<const MV>& b, const Teuchos::RCP<MV>& near_null_space,
+                     const Teuchos::RCP<const MV>& b, const Teuchos::RCP<MV>& near_null_space, const GridDesc& grid,
                      const SolverSpec& spec, SolveReport& report, Teuchos::RCP<Operator>* prec = nullptr);
 
 // MueLu smoothed aggregation for A (src/linalg/precond_muelu.cpp: MueLu's headers
 // are slow to compile, so they live in one file).
 Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
                                   const Teuchos::RCP<MV>& near_null_space, const YAML::Node& params);
+// Geometric multigrid on A's grid (src/linalg/precond_geometric.cpp); params: solver.multigrid.
+Teuchos::RCP<Operator> make_geometric_multigrid(const Teuchos::RCP<const Matrix>& A, const GridDesc& grid,
+                                                const YAML::Node& params);
 void solve_direct(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>& x,
                   const Teuchos::RCP<const MV>& b, const SolverSpec& spec, SolveReport& report);
 

@@ -599,8 +599,10 @@ void read_job(const SceneNode& root, Scene& scene) {
 
 SolverSpec read_solver(const SceneNode& root, int dim) {
   SolverSpec s;
-  // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale.
-  s.preconditioner = dim == 1 ? "RILUK" : "MueLu";
+  // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale, and
+  // on fempd's grid the geometric hierarchy solves them in 0.4x the time of MueLu's
+  // smoothed aggregation (docs/benchmarks.md, "Peer solvers").
+  s.preconditioner = dim == 1 ? "RILUK" : "geometric";
   const auto node = root.optional_child("solver");
   if (!node) {
     s.residual_check = 10.0 * s.tolerance;
@@ -632,9 +634,10 @@ SolverSpec read_solver(const SceneNode& root, int dim) {
   if (node->has("ifpack2")) s.ifpack2 = node->passthrough("ifpack2");
   if (node->has("amesos2")) s.amesos2 = node->passthrough("amesos2");
   if (node->has("muelu")) s.muelu = node->passthrough("muelu");
-  for (const auto* sub : {&s.belos, &s.ifpack2, &s.amesos2, &s.muelu})
+  if (node->has("multigrid")) s.multigrid = node->passthrough("multigrid");
+  for (const auto* sub : {&s.belos, &s.ifpack2, &s.amesos2, &s.muelu, &s.multigrid})
     if (sub->IsDefined() && !sub->IsNull() && !sub->IsMap())
-      throw Error("scene key 'solver': the belos, ifpack2, amesos2 and muelu entries must be maps");
+      throw Error("scene key 'solver': the belos, ifpack2, amesos2, muelu and multigrid entries must be maps");
   return s;
 }
 

@@ -134,9 +134,10 @@ TEST(PatchTest, QuadraticFieldGivesTheExactFemNodalForce) {
 }
 
 TEST(Table1, MueLuWithAnotherSmootherSolvesTheSamePlate) {
-  // fempd's default smoother is Chebyshev (src/linalg/precond_muelu.cpp); a scene that
-  // names another type gets that type's own parameters, and the same displacements.
-  const std::vector<std::string> it = {"solver.type=iterative", "solver.tolerance=1e-11"};
+  // fempd's default MueLu smoother is Chebyshev (src/linalg/precond_muelu.cpp); a scene
+  // that names another type gets that type's own parameters, and the same displacements.
+  const std::vector<std::string> it = {"solver.type=iterative", "solver.preconditioner=MueLu",
+                                       "solver.tolerance=1e-11"};
   const RunResult cheb = table1("coupled", it);
   auto with = [&](const std::string& muelu) {
     std::vector<std::string> sets = it;
