@@ -10,6 +10,7 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "linalg/tpetra_types.hpp"
@@ -83,6 +84,15 @@ void check_solver_parameters(const SolverSpec& spec) {
     // for the same choices; its smoother is an Ifpack2 preconditioner.
     check_names(spec.multigrid, {"smoother: type", "smoother: params", "coarse: max size"}, "solver.multigrid",
                 "fempd's geometric multigrid");
+    const YAML::Node type = spec.multigrid["smoother: type"];
+    if (type.IsDefined() && !type.IsScalar())
+      throw Error("scene key 'solver.multigrid.smoother: type': expected an Ifpack2 preconditioner name");
+    const YAML::Node coarse = spec.multigrid["coarse: max size"];
+    double size = 0;
+    if (coarse.IsDefined() && !(coarse.IsScalar() && YAML::convert<double>::decode(coarse, size) && size >= 1 &&
+                                size <= double(kMaxMultigridCoarseDofs) && size == std::floor(size)))
+      throw Error("scene key 'solver.multigrid.coarse: max size': must be a whole number in [1, " +
+                  std::to_string(kMaxMultigridCoarseDofs) + "] (the coarsest level is a dense LU on every rank)");
     const YAML::Node smoother = spec.multigrid["smoother: params"];
     if (smoother.IsDefined() && !smoother.IsMap())
       throw Error("scene key 'solver.multigrid.smoother: params': expected a map of Ifpack2 parameters");

@@ -21,7 +21,6 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_LAPACK.hpp>
 #include <TpetraExt_TripleMatrixMultiply.hpp>
-#include <Tpetra_RowMatrixTransposer.hpp>
 
 #include <algorithm>
 #include <memory>
@@ -40,10 +39,10 @@ namespace {
 
 using Smoother = Ifpack2::Preconditioner<Scalar, LO, GO>;
 
-// The coarsest level's dense LU on every rank: 4000 dofs are 128 MB.
-constexpr GO kMaxDenseCoarse = 4000;
+constexpr GO kMaxDenseCoarse = kMaxMultigridCoarseDofs;
 
-// Defaults; `solver.multigrid` overrides them (check_multigrid_parameters names the keys).
+// Defaults; `solver.multigrid` overrides them (its names and values are checked
+// before any work: check_solver_parameters, src/linalg/parameter_check.cpp).
 struct MultigridOptions {
   std::string smoother = "CHEBYSHEV";
   Teuchos::ParameterList smoother_params;
@@ -66,13 +65,7 @@ MultigridOptions read_options(const YAML::Node& params) {
   if (params.IsMap()) {
     if (params["smoother: params"].IsDefined())
       yaml_to_parameters(params["smoother: params"], o.smoother_params, "solver.multigrid.smoother: params");
-    if (params["coarse: max size"].IsDefined()) {
-      const double v = params["coarse: max size"].as<double>();
-      if (!(v >= 1 && v <= kMaxDenseCoarse))
-        throw Error("scene key 'solver.multigrid.coarse: max size': must lie in [1, " + std::to_string(kMaxDenseCoarse) +
-                    "] (the coarsest level is a dense LU on every rank)");
-      o.max_coarse_dofs = GO(v);
-    }
+    if (params["coarse: max size"].IsDefined()) o.max_coarse_dofs = GO(params["coarse: max size"].as<double>());
   }
   return o;
 }
@@ -113,9 +106,10 @@ RCP<Matrix> prolongation(const GridLevel& fine, const GridLevel& coarse, int dof
   // The local CSR, built directly (row-by-row insertion took 0.15 s at 4e5 dofs):
   // columns are this rank's coarse nodes first, then the others P reaches.
   const GO coarse0 = coarse_map->getMinGlobalIndex() / dofs;
-  auto interpolation = [&](GO g) {
-    return std::make_pair(line_weights(fine.x, kx, g % nx), line_weights(fine.y, ky, g / nx));
-  };
+  std::vector<LineWeights> along_x, along_y;
+  for (GO i = 0; i < nx; ++i) along_x.push_back(line_weights(fine.x, kx, i));
+  for (GO j = 0; j < fine.y.size(); ++j) along_y.push_back(line_weights(fine.y, ky, j));
+  auto interpolation = [&](GO g) { return std::make_pair(along_x[size_t(g % nx)], along_y[size_t(g / nx)]); };
   std::vector<GO> others;
   for (GO g = node0; g < node0 + n_nodes; ++g) {
     const auto [wx, wy] = interpolation(g);
@@ -245,13 +239,18 @@ class GeometricMultigrid : public Operator {
     for (size_t l = 0; l + 1 < grids.size(); ++l) {
       Level& L = levels_[l];
       L.P = prolongation(grids[l], grids[l + 1], dofs, L.A->getRowMap());
-      L.R = Tpetra::RowMatrixTransposer<Scalar, LO, GO>(L.P).createTranspose();
-      // P^T A P with R given as P transposed: the same product from an explicit R
-      // crashed inside Tpetra 13.2 on more than one rank.
-      auto Ac = rcp(new Matrix(L.R->getRowMap(), 0));
+      // P^T A P with R given as P transposed (the product from an explicit R
+      // crashed inside Tpetra 13.2 on more than one rank); the restriction is then
+      // applied as P^T, so no R is stored.
+      auto Ac = rcp(new Matrix(L.P->getDomainMap(), 0));
       Tpetra::TripleMatrixMultiply::MultiplyRAP(*L.P, true, *L.A, false, *L.P, false, *Ac);
       levels_[l + 1].A = Ac;
-      L.smoother = Ifpack2::Factory::create<RowMatrix>(o.smoother, L.A);
+      try {
+        L.smoother = Ifpack2::Factory::create<RowMatrix>(o.smoother, L.A);
+      } catch (const std::exception&) {
+        throw Error("scene key 'solver.multigrid.smoother: type': Ifpack2 has no preconditioner '" +
+                    brief(o.smoother) + "'");
+      }
       L.smoother->setParameters(o.smoother_params);
       L.smoother->initialize();
       L.smoother->compute();
@@ -280,7 +279,7 @@ class GeometricMultigrid : public Operator {
  private:
   struct Level {
     RCP<const Matrix> A;
-    RCP<Matrix> P, R;  // to the next coarser level and back
+    RCP<Matrix> P;  // from the next coarser level (P^T restricts to it)
     RCP<Smoother> smoother;
     mutable RCP<MV> b, x, r, e;  // right-hand side and solution (levels > 0), residual, correction
   };
@@ -315,7 +314,7 @@ class GeometricMultigrid : public Operator {
     L.smoother->apply(b, x);
     L.A->apply(x, *L.r);
     L.r->update(1.0, b, -1.0);
-    L.R->apply(*L.r, *C.b);
+    L.P->apply(*L.r, *C.b, Teuchos::TRANS);
     cycle(l + 1, *C.b, *C.x);
     L.P->apply(*C.x, x, Teuchos::NO_TRANS, 1.0, 1.0);
     L.A->apply(x, *L.r);

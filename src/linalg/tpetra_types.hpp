@@ -53,6 +53,8 @@ void solve_iterative(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>
 Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
                                   const Teuchos::RCP<MV>& near_null_space, const YAML::Node& params);
 // Geometric multigrid on A's grid (src/linalg/precond_geometric.cpp); params: solver.multigrid.
+// Its coarsest level is a dense LU on every rank: at most this many dofs (128 MB).
+inline constexpr long long kMaxMultigridCoarseDofs = 4000;
 Teuchos::RCP<Operator> make_geometric_multigrid(const Teuchos::RCP<const Matrix>& A, const GridDesc& grid,
                                                 const YAML::Node& params);
 void solve_direct(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>& x,

@@ -117,5 +117,8 @@ TEST(GeometricMultigrid, BadMultigridKeysAreNamed) {
   EXPECT_NE(message({"solver.multigrid={\"smoother: params\": {\"chebyshev: degre\": 3}}"})
                 .find("solver.multigrid.smoother: params.chebyshev: degre"),
             std::string::npos);
+  EXPECT_NE(message({"solver.multigrid={\"coarse: max size\": 12.5}"}).find("whole number"), std::string::npos);
+  EXPECT_NE(message({"solver.multigrid={\"smoother: type\": JACOBY}"}).find("solver.multigrid.smoother: type"),
+            std::string::npos);
   EXPECT_NE(message({"solver.multigrid=3"}).find("solver"), std::string::npos);
 }
