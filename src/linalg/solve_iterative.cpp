@@ -1,5 +1,5 @@
-// Belos Krylov solve with an Ifpack2 or MueLu preconditioner (right-preconditioned,
-// so the residual Belos tests is the unpreconditioned one).
+// Belos Krylov solve with an Ifpack2, MueLu or geometric multigrid preconditioner
+// (right-preconditioned, so the residual Belos tests is the unpreconditioned one).
 //
 // The solve runs in chunks of whole restart cycles (about kChunkIterations
 // iterations). Between chunks fempd prints its own progress line and checks the
@@ -85,32 +85,29 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
   std::transform(prec_name.begin(), prec_name.end(), prec_name.begin(), ::toupper);
   report.method = spec.method;
   const auto setup_start = std::chrono::steady_clock::now();
+  // fempd's names for the two multigrids; an Ifpack2 preconditioner is named as given.
+  const std::string label = prec_name == "MUELU" ? "MueLu" : prec_name == "GEOMETRIC" ? "geometric multigrid" : prec_name;
+  // A multigrid built here: Trilinos' own exceptions become "<label> setup failed".
+  auto install = [&](auto&& make) {
+    try {
+      RCP<Operator> built = make();
+      problem->setRightPrec(built);
+      if (kept) *kept = built;
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw Error(label + " setup failed: " + brief(e.what(), 200));
+    }
+    report.method += " + " + label;
+  };
   if (kept && !kept->is_null()) {
     problem->setRightPrec(*kept);
-    report.method += prec_name == "MUELU" ? " + MueLu" : prec_name == "GEOMETRIC" ? " + geometric multigrid" : " + " + prec_name;
+    report.method += " + " + label;
     report.preconditioner_reused = true;
   } else if (prec_name == "MUELU") {
-    try {
-      RCP<Operator> muelu = make_muelu(A, near_null_space, spec.muelu);
-      problem->setRightPrec(muelu);
-      if (kept) *kept = muelu;
-    } catch (const Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw Error("MueLu setup failed: " + brief(e.what(), 200));
-    }
-    report.method += " + MueLu";
+    install([&] { return make_muelu(A, near_null_space, spec.muelu); });
   } else if (prec_name == "GEOMETRIC") {
-    try {
-      RCP<Operator> gmg = make_geometric_multigrid(A, grid, spec.multigrid);
-      problem->setRightPrec(gmg);
-      if (kept) *kept = gmg;
-    } catch (const Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw Error("geometric multigrid setup failed: " + brief(e.what(), 200));
-    }
-    report.method += " + geometric multigrid";
+    install([&] { return make_geometric_multigrid(A, grid, spec.multigrid); });
   } else if (prec_name != "NONE") {
     RCP<Ifpack2::Preconditioner<Scalar, LO, GO>> prec;
     try {

@@ -597,12 +597,17 @@ void read_job(const SceneNode& root, Scene& scene) {
   }
 }
 
-SolverSpec read_solver(const SceneNode& root, int dim) {
+SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break) {
   SolverSpec s;
-  // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale, and
-  // on fempd's grid the geometric hierarchy solves them in 0.4x the time of MueLu's
-  // smoothed aggregation (docs/benchmarks.md, "Peer solvers").
-  s.preconditioner = dim == 1 ? "RILUK" : "geometric";
+  // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale. On
+  // fempd's grid the geometric hierarchy solves an intact plate in 0.4-0.5x the time
+  // of MueLu's smoothed aggregation (docs/benchmarks.md, "Peer solvers"). Across a
+  // crack its interpolation ties the faces together: on the cracked plate its
+  // fresh solves took 15, 19, 24 iterations as the grid was refined (MueLu 21-24)
+  // and at 3.2e5 dofs its re-solves after a breaking round took 1.2x MueLu's
+  // (docs/fracture.md), so scenes with cracks or bond failure keep MueLu, whose
+  // aggregates follow the broken bonds.
+  s.preconditioner = dim == 1 ? "RILUK" : bonds_break ? "MueLu" : "geometric";
   const auto node = root.optional_child("solver");
   if (!node) {
     s.residual_check = 10.0 * s.tolerance;
@@ -749,7 +754,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   read_job(top, scene);
   scene.fracture = read_fracture(top, scene);
   state_based_checks(scene);
-  scene.solver = read_solver(top, scene.domain.dim);
+  scene.solver = read_solver(top, scene.domain.dim, !scene.cracks.empty() || scene.fracture.has_value());
   coupling_warnings(scene, scene.warnings);
   if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative &&
       scene.solver.tolerance < kRoundOffTolerance)

@@ -43,7 +43,7 @@ job:
   type: static
   constraints: [{point: [10, 0], v: 0}, {point: [70, 0], v: 0}, {point: [40, 0], u: 0}]
   loads: [{point: [30, 39.5], fy: -0.5}, {point: [50, 39.5], fy: -0.5}]
-solver: {type: iterative, tolerance: 1.0e-11}
+solver: {type: iterative, preconditioner: geometric, tolerance: 1.0e-11}
 output: {csv: true}
 )";
 
@@ -97,7 +97,8 @@ output: {csv: true}
   EXPECT_LE(gmg_bar.solve->iterations, 12);
   EXPECT_LT(relative_difference(gmg_bar, direct_bar), 1e-9);
 
-  // Across a crack interpolation joins the two faces; the cycle still preconditions.
+  // Across a crack interpolation joins the two faces; the cycle still preconditions
+  // (scenes with cracks default to MueLu: src/scene/scene_loader.cpp, read_solver).
   const std::string cracked = std::string(kUnevenPlate) + "cracks: [{segment: [[35, 20.25], [45, 20.25]]}]\n";
   const RunResult gmg = run(cracked, {});
   const RunResult direct = run(cracked, {"solver.type=direct"});

@@ -402,3 +402,25 @@ material: {E: 1, nu: 0.5}
 job: {type: imposed_displacement, displacement: {u: x}}
 )", {}, "'material.nu': must lie in (-1, 0.5)"}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
+
+// The default preconditioner follows the scene (src/scene/scene_loader.cpp, read_solver):
+// ILU in 1D, the geometric multigrid on intact plates, MueLu where bonds are cut or break.
+TEST(SceneLoader, TheDefaultPreconditionerFollowsTheScene) {
+  const std::string plate = R"(
+domain: {dimension: 2, x: [0, 6], y: [0, 6], spacing: 0.5}
+material: {E: 1, nu: 0.3333333333333333, plane: stress}
+regions: {pd: [{x: [1.5, 4.5], y: [1.5, 4.5]}]}
+peridynamics: {m: 3}
+job:
+  type: static
+  constraints: [{segment: [[0, 0], [6, 0]], u: 0, v: 0}]
+  tractions: [{segment: [[0, 6], [6, 6]], ty: 1}]
+)";
+  EXPECT_EQ(testkit::scene_from(kStatic).solver.preconditioner, "RILUK");
+  EXPECT_EQ(testkit::scene_from(plate).solver.preconditioner, "geometric");
+  EXPECT_EQ(testkit::scene_from(plate + "cracks: [{segment: [[2.25, 3.25], [3.75, 3.25]]}]\n").solver.preconditioner,
+            "MueLu");
+  SceneOptions named;
+  named.overrides = {"solver.preconditioner=RELAXATION"};
+  EXPECT_EQ(testkit::scene_from(plate, named).solver.preconditioner, "RELAXATION");
+}
