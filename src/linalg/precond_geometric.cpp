@@ -19,6 +19,7 @@
 // Trilinos build: docs/theory.md).
 #include <Ifpack2_Factory.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_LAPACK.hpp>
 #include <TpetraExt_TripleMatrixMultiply.hpp>
 
@@ -100,7 +101,11 @@ RCP<Matrix> prolongation(const GridLevel& fine, const GridLevel& coarse, int dof
       ++owned_coarse;
     }
   const RCP<const Map> coarse_map = contiguous_map(owned_coarse * dofs, fine_map->getComm());
-  if (owned_coarse > 0 && coarse_map->getMinGlobalIndex() != first_coarse * dofs)
+  // Decided together, so that every rank throws or none does.
+  const int out_of_order = owned_coarse > 0 && coarse_map->getMinGlobalIndex() != first_coarse * dofs;
+  int any_out_of_order = 0;
+  Teuchos::reduceAll(*fine_map->getComm(), Teuchos::REDUCE_MAX, out_of_order, Teuchos::outArg(any_out_of_order));
+  if (any_out_of_order)
     throw Error("geometric multigrid: the coarse nodes of a rank are not in rank order (internal error)");
 
   // The local CSR, built directly (row-by-row insertion took 0.15 s at 4e5 dofs):
