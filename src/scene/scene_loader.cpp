@@ -600,7 +600,7 @@ void read_job(const SceneNode& root, Scene& scene) {
 SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break) {
   SolverSpec s;
   // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale. On
-  // fempd's grid the geometric hierarchy solves an intact plate in 0.4-0.5x the time
+  // fempd's grid the geometric hierarchy solves an intact plate in 0.3-0.5x the time
   // of MueLu's smoothed aggregation (docs/benchmarks.md, "Peer solvers"). Across a
   // crack its interpolation ties the faces together: on the cracked plate its
   // fresh solves took 15, 19, 24 iterations as the grid was refined (MueLu 21-24)
