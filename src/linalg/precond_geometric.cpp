@@ -40,8 +40,6 @@ namespace {
 
 using Smoother = Ifpack2::Preconditioner<Scalar, LO, GO>;
 
-constexpr GO kMaxDenseCoarse = kMaxMultigridCoarseDofs;
-
 // Defaults; `solver.multigrid` overrides them (its names and values are checked
 // before any work: check_solver_parameters, src/linalg/parameter_check.cpp).
 struct MultigridOptions {
@@ -82,24 +80,24 @@ RCP<const Map> contiguous_map(GO count, const Teuchos::RCP<const Teuchos::Comm<i
 // fine node it owns: both numberings run x fastest, so they are a contiguous range in
 // rank order, and the coarse map is the contiguous one.
 RCP<Matrix> prolongation(const GridLevel& fine, const GridLevel& coarse, int dofs, const RCP<const Map>& fine_map) {
-  const std::vector<GO> kx = kept_nodes(fine.x), ky = kept_nodes(fine.y);
-  std::vector<char> keep_x(size_t(fine.x.size()), 0), keep_y(size_t(fine.y.size()), 0);
-  for (GO i : kx) keep_x[size_t(i)] = 1;
-  for (GO j : ky) keep_y[size_t(j)] = 1;
   const GO nx = fine.x.size(), ncx = coarse.x.size();
+  // Each fine node's weights along x and along y, once per grid line. A node is kept
+  // (a coarse node) where both are a single weight of 1.
+  const std::vector<GO> kx = kept_nodes(fine.x), ky = kept_nodes(fine.y);
+  std::vector<LineWeights> along_x, along_y;
+  for (GO i = 0; i < nx; ++i) along_x.push_back(line_weights(fine.x, kx, i));
+  for (GO j = 0; j < fine.y.size(); ++j) along_y.push_back(line_weights(fine.y, ky, j));
+  auto interpolation = [&](GO g) { return std::make_pair(along_x[size_t(g % nx)], along_y[size_t(g / nx)]); };
   const LO n_local = LO(fine_map->getNodeNumElements());
   const GO node0 = n_local > 0 ? fine_map->getMinGlobalIndex() / dofs : 0;
   const GO n_nodes = n_local / dofs;
   GO owned_coarse = 0, first_coarse = -1;
-  for (GO g = node0; g < node0 + n_nodes; ++g)
-    if (keep_x[size_t(g % nx)] && keep_y[size_t(g / nx)]) {
-      if (first_coarse < 0) {
-        const GO ci = GO(std::lower_bound(kx.begin(), kx.end(), g % nx) - kx.begin());
-        const GO cj = GO(std::lower_bound(ky.begin(), ky.end(), g / nx) - ky.begin());
-        first_coarse = ci + ncx * cj;
-      }
-      ++owned_coarse;
-    }
+  for (GO g = node0; g < node0 + n_nodes; ++g) {
+    const auto [wx, wy] = interpolation(g);
+    if (wx.count != 1 || wy.count != 1) continue;
+    if (first_coarse < 0) first_coarse = wx.coarse[0] + ncx * wy.coarse[0];
+    ++owned_coarse;
+  }
   const RCP<const Map> coarse_map = contiguous_map(owned_coarse * dofs, fine_map->getComm());
   // Decided together, so that every rank throws or none does.
   const int out_of_order = owned_coarse > 0 && coarse_map->getMinGlobalIndex() != first_coarse * dofs;
@@ -111,10 +109,6 @@ RCP<Matrix> prolongation(const GridLevel& fine, const GridLevel& coarse, int dof
   // The local CSR, built directly (row-by-row insertion took 0.15 s at 4e5 dofs):
   // columns are this rank's coarse nodes first, then the others P reaches.
   const GO coarse0 = coarse_map->getMinGlobalIndex() / dofs;
-  std::vector<LineWeights> along_x, along_y;
-  for (GO i = 0; i < nx; ++i) along_x.push_back(line_weights(fine.x, kx, i));
-  for (GO j = 0; j < fine.y.size(); ++j) along_y.push_back(line_weights(fine.y, ky, j));
-  auto interpolation = [&](GO g) { return std::make_pair(along_x[size_t(g % nx)], along_y[size_t(g / nx)]); };
   std::vector<GO> others;
   for (GO g = node0; g < node0 + n_nodes; ++g) {
     const auto [wx, wy] = interpolation(g);
@@ -236,7 +230,7 @@ class GeometricMultigrid : public Operator {
   GeometricMultigrid(const RCP<const Matrix>& A, const GridDesc& grid, const MultigridOptions& o) {
     const int dofs = grid.dim;
     const std::vector<GridLevel> grids = grid_hierarchy(grid.nx, grid.ny, std::max<GO>(1, o.max_coarse_dofs / dofs));
-    if (GO(grids.back().num_nodes()) * dofs > kMaxDenseCoarse)
+    if (GO(grids.back().num_nodes()) * dofs > kMaxMultigridCoarseDofs)
       throw Error("geometric multigrid: the grid does not coarsen below " +
                   std::to_string(grids.back().num_nodes() * dofs) + " dofs; use solver.preconditioner: MueLu");
     levels_.resize(grids.size());
