@@ -53,14 +53,17 @@ BASE = ["parameters.model=coupled", "solver.type=iterative", "solver.tolerance=1
         "output.csv=false", "output.vtu=false", "output.exodus=false"]
 
 # fempd's preconditioner configurations: name -> scene overrides. `geometric` is the
-# default (src/linalg/precond_geometric.cpp: Chebyshev degree 3, coarsest level 400
-# dofs by dense LU); the muelu ones are src/linalg/precond_muelu.cpp's defaults
+# default (src/linalg/precond_geometric.cpp: Chebyshev degree 2 on [lambda_max / 7,
+# lambda_max], coarsest level 400 dofs by dense LU); the muelu ones are src/linalg/precond_muelu.cpp's defaults
 # (Chebyshev degree 2) with one choice changed; muelu_sgs_1 was its earlier default.
 MUELU_ON = ["solver.preconditioner=MueLu"]
 CONFIGS = {
     "geometric": [],
-    "geometric_cheb_2": ['solver.multigrid={"smoother: params": {"chebyshev: degree": 2}}'],
-    "geometric_cheb_4": ['solver.multigrid={"smoother: params": {"chebyshev: degree": 4}}'],
+    # The default before 2026-12-17: degree 3 on [lambda_max / 20, lambda_max].
+    "geometric_cheb_3_ratio_20": ['solver.multigrid={"smoother: params": {"chebyshev: degree": 3, '
+                                  '"chebyshev: ratio eigenvalue": 20.0}}'],
+    "geometric_cheb_3": ['solver.multigrid={"smoother: params": {"chebyshev: degree": 3}}'],
+    "geometric_ratio_20": ['solver.multigrid={"smoother: params": {"chebyshev: ratio eigenvalue": 20.0}}'],
     "geometric_sgs_1": ['solver.multigrid={"smoother: type": RELAXATION, "smoother: params": '
                         '{"relaxation: type": Symmetric Gauss-Seidel}}'],
     "geometric_coarse_100": ['solver.multigrid={"coarse: max size": 100}'],

@@ -54,13 +54,16 @@ MultigridOptions read_options(const YAML::Node& params) {
   const bool own_smoother = params.IsMap() && params["smoother: type"].IsDefined();
   if (own_smoother) o.smoother = params["smoother: type"].as<std::string>();
   std::transform(o.smoother.begin(), o.smoother.end(), o.smoother.begin(), ::toupper);
-  // Chebyshev of degree 3 between lambda_max / 20 and lambda_max of D^-1 A: on the
-  // coupled plate 9-11 iterations, against 13-14 at degree 2 and 10-11 with one
-  // symmetric Gauss-Seidel sweep, and the fastest of the three at 4e5 and 1e6 dofs
-  // (docs/benchmarks.md, "Preconditioner choices").
+  // Chebyshev of degree 2 between lambda_max / 7 and lambda_max of D^-1 A. On the
+  // coupled plate at 4e5 and 1e6 dofs: 9 and 12 iterations, 0.83x and 0.93x the
+  // time of degree 3 on [lambda_max / 20, lambda_max] (9 and 11 iterations, each
+  // dearer by two products with A per cycle); degree 2 on the wider interval took
+  // 13-14 (docs/benchmarks.md, "Preconditioner choices"). The narrower interval
+  // damps the upper modes harder, which is what a smoother is for: the coarse
+  // levels take the rest.
   if (!own_smoother) {
-    o.smoother_params.set("chebyshev: degree", 3);
-    o.smoother_params.set("chebyshev: ratio eigenvalue", 20.0);
+    o.smoother_params.set("chebyshev: degree", 2);
+    o.smoother_params.set("chebyshev: ratio eigenvalue", 7.0);
   }
   if (params.IsMap()) {
     if (params["smoother: params"].IsDefined())
