@@ -421,7 +421,8 @@ def preconditioners_section(rows, out):
                "multigrids with one choice changed (benchmarks/peer_petsc.py, CONFIGS). `geometric` is the 2D "
                "default (src/linalg/precond_geometric.cpp: the grid coarsened by two per level, linear "
                "interpolation, Galerkin coarse operators, Chebyshev smoother of degree 2 on [lambda_max / 7, "
-               "lambda_max], coarsest level of at most 400 dofs by dense LU), changed through `solver.multigrid` or `solver.belos`; `muelu` is "
+               "lambda_max], coarsest level of at most 400 dofs by dense LU), changed through "
+               "`solver.multigrid` or `solver.belos`; `muelu` is "
                "src/linalg/precond_muelu.cpp (smoothed aggregation, Chebyshev of degree 2, coarse level "
                "smoothed), changed through `solver.muelu`; `muelu_sgs_1` is its earlier default. Medians of 3. "
                "The same configuration varied by up to 40 % between runs of this study on this VM: read "
@@ -430,6 +431,9 @@ def preconditioners_section(rows, out):
     table(out, ["dofs", "configuration", "iterations", "setup s", "solve s"],
           [[r["dofs"], r["config"], r.get("iterations", ""), r.get("setup_s", ""), r.get("solve_s", "") or r.get("note", "")]
            for r in rows])
+    notes = os.path.join(ROOT, "benchmarks", "preconditioner_notes.md")
+    if os.path.exists(notes):
+        out += ["", open(notes).read().strip(), ""]
 
 
 def fit_slope(xs, ys):
