@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "cell_list.hpp"
+#include "kokkos_kernels/cell_list.hpp"
 #include "core/mpi_utils.hpp"
 #include "core/runtime.hpp"
 #include "linalg/linear_system.hpp"
-#include "lps_rows.hpp"
+#include "kokkos_kernels/lps_rows.hpp"
 #include "model/model.hpp"
 #include "bench_ranks.hpp"
 #include "naive_assembly.hpp"

@@ -20,7 +20,7 @@
 #include "bc/boundary_conditions.hpp"
 #include "app/load_stepping.hpp"
 #include "bench_ranks.hpp"
-#include "bond_failure.hpp"
+#include "kokkos_kernels/bond_failure.hpp"
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
 #include "core/runtime.hpp"

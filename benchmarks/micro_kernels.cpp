@@ -5,12 +5,12 @@
 
 #include <memory>
 
-#include "cell_list.hpp"
+#include "kokkos_kernels/cell_list.hpp"
 #include "core/runtime.hpp"
 #include "linalg/linear_system.hpp"
-#include "matrix_free.hpp"
+#include "kokkos_kernels/matrix_free.hpp"
 #include "model/model.hpp"
-#include "ordered_apply.hpp"
+#include "kokkos_kernels/ordered_apply.hpp"
 
 using namespace fempd;
 

@@ -5,7 +5,7 @@
 
 #include <mpi.h>
 
-#include "coupled_csr.hpp"
+#include "kokkos_kernels/coupled_csr.hpp"
 
 namespace fempd::bench {
 

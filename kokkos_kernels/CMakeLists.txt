@@ -14,6 +14,8 @@ add_library(fempd_kernels STATIC
   moment_weights.cpp
   neighbor_list.cpp
   ordered_apply.cpp)
-target_include_directories(fempd_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                                $<INSTALL_INTERFACE:include/fempd/kokkos_kernels>)
+# Code outside this folder names a kernel header with its folder
+# ("kokkos_kernels/grid.hpp"); the headers here name each other by file.
+target_include_directories(fempd_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
+                                                $<INSTALL_INTERFACE:include/fempd>)
 target_link_libraries(fempd_kernels PUBLIC ${FEMPD_KOKKOS_TARGET})

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "bench_timing.hpp"
-#include "coupled_csr.hpp"
-#include "ordered_apply.hpp"
+#include "kokkos_kernels/coupled_csr.hpp"
+#include "kokkos_kernels/ordered_apply.hpp"
 
 using namespace fempd;
 

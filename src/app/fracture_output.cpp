@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "bond_state.hpp"
+#include "kokkos_kernels/bond_state.hpp"
 #include "core/mpi_utils.hpp"
 #include "output/node_piece.hpp"
 

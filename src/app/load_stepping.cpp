@@ -9,11 +9,11 @@
 #include <limits>
 #include <string>
 
-#include "bond_failure.hpp"
+#include "kokkos_kernels/bond_failure.hpp"
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
 #include "diagnostics/equilibrium.hpp"
-#include "ordered_apply.hpp"
+#include "kokkos_kernels/ordered_apply.hpp"
 
 namespace fempd {
 

@@ -28,11 +28,11 @@
 #include "output/output_set.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
-#include "bond_state.hpp"
-#include "equilibrium_kernels.hpp"
+#include "kokkos_kernels/bond_state.hpp"
+#include "kokkos_kernels/equilibrium_kernels.hpp"
 #include "linalg/linear_system.hpp"
-#include "matrix_free.hpp"
-#include "ordered_apply.hpp"
+#include "kokkos_kernels/matrix_free.hpp"
+#include "kokkos_kernels/ordered_apply.hpp"
 #include "scene/expression.hpp"
 
 namespace fempd {

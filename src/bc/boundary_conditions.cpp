@@ -7,7 +7,7 @@
 
 #include "bc/node_selection.hpp"
 #include "core/error.hpp"
-#include "cutouts.hpp"
+#include "kokkos_kernels/cutouts.hpp"
 #include "scene/expression.hpp"
 
 namespace fempd {

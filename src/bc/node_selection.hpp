@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "grid.hpp"
+#include "kokkos_kernels/grid.hpp"
 #include "scene/scene.hpp"
 
 namespace fempd {

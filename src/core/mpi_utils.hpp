@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "compensated_sum.hpp"
+#include "kokkos_kernels/compensated_sum.hpp"
 
 namespace fempd {
 

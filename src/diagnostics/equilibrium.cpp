@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "core/mpi_utils.hpp"
-#include "equilibrium_kernels.hpp"
+#include "kokkos_kernels/equilibrium_kernels.hpp"
 
 namespace fempd {
 

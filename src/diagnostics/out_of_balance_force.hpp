@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "linalg/linear_system.hpp"
-#include "matrix_free.hpp"
+#include "kokkos_kernels/matrix_free.hpp"
 #include "model/model.hpp"
 
 namespace fempd {

@@ -14,7 +14,7 @@
 #include <array>
 #include <vector>
 
-#include "kokkos_types.hpp"
+#include "kokkos_kernels/kokkos_types.hpp"
 
 namespace fempd {
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "coupled_csr.hpp"
+#include "kokkos_kernels/coupled_csr.hpp"
 #include "linalg/solver_spec.hpp"
 
 namespace fempd {

@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
-#include "lps_rows.hpp"
+#include "kokkos_kernels/lps_rows.hpp"
 
 namespace fempd {
 

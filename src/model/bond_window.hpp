@@ -6,7 +6,7 @@
 
 #include <mpi.h>
 
-#include "bond_state.hpp"
+#include "kokkos_kernels/bond_state.hpp"
 #include "model/model.hpp"
 
 namespace fempd {

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "bond_state.hpp"
+#include "kokkos_kernels/bond_state.hpp"
 #include "model/model.hpp"
 
 namespace fempd {

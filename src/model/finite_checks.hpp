@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "coupled_csr.hpp"
+#include "kokkos_kernels/coupled_csr.hpp"
 #include "model/model.hpp"
 
 namespace fempd {

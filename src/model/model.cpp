@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "host_vector.hpp"
+#include "kokkos_kernels/host_vector.hpp"
 #include "model/bond_window.hpp"
 #include "model/crack_checks.hpp"
 

@@ -6,12 +6,12 @@
 
 #include <algorithm>
 
-#include "coupled_csr.hpp"
+#include "kokkos_kernels/coupled_csr.hpp"
 #include "core/mpi_utils.hpp"
-#include "bond_failure.hpp"
-#include "bond_state.hpp"
-#include "fem_elements.hpp"
-#include "neighbor_list.hpp"
+#include "kokkos_kernels/bond_failure.hpp"
+#include "kokkos_kernels/bond_state.hpp"
+#include "kokkos_kernels/fem_elements.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 #include "scene/scene.hpp"
 
 namespace fempd {

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/mpi_utils.hpp"
-#include "host_vector.hpp"
+#include "kokkos_kernels/host_vector.hpp"
 
 namespace fempd {
 

@@ -6,8 +6,8 @@
 
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
-#include "cutouts.hpp"
-#include "host_vector.hpp"
+#include "kokkos_kernels/cutouts.hpp"
+#include "kokkos_kernels/host_vector.hpp"
 
 namespace fempd {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "bond_law.hpp"
-#include "grid.hpp"
-#include "partial_volume.hpp"
+#include "kokkos_kernels/bond_law.hpp"
+#include "kokkos_kernels/grid.hpp"
+#include "kokkos_kernels/partial_volume.hpp"
 #include "linalg/solver_spec.hpp"
 #include "scene/expression.hpp"
 

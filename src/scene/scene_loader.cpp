@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "cutouts.hpp"
-#include "lps_law.hpp"
+#include "kokkos_kernels/cutouts.hpp"
+#include "kokkos_kernels/lps_law.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_node.hpp"
 #include "scene/yaml_checks.hpp"

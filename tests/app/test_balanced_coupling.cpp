@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
-#include "fem_elements.hpp"
+#include "kokkos_kernels/fem_elements.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/mpi_utils.hpp"
-#include "neighbor_list.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <map>
 
-#include "bond_failure.hpp"
-#include "lps_law.hpp"
+#include "kokkos_kernels/bond_failure.hpp"
+#include "kokkos_kernels/lps_law.hpp"
 #include "core/mpi_utils.hpp"
-#include "neighbor_list.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;

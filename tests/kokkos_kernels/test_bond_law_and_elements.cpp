@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "bond_law.hpp"
-#include "fem_elements.hpp"
+#include "kokkos_kernels/bond_law.hpp"
+#include "kokkos_kernels/fem_elements.hpp"
 
 using namespace fempd;
 

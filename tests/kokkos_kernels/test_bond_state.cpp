@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "bond_state.hpp"
-#include "host_vector.hpp"
+#include "kokkos_kernels/bond_state.hpp"
+#include "kokkos_kernels/host_vector.hpp"
 #include "core/mpi_utils.hpp"
 #include "model/model.hpp"
 #include "test_support.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "linalg/linear_system.hpp"
-#include "ordered_apply.hpp"
+#include "kokkos_kernels/ordered_apply.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "cutouts.hpp"
-#include "host_vector.hpp"
-#include "neighbor_list.hpp"
+#include "kokkos_kernels/cutouts.hpp"
+#include "kokkos_kernels/host_vector.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 
 using namespace fempd;
 

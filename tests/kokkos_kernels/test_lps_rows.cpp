@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "equilibrium_kernels.hpp"
+#include "kokkos_kernels/equilibrium_kernels.hpp"
 #include "linalg/linear_system.hpp"
-#include "lps_rows.hpp"
-#include "matrix_free.hpp"
-#include "ordered_apply.hpp"
+#include "kokkos_kernels/lps_rows.hpp"
+#include "kokkos_kernels/matrix_free.hpp"
+#include "kokkos_kernels/ordered_apply.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;

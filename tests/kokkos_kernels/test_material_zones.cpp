@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "material_zones.hpp"
+#include "kokkos_kernels/material_zones.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;

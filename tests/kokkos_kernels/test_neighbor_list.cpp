@@ -6,7 +6,7 @@
 #include <set>
 
 #include "core/mpi_utils.hpp"
-#include "neighbor_list.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 
 using namespace fempd;
 using pd::PartialVolumeRule;
@@ -130,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{2, 10, 10, 3.015, PartialVolumeRule::HHB}));
 
 // The cell-list search for general point sets gives the stencil's families on a grid.
-#include "cell_list.hpp"
+#include "kokkos_kernels/cell_list.hpp"
 
 TEST_P(NeighborList, CellListAgreesWithTheStencil) {
   const Case c = GetParam();

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "partial_volume.hpp"
+#include "kokkos_kernels/partial_volume.hpp"
 
 using fempd::pd::PartialVolumeRule;
 using fempd::pd::partial_volume;

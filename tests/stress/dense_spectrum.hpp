@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "kokkos_types.hpp"
+#include "kokkos_kernels/kokkos_types.hpp"
 
 namespace fempd::testkit {
 

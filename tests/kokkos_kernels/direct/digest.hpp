@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string>
 
-#include "kokkos_types.hpp"
+#include "kokkos_kernels/kokkos_types.hpp"
 
 namespace fempd::direct {
 

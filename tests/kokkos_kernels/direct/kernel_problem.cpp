@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bond_law.hpp"
-#include "fem_elements.hpp"
-#include "lps_rows.hpp"
+#include "kokkos_kernels/bond_law.hpp"
+#include "kokkos_kernels/fem_elements.hpp"
+#include "kokkos_kernels/lps_rows.hpp"
 
 namespace fempd::direct {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "bond_state.hpp"
-#include "coupled_csr.hpp"
-#include "host_vector.hpp"
+#include "kokkos_kernels/bond_state.hpp"
+#include "kokkos_kernels/coupled_csr.hpp"
+#include "kokkos_kernels/host_vector.hpp"
 
 namespace fempd::direct {
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "digest.hpp"
-#include "kokkos_types.hpp"
+#include "kokkos_kernels/kokkos_types.hpp"
 
 int main(int argc, char** argv) {
   Kokkos::initialize(argc, argv);

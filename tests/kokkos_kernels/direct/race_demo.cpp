@@ -4,7 +4,7 @@
 // known to be able to fail. Not a test of fempd's code; never linked into it.
 #include <cstdio>
 
-#include "kokkos_types.hpp"
+#include "kokkos_kernels/kokkos_types.hpp"
 
 int main(int argc, char** argv) {
   Kokkos::initialize(argc, argv);

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "bond_failure.hpp"
+#include "kokkos_kernels/bond_failure.hpp"
 #include "digest.hpp"
 #include "kernel_problem.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "cell_list.hpp"
+#include "kokkos_kernels/cell_list.hpp"
 #include "digest.hpp"
 #include "kernel_problem.hpp"
 

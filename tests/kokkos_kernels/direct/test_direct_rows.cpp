@@ -9,8 +9,8 @@
 
 #include "digest.hpp"
 #include "kernel_problem.hpp"
-#include "matrix_free.hpp"
-#include "ordered_apply.hpp"
+#include "kokkos_kernels/matrix_free.hpp"
+#include "kokkos_kernels/ordered_apply.hpp"
 
 namespace fempd::direct {
 namespace {

@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "digest.hpp"
-#include "equilibrium_kernels.hpp"
+#include "kokkos_kernels/equilibrium_kernels.hpp"
 #include "kernel_problem.hpp"
-#include "matrix_free.hpp"
+#include "kokkos_kernels/matrix_free.hpp"
 
 namespace fempd::direct {
 namespace {

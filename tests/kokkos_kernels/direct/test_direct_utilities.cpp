@@ -6,11 +6,11 @@
 #include <cmath>
 #include <vector>
 
-#include "compensated_sum.hpp"
+#include "kokkos_kernels/compensated_sum.hpp"
 #include "digest.hpp"
-#include "equilibrium_kernels.hpp"
+#include "kokkos_kernels/equilibrium_kernels.hpp"
 #include "kernel_problem.hpp"
-#include "mirror_pairs.hpp"
+#include "kokkos_kernels/mirror_pairs.hpp"
 
 namespace fempd::direct {
 namespace {
