@@ -5,15 +5,26 @@
 
 namespace fempd::tpetra {
 
+namespace {
+
+// Whether `key` is a real number in `list` or, failing that, in `valid`.
+bool wants_double(const Teuchos::ParameterList& list, const Teuchos::ParameterList* valid, const std::string& key) {
+  if (list.isParameter(key)) return list.isType<double>(key);
+  return valid && valid->isParameter(key) && valid->isType<double>(key);
+}
+
+}  // namespace
+
 void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
-                        const std::string& where) {
+                        const std::string& where, const Teuchos::ParameterList* valid) {
   if (!node.IsDefined() || node.IsNull()) return;
   if (!node.IsMap()) throw Error("scene key '" + where + "': expected a map of Trilinos parameters");
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
     if (v.IsMap()) {
-      yaml_to_parameters(v, list.sublist(key), where + "." + key);
+      const bool nested = valid && valid->isSublist(key);
+      yaml_to_parameters(v, list.sublist(key), where + "." + key, nested ? &valid->sublist(key) : nullptr);
       continue;
     }
     if (!v.IsScalar())
@@ -24,7 +35,10 @@ void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
     try {
       const long long i = std::stoll(s, &used);
       if (used == s.size() && std::abs(i) < (1LL << 31)) {
-        list.set(key, int(i));
+        // Trilinos reads a parameter with the type it expects and throws on any other:
+        // `7` where it wants 7.0 would fail inside the solver's setup.
+        if (wants_double(list, valid, key)) list.set(key, double(i));
+        else list.set(key, int(i));
         continue;
       }
     } catch (const std::exception&) {

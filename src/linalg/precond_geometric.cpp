@@ -18,6 +18,7 @@
 // LU replicated on every rank (Amesos2 is unreliable on several ranks in this
 // Trilinos build: docs/theory.md).
 #include <Ifpack2_Factory.hpp>
+#include <Ifpack2_Parameters.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_LAPACK.hpp>
@@ -66,8 +67,11 @@ MultigridOptions read_options(const YAML::Node& params) {
     o.smoother_params.set("chebyshev: ratio eigenvalue", 7.0);
   }
   if (params.IsMap()) {
-    if (params["smoother: params"].IsDefined())
-      yaml_to_parameters(params["smoother: params"], o.smoother_params, "solver.multigrid.smoother: params");
+    if (params["smoother: params"].IsDefined()) {
+      Teuchos::ParameterList valid;
+      Ifpack2::getValidParameters(valid);
+      yaml_to_parameters(params["smoother: params"], o.smoother_params, "solver.multigrid.smoother: params", &valid);
+    }
     if (params["coarse: max size"].IsDefined()) o.max_coarse_dofs = GO(params["coarse: max size"].as<double>());
     if (params["smoother: pre or post"].IsDefined()) {
       const std::string sides = params["smoother: pre or post"].as<std::string>();

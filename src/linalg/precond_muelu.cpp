@@ -2,6 +2,7 @@
 // defaults below; `solver.muelu` entries override them (a smoother of another type
 // takes its own `smoother: params`).
 #include <MueLu_CreateTpetraPreconditioner.hpp>
+#include <MueLu_MasterList.hpp>
 
 #include "core/error.hpp"
 #include "linalg/tpetra_types.hpp"
@@ -32,7 +33,7 @@ Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
   pl.sublist("coarse: params").set("relaxation: sweeps", 4);
   pl.set("coarse: max size", 200);
   pl.set("aggregation: drop tol", 0.0);
-  yaml_to_parameters(params, pl, "solver.muelu");
+  yaml_to_parameters(params, pl, "solver.muelu", MueLu::MasterList::List().get());
   pl.sublist("user data").set("Nullspace", near_null_space);
   auto op = Teuchos::rcp_const_cast<Matrix>(A);
   return MueLu::CreateTpetraPreconditioner<Scalar, LO, GO, Tpetra::Map<>::node_type>(

@@ -14,6 +14,7 @@
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <Ifpack2_Factory.hpp>
+#include <Ifpack2_Parameters.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -117,7 +118,9 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
                   brief(spec.preconditioner) + "'");
     }
     Teuchos::ParameterList pl;
-    yaml_to_parameters(spec.ifpack2, pl, "solver.ifpack2");
+    Teuchos::ParameterList valid;
+    Ifpack2::getValidParameters(valid);
+    yaml_to_parameters(spec.ifpack2, pl, "solver.ifpack2", &valid);
     try {
       prec->setParameters(pl);
       prec->initialize();

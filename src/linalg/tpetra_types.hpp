@@ -35,9 +35,11 @@ void import_vector(const Vector& x, const Teuchos::RCP<const Map>& target,
                    const Teuchos::RCP<const Tpetra::Import<LO, GO>>& importer, const DeviceView<double*>& out);
 
 // YAML map -> ParameterList: integers stay int, other numbers double, true/false
-// bool, everything else string; nested maps become sublists.
+// bool, everything else string; nested maps become sublists. An integer becomes a
+// double where `list` already holds the key as one (a default fempd set) or, if it
+// does not, where `valid` (the package's valid parameters, may be null) does.
 void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
-                        const std::string& where);
+                        const std::string& where, const Teuchos::ParameterList* valid = nullptr);
 
 // Iterative (Belos + Ifpack2) and direct (Amesos2) solves of A x = b; x holds the
 // initial guess on entry. They fill method, iterations and solver_status.

@@ -135,3 +135,32 @@ TEST(GeometricMultigrid, BadMultigridKeysAreNamed) {
             std::string::npos);
   EXPECT_NE(message({"solver.multigrid=3"}).find("solver"), std::string::npos);
 }
+
+// Trilinos reads each parameter with the type it expects and throws on another:
+// `7` where Ifpack2 wants 7.0 made the setup fail ("An attempt was made to access
+// parameter ... of type int ... using the incorrect type double"). fempd hands an
+// integer over as a real number where the package's parameter is one
+// (src/linalg/parameter_list.cpp).
+TEST(GeometricMultigrid, IntegersWhereTrilinosWantsRealNumbersAreTakenAsReal) {
+  const RunResult real = run(kUnevenPlate, {"solver.multigrid={\"smoother: params\": {\"chebyshev: ratio eigenvalue\": 30.0}}"});
+  const RunResult whole = run(kUnevenPlate, {"solver.multigrid={\"smoother: params\": {\"chebyshev: ratio eigenvalue\": 30}}"});
+  ASSERT_TRUE(real.solve && real.solve->converged);
+  ASSERT_TRUE(whole.solve && whole.solve->converged);
+  // The same smoother. Not bitwise: Ifpack2's power iteration for lambda_max starts
+  // from a random vector, which differs between solves in one process.
+  EXPECT_NEAR(whole.solve->iterations, real.solve->iterations, 1);
+  // The same for an Ifpack2 preconditioner of its own (on a bar: one level is slow on
+  // a plate) and for MueLu's drop tolerance.
+  const std::string bar = R"(
+domain: {dimension: 1, x: [0, 100], spacing: 0.5}
+material: {E: 1}
+regions: {pd: [{x: [40, 60]}]}
+peridynamics: {m: 3}
+job: {type: static, constraints: [{point: [0], u: 0}], loads: [{point: [100], fx: 1}]}
+solver: {type: iterative, preconditioner: CHEBYSHEV, tolerance: 1.0e-10}
+)";
+  const RunResult ifpack = run(bar, {"solver.ifpack2={\"chebyshev: ratio eigenvalue\": 30}"});
+  ASSERT_TRUE(ifpack.solve && ifpack.solve->converged);
+  const RunResult muelu = run(kUnevenPlate, {"solver.preconditioner=MueLu", "solver.muelu={\"aggregation: drop tol\": 0}"});
+  ASSERT_TRUE(muelu.solve && muelu.solve->converged);
+}
