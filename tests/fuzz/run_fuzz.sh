@@ -8,7 +8,7 @@ cd "$(dirname "$0")/../.."
 seconds="${1:-60}"
 bash scripts/bootstrap.sh >/dev/null
 bash scripts/apt_install.sh run_fuzz clang libclang-rt-14-dev
-inc="-Isrc -Ikokkos_kernels -isystem /usr/include/trilinos"
+inc="-Isrc -I. -isystem /usr/include/trilinos"
 mkdir -p build-fuzz/corpus
 clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $inc \
   tests/fuzz/fuzz_scene.cpp src/scene/scene_loader.cpp src/scene/scene_node.cpp src/scene/expression.cpp src/scene/yaml_checks.cpp \
