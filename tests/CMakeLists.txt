@@ -15,7 +15,8 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_lps_rows.cpp
           kokkos_kernels/test_material_zones.cpp
           kokkos_kernels/test_bond_state.cpp
-          kokkos_kernels/test_cutouts.cpp)
+          kokkos_kernels/test_cutouts.cpp
+          kokkos_kernels/test_rigid_body_modes.cpp)
 # The kernels alone, on Kokkos without MPI (the same tests run on threads:
 # scripts/kokkos_threads.sh).
 add_subdirectory(kokkos_kernels/direct)

@@ -8,6 +8,7 @@
 #include "bc/node_selection.hpp"
 #include "core/error.hpp"
 #include "kokkos_kernels/cutouts.hpp"
+#include "kokkos_kernels/rigid_body_modes.hpp"
 #include "scene/expression.hpp"
 
 namespace fempd {
@@ -27,16 +28,13 @@ void check_rigid_body_modes(const GridDesc& grid, const std::map<GO, double>& fi
                   "(a static job needs at least one 'u' constraint)");
     return;
   }
-  const double L = grid.dx * double(std::max(grid.nx, grid.ny));
-  const double xc = grid.x0 + 0.5 * grid.dx * double(grid.nx - 1);
-  const double yc = grid.y0 + 0.5 * grid.dx * double(grid.ny - 1);
   double G[3][3] = {};
   for (const auto& [dof, value] : fixed_dofs) {
     (void)value;
     const GO n = dof / 2;
     const int c = int(dof % 2);
-    const double row[3] = {c == 0 ? 1.0 : 0.0, c == 1 ? 1.0 : 0.0,
-                           c == 0 ? -(grid.y(n) - yc) / L : (grid.x(n) - xc) / L};
+    const double row[3] = {rigid_body_mode(grid, n, c, 0), rigid_body_mode(grid, n, c, 1),
+                           rigid_body_mode(grid, n, c, 2)};
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) G[a][b] += row[a] * row[b];
   }

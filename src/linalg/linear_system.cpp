@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "kokkos_kernels/rigid_body_modes.hpp"
 #include "linalg/tpetra_types.hpp"
 
 namespace fempd {
@@ -113,6 +114,43 @@ class DirichletRows {
   LO n_rows_;
 };
 
+// Judges x by its true residual r = b - A x, whatever the solver claimed (A: the
+// constrained, equilibrated matrix whose values `csr` holds). The relative residual
+// |r| / |b| decides; where round-off keeps it above spec.residual_check, a normwise
+// backward error |r|_inf / (|A|_inf |x|_inf + |b|_inf) at round-off level does. A
+// system whose round-off floor eps |A| |x| / |b| is beyond kRoundOffLimit is not
+// solved whatever the residual.
+void assess_solution(const tpetra::Matrix& A, const tpetra::MV& X, const tpetra::MV& B, const LocalCsr& csr,
+                     const SolverSpec& spec, MPI_Comm comm, SolveReport& report) {
+  tpetra::Vector R(A.getRowMap(), false);
+  A.apply(X, R);
+  R.update(1.0, B, -1.0);
+  const double rnorm = R.norm2(), bnorm = B.getVector(0)->norm2();
+  report.relative_residual = bnorm > 0 ? rnorm / bnorm : rnorm;
+  const auto row_ptr = csr.row_ptr;
+  const auto vals = csr.val;
+  double a_norm = 0;  // max row sum of the constrained matrix
+  Kokkos::parallel_reduce(
+      "fempd::bc::norm_inf", RangePolicy(0, LO(row_ptr.extent(0) - 1)),
+      KOKKOS_LAMBDA(const LO r, double& mx) {
+        double s = 0;
+        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) s += Kokkos::Experimental::fabs(vals(q));
+        if (s > mx) mx = s;
+      },
+      Kokkos::Max<double>(a_norm));
+  double a_norm_global = 0;
+  MPI_Allreduce(&a_norm, &a_norm_global, 1, MPI_DOUBLE, MPI_MAX, comm);
+  const double ax = a_norm_global * X.getVector(0)->normInf(), b_inf = B.getVector(0)->normInf();
+  const double scale = ax + b_inf;
+  report.round_off_floor = b_inf > 0 ? std::numeric_limits<double>::epsilon() * ax / b_inf : 0.0;
+  report.backward_error = scale > 0 ? R.normInf() / scale : R.normInf();
+  const bool finite = std::isfinite(report.relative_residual) && std::isfinite(report.backward_error);
+  const bool by_residual = report.relative_residual <= spec.residual_check;
+  report.converged = finite && report.round_off_floor <= kRoundOffLimit &&
+                     (by_residual || report.backward_error <= kBackwardStable);
+  report.at_round_off = report.converged && !by_residual;
+}
+
 }  // namespace
 
 using namespace tpetra;
@@ -138,21 +176,15 @@ struct LinearSystem::Impl {
   // the domain centre, scaled by the domain size) - MueLu's near-null space.
   RCP<MV> near_null_space() const {
     const GridDesc g = rows.grid;
-    const int nmodes = dim == 1 ? 1 : 3;
+    const int nmodes = rigid_body_mode_count(dim);
     auto modes = rcp(new MV(row_map, nmodes));
     auto view = modes->getLocalViewDevice(Tpetra::Access::OverwriteAll);
     const GO n0 = rows.columns.n0;
-    const double xc = g.x0 + 0.5 * g.dx * double(g.nx - 1), yc = g.y0 + 0.5 * g.dx * double(g.ny - 1);
-    const double L = g.dx * double(g.nx > g.ny ? g.nx : g.ny);
     const int d = dim;
     Kokkos::parallel_for(
         "fempd::rigid_body_modes", RangePolicy(0, rows.columns.n_owned), KOKKOS_LAMBDA(const GO n) {
           for (int c = 0; c < d; ++c)
-            for (int k = 0; k < d; ++k) view(n * d + c, k) = c == k ? 1.0 : 0.0;
-          if (d == 2) {
-            view(2 * n, 2) = -(g.y(n0 + n) - yc) / L;
-            view(2 * n + 1, 2) = (g.x(n0 + n) - xc) / L;
-          }
+            for (int k = 0; k < nmodes; ++k) view(n * d + c, k) = rigid_body_mode(g, n0 + n, c, k);
         });
     return modes;
   }
@@ -276,7 +308,6 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
 
   DirichletRows constrained(csr, fixed, fixed_value, loads);
   const auto vals = csr.val;
-  const auto row_ptr = csr.row_ptr;
   DeviceView<double*> b = constrained.rhs, x0 = constrained.guess;
   if (options.warm_start) {
     const auto uu = u;
@@ -321,32 +352,7 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
     if (!options.keep_preconditioner) I.preconditioner = Teuchos::null;
   }
 
-  // The true residual, whatever the solver claimed.
-  Vector R(I.row_map, false);
-  A->apply(*X, R);
-  R.update(1.0, *B, -1.0);
-  const double rnorm = R.norm2(), bnorm = B->getVector(0)->norm2();
-  report.relative_residual = bnorm > 0 ? rnorm / bnorm : rnorm;
-  double a_norm = 0;  // max row sum of the constrained matrix
-  Kokkos::parallel_reduce(
-      "fempd::bc::norm_inf", RangePolicy(0, n_rows),
-      KOKKOS_LAMBDA(const LO r, double& mx) {
-        double s = 0;
-        for (size_t q = row_ptr(r); q < row_ptr(r + 1); ++q) s += Kokkos::Experimental::fabs(vals(q));
-        if (s > mx) mx = s;
-      },
-      Kokkos::Max<double>(a_norm));
-  double a_norm_global = 0;
-  MPI_Allreduce(&a_norm, &a_norm_global, 1, MPI_DOUBLE, MPI_MAX, I.comm);
-  const double ax = a_norm_global * X->getVector(0)->normInf(), b_inf = B->getVector(0)->normInf();
-  const double scale = ax + b_inf;
-  report.round_off_floor = b_inf > 0 ? std::numeric_limits<double>::epsilon() * ax / b_inf : 0.0;
-  report.backward_error = scale > 0 ? R.normInf() / scale : R.normInf();
-  const bool finite = std::isfinite(report.relative_residual) && std::isfinite(report.backward_error);
-  const bool by_residual = report.relative_residual <= spec.residual_check;
-  report.converged = finite && report.round_off_floor <= kRoundOffLimit &&
-                     (by_residual || report.backward_error <= kBackwardStable);
-  report.at_round_off = report.converged && !by_residual;
+  assess_solution(*A, *X, *B, csr, spec, I.comm, report);
   Impl::unwrap(*X, u);
   scale_values(u, k_scale / b_scale);
   return report;

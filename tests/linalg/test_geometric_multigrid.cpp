@@ -47,6 +47,17 @@ solver: {type: iterative, preconditioner: geometric, tolerance: 1.0e-11}
 output: {csv: true}
 )";
 
+// A bar with a PD stretch in its middle, pulled at its free end.
+const char* kBar = R"(
+domain: {dimension: 1, x: [0, 100], spacing: 0.5}
+material: {E: 1}
+regions: {pd: [{x: [40, 60]}]}
+peridynamics: {m: 3}
+job: {type: static, constraints: [{point: [0], u: 0}], loads: [{point: [100], fx: 1}]}
+solver: {type: iterative, preconditioner: geometric, tolerance: 1.0e-11}
+output: {csv: true}
+)";
+
 }  // namespace
 
 TEST(GeometricMultigrid, ReachesTheDirectSolutionOfTheCoupledPlateInFewIterations) {
@@ -91,17 +102,8 @@ TEST(GeometricMultigrid, UnevenLevelsAndEverySmootherSolveTheSamePlate) {
 }
 
 TEST(GeometricMultigrid, SolvesA1DBarAndACrackedPlate) {
-  const std::string bar = R"(
-domain: {dimension: 1, x: [0, 100], spacing: 0.5}
-material: {E: 1}
-regions: {pd: [{x: [40, 60]}]}
-peridynamics: {m: 3}
-job: {type: static, constraints: [{point: [0], u: 0}], loads: [{point: [100], fx: 1}]}
-solver: {type: iterative, preconditioner: geometric, tolerance: 1.0e-11}
-output: {csv: true}
-)";
-  const RunResult gmg_bar = run(bar, {});
-  const RunResult direct_bar = run(bar, {"solver.type=direct"});
+  const RunResult gmg_bar = run(kBar, {});
+  const RunResult direct_bar = run(kBar, {"solver.type=direct"});
   ASSERT_TRUE(gmg_bar.solve && gmg_bar.solve->converged);
   EXPECT_LE(gmg_bar.solve->iterations, 12);
   EXPECT_LT(relative_difference(gmg_bar, direct_bar), 1e-9);
@@ -151,15 +153,8 @@ TEST(GeometricMultigrid, IntegersWhereTrilinosWantsRealNumbersAreTakenAsReal) {
   EXPECT_NEAR(whole.solve->iterations, real.solve->iterations, 1);
   // The same for an Ifpack2 preconditioner of its own (on a bar: one level is slow on
   // a plate) and for MueLu's drop tolerance.
-  const std::string bar = R"(
-domain: {dimension: 1, x: [0, 100], spacing: 0.5}
-material: {E: 1}
-regions: {pd: [{x: [40, 60]}]}
-peridynamics: {m: 3}
-job: {type: static, constraints: [{point: [0], u: 0}], loads: [{point: [100], fx: 1}]}
-solver: {type: iterative, preconditioner: CHEBYSHEV, tolerance: 1.0e-10}
-)";
-  const RunResult ifpack = run(bar, {"solver.ifpack2={\"chebyshev: ratio eigenvalue\": 30}"});
+  const RunResult ifpack = run(kBar, {"solver.preconditioner=CHEBYSHEV", "solver.tolerance=1e-10",
+                                      "solver.ifpack2={\"chebyshev: ratio eigenvalue\": 30}"});
   ASSERT_TRUE(ifpack.solve && ifpack.solve->converged);
   const RunResult muelu = run(kUnevenPlate, {"solver.preconditioner=MueLu", "solver.muelu={\"aggregation: drop tol\": 0}"});
   ASSERT_TRUE(muelu.solve && muelu.solve->converged);
