@@ -20,7 +20,7 @@ struct Offset {
   double beta;  // base rule's factor
 };
 
-// Rescales the offsets' beta in place; throws fempd::Error naming `where` when the
+// Rescales the offsets' beta in place; throws std::runtime_error naming `where` when the
 // system is singular or a weight comes out non-positive.
 void apply_moment_weights(int dim, double m, std::vector<Offset>& offsets, const std::string& where);
 
