@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -99,197 +98,253 @@ class Progress {
   std::chrono::steady_clock::time_point t0_;
 };
 
-RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const Progress progress(options.progress, comm);
-  RunResult res;
-  res.ranks = mpi_size(comm);
+// One run of a scene as a sequence of phases (deal.II step-8's run() is the model):
+// check -> model -> operator -> (impose u | solve) -> diagnose -> write -> report.
+// Each phase reads the state the earlier ones left in the members below.
+class SceneRun {
+ public:
+  SceneRun(const Scene& scene, MPI_Comm comm, const RunOptions& options)
+      : scene_(scene), comm_(comm), options_(options), progress_(options.progress, comm),
+        t_start_(std::chrono::steady_clock::now()) {}
+
+  RunResult run() {
+    check_before_work();
+    build_model_and_families();
+    if (scene_.job == JobType::ImposedDisplacement && scene_.matrix_free) {
+      apply_matrix_free();
+    } else {
+      assemble();
+      if (scene_.job == JobType::ImposedDisplacement)
+        u_ = collectively(comm_, [&] { return imposed_displacement(scene_, model()); });
+      else
+        solve();
+      // f = K u in global column order: bitwise the same on any number of ranks.
+      u_columns_ = system_->to_columns(u_);
+      ordered_apply(rows_, model().dim(), u_columns_, f_);
+    }
+    diagnose();
+    res_.timing.total = max_over_ranks(seconds_since(t_start_), comm_);
+    record_peak_memory();
+    if (gathers_)
+      res_.nodes_table = gather_node_table(model(), u_, f_, bc_.loads, reactions_, out_of_balance_, damage_,
+                                           bc_.fixed, comm_);
+    if (output_) write_output();
+    progress_("done");
+    if (!options_.quiet && mpi_rank(comm_) == 0) print_report(scene_, res_, options_.out_dir);
+    return std::move(res_);
+  }
+
+ private:
+  const Model& model() const { return *model_; }
+
   // Before any work: the solver's parameter names, the memory the run needs, and
   // the output folder (checked, and a previous run's files removed).
-  check_solver_parameters(scene.solver);
-  // Only nodes.csv gathers every node on rank 0; the other writers write per rank.
-  const bool gathers = options.gather_nodes || (!options.out_dir.empty() && scene.output.csv);
-  require_resources(estimate_resources(scene, comm, gathers), comm);
-  std::optional<OutputSet> output;
-  if (!options.out_dir.empty()) output.emplace(options.out_dir, comm);
+  void check_before_work() {
+    res_.ranks = mpi_size(comm_);
+    check_solver_parameters(scene_.solver);
+    // Only nodes.csv gathers every node on rank 0; the other writers write per rank.
+    gathers_ = options_.gather_nodes || (!options_.out_dir.empty() && scene_.output.csv);
+    require_resources(estimate_resources(scene_, comm_, gathers_), comm_);
+    if (!options_.out_dir.empty()) output_.emplace(options_.out_dir, comm_);
+  }
 
-  const Model model = build_model(scene, comm);
-  res.dim = model.dim();
-  res.nodes = model.num_nodes();
-  res.pd_nodes = model.pd_nodes;
-  res.fem_nodes = model.fem_nodes;
-  res.removed_nodes = model.removed_nodes;
-  res.dofs = model.num_dofs();
-  res.elements = model.elements;
-  res.horizon = model.delta;
-  res.m = model.m;
-  res.micromodulus = model.micromodulus;
+  void build_model_and_families() {
+    model_.emplace(build_model(scene_, comm_));
+    const Model& m = model();
+    res_.dim = m.dim();
+    res_.nodes = m.num_nodes();
+    res_.pd_nodes = m.pd_nodes;
+    res_.fem_nodes = m.fem_nodes;
+    res_.removed_nodes = m.removed_nodes;
+    res_.dofs = m.num_dofs();
+    res_.elements = m.elements;
+    res_.horizon = m.delta;
+    res_.m = m.m;
+    res_.micromodulus = m.micromodulus;
+    progress_("model: " + std::to_string(m.num_nodes()) + " nodes (" + std::to_string(m.pd_nodes) + " PD" +
+              (m.removed_nodes > 0 ? ", " + std::to_string(m.removed_nodes) + " in cut-outs" : "") + ")");
+    families_.emplace(build_families(m, comm_));
+    progress_("neighbours: " + std::to_string(families_->bonds) + " bonds");
+    res_.bonds = families_->bonds;
+    res_.bonds_cut = families_->bonds_cut;
+    res_.broken_bonds = families_->broken_bonds;
+    res_.timing.neighbors = families_->seconds;
+    if (!scene_.cracks.empty()) progress_("cracks: " + std::to_string(families_->broken_bonds) + " bonds broken");
+    f_ = DeviceView<double*>("fempd::f", m.owned_dofs());
+    reactions_ = DeviceView<double*>("fempd::reactions", m.owned_dofs());
+  }
 
-  progress("model: " + std::to_string(model.num_nodes()) + " nodes (" + std::to_string(model.pd_nodes) + " PD" +
-           (model.removed_nodes > 0 ? ", " + std::to_string(model.removed_nodes) + " in cut-outs" : "") + ")");
-  const Families families = build_families(model, comm);
-  progress("neighbours: " + std::to_string(families.bonds) + " bonds");
-  res.bonds = families.bonds;
-  res.bonds_cut = families.bonds_cut;
-  res.broken_bonds = families.broken_bonds;
-  res.timing.neighbors = families.seconds;
-  if (!scene.cracks.empty()) progress("cracks: " + std::to_string(families.broken_bonds) + " bonds broken");
+  // An imposed field without a stored matrix: f = K u once, row by row.
+  void apply_matrix_free() {
+    const auto t0 = std::chrono::steady_clock::now();
+    matrix_free_ = make_matrix_free_rows(rows_input(model(), *families_, false));
+    const ColumnImporter importer(comm_, model().dim(), model().num_nodes(), matrix_free_->columns);
+    res_.timing.assembly = max_over_ranks(seconds_since(t0), comm_);
+    res_.nnz = -1;
+    u_ = collectively(comm_, [&] { return imposed_displacement(scene_, model()); });
+    u_columns_ = importer.to_columns(u_);
+    matrix_free_apply(*matrix_free_, u_columns_, f_);
+    progress_("f = K u, matrix-free");
+  }
 
-  const GO n_dofs = model.owned_dofs();
-  DeviceView<double*> u, u_columns, f("fempd::f", n_dofs), reactions("fempd::reactions", n_dofs);
-  BoundaryConditions bc;
+  void assemble() {
+    const auto t0 = std::chrono::steady_clock::now();
+    rows_ = assemble_coupled_rows(rows_input(model(), *families_, false));
+    system_ = std::make_unique<LinearSystem>(comm_, model().dim(), model().num_nodes(), rows_);
+    res_.timing.assembly = max_over_ranks(seconds_since(t0), comm_);
+    res_.nnz = system_->global_nnz();
+    require_finite_matrix(rows_.csr, rows_, model(), comm_);
+    progress_("assembly: " + std::to_string(res_.nnz) + " nonzeros");
+    const LocalCsr& csr = rows_.csr;
+    res_.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
+                                                   csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
+                                       comm_);
+  }
+
+  void solve() {
+    bc_ = build_boundary_conditions(scene_, model());
+    require_finite(bc_.loads, "applied nodal load", model(), comm_);
+    u_ = DeviceView<double*>("fempd::u", model().owned_dofs());
+    const auto t0 = std::chrono::steady_clock::now();
+    SolverSpec spec = scene_.solver;
+    if (progress_.on()) spec.progress = [this](const std::string& line) { progress_(line); };
+    progress_("solve: " + (spec.kind == SolverSpec::Kind::Direct ? spec.direct : spec.method + " + " + spec.preconditioner));
+    if (scene_.fracture) {
+      solve_load_steps(spec);
+    } else {
+      res_.solve = system_->solve(spec, bc_.fixed, bc_.value, bc_.loads, u_);
+      progress_("solve: " + std::to_string(res_.solve->iterations) + " iteration(s)");
+    }
+    res_.timing.solve = max_over_ranks(seconds_since(t0), comm_);
+    if (!scene_.fracture || res_.fracture->history.empty()) require_converged(*res_.solve, scene_.solver);
+  }
+
+  // Load steps with bond failure; history.csv and the Exodus series grow as they finish.
+  void solve_load_steps(const SolverSpec& spec) {
+    fracture_output_.emplace(scene_, model(), *families_, output_ ? output_->staging() : std::string(), comm_);
+    const auto sink = [&](const LoadStep& s, const StepState& state) {
+      progress_("step " + std::to_string(s.step) + ": load factor " + std::to_string(s.load_factor) + ", " +
+                std::to_string(s.broken_step) + " bonds broken in " + std::to_string(s.rounds) + " round(s)");
+      fracture_output_->record(s, state);
+    };
+    res_.fracture = run_load_steps(scene_, model(), *families_, rows_, *system_, bc_, u_, spec, sink, comm_);
+    fracture_files_ = fracture_output_->finish();
+    res_.solve = res_.fracture->last_solve;
+    // The load of the last step is the one u balances.
+    const double lambda = res_.fracture->history.empty() ? 0.0 : res_.fracture->history.back().load_factor;
+    bc_.value = scaled_copy(bc_.value, lambda);
+    bc_.loads = scaled_copy(bc_.loads, lambda);
+    res_.broken_bonds = families_->broken_bonds + res_.fracture->broken;
+  }
+
   // The force across a cut, from the stored matrix or from bonds and elements; rows
   // farther from the cut than their reach have no columns across it.
-  const double reach = model.row_reach();
-  std::function<DoubleDouble(bool, double)> crossing;
-  std::optional<MatrixFreeRows> matrix_free;
-  CoupledRows rows;
-  std::unique_ptr<LinearSystem> system;
-  std::optional<FractureOutput> fracture_output;
-  std::vector<std::string> fracture_files;  // written during the load steps
+  DoubleDouble crossing(bool pd_rows, double cut) const {
+    const double reach = model().row_reach();
+    if (matrix_free_) return matrix_free_crossing_force(*matrix_free_, pd_rows, u_columns_, cut, reach, 0);
+    return crossing_force(model().grid, rows_, model().owned_is_pd, pd_rows, u_columns_, cut, reach, 0);
+  }
 
-  if (scene.job == JobType::ImposedDisplacement && scene.matrix_free) {
-    // f = K u once, no solve: no matrix is stored.
-    auto t0 = std::chrono::steady_clock::now();
-    matrix_free = make_matrix_free_rows(rows_input(model, families, false));
-    const ColumnImporter importer(comm, model.dim(), model.num_nodes(), matrix_free->columns);
-    res.timing.assembly = max_over_ranks(seconds_since(t0), comm);
-    res.nnz = -1;
-    u = collectively(comm, [&] { return imposed_displacement(scene, model); });
-    u_columns = importer.to_columns(u);
-    matrix_free_apply(*matrix_free, u_columns, f);
-    progress("f = K u, matrix-free");
-    crossing = [&](bool pd_rows, double cut) {
-      return matrix_free_crossing_force(*matrix_free, pd_rows, u_columns, cut, reach, 0);
-    };
-  } else {
-    auto t0 = std::chrono::steady_clock::now();
-    rows = assemble_coupled_rows(rows_input(model, families, false));
-    system = std::make_unique<LinearSystem>(comm, model.dim(), model.num_nodes(), rows);
-    res.timing.assembly = max_over_ranks(seconds_since(t0), comm);
-    res.nnz = system->global_nnz();
-    require_finite_matrix(rows.csr, rows, model, comm);
-    progress("assembly: " + std::to_string(res.nnz) + " nonzeros");
-    const LocalCsr& csr = rows.csr;
-    res.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
-                                                  csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
-                                      comm);
-    if (scene.job == JobType::ImposedDisplacement) {
-      u = collectively(comm, [&] { return imposed_displacement(scene, model); });
-    } else {
-      bc = build_boundary_conditions(scene, model);
-      require_finite(bc.loads, "applied nodal load", model, comm);
-      u = DeviceView<double*>("fempd::u", n_dofs);
-      t0 = std::chrono::steady_clock::now();
-      SolverSpec spec = scene.solver;
-      if (progress.on()) spec.progress = [&progress](const std::string& line) { progress(line); };
-      progress("solve: " + (spec.kind == SolverSpec::Kind::Direct ? spec.direct : spec.method + " + " + spec.preconditioner));
-      if (scene.fracture) {
-        // Load steps with bond failure; history.csv and the Exodus series grow as they finish.
-        fracture_output.emplace(scene, model, families, output ? output->staging() : std::string(), comm);
-        const auto sink = [&](const LoadStep& s, const StepState& state) {
-          progress("step " + std::to_string(s.step) + ": load factor " + std::to_string(s.load_factor) + ", " +
-                   std::to_string(s.broken_step) + " bonds broken in " + std::to_string(s.rounds) + " round(s)");
-          fracture_output->record(s, state);
-        };
-        res.fracture = run_load_steps(scene, model, families, rows, *system, bc, u, spec, sink, comm);
-        fracture_files = fracture_output->finish();
-        res.solve = res.fracture->last_solve;
-        // The load of the last step is the one u balances.
-        const double lambda = res.fracture->history.empty() ? 0.0 : res.fracture->history.back().load_factor;
-        bc.value = scaled_copy(bc.value, lambda);
-        bc.loads = scaled_copy(bc.loads, lambda);
-        res.broken_bonds = families.broken_bonds + res.fracture->broken;
-        res.timing.solve = max_over_ranks(seconds_since(t0), comm);
-        if (res.fracture->history.empty()) require_converged(*res.solve, scene.solver);
-      } else {
-        res.solve = system->solve(spec, bc.fixed, bc.value, bc.loads, u);
-        progress("solve: " + std::to_string(res.solve->iterations) + " iteration(s)");
-        res.timing.solve = max_over_ranks(seconds_since(t0), comm);
-        require_converged(*res.solve, scene.solver);
-      }
+  void diagnose() {
+    const Model& m = model();
+    // Node damage, zero everywhere unless bonds are broken (bond_state.hpp).
+    damage_ = pd::node_damage(families_->list, families_->stencil);
+    if (!scene_.cracks.empty() || scene_.fracture) {
+      const DeviceView<double*> damage = damage_;
+      double local_max = 0;
+      Kokkos::parallel_reduce(
+          "fempd::max_damage", RangePolicy(0, damage.extent(0)),
+          KOKKOS_LAMBDA(const GO n, double& mx) { mx = damage(n) > mx ? damage(n) : mx; },
+          Kokkos::Max<double>(local_max));
+      res_.max_damage = max_over_ranks(local_max, comm_);
     }
-    // f = K u in global column order: bitwise the same on any number of ranks.
-    u_columns = system->to_columns(u);
-    ordered_apply(rows, model.dim(), u_columns, f);
-    crossing = [&](bool pd_rows, double cut) {
-      return crossing_force(model.grid, rows, model.owned_is_pd, pd_rows, u_columns, cut, reach, 0);
-    };
-  }
-  // Node damage, zero everywhere unless bonds are broken (bond_state.hpp).
-  const DeviceView<double*> damage = pd::node_damage(families.list, families.stencil);
-  if (!scene.cracks.empty() || scene.fracture) {
-    double local_max = 0;
-    Kokkos::parallel_reduce(
-        "fempd::max_damage", RangePolicy(0, damage.extent(0)),
-        KOKKOS_LAMBDA(const GO n, double& m) { m = damage(n) > m ? damage(n) : m; }, Kokkos::Max<double>(local_max));
-    res.max_damage = max_over_ranks(local_max, comm);
-  }
-  require_finite(u, "displacement", model, comm);
-  require_finite(f, "nodal force K u", model, comm);
-  res.equilibrium = scene.job == JobType::ImposedDisplacement
-                        ? imposed_equilibrium(f, model.dim(), comm)
-                        : static_equilibrium(f, bc, model, comm, reactions);
+    require_finite(u_, "displacement", m, comm_);
+    require_finite(f_, "nodal force K u", m, comm_);
+    res_.equilibrium = scene_.job == JobType::ImposedDisplacement
+                           ? imposed_equilibrium(f_, m.dim(), comm_)
+                           : static_equilibrium(f_, bc_, m, comm_, reactions_);
 
-  // Where the imbalance sits: o = -K_c u (zero unless both FEM and PD are present).
-  const DeviceView<double*> out_of_balance = OutOfBalanceForce(model, families, comm)(u);
-  res.out_of_balance = out_of_balance_sums(out_of_balance, model.owned_is_pd, model.dim(), comm);
+    // Where the imbalance sits: o = -K_c u (zero unless both FEM and PD are present).
+    out_of_balance_ = OutOfBalanceForce(m, *families_, comm_)(u_);
+    res_.out_of_balance = out_of_balance_sums(out_of_balance_, m.owned_is_pd, m.dim(), comm_);
 
-  progress("diagnostics");
-  for (double cut : transition_cuts(scene, model)) {
-    TransitionReport t;
-    t.x = cut;
-    t.fem_force = compensated_sum_over_ranks(crossing(false, cut), comm);
-    t.pd_flux = compensated_sum_over_ranks(crossing(true, cut), comm);
-    res.transitions.push_back(t);
+    progress_("diagnostics");
+    for (double cut : transition_cuts(scene_, m)) {
+      TransitionReport t;
+      t.x = cut;
+      t.fem_force = compensated_sum_over_ranks(crossing(false, cut), comm_);
+      t.pd_flux = compensated_sum_over_ranks(crossing(true, cut), comm_);
+      res_.transitions.push_back(t);
+    }
+    // A static run's sums are as exact as its solve: the round-off floor, or the
+    // residual the solver stopped at where that is larger.
+    const double solve_accuracy =
+        res_.solve ? std::max(res_.solve->round_off_floor, res_.solve->relative_residual) : 0.0;
+    res_.verdict = equilibrium_verdict(res_.equilibrium, res_.transitions, solve_accuracy);
   }
-  // A static run's sums are as exact as its solve: the round-off floor, or the
-  // residual the solver stopped at where that is larger.
-  const double solve_accuracy =
-      res.solve ? std::max(res.solve->round_off_floor, res.solve->relative_residual) : 0.0;
-  res.verdict = equilibrium_verdict(res.equilibrium, res.transitions, solve_accuracy);
-  res.timing.total = max_over_ranks(seconds_since(t_start), comm);
-  {
+
+  void record_peak_memory() {
     const double mine = peak_rss_mb();
-    res.peak_rss_mb.resize(mpi_size(comm));
-    MPI_Allgather(&mine, 1, MPI_DOUBLE, res.peak_rss_mb.data(), 1, MPI_DOUBLE, comm);
+    res_.peak_rss_mb.resize(mpi_size(comm_));
+    MPI_Allgather(&mine, 1, MPI_DOUBLE, res_.peak_rss_mb.data(), 1, MPI_DOUBLE, comm_);
   }
 
-  if (gathers)
-    res.nodes_table = gather_node_table(model, u, f, bc.loads, reactions, out_of_balance, damage, bc.fixed, comm);
-  if (output) {
-    // Into the staging folder; moved in as a set, summary.json last (output_set.hpp).
+  // Into the staging folder; moved in as a set, summary.json last (output_set.hpp).
+  void write_output() {
+    const Model& m = model();
+    const std::string& dir = output_->staging();
     const auto t_output = std::chrono::steady_clock::now();
     std::vector<std::string> files;
-    if (scene.output.csv) write_node_csv(res, output->staging(), comm), files.push_back("nodes.csv");
-    if (scene.output.vtu || scene.output.exodus) {
-      const NodePiece piece = make_node_piece(model, u, f, bc.loads, reactions, out_of_balance, damage, comm);
-      if (scene.output.exodus && !(fracture_output && fracture_output->wrote_exodus())) {
+    if (scene_.output.csv) write_node_csv(res_, dir, comm_), files.push_back("nodes.csv");
+    if (scene_.output.vtu || scene_.output.exodus) {
+      const NodePiece piece = make_node_piece(m, u_, f_, bc_.loads, reactions_, out_of_balance_, damage_, comm_);
+      if (scene_.output.exodus && !(fracture_output_ && fracture_output_->wrote_exodus())) {
         // A static solve or an imposed field is one step, at load factor 1.
-        ExodusSeries series(output->staging(), model.grid, piece, comm);
+        ExodusSeries series(dir, m.grid, piece, comm_);
         series.write_step(1.0, piece);
         series.close();
-        for (const std::string& name : ExodusSeries::file_names(mpi_size(comm))) files.push_back(name);
+        for (const std::string& name : ExodusSeries::file_names(mpi_size(comm_))) files.push_back(name);
       }
-      if (scene.output.vtu) {
-        write_vtu(model.grid, piece, output->staging(), comm);
-        for (const std::string& name : vtu_file_names(mpi_size(comm))) files.push_back(name);
+      if (scene_.output.vtu) {
+        write_vtu(m.grid, piece, dir, comm_);
+        for (const std::string& name : vtu_file_names(mpi_size(comm_))) files.push_back(name);
       }
     }
-    files.insert(files.end(), fracture_files.begin(), fracture_files.end());
-    if (scene.output.matrix && system && scene.job == JobType::Static) {
-      system->write_system(output->staging(), bc.fixed, bc.value, bc.loads, u);
+    files.insert(files.end(), fracture_files_.begin(), fracture_files_.end());
+    if (scene_.output.matrix && system_ && scene_.job == JobType::Static) {
+      system_->write_system(dir, bc_.fixed, bc_.value, bc_.loads, u_);
       for (const char* name : {"matrix.mtx", "rhs.mtx", "solution.mtx", "near_null_space.mtx"}) files.push_back(name);
     }
-    res.timing.output = max_over_ranks(seconds_since(t_output), comm);
-    res.timing.total = max_over_ranks(seconds_since(t_start), comm);
-    write_summary_json(scene, res, output->staging(), comm);
+    res_.timing.output = max_over_ranks(seconds_since(t_output), comm_);
+    res_.timing.total = max_over_ranks(seconds_since(t_start_), comm_);
+    write_summary_json(scene_, res_, dir, comm_);
     files.push_back("summary.json");
-    output->commit(files);
+    output_->commit(files);
   }
-  progress("done");
-  if (!options.quiet && mpi_rank(comm) == 0) print_report(scene, res, options.out_dir);
-  return res;
+
+  const Scene& scene_;
+  const MPI_Comm comm_;
+  const RunOptions& options_;
+  const Progress progress_;
+  const std::chrono::steady_clock::time_point t_start_;
+  RunResult res_;
+  bool gathers_ = false;
+  std::optional<OutputSet> output_;
+  std::optional<Model> model_;
+  std::optional<Families> families_;  // FractureOutput keeps references to model_ and families_
+  // The operator: stored rows and their linear system, or (an imposed field) matrix-free rows.
+  CoupledRows rows_;
+  std::unique_ptr<LinearSystem> system_;
+  std::optional<MatrixFreeRows> matrix_free_;
+  BoundaryConditions bc_;
+  // Owned dofs, except u_columns_ (the rows' columns: owned then ghost nodes).
+  DeviceView<double*> u_, u_columns_, f_, reactions_, damage_, out_of_balance_;
+  std::optional<FractureOutput> fracture_output_;
+  std::vector<std::string> fracture_files_;  // written during the load steps
+};
+
+RunResult run_scene(const Scene& scene, MPI_Comm comm, const RunOptions& options) {
+  return SceneRun(scene, comm, options).run();
 }
 
 }  // namespace fempd
