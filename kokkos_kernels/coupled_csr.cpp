@@ -20,12 +20,16 @@ GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, bool st
 
 namespace detail {
 
+GO row_column_reach(const CoupledRowsInput& in) {
+  const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.complement && in.stencil.extent(0) > 0);
+  return column_reach(in.grid, in.horizon_ratio, any_pd);
+}
+
 ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr) {
   const RowRules rules(in);
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned;
-  const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.complement && in.stencil.extent(0) > 0);
-  const GO reach = column_reach(grid, in.horizon_ratio, any_pd);
+  const GO reach = row_column_reach(in);
   ColumnLayout cols = make_column_window(n0, n_owned, grid.num_nodes(), reach);
   auto marks = cols.marks;
   const GO lo = cols.lo, n1 = n0 + n_owned;
@@ -34,14 +38,10 @@ ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>&
       "fempd::coupled::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
         ColumnMarker mark{marks.data(), lo, n0, n1, g - n0 < reach || n1 - g <= reach};
-        if (!mark.edge_row && rules.bond_row(n) && !rules.complement) {
+        if (!mark.edge_row && rules.bond_row(n) && !rules.complement)
           mark.count = rules.fam_off(n + 1) - rules.fam_off(n) + 1;  // the family and the diagonal
-        } else if (rules.bond_row(n)) {
-          mark(g);
-          rules.for_each_bond<false>(n, [&](GO col, int, double) { mark(col); });
-        } else {
-          for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
-        }
+        else
+          for_each_row_column(rules, n, mark);
         if (counting) node_ptr(n + 1) = mark.count;
       });
   finalize_column_layout(cols);
@@ -124,64 +124,43 @@ namespace {
 template <bool Scaled, int Dim, bool ValuesOnly>
 void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
   const RowRules rules(in);
-  const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const fem::ElementMatrix Ke = in.element;
-  const bool complement = in.complement;
-  const RegionMap regions = in.regions;
   const ColumnLayout local_col = rows.columns;
   const auto node_ptr = rows.node_ptr;
   const auto colv = rows.csr.col;
   const auto valv = rows.csr.val;
 
   const RowWriter<Dim, ValuesOnly> writer{local_col, colv, valv, n0, n1};
+  const GO reach = row_column_reach(in);
   // Bond blocks per stencil offset, computed once: the fill only copies and sums them.
   const auto coef = bond_block_table(in);
 
   Kokkos::parallel_for(
       "fempd::coupled::fill", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
-        const GO g = n0 + n;
         const size_t begin = node_ptr(n);
         const int ncols = int(node_ptr(n + 1) - begin);
-        auto write = [&](int slot, GO col, double b00, double b01, double b10, double b11) {
-          writer(begin, ncols, slot, col, b00, b01, b10, b11);
-        };
-        if (rules.bond_row(n)) {
-          // Columns in global order are: partners below g, g, partners above. Local
-          // order puts owned columns first; rows whose partners are all owned (the
-          // bulk) keep global order and need no count.
-          int n_left = 0, n_mine = 0;
-          bool all_owned = true;
-          rules.for_each_bond<false>(n, [&](GO col, int, double) {
-            if (col < n0) ++n_left, all_owned = false;
+        // Local order puts owned columns first, then the left and right ghosts
+        // (sorted_slot); rows whose columns are all owned keep global order. Rows
+        // farther than the reach from the owned range's ends (the bulk) are such
+        // rows without counting (a count per row cost the all-PD fill 13 %:
+        // fempd_bench_assembly, 2D, 1e6 nodes, m = 3, five alternating pairs).
+        const GO g = n0 + n;
+        int n_left = 0, n_mine = 0;
+        bool all_owned = true;
+        if (g - n0 < reach || n1 - g <= reach) {
+          int n_all = 0;
+          for_each_row_column(rules, n, [&](GO col) {
+            if (col < n0) ++n_left;
             else if (col < n1) ++n_mine;
-            else all_owned = false;
+            ++n_all;
           });
-          ++n_mine;  // g itself
-          double s00 = 0, s01 = 0, s11 = 0;
-          int q = 0;
-          bool self_placed = false;
-          int self_q = 0;
-          auto slot_of = [&](int qq, GO col) {
-            return all_owned ? qq : sorted_slot(qq, col, n0, n1, n_left, n_mine);
-          };
-          rules.for_each_bond<Scaled>(n, [&](GO col, int st, double s) {
-            if (!self_placed && col > g) {
-              self_q = q++;  // the diagonal's slot
-              self_placed = true;
-            }
-            const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
-            s00 += b00;
-            s01 += b01;
-            s11 += b11;
-            write(slot_of(q, col), col, -b00, -b01, -b01, -b11);
-            ++q;
-          });
-          if (!self_placed) self_q = q;
-          write(slot_of(self_q, g), g, s00, s01, s01, s11);
-        } else {
-          write_fem_row<Scaled>(grid, Ke, rules.zones, g, complement, regions, n0, n1, write);
+          all_owned = n_mine == n_all;
         }
+        for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int q, GO col, double b00, double b01, double b10,
+                                                            double b11) {
+          writer(begin, ncols, all_owned ? q : sorted_slot(q, col, n0, n1, n_left, n_mine), col, b00, b01, b10, b11);
+        });
       });
 }
 

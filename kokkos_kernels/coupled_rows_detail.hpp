@@ -1,5 +1,6 @@
 // Internals shared by the CSR assembly (coupled_csr.cpp) and the matrix-free
-// operator (matrix_free.cpp): which columns a row has and what its blocks are.
+// operator (matrix_free.cpp): which columns a row has and what its blocks are
+// (for_each_row_column, for_each_row_entry).
 #pragma once
 
 #include "coupled_csr.hpp"
@@ -112,26 +113,37 @@ struct RowWriter {
   }
 };
 
-// The element row of node g (fem_row_blocks) written through `write`, a RowWriter.
+// The element row of node g in global column order: visit(q, col, b00, b01, b10, b11)
+// with the summed element blocks of fem_row_blocks.
+template <bool Zoned, class Visit>
+KOKKOS_INLINE_FUNCTION void for_each_element_row_entry(const GridDesc& grid, const fem::ElementMatrix& Ke,
+                                                       const MaterialZones& zones, GO g, bool check_cells,
+                                                       const RegionMap& regions, Visit&& visit) {
+  double acc[9][kMaxDim][kMaxDim];
+  const GO i = grid.ix(g), j = grid.iy(g);
+  fem_row_blocks<Zoned>(grid, Ke, zones, i, j, check_cells, regions, acc);
+  const bool two = grid.dim == 2;
+  int q = 0;
+  for_each_box_node(grid, i, j, [&](int p, GO col) {
+    visit(q++, col, acc[p][0][0], two ? acc[p][0][1] : 0.0, two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
+  });
+}
+
+// The element row of node g written through `write(slot, col, blocks)` in local
+// column order (sorted_slot), for the state-based rows' element nodes (lps_rows.cpp).
 template <bool Zoned, class Write>
 KOKKOS_INLINE_FUNCTION void write_fem_row(const GridDesc& grid, const fem::ElementMatrix& Ke,
                                           const MaterialZones& zones, GO g, bool check_cells,
                                           const RegionMap& regions, GO n0, GO n1, const Write& write) {
-  double acc[9][kMaxDim][kMaxDim];
-  const GO i = grid.ix(g), j = grid.iy(g);
-  fem_row_blocks<Zoned>(grid, Ke, zones, i, j, check_cells, regions, acc);
   int n_left = 0, n_mine = 0;
-  for_each_box_node(grid, i, j, [&](int, GO col) {
+  for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) {
     if (col < n0) ++n_left;
     else if (col < n1) ++n_mine;
   });
-  const bool two = grid.dim == 2;
-  int q = 0;
-  for_each_box_node(grid, i, j, [&](int p, GO col) {
-    write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, acc[p][0][0], two ? acc[p][0][1] : 0.0,
-          two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
-    ++q;
-  });
+  for_each_element_row_entry<Zoned>(grid, Ke, zones, g, check_cells, regions,
+                                    [&](int q, GO col, double b00, double b01, double b10, double b11) {
+                                      write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, b00, b01, b10, b11);
+                                    });
 }
 
 // Row pointers and storage for rows whose node column counts sit at node_ptr(n + 1)
@@ -186,6 +198,55 @@ struct RowRules {
   }
 };
 
+// The one traversal of a row (node n's rows), used by the graph, the CSR fill and
+// refill (coupled_csr.cpp), the matrix-free apply and the crossing forces
+// (matrix_free.cpp), and through those by the out-of-balance operator. Columns come
+// in increasing global id; a column's place in that order is its q.
+//
+// for_each_row_column: f(col) for every column of the row, the diagonal included.
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_row_column(const RowRules& rules, GO n, F&& f) {
+  const GO g = rules.n0 + n;
+  if (rules.bond_row(n)) {
+    bool self_done = false;
+    rules.for_each_bond<false>(n, [&](GO col, int, double) {
+      if (!self_done && col > g) f(g), self_done = true;
+      f(col);
+    });
+    if (!self_done) f(g);
+    return;
+  }
+  for_each_box_node(rules.grid, rules.grid.ix(g), rules.grid.iy(g), [&](int, GO col) { f(col); });
+}
+
+// for_each_row_entry: visit(q, col, b00, b01, b10, b11), K's block at column col.
+// Element rows visit in global order. A bond row visits its bonds in global order
+// and then its diagonal, the negative sum of their blocks, with the diagonal's own q
+// (so that its value is known when it is visited).
+template <bool Scaled, class Visit>
+KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const DeviceView<double* [3]>& coef,
+                                               const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
+  const GridDesc& grid = rules.grid;
+  const GO g = rules.n0 + n;
+  if (rules.bond_row(n)) {
+    double s00 = 0, s01 = 0, s11 = 0;
+    int q = 0, self_q = -1;
+    rules.for_each_bond<Scaled>(n, [&](GO col, int st, double s) {
+      if (self_q < 0 && col > g) self_q = q++;
+      const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
+      s00 += b00;
+      s01 += b01;
+      s11 += b11;
+      visit(q, col, -b00, -b01, -b01, -b11);
+      ++q;
+    });
+    visit(self_q < 0 ? q : self_q, g, s00, s01, s01, s11);
+    return;
+  }
+  for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.complement, rules.regions, visit);
+}
+
+
 // Rows need per-bond and per-element scales when bonds carry factors or elements
 // sit in zones. Zones come with factors (model/model.cpp builds both); a zoned
 // input without them is a caller's error, refused rather than assembled unzoned.
@@ -193,6 +254,9 @@ bool scaled_rows(const CoupledRowsInput& in);
 
 // Bond blocks k e (x) e per stencil offset (xx, xy, yy), k = c beta V^2 / r.
 DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in);
+
+// The farthest column any row of `in` can have, in global-id distance.
+GO row_column_reach(const CoupledRowsInput& in);
 
 // Marks the columns of every owned row in a new column layout (and, when node_ptr
 // is given, stores each row node's column count at node_ptr(n + 1)).

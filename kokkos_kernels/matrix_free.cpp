@@ -23,34 +23,6 @@ MatrixFreeRows make_matrix_free_rows(const CoupledRowsInput& in) {
 
 namespace {
 
-// Visits the blocks of row node n with their column nodes, in the fixed order of
-// matrix_free_apply: visit(col_node, K_block_00, 01, 10, 11).
-template <bool Scaled, class Visit>
-KOKKOS_INLINE_FUNCTION void visit_row_blocks(const RowRules& rules, const DeviceView<double* [3]>& coef,
-                                             const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
-  const GridDesc& grid = rules.grid;
-  const GO g = rules.n0 + n;
-  if (rules.bond_row(n)) {
-    double s00 = 0, s01 = 0, s11 = 0;
-    rules.for_each_bond<Scaled>(n, [&](GO col, int st, double s) {
-      const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
-      s00 += b00;
-      s01 += b01;
-      s11 += b11;
-      visit(col, -b00, -b01, -b01, -b11);
-    });
-    visit(g, s00, s01, s01, s11);
-    return;
-  }
-  double acc[9][kMaxDim][kMaxDim];
-  const GO i = grid.ix(g), j = grid.iy(g);
-  fem_row_blocks<Scaled>(grid, Ke, rules.zones, i, j, rules.complement, rules.regions, acc);
-  const bool two = grid.dim == 2;
-  for_each_box_node(grid, i, j, [&](int p, GO col) {
-    visit(col, acc[p][0][0], two ? acc[p][0][1] : 0.0, two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
-  });
-}
-
 template <bool Scaled>
 struct CrossingFunctor : DoubleDoubleReduceBase {
   RowRules rules;
@@ -69,7 +41,7 @@ struct CrossingFunctor : DoubleDoubleReduceBase {
     const GO g = rules.n0 + n;
     const bool right = grid.x(g) > cut;
     const double side = right ? 1.0 : -1.0;
-    visit_row_blocks<Scaled>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+    for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, double b00, double b01, double b10, double b11) {
       if ((grid.x(col) > cut) == right) return;
       const LO lc = cols.local(col);
       const double blk[2][2] = {{b00, b01}, {b10, b11}};
@@ -130,7 +102,7 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
           // Element rows: the 3 x 3 box, position p (absent ones zero); the middle
           // one is the node itself, whose difference term is zero and is left out.
           double t0[9] = {}, t1[9] = {};
-          visit_row_blocks<Scaled>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+          for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, double b00, double b01, double b10, double b11) {
             const GO di = rules.grid.ix(col) - rules.grid.ix(g), dj = rules.grid.iy(col) - rules.grid.iy(g);
             const int p = int(di + 1) + 3 * int(dj + 1);
             term(col, b00, b01, b10, b11, t0[p], t1[p]);
@@ -144,7 +116,7 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
               [&](size_t) {});
         } else {
           // Complement bond rows (out-of-balance forces): in visiting order.
-          visit_row_blocks<Scaled>(rules, coef, Ke, n, [&](GO col, double b00, double b01, double b10, double b11) {
+          for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, double b00, double b01, double b10, double b11) {
             double a0, a1;
             term(col, b00, b01, b10, b11, a0, a1);
             f0 += a0;
