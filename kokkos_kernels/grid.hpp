@@ -1,4 +1,4 @@
-// Structured uniform grid (1D or 2D) and the PD/FEM region predicate.
+// Structured uniform grid (1D or 2D) and the PD/FEM region flags.
 //
 // Node numbering is row-major: g = i + nx * j, so a user reads a node back from its
 // integer coordinates. In 1D ny = 1 and j = 0. Ranks own contiguous ranges of g.
@@ -95,19 +95,43 @@ KOKKOS_INLINE_FUNCTION double segment_fraction_in_box(const Box& B, int dim, dou
   return f < 1e-12 ? 0.0 : (f > 1.0 - 1e-12 ? 1.0 : f);
 }
 
-// Which nodes are peridynamic: those inside any PD box (boundaries included, with
-// a tolerance relative to dx). Everything else is FEM.
+// Which nodes are peridynamic: one flag per node over a window of global ids
+// [lo, lo + flags.extent(0)) that holds every node a rank's kernels ask about (its
+// owned nodes and those within the reach of its rows' columns: region_window).
+// Flags rather than the scene's boxes, so that a region can change between solves
+// by setting flags. Everything else is FEM.
 struct RegionMap {
-  GridDesc grid;
-  DeviceView<Box*> boxes;
-  double tol = 0.0;  // absolute, set to a small fraction of dx
+  GO lo = 0;
+  DeviceView<std::uint8_t*> flags;
 
-  KOKKOS_INLINE_FUNCTION bool is_pd(GO g) const {
-    const double x = grid.x(g), y = grid.y(g);
-    for (size_t b = 0; b < boxes.extent(0); ++b)
-      if (box_contains(boxes(b), grid.dim, x, y, tol)) return true;
-    return false;
-  }
+  KOKKOS_INLINE_FUNCTION bool is_pd(GO g) const { return flags(g - lo) != 0; }
 };
+
+// The flags of nodes [lo, hi) from PD boxes: inside any box, boundaries included
+// with the absolute tolerance tol (region_tolerance).
+inline RegionMap region_map_from_boxes(const GridDesc& grid, const DeviceView<const Box*>& boxes, double tol,
+                                       GO lo, GO hi) {
+  RegionMap r;
+  r.lo = lo;
+  r.flags = DeviceView<std::uint8_t*>("fempd::region_flags", size_t(hi - lo));
+  auto flags = r.flags;
+  Kokkos::parallel_for(
+      "fempd::region_flags", RangePolicy(0, hi - lo), KOKKOS_LAMBDA(const GO k) {
+        const double x = grid.x(lo + k), y = grid.y(lo + k);
+        bool pd = false;
+        for (size_t b = 0; b < boxes.extent(0); ++b) pd = pd || box_contains(boxes(b), grid.dim, x, y, tol);
+        flags(k) = pd ? 1 : 0;
+      });
+  return r;
+}
+
+// The window of region flags a rank with owned nodes [n0, n0 + n_owned) needs when
+// its rows reach `reach` global ids: twice that on each side (a state-based row's
+// partners' partners are within one reach; the margin keeps every query inside),
+// clamped to the grid.
+inline void region_window(const GridDesc& grid, GO n0, GO n_owned, GO reach, GO& lo, GO& hi) {
+  lo = n0 - 2 * reach < 0 ? 0 : n0 - 2 * reach;
+  hi = n0 + n_owned + 2 * reach > grid.num_nodes() ? grid.num_nodes() : n0 + n_owned + 2 * reach;
+}
 
 }  // namespace fempd

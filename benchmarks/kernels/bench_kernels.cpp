@@ -54,13 +54,8 @@ int run(int argc, char** argv) {
   in.micromodulus = pd::micromodulus_2d(1.0, 1.0, m, pd::PlaneModel::Stress);
   in.node_volume = 1.0;
   in.horizon_ratio = m;
-  in.regions.grid = in.grid;
-  in.regions.boxes = DeviceView<Box*>("bench::box", 1);
-  {
-    auto h = Kokkos::create_mirror_view(in.regions.boxes);
-    h(0) = Box{-1.0, double(nx), -1.0, double(nx)};
-    Kokkos::deep_copy(in.regions.boxes, h);
-  }
+  in.regions.flags = DeviceView<std::uint8_t*>("bench::region_flags", in.grid.num_nodes());  // one rank, all PD
+  Kokkos::deep_copy(in.regions.flags, std::uint8_t(1));
 
   std::vector<double> t_nbr, t_graph, t_values, t_refill, t_apply, t_stream;
   pd::NeighborList families;

@@ -176,7 +176,7 @@ std::vector<double> transition_cuts(const Scene& scene, const Model& model) {
   // Each box is a run of node indices [first, last] (found from its edges and then
   // checked node by node, with the regions' own test); the union of the runs, in
   // order, gives the transitions. O(boxes log boxes), not O(nodes x boxes).
-  const double tol = model.regions.tol;
+  const double tol = region_tolerance(g);
   auto inside = [&](const Box& b, GO i) { return box_contains(b, 1, g.x(i), 0.0, tol); };
   std::vector<std::pair<GO, GO>> runs;
   for (const Box& b : scene.pd_regions) {

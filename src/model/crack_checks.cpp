@@ -23,12 +23,12 @@ std::string point_text(double x, double y) {
 // The first finite element (a cell with a FEM node) whose interior the crack
 // passes through, by its lower-left node; -1 if none. Every rank tests the same
 // cells (the regions are known everywhere), so every rank answers alike.
-GO element_on_crack(const GridDesc& grid, const RegionMap& regions, const CrackSpec& c) {
-  auto boxes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), regions.boxes);
+GO element_on_crack(const GridDesc& grid, const std::vector<Box>& boxes, const CrackSpec& c) {
+  const double tol = region_tolerance(grid);
   auto is_pd = [&](GO i, GO j) {
     const double x = grid.x0 + grid.dx * double(i), y = grid.y0 + grid.dx * double(j);
-    for (size_t b = 0; b < boxes.extent(0); ++b)
-      if (box_contains(boxes(b), grid.dim, x, y, regions.tol)) return true;
+    for (const Box& b : boxes)
+      if (box_contains(b, grid.dim, x, y, tol)) return true;
     return false;
   };
   // Cells of the segment's bounding box, clamped to the grid.
@@ -66,7 +66,7 @@ std::vector<long long> check_cracks(const Model& model, const pd::NeighborList& 
   const auto nbr = families.neighbor;
   for (size_t k = 0; k < model.cracks.size(); ++k) {
     const CrackSpec& spec = model.cracks[k];
-    if (const GO e = element_on_crack(grid, regions, spec); e >= 0)
+    if (const GO e = element_on_crack(grid, model.pd_boxes, spec); e >= 0)
       throw Error("scene key '" + spec.where + "': the crack runs through the finite element with lower-left node " +
                   point_text(grid.x(e), grid.y(e)) + keep_inside);
     const pd::CrackSegment seg{spec.x0, spec.y0, spec.x1, spec.y1};

@@ -33,12 +33,18 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   const Cutouts cutouts = model.zones.cutouts;
   const bool has_cutouts = !cutouts.empty();
 
-  // Regions.
-  model.regions.grid = grid;
-  model.regions.tol = region_tolerance(grid);
-  model.regions.boxes = to_device("fempd::pd_boxes", scene.pd_regions);
-  const RegionMap regions = model.regions;
+  // Regions: flags over the nodes this rank's rows can reach (grid.hpp).
   const GO n0 = model.owned.first, n_owned = model.owned.count;
+  model.pd_boxes = scene.pd_regions;
+  {
+    const bool state_based = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
+    const GO reach = column_reach(grid, scene.peridynamics ? scene.peridynamics->m : 0.0, true, state_based);
+    GO lo = 0, hi = 0;
+    region_window(grid, n0, n_owned, reach, lo, hi);
+    model.regions = region_map_from_boxes(grid, to_device("fempd::pd_boxes", scene.pd_regions),
+                                          region_tolerance(grid), lo, hi);
+  }
+  const RegionMap regions = model.regions;
   model.owned_is_pd = DeviceView<std::uint8_t*>("fempd::owned_is_pd", n_owned);
   auto is_pd = model.owned_is_pd;
   long long local_pd = 0, local_removed = 0;

@@ -19,7 +19,8 @@ namespace fempd {
 struct Model {
   GridDesc grid;
   BlockRange owned;                         // owned node range of this rank
-  RegionMap regions;
+  RegionMap regions;                        // PD flags of the nodes this rank's rows reach
+  std::vector<Box> pd_boxes;                // the scene's PD boxes (host), for checks off the nodes
   DeviceView<std::uint8_t*> owned_is_pd;    // per owned node
   long long pd_nodes = 0, fem_nodes = 0;    // global counts of the body's nodes
   long long removed_nodes = 0;              // global: inside cut-outs (neither PD nor FEM)

@@ -116,9 +116,16 @@ int expect_pd_rows_match(const Matrix& K, const Model& model, const DirectLps& d
   const GO nx = direct.nx, ny = direct.ny, R2 = 2 * pd::stencil_radius(model.m);
   const double dx = direct.dx;
   int pd_rows = 0;
+  // Every node of the grid, so the scene's boxes (a rank's region flags cover only
+  // the nodes its rows reach).
+  auto is_pd = [&](GO g) {
+    for (const Box& b : model.pd_boxes)
+      if (box_contains(b, dim, model.grid.x(g), model.grid.y(g), region_tolerance(model.grid))) return true;
+    return false;
+  };
   for (GO g = 0; g < nx * ny; ++g) {
     const GO i = g % nx, j = g / nx;
-    if (!model.regions.is_pd(g)) continue;
+    if (!is_pd(g)) continue;
     if (bulk_rows) *bulk_rows += i >= R2 && i + R2 < nx && (dim == 1 || (j >= R2 && j + R2 < ny));
     const std::array<double, 2> F = direct.force(g, u);
     for (int a = 0; a < dim; ++a) {

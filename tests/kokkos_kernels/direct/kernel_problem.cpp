@@ -45,9 +45,12 @@ RankPart make_part(const PlateSpec& spec, GO n0, GO n_owned) {
   p.grid = spec.grid();
   p.n0 = n0;
   p.n_owned = n_owned;
-  p.regions.grid = p.grid;
-  p.regions.tol = region_tolerance(p.grid);
-  p.regions.boxes = to_device("direct::pd_box", std::vector<Box>{spec.pd});
+  {
+    GO lo = 0, hi = 0;
+    region_window(p.grid, n0, n_owned, column_reach(p.grid, spec.m, true, spec.state_based), lo, hi);
+    p.regions = region_map_from_boxes(p.grid, to_device("direct::pd_box", std::vector<Box>{spec.pd}),
+                                      region_tolerance(p.grid), lo, hi);
+  }
   std::vector<std::uint8_t> flags(static_cast<size_t>(n_owned));
   for (GO n = 0; n < n_owned; ++n) flags[size_t(n)] = spec.is_pd(n0 + n) ? 1 : 0;
   p.owned_is_pd = to_device("direct::owned_is_pd", flags);
