@@ -18,7 +18,8 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_cutouts.cpp
           kokkos_kernels/test_rigid_body_modes.cpp
           kokkos_kernels/test_moment_weights.cpp
-          kokkos_kernels/test_column_layout.cpp)
+          kokkos_kernels/test_column_layout.cpp
+          kokkos_kernels/test_region_map.cpp)
 # The kernels alone, on Kokkos without MPI (the same tests run on threads:
 # scripts/kokkos_threads.sh).
 add_subdirectory(kokkos_kernels/direct)
