@@ -28,7 +28,7 @@ void FractureOutput::record(const LoadStep& step, const StepState& state) {
   if (!out_of_balance_) out_of_balance_ = std::make_unique<OutOfBalanceForce>(model_, families_, comm_);
   const DeviceView<double*> oob = (*out_of_balance_)(state.u);
   const DeviceView<double*> damage = pd::node_damage(families_.list, families_.stencil);
-  const NodePiece piece = make_node_piece(model_, state.u, state.f, state.loads, state.reactions, oob, damage, comm_);
+  const NodePiece piece = make_node_piece(model_, {state.u, state.f, state.loads, state.reactions, oob, damage, {}}, comm_);
   if (!exodus_) exodus_ = std::make_unique<ExodusSeries>(dir_, model_.grid, piece, comm_);
   exodus_->write_step(step.load_factor, piece);
 }

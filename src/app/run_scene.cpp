@@ -125,9 +125,7 @@ class SceneRun {
     diagnose();
     res_.timing.total = max_over_ranks(seconds_since(t_start_), comm_);
     record_peak_memory();
-    if (gathers_)
-      res_.nodes_table = gather_node_table(model(), u_, f_, bc_.loads, reactions_, out_of_balance_, damage_,
-                                           bc_.fixed, comm_);
+    if (gathers_) res_.nodes_table = gather_node_table(model(), fields(), comm_);
     if (output_) write_output();
     progress_("done");
     if (!options_.quiet && mpi_rank(comm_) == 0) print_report(scene_, res_, options_.out_dir);
@@ -136,6 +134,7 @@ class SceneRun {
 
  private:
   const Model& model() const { return *model_; }
+  NodeFields fields() const { return {u_, f_, bc_.loads, reactions_, out_of_balance_, damage_, bc_.fixed}; }
 
   // Before any work: the solver's parameter names, the memory the run needs, and
   // the output folder (checked, and a previous run's files removed).
@@ -297,7 +296,7 @@ class SceneRun {
     std::vector<std::string> files;
     if (scene_.output.csv) write_node_csv(res_, dir, comm_), files.push_back("nodes.csv");
     if (scene_.output.vtu || scene_.output.exodus) {
-      const NodePiece piece = make_node_piece(m, u_, f_, bc_.loads, reactions_, out_of_balance_, damage_, comm_);
+      const NodePiece piece = make_node_piece(m, fields(), comm_);
       if (scene_.output.exodus && !(fracture_output_ && fracture_output_->wrote_exodus())) {
         // A static solve or an imposed field is one step, at load factor 1.
         ExodusSeries series(dir, m.grid, piece, comm_);

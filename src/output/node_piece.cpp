@@ -42,11 +42,9 @@ int NodePiece::fem_element(const GridDesc& grid, std::size_t cell) const {
   return 0;
 }
 
-NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u,
-                          const DeviceView<const double*>& f, const DeviceView<const double*>& loads,
-                          const DeviceView<const double*>& reactions,
-                          const DeviceView<const double*>& out_of_balance,
-                          const DeviceView<const double*>& damage, MPI_Comm comm) {
+NodePiece make_node_piece(const Model& model, const NodeFields& in, MPI_Comm comm) {
+  const auto &u = in.u, &f = in.f, &loads = in.loads, &reactions = in.reactions, &out_of_balance = in.out_of_balance,
+             &damage = in.damage;
   const GridDesc& grid = model.grid;
   const int dim = grid.dim, size = mpi_size(comm), rank = mpi_rank(comm);
   const GO n_nodes = grid.num_nodes();

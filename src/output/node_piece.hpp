@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/model.hpp"
+#include "output/node_fields.hpp"
 
 namespace fempd {
 
@@ -42,11 +43,7 @@ struct NodePiece {
   int fem_element(const GridDesc& grid, std::size_t cell) const;
 };
 
-// Collective. `loads` may be empty (imposed-displacement runs).
-NodePiece make_node_piece(const Model& model, const DeviceView<const double*>& u,
-                          const DeviceView<const double*>& f, const DeviceView<const double*>& loads,
-                          const DeviceView<const double*>& reactions,
-                          const DeviceView<const double*>& out_of_balance,
-                          const DeviceView<const double*>& damage, MPI_Comm comm);
+// Collective (`fields.fixed` is not read).
+NodePiece make_node_piece(const Model& model, const NodeFields& fields, MPI_Comm comm);
 
 }  // namespace fempd

@@ -34,13 +34,10 @@ std::vector<T> gather_to_root(const std::vector<T>& mine, MPI_Datatype type, MPI
 
 }  // namespace
 
-NodeTable gather_node_table(const Model& model, const DeviceView<const double*>& u,
-                            const DeviceView<const double*>& f,
-                            const DeviceView<const double*>& loads,
-                            const DeviceView<const double*>& reactions,
-                            const DeviceView<const double*>& out_of_balance,
-                            const DeviceView<const double*>& damage,
-                            const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm) {
+NodeTable gather_node_table(const Model& model, const NodeFields& in, MPI_Comm comm) {
+  const auto &u = in.u, &f = in.f, &loads = in.loads, &reactions = in.reactions, &out_of_balance = in.out_of_balance,
+             &damage = in.damage;
+  const auto& fixed = in.fixed;
   std::vector<double> x, y;
   for (GO n = 0; n < model.owned.count; ++n) {
     x.push_back(model.grid.x(model.owned.first + n));

@@ -9,17 +9,12 @@
 #include "results/run_result.hpp"
 #include "scene/scene.hpp"
 #include "model/model.hpp"
+#include "output/node_fields.hpp"
 
 namespace fempd {
 
-// `loads` and `fixed` may be empty (imposed-displacement runs).
-NodeTable gather_node_table(const Model& model, const DeviceView<const double*>& u,
-                            const DeviceView<const double*>& f,
-                            const DeviceView<const double*>& loads,
-                            const DeviceView<const double*>& reactions,
-                            const DeviceView<const double*>& out_of_balance,
-                            const DeviceView<const double*>& damage,
-                            const DeviceView<const std::uint8_t*>& fixed, MPI_Comm comm);
+// Collective: every node's results on rank 0.
+NodeTable gather_node_table(const Model& model, const NodeFields& fields, MPI_Comm comm);
 
 // nodes.csv: node, x[, y], region, u[, v], fx[, fy], rx[, ry] (reaction blank
 // where the dof is free), ox[, oy] (out-of-balance force, docs/theory.md), and
