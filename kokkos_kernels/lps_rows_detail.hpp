@@ -8,6 +8,7 @@
 
 #include "coupled_rows_detail.hpp"
 #include "equilibrium_kernels.hpp"
+#include "kernel_error.hpp"
 #include "host_vector.hpp"
 #include "lps_rows.hpp"
 #include "partial_volume.hpp"
@@ -261,7 +262,7 @@ LpsRowKernel<Dim> make_lps_kernel(const CoupledRowsInput& in) {
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const int R = pd::stencil_radius(in.horizon_ratio);
   if (R > kMaxRadius)
-    throw std::invalid_argument("fempd: state-based rows support m <= 6 (stencil radius " + std::to_string(kMaxRadius) +
+    throw KernelError("state-based rows support m <= 6 (stencil radius " + std::to_string(kMaxRadius) +
                                 "), got m = " + std::to_string(in.horizon_ratio));
   LpsRowKernel<Dim> k;
   k.grid = grid;

@@ -2,16 +2,18 @@
 
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
+#include <string>
+
+#include "kernel_error.hpp"
 
 namespace fempd::pd {
 
-void apply_moment_weights(int dim, double m, std::vector<Offset>& offsets, const std::string& where) {
+void apply_moment_weights(int dim, double m, std::vector<Offset>& offsets) {
   const double pi = 3.14159265358979323846;
   auto fail = [&](const std::string& why) {
     std::ostringstream os;
-    os << where << ": moment weights for m = " << m << ": " << why;
-    throw std::runtime_error(os.str());
+    os << "moment weights for m = " << m << ": " << why;
+    throw KernelError(os.str());
   };
   if (dim == 1) {
     double sum = 0;

@@ -10,7 +10,6 @@
 // sum_j w_j |xi| = m^2 gives w = a beta (a = 1 for PA-HHB at integer m).
 #pragma once
 
-#include <string>
 #include <vector>
 
 namespace fempd::pd {
@@ -20,8 +19,8 @@ struct Offset {
   double beta;  // base rule's factor
 };
 
-// Rescales the offsets' beta in place; throws std::runtime_error naming `where` when the
+// Rescales the offsets' beta in place; throws KernelError (kernel_error.hpp) when the
 // system is singular or a weight comes out non-positive.
-void apply_moment_weights(int dim, double m, std::vector<Offset>& offsets, const std::string& where);
+void apply_moment_weights(int dim, double m, std::vector<Offset>& offsets);
 
 }  // namespace fempd::pd

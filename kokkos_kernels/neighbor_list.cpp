@@ -20,7 +20,7 @@ DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule
       const double beta = partial_volume(rule, dim, di, dj, m);
       if (beta > 0.0) offsets.push_back({di, dj, beta});
     }
-  if (moment) apply_moment_weights(dim, m, offsets, "peridynamics.partial_volume");
+  if (moment) apply_moment_weights(dim, m, offsets);
   std::vector<StencilEntry> entries;
   for (const Offset& o : offsets)
     entries.push_back({o.di, o.dj, std::sqrt(double(o.di) * o.di + double(o.dj) * o.dj), o.beta});

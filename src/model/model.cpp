@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "kokkos_kernels/host_vector.hpp"
+#include "kokkos_kernels/kernel_error.hpp"
 #include "model/bond_window.hpp"
 #include "model/crack_checks.hpp"
 
@@ -152,8 +153,8 @@ Families build_families(const Model& model, MPI_Comm comm) {
   if (model.pd_nodes > 0) {
     try {
       fam.stencil = pd::make_stencil(model.dim(), model.m, model.rule, model.moment);
-    } catch (const std::runtime_error& e) {
-      throw Error(std::string("scene key ") + e.what());
+    } catch (const KernelError& e) {
+      throw Error(std::string("scene key 'peridynamics.partial_volume': ") + e.what());
     }
     fam.list = pd::build_neighbor_list(model.grid, model.owned.first, n_owned, model.owned_is_pd, fam.stencil,
                                        nullptr, model.zones.cutouts);

@@ -77,6 +77,8 @@ TEST(MomentWeights, ImpossibleWeightsAreRefused) {
         {"peridynamics.partial_volume=moment", "peridynamics.moment_base=fa", "peridynamics.m=1"});
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("moment weights for m = 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scene key 'peridynamics.partial_volume': moment weights for m = 1"),
+              std::string::npos)
+        << e.what();
   }
 }

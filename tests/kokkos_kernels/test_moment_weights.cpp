@@ -2,7 +2,7 @@
 // their definition: after the rescaling, the lattice sums of the bond-based
 // micro-elastic tensor equal the continuum integrals over the horizon, summed here by
 // brute force over the offsets; each weight is the base factor times a + b q; and the
-// singular and non-positive cases are refused with the caller's name in the message.
+// singular and non-positive cases are refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "kokkos_kernels/kernel_error.hpp"
 #include "kokkos_kernels/moment_weights.hpp"
 #include "kokkos_kernels/partial_volume.hpp"
 
@@ -59,7 +60,7 @@ TEST(MomentWeights, LatticeSumsEqualTheContinuumIntegralsIn2D) {
     for (const double m : {2.0, 3.0, 4.0, 3.5}) {
       std::vector<Offset> offsets = base_offsets(2, m, rule);
       const Sums before = lattice_sums(offsets);
-      fempd::pd::apply_moment_weights(2, m, offsets, "test");
+      fempd::pd::apply_moment_weights(2, m, offsets);
       const Sums after = lattice_sums(offsets);
       const double target = kPi * m * m * m / 4;
       SCOPED_TRACE("m = " + std::to_string(m));
@@ -79,7 +80,7 @@ TEST(MomentWeights, EachWeightIsTheBaseFactorTimesOneQuadraticInQ) {
   const double m = 3.0;
   const std::vector<Offset> base = base_offsets(2, m, PartialVolumeRule::HHB);
   std::vector<Offset> scaled = base;
-  fempd::pd::apply_moment_weights(2, m, scaled, "test");
+  fempd::pd::apply_moment_weights(2, m, scaled);
   ASSERT_EQ(scaled.size(), base.size());
   double a = 0, b = 0;
   for (size_t k = 0; k < base.size(); ++k) {
@@ -98,7 +99,7 @@ TEST(MomentWeights, EachWeightIsTheBaseFactorTimesOneQuadraticInQ) {
 TEST(MomentWeights, OneDimensionalSumEqualsTheContinuumIntegral) {
   for (const double m : {3.0, 2.5, 4.0}) {
     std::vector<Offset> offsets = base_offsets(1, m, PartialVolumeRule::HHB);
-    fempd::pd::apply_moment_weights(1, m, offsets, "test");
+    fempd::pd::apply_moment_weights(1, m, offsets);
     double sum = 0;
     for (const Offset& o : offsets) sum += o.beta * std::fabs(double(o.di));
     EXPECT_NEAR(sum, m * m, 1e-12 * m * m) << "m = " << m;
@@ -109,8 +110,8 @@ namespace {
 
 std::string message_of(std::vector<Offset> offsets, int dim, double m) {
   try {
-    fempd::pd::apply_moment_weights(dim, m, offsets, "peridynamics.partial_volume");
-  } catch (const std::exception& e) {
+    fempd::pd::apply_moment_weights(dim, m, offsets);
+  } catch (const fempd::KernelError& e) {
     return e.what();
   }
   return "";
@@ -118,11 +119,13 @@ std::string message_of(std::vector<Offset> offsets, int dim, double m) {
 
 }  // namespace
 
-TEST(MomentWeights, RefusesSingularAndNonPositiveCasesNamingTheCaller) {
+// As a KernelError, naming m and no scene key (src/model/model.cpp adds the key).
+TEST(MomentWeights, RefusesSingularAndNonPositiveCases) {
   // Axis bonds only: q = 0 everywhere, so a and b cannot be told apart.
   const std::string singular = message_of({{1, 0, 1.0}, {0, 1, 1.0}, {-1, 0, 1.0}, {0, -1, 1.0}}, 2, 1.0);
-  EXPECT_NE(singular.find("peridynamics.partial_volume"), std::string::npos) << singular;
+  EXPECT_NE(singular.find("moment weights for m = 1"), std::string::npos) << singular;
   EXPECT_NE(singular.find("singular"), std::string::npos) << singular;
+  EXPECT_EQ(singular.find("peridynamics"), std::string::npos) << singular;
   // By hand, {(1,0), (0,1), (3,1)} at m = 1: the xxyy condition needs b q large while
   // the (3,1) bond adds nine times as much to xxxx as to xxyy, so a = -1.57 < 0.
   const std::string negative = message_of({{1, 0, 1.0}, {0, 1, 1.0}, {3, 1, 1.0}}, 2, 1.0);
