@@ -2,6 +2,7 @@
 // defaults below; `solver.muelu` entries override them (a smoother of another type
 // takes its own `smoother: params`).
 #include <MueLu_CreateTpetraPreconditioner.hpp>
+#include <Ifpack2_Parameters.hpp>
 #include <MueLu_MasterList.hpp>
 
 #include "core/error.hpp"
@@ -33,7 +34,16 @@ Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
   pl.sublist("coarse: params").set("relaxation: sweeps", 4);
   pl.set("coarse: max size", 200);
   pl.set("aggregation: drop tol", 0.0);
-  yaml_to_parameters(params, pl, "solver.muelu", MueLu::MasterList::List().get());
+  // Which entries Trilinos wants as real numbers: MueLu's master list, and for the
+  // smoothers' and coarse solver's sublists (Ifpack2 parameters) Ifpack2's list.
+  Teuchos::ParameterList valid(*MueLu::MasterList::List());
+  {
+    Teuchos::ParameterList ifpack2;
+    Ifpack2::getValidParameters(ifpack2);
+    for (const char* sub : {"smoother: params", "smoother: pre params", "smoother: post params", "coarse: params"})
+      valid.set(sub, ifpack2);
+  }
+  yaml_to_parameters(params, pl, "solver.muelu", &valid);
   pl.sublist("user data").set("Nullspace", near_null_space);
   auto op = Teuchos::rcp_const_cast<Matrix>(A);
   return MueLu::CreateTpetraPreconditioner<Scalar, LO, GO, Tpetra::Map<>::node_type>(

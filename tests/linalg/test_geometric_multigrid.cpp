@@ -152,10 +152,15 @@ TEST(GeometricMultigrid, IntegersWhereTrilinosWantsRealNumbersAreTakenAsReal) {
   // from a random vector, which differs between solves in one process.
   EXPECT_NEAR(whole.solve->iterations, real.solve->iterations, 1);
   // The same for an Ifpack2 preconditioner of its own (on a bar: one level is slow on
-  // a plate) and for MueLu's drop tolerance.
+  // a plate), for MueLu's drop tolerance, and for the Ifpack2 parameters of MueLu's
+  // smoother (its `smoother: params` sublist).
   const RunResult ifpack = run(kBar, {"solver.preconditioner=CHEBYSHEV", "solver.tolerance=1e-10",
                                       "solver.ifpack2={\"chebyshev: ratio eigenvalue\": 30}"});
   ASSERT_TRUE(ifpack.solve && ifpack.solve->converged);
   const RunResult muelu = run(kUnevenPlate, {"solver.preconditioner=MueLu", "solver.muelu={\"aggregation: drop tol\": 0}"});
   ASSERT_TRUE(muelu.solve && muelu.solve->converged);
+  const RunResult muelu_smoother =
+      run(kUnevenPlate, {"solver.preconditioner=MueLu",
+                         "solver.muelu={\"smoother: params\": {\"chebyshev: ratio eigenvalue\": 20}}"});
+  ASSERT_TRUE(muelu_smoother.solve && muelu_smoother.solve->converged);
 }
