@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
       Families timed_families;  // the families just built, as a run has them
       timed_families.list = families;
       timed_families.stencil = stencil;
-      const CoupledRowsInput in = rows_input(model, timed_families, false);
+      const CoupledRowsInput in = rows_input(model, timed_families);
       const CoupledRows old_rows = rows;
       double tg = 0, tv = 0, tr = 0;
       if (model.state_based) {

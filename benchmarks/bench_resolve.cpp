@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     const double s0 = scene.fracture->critical_stretch;
     const Model model = build_model(scene, comm);
     const Families families = build_families(model, comm);
-    const CoupledRowsInput input = rows_input(model, families, false);
+    const CoupledRowsInput input = rows_input(model, families);
     CoupledRows rows = assemble_coupled_rows(input);
     // Two operators on the same arrays: one keeps the unbroken matrix's preconditioner
     // (as the load stepping does), the other builds a new one at every solve.

@@ -30,7 +30,7 @@ struct Plate {
                              "job: {type: imposed_displacement, displacement: {u: x}}\n";
     model = build_model(load_scene_from_string(yaml, "<micro>"), MPI_COMM_SELF);
     families = build_families(model, MPI_COMM_SELF);
-    input = rows_input(model, families, false);
+    input = rows_input(model, families);
   }
 };
 

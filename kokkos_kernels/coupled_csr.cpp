@@ -21,7 +21,7 @@ GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, bool st
 namespace detail {
 
 GO row_column_reach(const CoupledRowsInput& in) {
-  const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.complement && in.stencil.extent(0) > 0);
+  const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.rule.complement() && in.stencil.extent(0) > 0);
   return column_reach(in.grid, in.horizon_ratio, any_pd);
 }
 
@@ -38,7 +38,7 @@ ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>&
       "fempd::coupled::count_columns", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n;
         ColumnMarker mark{marks.data(), lo, n0, n1, g - n0 < reach || n1 - g <= reach};
-        if (!mark.edge_row && rules.bond_row(n) && !rules.complement)
+        if (!mark.edge_row && rules.bond_row(n) && rules.rule.partners_are_family())
           mark.count = rules.fam_off(n + 1) - rules.fam_off(n) + 1;  // the family and the diagonal
         else
           for_each_row_column(rules, n, mark);

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "column_layout.hpp"
+#include "coupling_rule.hpp"
 #include "fem_elements.hpp"
 #include "grid.hpp"
 #include "bond_state.hpp"
@@ -53,8 +54,8 @@ struct CoupledRowsInput {
   fem::ElementMatrix element;
   // Zones of another modulus (empty: one material). Scale elements and bonds.
   MaterialZones zones;
-  // Complement rows instead of coupled rows (needs the regions of all nodes).
-  bool complement = false;
+  // Which terms the rows hold (coupling_rule.hpp); the complement reads the regions.
+  CouplingRule rule = kCoupledRule;
   RegionMap regions;
 };
 

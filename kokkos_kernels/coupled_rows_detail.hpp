@@ -160,18 +160,18 @@ struct RowRules {
   DeviceView<int*> fam_st;
   DeviceView<double*> fam_factor;  // empty unless the rows are Scaled
   DeviceView<pd::StencilEntry*> stencil;
-  bool complement;
+  CouplingRule rule;
   RegionMap regions;
   MaterialZones zones;
 
   explicit RowRules(const CoupledRowsInput& in)
       : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
         fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
-        fam_factor(in.families.factor), stencil(in.stencil), complement(in.complement), regions(in.regions),
+        fam_factor(in.families.factor), stencil(in.stencil), rule(in.rule), regions(in.regions),
         zones(in.zones) {}
 
   // Rows with bonds: PD rows (coupled) or FEM rows (complement).
-  KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return (is_pd(n) != 0) != complement; }
+  KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return rule.bond_row(is_pd(n) != 0); }
 
   // Bond partners of owned node n in increasing global id, as (node, stencil
   // entry, factor): the PD family (coupled), or the PD nodes whose horizon holds n
@@ -180,7 +180,7 @@ struct RowRules {
   // refuses it: model/crack_checks.hpp), so their factor is the zones' scale alone.
   template <bool Scaled, class F>
   KOKKOS_INLINE_FUNCTION void for_each_bond(GO n, F&& f) const {
-    if (!complement) {
+    if (rule.partners_are_family()) {
       for (size_t q = fam_off(n); q < fam_off(n + 1); ++q) {
         if constexpr (Scaled) f(fam_nbr(q), fam_st(q), fam_factor(q));
         else f(fam_nbr(q), fam_st(q), 1.0);
@@ -243,7 +243,7 @@ KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const Devi
     visit(self_q < 0 ? q : self_q, g, s00, s01, s01, s11);
     return;
   }
-  for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.complement, rules.regions, visit);
+  for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.rule.element_cells_tested(), rules.regions, visit);
 }
 
 

@@ -69,7 +69,7 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
   const fem::ElementMatrix Ke = in.element;
   const MaterialZones zones = in.zones;
   const RegionMap regions = in.regions;
-  const bool complement = in.complement;
+  const CouplingRule rule = in.rule;
   const pd::LpsMaterial mat = in.lps;
   Kokkos::parallel_for(
       "fempd::lps::matrix_free_apply", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
@@ -81,7 +81,7 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
             const LpsOffset& o = offsets(s);
             if (!grid.inside(i + o.di, j + o.dj)) continue;
             const GO pj = grid.node(i + o.di, j + o.dj);
-            if (complement && !regions.is_pd(pj)) continue;
+            if (rule.partners_must_be_pd() && !regions.is_pd(pj)) continue;
             const LO lj = column_of(cols, pj);
             double e = o.n0 * (u(lj * Dim) - u(n * Dim));
             if constexpr (Dim == 2) e += o.n1 * (u(lj * Dim + 1) - u(n * Dim + 1));
@@ -94,8 +94,8 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
           }
         } else {
           double acc[9][kMaxDim][kMaxDim];
-          if (has_cutouts) fem_row_blocks<true>(grid, Ke, zones, i, j, complement, regions, acc);
-          else fem_row_blocks<false>(grid, Ke, zones, i, j, complement, regions, acc);
+          if (has_cutouts) fem_row_blocks<true>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
+          else fem_row_blocks<false>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
           for_each_box_node(grid, i, j, [&](int p, GO col) {
             const LO lc = column_of(cols, col);
             const double d0 = u(lc * Dim) - u(n * Dim), d1 = Dim == 2 ? u(lc * Dim + 1) - u(n * Dim + 1) : 0.0;
@@ -145,8 +145,8 @@ struct LpsCrossing : DoubleDoubleReduceBase {
       return;
     }
     double box[9][kMaxDim][kMaxDim];
-    if (zones.cutouts.count() > 0) fem_row_blocks<true>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.complement, regions, box);
-    else fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.complement, regions, box);
+    if (zones.cutouts.count() > 0) fem_row_blocks<true>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
+    else fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
     for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int p, GO col) {
       const double b[2][2] = {{box[p][0][0], Dim == 2 ? box[p][0][1] : 0.0},
                               {Dim == 2 ? box[p][1][0] : 0.0, Dim == 2 ? box[p][1][1] : 0.0}};

@@ -20,7 +20,7 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const RowRules rules(in);
-  const bool complement = in.complement;
+  const bool cells_tested = in.rule.element_cells_tested();
   const GO reach = column_reach(grid, in.horizon_ratio, true, true);
   const auto node_ptr = out.node_ptr;
   constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
@@ -42,8 +42,8 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
         };
         if (!rules.bond_row(n)) {
           // Scaled only for cut-outs' cells: material zones are bond-based only.
-          if (cut_cells) write_fem_row<true>(grid, Ke, zones, g, complement, regions, n0, n1, write);
-          else write_fem_row<false>(grid, Ke, zones, g, complement, regions, n0, n1, write);
+          if (cut_cells) write_fem_row<true>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
+          else write_fem_row<false>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
           return;
         }
         if (k.bulk(g)) {

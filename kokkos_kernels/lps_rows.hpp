@@ -4,7 +4,7 @@
 // kinematics: a PD node's dilatation, and its partners', sum over all the nodes in
 // their horizons. So a PD row reaches two horizons: its partners j and theirs.
 //
-// Complement rows (in.complement): the LPS force of every bond (n, j) with j a PD
+// Complement rows (in.rule, coupling_rule.hpp): the LPS force of every bond (n, j) with j a PD
 // node in the row of FEM node n, and the elements of PD nodes' rows - the terms the
 // rule drops, so that K + K_c is balanced (coupled_csr.hpp).
 //

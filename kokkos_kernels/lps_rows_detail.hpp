@@ -51,7 +51,7 @@ struct LpsRowKernel {
   bool has_state = false;
   pd::BondWindow bonds;
   DeviceView<std::uint8_t*> whole_rows;
-  bool complement;
+  CouplingRule rule;
   int R2, side;  // two stencil radii; the box's side
 
   static constexpr int kBoxSize = Dim == 1 ? kMaxSide : kMaxSide * kMaxSide;
@@ -68,7 +68,7 @@ struct LpsRowKernel {
   // takes) all such rows are the same: they are computed once, into bulk_values, and
   // copied.
   KOKKOS_INLINE_FUNCTION bool bulk(GO g) const {
-    if (complement || (has_state && !whole_rows(g - n0))) return false;
+    if (rule.complement() || (has_state && !whole_rows(g - n0))) return false;
     const GO i = grid.ix(g), j = grid.iy(g);
     return i >= R2 && i + R2 < grid.nx && (Dim == 1 || (j >= R2 && j + R2 < grid.ny));
   }
@@ -95,7 +95,7 @@ struct LpsRowKernel {
       const LpsOffset& e = offsets(s);
       if (!inside(i + e.di, j + e.dj)) continue;
       const GO pj = Bulk ? 0 : grid.node(i + e.di, j + e.dj);
-      if (!Bulk && complement && !regions.is_pd(pj)) continue;
+      if (!Bulk && rule.partners_must_be_pd() && !regions.is_pd(pj)) continue;
       any = true;
       const int pb = self + e.box_step;
       const double m_j = Bulk ? m_bulk : m_of(pj), a_j = mat.A / m_j, mu_ij = mu(g, s);
@@ -270,7 +270,7 @@ LpsRowKernel<Dim> make_lps_kernel(const CoupledRowsInput& in) {
   k.n1 = n1;
   k.regions = in.regions;
   k.mat = in.lps;
-  k.complement = in.complement;
+  k.rule = in.rule;
   k.R2 = 2 * R;
   k.side = 4 * R + 1;
   set_offsets(k, in);

@@ -73,7 +73,7 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
           t1 = b10 * ux + b11 * uy;
         };
         double f0 = 0, f1 = 0;
-        if (rules.bond_row(n) && !rules.complement) {
+        if (rules.bond_row(n) && rules.rule.partners_are_family()) {
           // The family in global order: entry q mirrors entry count - 1 - q.
           const size_t q0 = rules.fam_off(n), q1 = rules.fam_off(n + 1);
           auto bond = [&](size_t q, double& t0, double& t1) {

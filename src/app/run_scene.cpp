@@ -176,7 +176,7 @@ class SceneRun {
   // An imposed field without a stored matrix: f = K u once, row by row.
   void apply_matrix_free() {
     const auto t0 = std::chrono::steady_clock::now();
-    matrix_free_ = make_matrix_free_rows(rows_input(model(), *families_, false));
+    matrix_free_ = make_matrix_free_rows(rows_input(model(), *families_));
     const ColumnImporter importer(comm_, model().dim(), model().num_nodes(), matrix_free_->columns);
     res_.timing.assembly = max_over_ranks(seconds_since(t0), comm_);
     res_.nnz = -1;
@@ -188,7 +188,7 @@ class SceneRun {
 
   void assemble() {
     const auto t0 = std::chrono::steady_clock::now();
-    rows_ = assemble_coupled_rows(rows_input(model(), *families_, false));
+    rows_ = assemble_coupled_rows(rows_input(model(), *families_));
     system_ = std::make_unique<LinearSystem>(comm_, model().dim(), model().num_nodes(), rows_);
     res_.timing.assembly = max_over_ranks(seconds_since(t0), comm_);
     res_.nnz = system_->global_nnz();

@@ -5,7 +5,7 @@ namespace fempd {
 OutOfBalanceForce::OutOfBalanceForce(const Model& model, const Families& families, MPI_Comm comm)
     : n_dofs_(model.owned_dofs()) {
   if (model.pd_nodes == 0 || model.fem_nodes == 0) return;
-  complement_ = make_matrix_free_rows(rows_input(model, families, true));
+  complement_ = make_matrix_free_rows(rows_input(model, families, kComplementRule));
   importer_ = std::make_unique<ColumnImporter>(comm, model.dim(), model.num_nodes(), complement_->columns);
 }
 

@@ -120,20 +120,20 @@ pd::StretchInput stretch_input(const Model& model, const Families& families, con
   return in;
 }
 
-CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement) {
+CoupledRowsInput rows_input(const Model& model, const Families& families, CouplingRule rule) {
   CoupledRowsInput in;
   in.grid = model.grid;
   in.n0 = model.owned.first;
   in.n_owned = model.owned.count;
   in.owned_is_pd = model.owned_is_pd;
-  if (!complement) in.families = families.list;
+  if (rule.partners_are_family()) in.families = families.list;
   in.stencil = families.stencil;
   in.micromodulus = model.micromodulus;
   in.node_volume = model.node_volume;
   in.horizon_ratio = model.m;
   in.element = model.element;
   in.zones = model.zones;
-  in.complement = complement;
+  in.rule = rule;
   in.regions = model.regions;
   in.state_based = model.state_based;
   in.lps = model.lps;
@@ -143,7 +143,7 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, bool c
 
 void refill_after_breaking(const Model& model, const Families& families, CoupledRows& rows, MPI_Comm comm) {
   if (!families.window.empty()) refresh_bond_window(model, families.list, families.window, comm);
-  fill_coupled_rows(rows_input(model, families, false), rows, true);
+  fill_coupled_rows(rows_input(model, families), rows, true);
 }
 
 Families build_families(const Model& model, MPI_Comm comm) {
@@ -192,7 +192,7 @@ AssembledRows assemble_rows(const Model& model, MPI_Comm comm) {
   out.bonds = fam.bonds;
   out.neighbors_s = fam.seconds;
   const auto t0 = std::chrono::steady_clock::now();
-  out.rows = assemble_coupled_rows(rows_input(model, fam, false));
+  out.rows = assemble_coupled_rows(rows_input(model, fam));
   out.rows_s = max_over_ranks(seconds_since(t0), comm);
   return out;
 }

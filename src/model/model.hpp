@@ -71,7 +71,7 @@ Families build_families(const Model& model, MPI_Comm comm);
 void refill_after_breaking(const Model& model, const Families& families, CoupledRows& rows, MPI_Comm comm);
 
 // The kernel input for the model's coupled rows, or its complement rows.
-CoupledRowsInput rows_input(const Model& model, const Families& families, bool complement);
+CoupledRowsInput rows_input(const Model& model, const Families& families, CouplingRule rule = kCoupledRule);
 
 // The bond-failure kernels' input (kokkos_kernels/bond_failure.hpp) for the model's
 // families on the rows' column layout; u_col is left for the caller to set.

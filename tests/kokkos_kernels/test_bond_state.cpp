@@ -196,10 +196,10 @@ job: {type: imposed_displacement, displacement: {u: x}}
   Families intact = cracked;
   intact.list.factor = {};
   EXPECT_GT(cracked.broken_bonds, 0);
-  CoupledRows rows = assemble_coupled_rows(rows_input(model, intact, false));
+  CoupledRows rows = assemble_coupled_rows(rows_input(model, intact));
   const auto cols_before = host_copy(rows.csr.col);
-  fill_coupled_rows(rows_input(model, cracked, false), rows, true);
-  const CoupledRows fresh = assemble_coupled_rows(rows_input(model, cracked, false));
+  fill_coupled_rows(rows_input(model, cracked), rows, true);
+  const CoupledRows fresh = assemble_coupled_rows(rows_input(model, cracked));
   const auto refilled = host_copy(rows.csr.val), expect = host_copy(fresh.csr.val);
   const auto cols_fresh = host_copy(fresh.csr.col);
   ASSERT_EQ(refilled.extent(0), expect.extent(0));

@@ -287,7 +287,7 @@ TEST(LpsRows, MatrixFreeApplyEqualsTheAssembledRows) {
     const GO n_dofs = model.owned_dofs();
     for (bool complement : {false, true}) {
       SCOPED_TRACE(complement ? "complement" : "coupled");
-      const CoupledRowsInput in = rows_input(model, families, complement);
+      const CoupledRowsInput in = rows_input(model, families, complement ? kComplementRule : kCoupledRule);
       const CoupledRows rows = assemble_coupled_rows(in);
       const MatrixFreeRows op = make_matrix_free_rows(in);
       DeviceView<double*> u("u", n_dofs);
@@ -334,7 +334,7 @@ TEST(LpsRows, BrokenBondsLeaveThePairForceAndBothEndsDilatations) {
   const Families families = build_families(model, testkit::world());
   ASSERT_FALSE(families.window.empty());
   EXPECT_GT(families.broken_bonds, 100);
-  const Matrix K = testkit::gather_matrix(assemble_coupled_rows(rows_input(model, families, false)), 2, testkit::world());
+  const Matrix K = testkit::gather_matrix(assemble_coupled_rows(rows_input(model, families)), 2, testkit::world());
   const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
   DirectLps direct{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
                    [](GO a, GO b) { return crosses_test_crack(a, b) ? 0.0 : 1.0; },
@@ -363,7 +363,7 @@ TEST(LpsRows, RefillAfterTheBondsChangeEqualsAFreshAssembly) {
   const std::string cracked = coupled_plate_2d("stress", 3, "moment", true, true);
   const Model model = build_model(testkit::scene_from(cracked), testkit::world());
   const Families families = build_families(model, testkit::world());
-  const CoupledRowsInput in = rows_input(model, families, false);
+  const CoupledRowsInput in = rows_input(model, families);
   CoupledRows rows = assemble_coupled_rows(in);
   const Matrix K_cracked = testkit::gather_matrix(rows, 2, testkit::world());
   const Matrix K_intact = matrix_of(coupled_plate_2d("stress", 3, "moment", false, true));

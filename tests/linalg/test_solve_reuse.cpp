@@ -42,7 +42,7 @@ TEST(SolveReuse, AStalePreconditionerAndAWarmStartReachTheFreshSolution) {
   Families intact = cracked;
   intact.list.factor = DeviceView<double*>("test::ones", cracked.list.neighbor.extent(0));
   Kokkos::deep_copy(intact.list.factor, 1.0);
-  CoupledRows rows = assemble_coupled_rows(rows_input(model, intact, false));
+  CoupledRows rows = assemble_coupled_rows(rows_input(model, intact));
   const LinearSystem system(testkit::world(), model.dim(), model.num_nodes(), rows);
   const BoundaryConditions bc = build_boundary_conditions(scene, model);
   SolverSpec spec = scene.solver;
@@ -60,7 +60,7 @@ TEST(SolveReuse, AStalePreconditionerAndAWarmStartReachTheFreshSolution) {
   // The crack's bonds broken in place, then solved twice: reusing, from the intact u,
   // and fresh, from zero.
   Kokkos::deep_copy(intact.list.factor, cracked.list.factor);
-  fill_coupled_rows(rows_input(model, intact, false), rows, true);
+  fill_coupled_rows(rows_input(model, intact), rows, true);
   SolveOptions reuse = keep;
   reuse.warm_start = true;
   reuse.reuse_preconditioner = true;

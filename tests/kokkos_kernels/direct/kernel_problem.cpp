@@ -93,7 +93,7 @@ CoupledRowsInput RankPart::input(bool complement) const {
   in.node_volume = spec.node_volume();
   in.horizon_ratio = spec.m;
   in.element = spec.element();
-  in.complement = complement;
+  in.rule = complement ? kComplementRule : kCoupledRule;
   in.regions = regions;
   in.state_based = spec.state_based;
   if (spec.state_based) in.lps = spec.lps();
