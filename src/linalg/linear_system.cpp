@@ -348,7 +348,9 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   if (spec.kind == SolverSpec::Kind::Direct) solve_direct(A, X, B, spec, report);
   else {
     if (!options.reuse_preconditioner) I.preconditioner = Teuchos::null;
-    solve_iterative(A, X, B, I.near_null_space(), I.rows.grid, spec, report, &I.preconditioner);
+    // The rigid-body modes only for a new MueLu (not for a reused preconditioner or
+    // another kind): a 1e6-dof plate's three modes are 24 MB of fresh memory.
+    solve_iterative(A, X, B, [&I] { return I.near_null_space(); }, I.rows.grid, spec, report, &I.preconditioner);
     if (!options.keep_preconditioner) I.preconditioner = Teuchos::null;
   }
 

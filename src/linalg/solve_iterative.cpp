@@ -64,7 +64,8 @@ std::string belos_failure(const std::string& method, const std::string& what) {
 }  // namespace
 
 void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<const MV>& b,
-                     const RCP<MV>& near_null_space, const GridDesc& grid, const SolverSpec& spec, SolveReport& report,
+                     const std::function<RCP<MV>()>& near_null_space, const GridDesc& grid, const SolverSpec& spec,
+                     SolveReport& report,
                      RCP<Operator>* kept) {
   const int restart = std::max(1, std::min(spec.restart, spec.max_iterations));
   const int chunk = std::min(spec.max_iterations, std::max(restart, (kChunkIterations / restart) * restart));
@@ -106,7 +107,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
     report.method += " + " + label;
     report.preconditioner_reused = true;
   } else if (prec_name == "MUELU") {
-    install([&] { return make_muelu(A, near_null_space, spec.muelu); });
+    install([&] { return make_muelu(A, near_null_space(), spec.muelu); });
   } else if (prec_name == "GEOMETRIC") {
     install([&] { return make_geometric_multigrid(A, grid, spec.multigrid); });
   } else if (prec_name != "NONE") {

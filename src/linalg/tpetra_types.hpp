@@ -1,6 +1,8 @@
 // Tpetra/Belos type aliases for the src/linalg translation units only.
 #pragma once
 
+#include <functional>
+
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -43,11 +45,12 @@ void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
 
 // Iterative (Belos + Ifpack2) and direct (Amesos2) solves of A x = b; x holds the
 // initial guess on entry. They fill method, iterations and solver_status.
-// near_null_space: the rigid-body modes, used by MueLu.
+// near_null_space: makes the rigid-body modes, called only when a new MueLu needs them.
 // prec: where a preconditioner is kept between solves: used as it is when it holds
 // one (report.preconditioner_reused), else the new one is stored there.
 void solve_iterative(const Teuchos::RCP<const Matrix>& A, const Teuchos::RCP<MV>& x,
-                     const Teuchos::RCP<const MV>& b, const Teuchos::RCP<MV>& near_null_space, const GridDesc& grid,
+                     const Teuchos::RCP<const MV>& b, const std::function<Teuchos::RCP<MV>()>& near_null_space,
+                     const GridDesc& grid,
                      const SolverSpec& spec, SolveReport& report, Teuchos::RCP<Operator>* prec = nullptr);
 
 // MueLu smoothed aggregation for A (src/linalg/precond_muelu.cpp: MueLu's headers
