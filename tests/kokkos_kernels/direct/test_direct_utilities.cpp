@@ -1,6 +1,7 @@
 // The kernels' building blocks that whole runs reach only indirectly: the moment
-// weights (moment_weights.hpp), the mirror-pair order (mirror_pairs.hpp) and the
-// double-double sums (compensated_sum.hpp).
+// weights (moment_weights.hpp), the mirror-pair order (mirror_pairs.hpp), the
+// double-double sums (compensated_sum.hpp), the count -> offsets scan (offsets.hpp)
+// and the recycling allocation (streaming_alloc.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,8 @@
 #include "kokkos_kernels/equilibrium_kernels.hpp"
 #include "kernel_problem.hpp"
 #include "kokkos_kernels/mirror_pairs.hpp"
+#include "kokkos_kernels/offsets.hpp"
+#include "kokkos_kernels/streaming_alloc.hpp"
 
 namespace fempd::direct {
 namespace {
@@ -104,6 +107,30 @@ TEST(DirectCompensatedSum, DoubleDoubleSumsKeepWhatDoubleLoses) {
   EXPECT_EQ(s.sum.value(), double(n / 2));
   record_close("compensated.sum", s.sum.value(), s.sum_abs.value(), 1e-15,
                "parallel_reduce joins partial double-double sums in the schedule's order");
+}
+
+// The scan of count -> scan -> fill, by hand: counts 3, 0, 2, 5 start at 0, 3, 3, 5.
+TEST(DirectUtilities, CountsBecomeOffsets) {
+  DeviceView<size_t*> offsets("offsets", 5);
+  auto h = Kokkos::create_mirror_view(offsets);
+  const size_t counts[5] = {0, 3, 0, 2, 5};  // offsets(k + 1) = count of item k
+  for (int k = 0; k < 5; ++k) h(k) = counts[k];
+  Kokkos::deep_copy(offsets, h);
+  EXPECT_EQ(counts_to_offsets(offsets, "test"), 10u);
+  Kokkos::deep_copy(h, offsets);
+  const size_t expected[5] = {0, 3, 3, 5, 10};
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(h(k), expected[k]) << k;
+}
+
+// An array of the same length is reused as it is; any other length is a new one.
+TEST(DirectUtilities, StreamingAllocRecyclesOnlyTheSameLength) {
+  const DeviceView<double*> first = streaming_alloc<double>("a", 1 << 20);
+  ASSERT_EQ(first.extent(0), size_t(1) << 20);
+  EXPECT_EQ(streaming_alloc<double>("b", 1 << 20, first).data(), first.data());
+  const DeviceView<double*> other = streaming_alloc<double>("c", 1000, first);
+  EXPECT_EQ(other.extent(0), 1000u);
+  EXPECT_NE(other.data(), first.data());
+  EXPECT_EQ(streaming_alloc<double>("d", 0, DeviceView<double*>()).extent(0), 0u);
 }
 
 }  // namespace
