@@ -220,9 +220,9 @@ KOKKOS_INLINE_FUNCTION void for_each_row_column(const RowRules& rules, GO n, F&&
 }
 
 // for_each_row_entry: visit(q, col, b00, b01, b10, b11), K's block at column col.
-// Element rows visit in global order. A bond row visits its bonds in global order
-// and then its diagonal, the negative sum of their blocks, with the diagonal's own q
-// (so that its value is known when it is visited).
+// Element rows visit in global order. A bond row visits its bonds (blocks -k e e^T)
+// in global order and then its diagonal (the sum of their k e e^T) with the
+// diagonal's own q, so that the diagonal's value is known when it is visited.
 template <bool Scaled, class Visit>
 KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const DeviceView<double* [3]>& coef,
                                                const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
@@ -245,7 +245,6 @@ KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const Devi
   }
   for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.rule.element_cells_tested(), rules.regions, visit);
 }
-
 
 // Rows need per-bond and per-element scales when bonds carry factors or elements
 // sit in zones. Zones come with factors (model/model.cpp builds both); a zoned

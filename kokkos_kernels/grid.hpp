@@ -98,8 +98,9 @@ KOKKOS_INLINE_FUNCTION double segment_fraction_in_box(const Box& B, int dim, dou
 // Which nodes are peridynamic: one flag per node over a window of global ids
 // [lo, lo + flags.extent(0)) that holds every node a rank's kernels ask about (its
 // owned nodes and those within the reach of its rows' columns: region_window).
-// Flags rather than the scene's boxes, so that a region can change between solves
-// by setting flags. Everything else is FEM.
+// Flags rather than the scene's boxes: a region that grows during a run is new flags
+// (then a new owned_is_pd, families and graph), not new geometry in every kernel.
+// Everything else is FEM.
 struct RegionMap {
   GO lo = 0;
   DeviceView<std::uint8_t*> flags;
