@@ -5,7 +5,6 @@
 #include <Amesos2.hpp>
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
-#include <Ifpack2_Parameters.hpp>
 #include <MueLu_MasterList.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 
@@ -70,9 +69,7 @@ void check_solver_parameters(const SolverSpec& spec) {
     check_names(spec.belos, names_of(*solver->getValidParameters()), "solver.belos", "Belos " + spec.method);
   }
   if (spec.ifpack2.IsDefined() && spec.ifpack2.IsMap()) {
-    Teuchos::ParameterList valid;
-    Ifpack2::getValidParameters(valid);
-    check_names(spec.ifpack2, names_of(valid), "solver.ifpack2", "Ifpack2");
+    check_names(spec.ifpack2, names_of(ifpack2_valid_parameters()), "solver.ifpack2", "Ifpack2");
   }
   if (spec.muelu.IsDefined() && spec.muelu.IsMap()) {
     std::vector<std::string> valid = names_of(*MueLu::MasterList::List());
@@ -100,9 +97,7 @@ void check_solver_parameters(const SolverSpec& spec) {
     const YAML::Node smoother = spec.multigrid["smoother: params"];
     if (smoother.IsDefined() && !smoother.IsMap())
       throw Error("scene key 'solver.multigrid.smoother: params': expected a map of Ifpack2 parameters");
-    Teuchos::ParameterList valid;
-    Ifpack2::getValidParameters(valid);
-    check_names(smoother, names_of(valid), "solver.multigrid.smoother: params", "Ifpack2");
+    check_names(smoother, names_of(ifpack2_valid_parameters()), "solver.multigrid.smoother: params", "Ifpack2");
   }
   if (spec.amesos2.IsDefined() && spec.amesos2.IsMap()) {
     if (!Amesos2::query(spec.direct))

@@ -1,3 +1,5 @@
+#include <Ifpack2_Parameters.hpp>
+
 #include <cmath>
 
 #include "core/error.hpp"
@@ -14,6 +16,12 @@ bool wants_double(const Teuchos::ParameterList& list, const Teuchos::ParameterLi
 }
 
 }  // namespace
+
+Teuchos::ParameterList ifpack2_valid_parameters() {
+  Teuchos::ParameterList valid;
+  Ifpack2::getValidParameters(valid);
+  return valid;
+}
 
 void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
                         const std::string& where, const Teuchos::ParameterList* valid) {

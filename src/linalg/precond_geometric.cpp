@@ -18,7 +18,6 @@
 // LU replicated on every rank (Amesos2 is unreliable on several ranks in this
 // Trilinos build: docs/theory.md).
 #include <Ifpack2_Factory.hpp>
-#include <Ifpack2_Parameters.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_LAPACK.hpp>
@@ -68,8 +67,7 @@ MultigridOptions read_options(const YAML::Node& params) {
   }
   if (params.IsMap()) {
     if (params["smoother: params"].IsDefined()) {
-      Teuchos::ParameterList valid;
-      Ifpack2::getValidParameters(valid);
+      const Teuchos::ParameterList valid = ifpack2_valid_parameters();
       yaml_to_parameters(params["smoother: params"], o.smoother_params, "solver.multigrid.smoother: params", &valid);
     }
     if (params["coarse: max size"].IsDefined()) o.max_coarse_dofs = GO(params["coarse: max size"].as<double>());

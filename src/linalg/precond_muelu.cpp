@@ -2,7 +2,6 @@
 // defaults below; `solver.muelu` entries override them (a smoother of another type
 // takes its own `smoother: params`).
 #include <MueLu_CreateTpetraPreconditioner.hpp>
-#include <Ifpack2_Parameters.hpp>
 #include <MueLu_MasterList.hpp>
 
 #include "core/error.hpp"
@@ -37,12 +36,9 @@ Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
   // Which entries Trilinos wants as real numbers: MueLu's master list, and for the
   // smoothers' and coarse solver's sublists (Ifpack2 parameters) Ifpack2's list.
   Teuchos::ParameterList valid(*MueLu::MasterList::List());
-  {
-    Teuchos::ParameterList ifpack2;
-    Ifpack2::getValidParameters(ifpack2);
-    for (const char* sub : {"smoother: params", "smoother: pre params", "smoother: post params", "coarse: params"})
-      valid.set(sub, ifpack2);
-  }
+  const Teuchos::ParameterList ifpack2 = ifpack2_valid_parameters();
+  for (const char* sub : {"smoother: params", "smoother: pre params", "smoother: post params", "coarse: params"})
+    valid.set(sub, ifpack2);
   yaml_to_parameters(params, pl, "solver.muelu", &valid);
   pl.sublist("user data").set("Nullspace", near_null_space);
   auto op = Teuchos::rcp_const_cast<Matrix>(A);

@@ -14,7 +14,6 @@
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <Ifpack2_Factory.hpp>
-#include <Ifpack2_Parameters.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -119,8 +118,7 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
                   brief(spec.preconditioner) + "'");
     }
     Teuchos::ParameterList pl;
-    Teuchos::ParameterList valid;
-    Ifpack2::getValidParameters(valid);
+    const Teuchos::ParameterList valid = ifpack2_valid_parameters();
     yaml_to_parameters(spec.ifpack2, pl, "solver.ifpack2", &valid);
     try {
       prec->setParameters(pl);

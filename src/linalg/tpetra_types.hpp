@@ -43,6 +43,10 @@ void import_vector(const Vector& x, const Teuchos::RCP<const Map>& target,
 void yaml_to_parameters(const YAML::Node& node, Teuchos::ParameterList& list,
                         const std::string& where, const Teuchos::ParameterList* valid = nullptr);
 
+// Every parameter Ifpack2's preconditioners take, with its type (for the name checks
+// and for yaml_to_parameters' `valid`).
+Teuchos::ParameterList ifpack2_valid_parameters();
+
 // Iterative (Belos + Ifpack2) and direct (Amesos2) solves of A x = b; x holds the
 // initial guess on entry. They fill method, iterations and solver_status.
 // near_null_space: makes the rigid-body modes, called only when a new MueLu needs them.
