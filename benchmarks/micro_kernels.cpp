@@ -10,6 +10,7 @@
 #include "linalg/linear_system.hpp"
 #include "kokkos_kernels/matrix_free.hpp"
 #include "model/model.hpp"
+#include "scene/scene.hpp"
 #include "kokkos_kernels/ordered_apply.hpp"
 
 using namespace fempd;
@@ -113,6 +114,56 @@ void BM_ApplyMatrixFree(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ApplyMatrixFree)->Arg(10000)->Arg(250000)->Unit(benchmark::kMillisecond);
+
+// The coupled plate of the peer study (inputs/plate2d_table1.yaml, model coupled,
+// spacing 0.08: 1e6 dofs, half the nonzeros in PD rows): Tpetra's product with the
+// stored matrix (what Belos and the multigrid cycle call) against the matrix-free one.
+struct CoupledPlate {
+  Model model;
+  Families families;
+  CoupledRowsInput input;
+  CoupledRows rows;
+  CoupledPlate() {
+    SceneOptions o;
+    o.overrides = {"parameters.model=coupled", "domain.spacing=0.08"};
+    model = build_model(load_scene("inputs/plate2d_table1.yaml", o), MPI_COMM_SELF);
+    families = build_families(model, MPI_COMM_SELF);
+    input = rows_input(model, families);
+    rows = assemble_coupled_rows(input);
+  }
+};
+CoupledPlate& coupled_plate() {
+  // Never destroyed: its Views must not outlive Kokkos (finalised before statics).
+  static CoupledPlate* plate = new CoupledPlate;
+  return *plate;
+}
+
+void BM_CoupledApplyTpetra(benchmark::State& state) {
+  CoupledPlate& p = coupled_plate();
+  const LinearSystem system(MPI_COMM_SELF, 2, p.model.num_nodes(), p.rows);
+  DeviceView<double*> u("u", p.model.owned_dofs()), f("f", p.model.owned_dofs());
+  Kokkos::deep_copy(u, 1e-3);
+  for (auto _ : state) {
+    system.apply(u, f);
+    Kokkos::fence();
+  }
+  state.counters["nnz"] = double(p.rows.csr.nnz());
+}
+BENCHMARK(BM_CoupledApplyTpetra)->Unit(benchmark::kMillisecond);
+
+void BM_CoupledApplyMatrixFree(benchmark::State& state) {
+  CoupledPlate& p = coupled_plate();
+  const MatrixFreeRows op = make_matrix_free_rows(p.input);
+  const ColumnImporter importer(MPI_COMM_SELF, 2, p.model.num_nodes(), op.columns);
+  DeviceView<double*> u("u", p.model.owned_dofs()), f("f", p.model.owned_dofs());
+  Kokkos::deep_copy(u, 1e-3);
+  const auto u_col = importer.to_columns(u);
+  for (auto _ : state) {
+    matrix_free_apply(op, u_col, f);
+    Kokkos::fence();
+  }
+}
+BENCHMARK(BM_CoupledApplyMatrixFree)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

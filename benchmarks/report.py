@@ -524,7 +524,9 @@ def micro_section(out):
     data = json.load(open(path))
     out.append("## Kernel microbenchmarks\n")
     out.append("Command: `benchmarks/run_micro.sh` (Google Benchmark, one rank, all-PD plates of 1e4 and 2.5e5 "
-               "nodes at m = 3; medians of 5 repetitions).\n")
+               "nodes at m = 3; the Coupled ones on the peer study's plate, inputs/plate2d_table1.yaml coupled at "
+               "dx = 0.08, 1e6 dofs, half the nonzeros in PD rows: f = K u by Tpetra's product with the stored "
+               "matrix, as Belos and the multigrid cycle apply it, and matrix-free; medians of 5 repetitions).\n")
     machine_lines(out, "micro")
     out.append("| kernel | median time ms |")
     out.append("|---|---|")
