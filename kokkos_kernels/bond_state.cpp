@@ -50,6 +50,32 @@ DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<Stenc
   return phi;
 }
 
+long long carry_bond_factors(const NeighborList& from, const NeighborList& to) {
+  if (from.factor.extent(0) == 0) return 0;  // every bond intact in one material
+  const auto off_a = from.offsets, off_b = to.offsets;
+  const auto nbr_a = from.neighbor, nbr_b = to.neighbor;
+  const auto fa = from.factor, fb = to.factor;
+  long long differ = 0;
+  Kokkos::parallel_reduce(
+      "fempd::pd::carry_bond_factors", RangePolicy(0, GO(off_a.extent(0)) - 1),
+      KOKKOS_LAMBDA(const GO n, long long& bad) {
+        const size_t a0 = off_a(n), len = off_a(n + 1) - a0, b0 = off_b(n);
+        if (len == 0) return;
+        if (off_b(n + 1) - b0 != len) {
+          ++bad;
+          return;
+        }
+        for (size_t k = 0; k < len; ++k)
+          if (nbr_a(a0 + k) != nbr_b(b0 + k)) {
+            ++bad;
+            return;
+          }
+        for (size_t k = 0; k < len; ++k) fb(b0 + k) = fa(a0 + k);
+      },
+      differ);
+  return differ;
+}
+
 BondWindow make_bond_window(GO lo, GO hi, int width) {
   BondWindow w;
   w.lo = lo;

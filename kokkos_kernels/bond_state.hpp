@@ -46,6 +46,15 @@ DeviceView<double*> bond_factors(const GridDesc& grid, GO n0, const NeighborList
                                  const MaterialZones& zones, double reach,
                                  const DeviceView<CrackSegment*>& cracks, bool stateful = false);
 
+// The PD region grew (src/model/region_growth.hpp): the state of `from`'s bonds
+// written into `to`, the same owned nodes' new families. A node PD in both has the
+// same family in the same order (a family depends on the stencil and the cut-outs,
+// not on the regions: neighbor_list.cpp), so its factors are copied as they are; a
+// node new to the PD region keeps the factors `to` was built with. Returns the
+// number of nodes whose families differ in length or members (0 unless the caller
+// broke that rule; those nodes are left as built).
+long long carry_bond_factors(const NeighborList& from, const NeighborList& to);
+
 // phi of each owned node (see above); all zeros without factors.
 DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);
 

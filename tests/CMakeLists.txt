@@ -30,7 +30,8 @@ fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
           scene/test_scene_docs.cpp)
 fempd_add_gtest(NAME test_model RANKS 1 2 3 LABELS quick
   SOURCES model/test_finite_checks.cpp
-          model/test_resource_estimate.cpp)
+          model/test_resource_estimate.cpp
+          model/test_region_growth.cpp)
 fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
   SOURCES core/test_collective.cpp
           bc/test_node_selection.cpp

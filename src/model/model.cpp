@@ -18,33 +18,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-Model build_model(const Scene& scene, MPI_Comm comm) {
-  Model model;
-  const DomainSpec& d = scene.domain;
-  model.grid = grid_of(d);
+// Which owned nodes are PD, FEM or removed, and the global counts, from the region
+// flags and the cut-outs.
+void classify_nodes(Model& model, MPI_Comm comm) {
   const GridDesc grid = model.grid;
-  // Decided from global numbers, so every rank throws it alike.
-  if (grid.num_nodes() < mpi_size(comm))
-    throw Error("the grid has " + std::to_string(grid.num_nodes()) + " nodes, fewer than the " +
-                std::to_string(mpi_size(comm)) + " MPI ranks: run on fewer ranks or refine the grid");
-  model.owned = block_partition(grid.num_nodes(), mpi_rank(comm), mpi_size(comm));
-
-  // Cut-outs first: a removed node is neither PD nor FEM (kokkos_kernels/cutouts.hpp).
-  model.zones.cutouts.boxes = to_device("fempd::cutouts", d.cutouts);
+  const GO n0 = model.owned.first, n_owned = model.owned.count;
   const Cutouts cutouts = model.zones.cutouts;
   const bool has_cutouts = !cutouts.empty();
-
-  // Regions: flags over the nodes this rank's rows can reach (grid.hpp).
-  const GO n0 = model.owned.first, n_owned = model.owned.count;
-  model.pd_boxes = scene.pd_regions;
-  {
-    const bool state_based = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
-    const GO reach = column_reach(grid, scene.peridynamics ? scene.peridynamics->m : 0.0, true, state_based);
-    GO lo = 0, hi = 0;
-    region_window(grid, n0, n_owned, reach, lo, hi);
-    model.regions = region_map_from_boxes(grid, to_device("fempd::pd_boxes", scene.pd_regions),
-                                          region_tolerance(grid), lo, hi);
-  }
   const RegionMap regions = model.regions;
   model.owned_is_pd = DeviceView<std::uint8_t*>("fempd::owned_is_pd", n_owned);
   auto is_pd = model.owned_is_pd;
@@ -78,6 +58,34 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
       },
       local_cells);
   model.elements = sum_over_ranks(local_cells, comm);
+}
+
+Model build_model(const Scene& scene, MPI_Comm comm) {
+  Model model;
+  const DomainSpec& d = scene.domain;
+  model.grid = grid_of(d);
+  const GridDesc grid = model.grid;
+  // Decided from global numbers, so every rank throws it alike.
+  if (grid.num_nodes() < mpi_size(comm))
+    throw Error("the grid has " + std::to_string(grid.num_nodes()) + " nodes, fewer than the " +
+                std::to_string(mpi_size(comm)) + " MPI ranks: run on fewer ranks or refine the grid");
+  model.owned = block_partition(grid.num_nodes(), mpi_rank(comm), mpi_size(comm));
+
+  // Cut-outs first: a removed node is neither PD nor FEM (kokkos_kernels/cutouts.hpp).
+  model.zones.cutouts.boxes = to_device("fempd::cutouts", d.cutouts);
+
+  // Regions: flags over the nodes this rank's rows can reach (grid.hpp).
+  const GO n0 = model.owned.first, n_owned = model.owned.count;
+  model.pd_boxes = scene.pd_regions;
+  {
+    const bool state_based = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
+    const GO reach = column_reach(grid, scene.peridynamics ? scene.peridynamics->m : 0.0, true, state_based);
+    GO lo = 0, hi = 0;
+    region_window(grid, n0, n_owned, reach, lo, hi);
+    model.regions = region_map_from_boxes(grid, to_device("fempd::pd_boxes", scene.pd_regions),
+                                          region_tolerance(grid), lo, hi);
+  }
+  classify_nodes(model, comm);
 
   const MaterialSpec& mat = scene.material;
   {
@@ -146,7 +154,7 @@ void refill_after_breaking(const Model& model, const Families& families, Coupled
   fill_coupled_rows(rows_input(model, families), rows, true);
 }
 
-Families build_families(const Model& model, MPI_Comm comm) {
+Families build_families(const Model& model, MPI_Comm comm, const Families* previous) {
   Families fam;
   const GO n_owned = model.owned.count;
   const auto t0 = std::chrono::steady_clock::now();
@@ -165,11 +173,7 @@ Families build_families(const Model& model, MPI_Comm comm) {
     fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, model.zones, reach,
                                        to_device("fempd::cracks", segments), model.bonds_break);
     fam.bonds_cut = check_cracks(model, fam.list, comm);
-    // Decided from the model, not from this rank's factors: a rank without PD nodes has
-    // none, but its rows may read its neighbours', and the gather is collective.
-    if (model.state_based && (model.bonds_break || !model.cracks.empty() || !model.zones.cutouts.empty()))
-      fam.window = gather_bond_window(model, fam.list, fam.stencil, comm);
-    if (!model.cracks.empty()) {
+    if (!model.cracks.empty()) {  // the pre-cracks' broken bonds (the rest break under load)
       const auto factor = fam.list.factor;
       long long broken = 0;
       Kokkos::parallel_reduce(
@@ -177,6 +181,16 @@ Families build_families(const Model& model, MPI_Comm comm) {
           KOKKOS_LAMBDA(const GO q, long long& count) { count += factor(q) == 0.0; }, broken);
       fam.broken_bonds = sum_over_ranks(broken, comm);
     }
+    if (previous) {
+      const long long differ = sum_over_ranks(pd::carry_bond_factors(previous->list, fam.list), comm);
+      if (differ > 0)
+        throw Error("the PD region grew, but " + std::to_string(differ) +
+                    " PD node(s) got a family unlike their old one (internal error)");
+    }
+    // Decided from the model, not from this rank's factors: a rank without PD nodes has
+    // none, but its rows may read its neighbours', and the gather is collective.
+    if (model.state_based && (model.bonds_break || !model.cracks.empty() || !model.zones.cutouts.empty()))
+      fam.window = gather_bond_window(model, fam.list, fam.stencil, comm);
   } else {
     fam.list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
   }

@@ -48,6 +48,10 @@ struct Model {
 
 Model build_model(const Scene& scene, MPI_Comm comm);
 
+// owned_is_pd and the node and element counts from model.regions and the cut-outs
+// (after the region flags changed: src/model/region_growth.hpp). Collective.
+void classify_nodes(Model& model, MPI_Comm comm);
+
 // PD families of the owned nodes (empty, and no search, without PD nodes), with
 // the bonds' state: zone scales and pre-cracks (bond_state.hpp), checked against
 // the model (model/crack_checks.hpp).
@@ -62,7 +66,9 @@ struct Families {
   pd::BondWindow window;
   double seconds = 0;
 };
-Families build_families(const Model& model, MPI_Comm comm);
+// previous: the families of the same owned nodes before the PD region grew; their
+// bonds keep their state (pd::carry_bond_factors).
+Families build_families(const Model& model, MPI_Comm comm, const Families* previous = nullptr);
 
 // After bonds broke (families.list.factor): new values on the graph of `rows` (the
 // model's coupled rows), the ghost nodes' bond state that state-based rows read

@@ -220,3 +220,29 @@ job: {type: imposed_displacement, displacement: {u: x}}
   }
   EXPECT_EQ(sum_over_ranks(zero_blocks, testkit::world()), cracked.broken_bonds);
 }
+
+// pd::carry_bond_factors by hand: node 0's family is the same in both lists and its
+// factors are copied; node 1's grew (a caller's error) and is counted and left as
+// built; node 2 was FEM and keeps its new factors.
+TEST(BondState, CarriedFactorsCopyEqualFamiliesAndCountTheOthers) {
+  auto list = [](const std::vector<size_t>& off, const std::vector<GO>& nbr, const std::vector<double>& f) {
+    pd::NeighborList l;
+    l.offsets = to_device("test::offsets", off);
+    l.neighbor = to_device("test::neighbor", nbr);
+    l.factor = to_device("test::factor", f);
+    return l;
+  };
+  const pd::NeighborList from = list({0, 2, 3, 3}, {5, 6, 7}, {0.0, 0.5, 0.0});
+  const pd::NeighborList to = list({0, 2, 4, 6}, {5, 6, 7, 8, 1, 3}, {1, 1, 1, 1, 1, 1});
+  EXPECT_EQ(pd::carry_bond_factors(from, to), 1);
+  EXPECT_EQ(to_host_vector<double>(to.factor), (std::vector<double>{0.0, 0.5, 1, 1, 1, 1}));
+  // A node whose members differ (same count) is counted too.
+  const pd::NeighborList moved = list({0, 2, 2, 2}, {5, 9}, {0.0, 0.0});
+  const pd::NeighborList target = list({0, 2, 2, 2}, {5, 6}, {1, 1});
+  EXPECT_EQ(pd::carry_bond_factors(moved, target), 1);
+  EXPECT_EQ(to_host_vector<double>(target.factor), (std::vector<double>{1, 1}));
+  // No factors: every bond intact, nothing to carry.
+  pd::NeighborList intact = from;
+  intact.factor = DeviceView<double*>();
+  EXPECT_EQ(pd::carry_bond_factors(intact, to), 0);
+}

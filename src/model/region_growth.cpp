@@ -1,0 +1,73 @@
+#include "model/region_growth.hpp"
+
+#include <cmath>
+
+#include "core/mpi_utils.hpp"
+#include "kokkos_kernels/element_strain.hpp"
+#include "kokkos_kernels/host_vector.hpp"
+
+namespace fempd {
+
+std::vector<long long> strained_fem_nodes(const Model& model, const ColumnLayout& columns,
+                                          const DeviceView<const double*>& u_col, double limit) {
+  const GridDesc grid = model.grid;
+  const GO n0 = model.owned.first;
+  const auto is_pd = model.owned_is_pd;
+  const Cutouts cutouts = model.zones.cutouts;
+  const bool has_cutouts = !cutouts.empty();
+  const ColumnLayout cols = columns;
+  DeviceView<std::uint8_t*> hit("fempd::strained_fem_nodes", size_t(model.owned.count));
+  Kokkos::parallel_for(
+      "fempd::region_growth::strained", RangePolicy(0, model.owned.count), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+        if (is_pd(n) || (has_cutouts && cutouts.node_removed(grid, g))) return;
+        // The cells of which g is a corner: lower-left corners (i - 1 .. i, j - 1 .. j).
+        const GO j_lo = grid.dim == 2 ? j - 1 : 0, j_hi = grid.dim == 2 ? j : 0;
+        for (GO cj = j_lo; cj <= j_hi; ++cj)
+          for (GO ci = i - 1; ci <= i; ++ci) {
+            if (ci < 0 || ci + 1 >= grid.nx || (grid.dim == 2 && (cj < 0 || cj + 1 >= grid.ny))) continue;
+            if (has_cutouts && cutouts.cell_cut(grid, ci, cj)) continue;
+            if (cell_principal_strain(grid, cols, u_col, ci, cj) >= limit) hit(n) = 1;
+          }
+      });
+  const std::vector<std::uint8_t> flags = to_host_vector<std::uint8_t>(hit);
+  std::vector<long long> out;
+  for (size_t n = 0; n < flags.size(); ++n)
+    if (flags[n]) out.push_back(n0 + (long long)n);
+  return out;
+}
+
+long long grow_pd_region(Model& model, const std::vector<long long>& seeds, double radius, MPI_Comm comm) {
+  // Every rank needs every seed: its window holds flags of its neighbours' nodes.
+  const int size = mpi_size(comm);
+  const int mine = int(seeds.size());
+  std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size) + 1, 0);
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int r = 0; r < size; ++r) offsets[size_t(r) + 1] = offsets[size_t(r)] + counts[size_t(r)];
+  if (offsets.back() == 0) return 0;
+  std::vector<long long> all(size_t(offsets.back()));
+  MPI_Allgatherv(seeds.data(), mine, MPI_LONG_LONG, all.data(), counts.data(), offsets.data(), MPI_LONG_LONG, comm);
+
+  const GridDesc& grid = model.grid;
+  auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), model.regions.flags);
+  const GO lo = model.regions.lo, hi = lo + GO(flags.extent(0));
+  const double r_cells = radius / grid.dx;
+  const GO R = GO(std::floor(r_cells + kOnGridTolerance));
+  const double r2 = (r_cells + kOnGridTolerance) * (r_cells + kOnGridTolerance);
+  for (long long s : all) {
+    const GO i = grid.ix(s), j = grid.iy(s);
+    const GO dj_max = grid.dim == 2 ? R : 0;
+    for (GO dj = -dj_max; dj <= dj_max; ++dj)
+      for (GO di = -R; di <= R; ++di) {
+        if (double(di * di + dj * dj) > r2 || !grid.inside(i + di, j + dj)) continue;
+        const GO g = grid.node(i + di, j + dj);
+        if (g >= lo && g < hi) flags(size_t(g - lo)) = 1;
+      }
+  }
+  Kokkos::deep_copy(model.regions.flags, flags);
+  const long long before = model.pd_nodes;
+  classify_nodes(model, comm);
+  return model.pd_nodes - before;
+}
+
+}  // namespace fempd

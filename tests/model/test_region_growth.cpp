@@ -1,0 +1,170 @@
+// The PD region's growth (src/model/region_growth.hpp): which FEM nodes a strain
+// field marks, against the field's own strains; the nodes a growth turns PD, against
+// the distances; and the bonds' state kept across the new families
+// (build_families' `previous`, pd::carry_bond_factors), against the old families.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "core/mpi_utils.hpp"
+#include "kokkos_kernels/bond_state.hpp"
+#include "kokkos_kernels/host_vector.hpp"
+#include "linalg/linear_system.hpp"
+#include "model/region_growth.hpp"
+#include "test_support.hpp"
+
+using namespace fempd;
+
+namespace {
+
+// A 4 x 2 plate, dx = 0.25, with a PD box in its middle (x in [1.5, 2.5], y in [0.5, 1.5]).
+const char* kPlate = R"(
+domain: {dimension: 2, x: [0, 4], y: [0, 2], spacing: 0.25}
+material: {E: 1, nu: 0.3333333333333333}
+regions: {pd: [{x: [1.5, 2.5], y: [0.5, 1.5]}]}
+peridynamics: {m: 3}
+job: {type: imposed_displacement, displacement: {u: x, v: 0}}
+)";
+
+bool in_box(double x, double y) { return x >= 1.5 - 1e-9 && x <= 2.5 + 1e-9 && y >= 0.5 - 1e-9 && y <= 1.5 + 1e-9; }
+
+struct Plate {
+  Model model;
+  Families families;
+  CoupledRows rows;
+  Plate() {
+    model = build_model(testkit::scene_from(kPlate), testkit::world());
+    families = build_families(model, testkit::world());
+    rows = assemble_coupled_rows(rows_input(model, families));
+  }
+  // u(x, y) at the owned nodes, on the rows' columns.
+  template <class Field>
+  DeviceView<double*> columns_of(Field field) const {
+    std::vector<double> u(size_t(model.owned_dofs()));
+    for (GO n = 0; n < model.owned.count; ++n) {
+      const GO g = model.owned.first + n;
+      const auto [ux, uy] = field(model.grid.x(g), model.grid.y(g));
+      u[size_t(2 * n)] = ux, u[size_t(2 * n + 1)] = uy;
+    }
+    const ColumnImporter importer(testkit::world(), 2, model.num_nodes(), rows.columns);
+    return importer.to_columns(to_device("test::u", u));
+  }
+  long long owned_fem_nodes() const {
+    const std::vector<std::uint8_t> pd = to_host_vector<std::uint8_t>(model.owned_is_pd);
+    long long n = 0;
+    for (std::uint8_t p : pd) n += p == 0;
+    return n;
+  }
+};
+
+long long global_count(const std::vector<long long>& v) { return sum_over_ranks((long long)v.size(), testkit::world()); }
+
+}  // namespace
+
+// A uniaxial strain eps0 along 30 degrees, u = eps0 (n . x) n: every cell's largest
+// principal strain is eps0, so a limit just below it marks every FEM node (each is a
+// corner of a cell) and one just above marks none. A rigid motion marks none.
+TEST(RegionGrowth, MarksEveryFemNodeOfAUniformStrainAndNoneOfARigidMotion) {
+  const Plate p;
+  const double eps0 = 1e-3, c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const auto uniaxial = p.columns_of([&](double x, double y) {
+    const double t = eps0 * (c * x + s * y);
+    return std::pair<double, double>(t * c, t * s);
+  });
+  const std::vector<long long> all = strained_fem_nodes(p.model, p.rows.columns, uniaxial, 0.999 * eps0);
+  EXPECT_EQ((long long)all.size(), p.owned_fem_nodes());
+  EXPECT_EQ(global_count(all), p.model.fem_nodes);
+  EXPECT_EQ(global_count(strained_fem_nodes(p.model, p.rows.columns, uniaxial, 1.001 * eps0)), 0);
+
+  const auto rigid = p.columns_of([](double x, double y) { return std::pair<double, double>(0.3 - 0.01 * y, -0.2 + 0.01 * x); });
+  EXPECT_EQ(global_count(strained_fem_nodes(p.model, p.rows.columns, rigid, 1e-12)), 0);
+}
+
+// u = (k x^2 / 2, 0): a cell's strain at its centre is k x_c exactly, so with the
+// limit 3 k the cells right of x = 3 qualify, and their corners are the nodes at
+// x >= 3 (all FEM: the box ends at x = 2.5).
+TEST(RegionGrowth, MarksTheCornersOfTheCellsPastTheLimit) {
+  const Plate p;
+  const double k = 1e-3;
+  const auto u = p.columns_of([&](double x, double) { return std::pair<double, double>(0.5 * k * x * x, 0.0); });
+  const std::vector<long long> marked = strained_fem_nodes(p.model, p.rows.columns, u, 3.0 * k);
+  long long expected = 0;
+  for (GO n = 0; n < p.model.owned.count; ++n) expected += p.model.grid.x(p.model.owned.first + n) >= 3.0 - 1e-9;
+  EXPECT_EQ((long long)marked.size(), expected);
+  for (long long g : marked) EXPECT_GE(p.model.grid.x(g), 3.0 - 1e-9) << "node " << g;
+  EXPECT_EQ(global_count(marked), 5 * 9);  // x = 3, 3.25, ..., 4 on 9 rows
+}
+
+// A seed at (3.5, 1) with radius 0.6: the nodes within 0.6 of it turn PD on every
+// rank's window (flags of its neighbours' nodes included), and the counts follow.
+TEST(RegionGrowth, TurnsTheNodesWithinTheRadiusPdOnEveryWindow) {
+  Plate p;
+  const GridDesc& grid = p.model.grid;
+  const GO seed = grid.node(14, 4);  // (3.5, 1.0)
+  std::vector<long long> seeds;
+  if (mpi_rank(testkit::world()) == 0) seeds.push_back(seed);
+  auto near_seed = [&](double x, double y) { return std::hypot(x - 3.5, y - 1.0) <= 0.6 + 1e-9; };
+  long long expected_added = 0;
+  for (GO g = 0; g < grid.num_nodes(); ++g) expected_added += near_seed(grid.x(g), grid.y(g)) && !in_box(grid.x(g), grid.y(g));
+  ASSERT_GT(expected_added, 20);
+  const long long pd_before = p.model.pd_nodes, elements_before = p.model.elements;
+
+  const long long added = grow_pd_region(p.model, seeds, 0.6, testkit::world());
+  EXPECT_EQ(added, expected_added);
+  EXPECT_EQ(p.model.pd_nodes, pd_before + expected_added);
+  EXPECT_EQ(p.model.fem_nodes + p.model.pd_nodes, grid.num_nodes());
+  EXPECT_LT(p.model.elements, elements_before);
+  const std::vector<std::uint8_t> is_pd = to_host_vector<std::uint8_t>(p.model.owned_is_pd);
+  for (GO n = 0; n < p.model.owned.count; ++n) {
+    const GO g = p.model.owned.first + n;
+    EXPECT_EQ(is_pd[size_t(n)] != 0, in_box(grid.x(g), grid.y(g)) || near_seed(grid.x(g), grid.y(g))) << "node " << g;
+  }
+  const std::vector<std::uint8_t> flags = to_host_vector<std::uint8_t>(p.model.regions.flags);
+  for (size_t k = 0; k < flags.size(); ++k) {
+    const GO g = p.model.regions.lo + GO(k);
+    EXPECT_EQ(flags[k] != 0, in_box(grid.x(g), grid.y(g)) || near_seed(grid.x(g), grid.y(g))) << "window node " << g;
+  }
+  // No seed anywhere: nothing changes.
+  EXPECT_EQ(grow_pd_region(p.model, {}, 0.6, testkit::world()), 0);
+}
+
+// Broken bonds stay broken when the region grows: the old PD nodes' new families
+// carry their factors bond for bond, the new PD nodes' bonds are intact.
+TEST(RegionGrowth, NewFamiliesKeepTheOldBondsState) {
+  Plate p;
+  p.model.bonds_break = true;  // as a fracture scene: every bond keeps a factor
+  const Families old = build_families(p.model, testkit::world());
+  {
+    auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), old.list.factor);
+    for (size_t q = 0; q < f.extent(0); ++q) f(q) = q % 3 == 0 ? 0.0 : 1.0;
+    Kokkos::deep_copy(old.list.factor, f);
+  }
+  std::vector<long long> seeds;
+  if (mpi_rank(testkit::world()) == 0) seeds.push_back(p.model.grid.node(14, 4));
+  ASSERT_GT(grow_pd_region(p.model, seeds, 0.6, testkit::world()), 0);
+  const Families grown = build_families(p.model, testkit::world(), &old);
+  EXPECT_GT(grown.bonds, old.bonds);
+
+  const auto off_a = to_host_vector<size_t>(old.list.offsets), off_b = to_host_vector<size_t>(grown.list.offsets);
+  const auto nbr_a = to_host_vector<GO>(old.list.neighbor), nbr_b = to_host_vector<GO>(grown.list.neighbor);
+  const auto fa = to_host_vector<double>(old.list.factor), fb = to_host_vector<double>(grown.list.factor);
+  long long carried = 0, fresh = 0;
+  for (size_t n = 0; n + 1 < off_b.size(); ++n) {
+    const size_t len_a = off_a[n + 1] - off_a[n], len_b = off_b[n + 1] - off_b[n];
+    if (len_a == 0) {  // FEM before: a new PD node's bonds, all intact
+      for (size_t k = 0; k < len_b; ++k) EXPECT_EQ(fb[off_b[n] + k], 1.0) << "node " << n;
+      fresh += len_b > 0;
+      continue;
+    }
+    ASSERT_EQ(len_a, len_b) << "node " << n;
+    for (size_t k = 0; k < len_a; ++k) {
+      EXPECT_EQ(nbr_a[off_a[n] + k], nbr_b[off_b[n] + k]);
+      EXPECT_EQ(fa[off_a[n] + k], fb[off_b[n] + k]) << "node " << n << ", bond " << k;
+    }
+    ++carried;
+  }
+  EXPECT_EQ(sum_over_ranks(carried, testkit::world()), 25);  // the box's 5 x 5 nodes
+  EXPECT_GT(sum_over_ranks(fresh, testkit::world()), 20);
+}
