@@ -21,14 +21,21 @@
 # finite elements alone: 60.8), the peak 14.39 kN at 0.23 mm (LPS: 14.55 kN at 0.21 mm), then the
 # load falls as the crack runs from the re-entrant corner across the vertical arm,
 # rising as it goes, to complete failure near 0.64 mm (40 mm of the arm still whole).
-# tests/app/test_lpanel.cpp checks the path, the cut-out and the elastic stiffness.
+# model = grow: PD only in a 60 x 60 mm box at the corner, growing where the finite
+# elements strain past 0.5 s0 (fracture.grow_pd, docs/fracture.md, "A PD region that
+# grows"): no guess of the path. Measured: peak 14.41 kN (0.15 % above the box's),
+# complete failure one step later, 40 PD nodes growing to 420 (the box has 542).
+#   fempd run inputs/lpanel2d_winkler.yaml --set parameters.model=grow
+# tests/app/test_lpanel.cpp checks the path, the cut-out and the elastic stiffness,
+# and the grown region's peak and path against the box's.
 parameters:
-  model: coupled   # coupled | pd
+  model: coupled   # coupled | pd | grow
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.18)
 variants:
   model:
     pd: {regions.pd: all}
     coupled: {}
+    grow: {regions.pd: [{x: [220, 280], y: [220, 280]}], fracture.grow_pd: {strain: 0.5, margin: 2}}
   pd_model:
     bond: {}
     lps: {peridynamics.model: lps, material.nu: 0.18}

@@ -17,13 +17,20 @@
 # reaction on the top edge peaks near sigma_c W = 0.1135; then the crack runs to
 # both edges and the reaction falls to zero (complete failure). Figures measured by
 # fempd: docs/fracture.md.
+# model = grow: PD only around the pre-crack, two horizons past its tips
+# (x in [-2.6, 2.6]), growing where the finite elements strain past 0.5 s0
+# (fracture.grow_pd, docs/fracture.md, "A PD region that grows"). Measured: peak
+# 0.122093 (the band's 0.122083), the same bonds broken through the peak, 636 PD nodes
+# growing to 1610 as the crack runs out (the band has 1212).
+#   fempd run inputs/plate2d_fracture.yaml --set parameters.model=grow
 parameters:
-  model: coupled   # coupled | pd
+  model: coupled   # coupled | pd | grow
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.2)
 variants:
   model:
     pd: {regions.pd: all}
     coupled: {}
+    grow: {regions.pd: [{x: [-2.6, 2.6], y: [-0.55, 0.55]}], fracture.grow_pd: {strain: 0.5, margin: 2}}
   pd_model:
     bond: {}
     lps: {peridynamics.model: lps, material.nu: 0.2}

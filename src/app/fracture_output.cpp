@@ -24,7 +24,9 @@ void FractureOutput::record(const LoadStep& step, const StepState& state) {
   if (history_) std::fprintf(history_, "%s\n", history_row(step, model_.dim()).c_str()), std::fflush(history_);
   const int every = scene_.fracture->output_every;
   if (dir_.empty() || !scene_.output.exodus || (step.step % every != 0 && step.step != 1 && !state.last)) return;
-  // The fields of the final output (run_scene.cpp), for this step's state.
+  // The fields of the final output (run_scene.cpp), for this step's state; the
+  // out-of-balance operator anew after the PD region grew.
+  if (step.pd_nodes != pd_nodes_) out_of_balance_.reset(), pd_nodes_ = step.pd_nodes;
   if (!out_of_balance_) out_of_balance_ = std::make_unique<OutOfBalanceForce>(model_, families_, comm_);
   const DeviceView<double*> oob = (*out_of_balance_)(state.u);
   const DeviceView<double*> damage = pd::node_damage(families_.list, families_.stencil);

@@ -41,6 +41,7 @@ class FractureOutput {
   std::FILE* history_ = nullptr;
   std::unique_ptr<ExodusSeries> exodus_;
   std::unique_ptr<OutOfBalanceForce> out_of_balance_;  // built at the first step written
+  long long pd_nodes_ = -1;                              // of the model it was built on
 };
 
 }  // namespace fempd

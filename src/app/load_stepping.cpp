@@ -14,6 +14,7 @@
 #include "core/mpi_utils.hpp"
 #include "diagnostics/equilibrium.hpp"
 #include "kokkos_kernels/ordered_apply.hpp"
+#include "model/region_growth.hpp"
 
 namespace fempd {
 
@@ -51,23 +52,25 @@ Energies energies(const DeviceView<const double*>& u, const DeviceView<const dou
 
 std::string history_header() {
   return "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
-         "imbalance_x,imbalance_y,stored_energy,external_work,energy_rise,iterations,setups,seconds";
+         "imbalance_x,imbalance_y,stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes";
 }
 
 std::string history_row(const LoadStep& s, int dim) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.17g,%.17g,%.3e,%d,%d,%.6g",
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.17g,%.17g,%.3e,%d,%d,%.6g,%lld",
                 s.step, s.load_factor, s.rounds, s.broken_step, s.broken_total, s.load[0], dim == 2 ? s.load[1] : 0.0,
                 s.reaction[0], dim == 2 ? s.reaction[1] : 0.0, s.load_measure, s.imbalance[0],
-                dim == 2 ? s.imbalance[1] : 0.0, s.stored_energy, s.external_work, s.energy_rise, s.iterations, s.setups, s.seconds);
+                dim == 2 ? s.imbalance[1] : 0.0, s.stored_energy, s.external_work, s.energy_rise, s.iterations, s.setups, s.seconds, s.pd_nodes);
   return buf;
 }
 
-FractureResult run_load_steps(const Scene& scene, const Model& model, const Families& families,
-                              CoupledRows& rows, const LinearSystem& system, const BoundaryConditions& bc,
+FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, const BoundaryConditions& bc,
                               const DeviceView<double*>& u, const SolverSpec& solver, const StepSink& sink,
                               MPI_Comm comm) {
   const FractureSpec& spec = *scene.fracture;
+  Model& model = state.model;
+  Families& families = state.families;
+  CoupledRows& rows = state.rows;
   const int dim = model.dim();
   const GO n_dofs = model.owned_dofs();
   pd::StretchInput stretch = stretch_input(model, families, rows.columns);
@@ -79,7 +82,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       reactions("fempd::fracture::reactions", n_dofs);
   const auto fixed = bc.fixed;
   long long broken_total = 0;
-  const long long all_bonds = sum_over_ranks((long long)families.list.num_bonds(), comm);
+  long long all_bonds = families.bonds;
   double grip_max = 0;  // the largest prescribed |g| at load factor 1
   {
     const auto g = bc.value;
@@ -106,6 +109,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     LoadStep step;
     // The potential energy of the last solve; the largest change from one solve to the next.
     double potential = 0, rise = -std::numeric_limits<double>::infinity(), first_stored = 0;
+    bool energy_reference = false;  // `potential` is of this operator
     step.step = int(k) + 1;
     step.load_factor = lambda;
     // Every prescribed displacement and load is the load factor times its scene value,
@@ -126,7 +130,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       SolveReport report;
       auto attempt = [&] {
         try {
-          report = system.solve(solver, fixed, value, loads, u, options);
+          report = state.system->solve(solver, fixed, value, loads, u, options);
         } catch (const Error& e) {
           // A solver that breaks down (NaN) on a body that has come apart: a failed
           // solve like any other once there is a state to keep; before that, the error.
@@ -162,17 +166,38 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
       }
       have_solution = true;
       solved_lambda = lambda;
-      stretch.u_col = system.to_columns(u);
+      stretch.u_col = state.system->to_columns(u);
+      if (spec.grow_pd) {
+        // Elements strained towards s0 turn PD before any bond breaks near them; the
+        // solve is then redone at this load on the new model, from this u.
+        const std::vector<long long> seeds =
+            strained_fem_nodes(model, rows.columns, stretch.u_col, spec.grow_pd->strain * spec.critical_stretch);
+        const long long added = grow_pd_region(model, seeds, spec.grow_pd->margin * model.delta, comm);
+        if (added > 0) {
+          families = build_families(model, comm, &families);
+          rows = assemble_coupled_rows(rows_input(model, families));
+          state.system = std::make_unique<LinearSystem>(comm, dim, model.num_nodes(), rows);
+          stretch = stretch_input(model, families, rows.columns);
+          all_bonds = families.bonds;
+          fresh_iterations = -1;  // a new matrix: a new preconditioner
+          step.pd_added += added;
+          out.pd_added += added;
+          ++out.growths;
+          energy_reference = false;  // the potential of another operator
+          continue;
+        }
+      }
       {
-        system.apply(u, f);  // f is the step's scratch until its end
+        state.system->apply(u, f);  // f is the step's scratch until its end
         const Energies e = energies(u, f, loads, comm);
-        if (step.rounds > 0) rise = std::max(rise, e.potential - potential);
-        else {
+        if (step.rounds > 0 && energy_reference) rise = std::max(rise, e.potential - potential);
+        else if (step.rounds == 0) {
           first_stored = e.stored;
           Kokkos::deep_copy(f_first, f);  // the end of the step's elastic increment
           Kokkos::deep_copy(u_first, u);
         }
         potential = e.potential;
+        energy_reference = true;
       }
       const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
       const double peak = max_over_ranks(local.breakable, comm);
@@ -192,7 +217,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     }
     if (solve_failed) break;
     // The state at the end of the step: forces, reactions, energies.
-    ordered_apply(rows, dim, system.to_columns(u), f);
+    ordered_apply(rows, dim, state.system->to_columns(u), f);
     double sums[7] = {0, 0, 0, 0, 0, 0, 0};  // load x, y, reaction x, y, 2 x stored, 2 x work increment, sum R g
     {
       const auto loads_v = loads;
@@ -234,6 +259,7 @@ FractureResult run_load_steps(const Scene& scene, const Model& model, const Fami
     step.energy_rise = first_stored > 0 ? rise / first_stored : rise;
     step.external_work = work;
     step.broken_total = broken_total;
+    step.pd_nodes = model.pd_nodes;
     step.seconds = max_over_ranks(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), comm);
     Kokkos::deep_copy(f_prev, f);
     Kokkos::deep_copy(u_prev, u);

@@ -3,11 +3,14 @@
 // s0 (kokkos_kernels/bond_failure.hpp); refill the matrix values on the same graph
 // and re-solve at the same load, until no bond breaks; then the next load factor.
 // One row of history.csv per load step, written as the run goes (docs/fracture.md).
+// With fracture.grow_pd the PD region grows between solves where finite elements
+// strain towards s0 (src/model/region_growth.hpp), and the solve is redone.
 #pragma once
 
 #include <mpi.h>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,10 +33,19 @@ struct StepState {
 // Called on every rank with each finished step (src/app/fracture_output.hpp).
 using StepSink = std::function<void(const LoadStep&, const StepState&)>;
 
-// Runs the load steps of scene.fracture on the assembled rows, whose families
-// carry factors. u ends as the last converged displacement. Collective.
-FractureResult run_load_steps(const Scene& scene, const Model& model, const Families& families,
-                              CoupledRows& rows, const LinearSystem& system, const BoundaryConditions& bc,
+// The coupled model the load steps work on: the caller's, rebuilt in place when the
+// PD region grows (then every part of it is new; u keeps its layout, since the owned
+// nodes do not move).
+struct SteppedModel {
+  Model& model;
+  Families& families;  // with bond factors
+  CoupledRows& rows;
+  std::unique_ptr<LinearSystem>& system;
+};
+
+// Runs the load steps of scene.fracture. u ends as the last converged displacement.
+// Collective.
+FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, const BoundaryConditions& bc,
                               const DeviceView<double*>& u, const SolverSpec& solver, const StepSink& sink,
                               MPI_Comm comm);
 

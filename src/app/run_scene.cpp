@@ -226,7 +226,14 @@ class SceneRun {
                 std::to_string(s.broken_step) + " bonds broken in " + std::to_string(s.rounds) + " round(s)");
       fracture_output_->record(s, state);
     };
-    res_.fracture = run_load_steps(scene_, model(), *families_, rows_, *system_, bc_, u_, spec, sink, comm_);
+    res_.fracture = run_load_steps(scene_, {*model_, *families_, rows_, system_}, bc_, u_, spec, sink, comm_);
+    if (res_.fracture->growths > 0) {  // the model the run ends on
+      res_.pd_nodes = model().pd_nodes;
+      res_.fem_nodes = model().fem_nodes;
+      res_.elements = model().elements;
+      res_.bonds = families_->bonds;
+      res_.nnz = system_->global_nnz();
+    }
     fracture_files_ = fracture_output_->finish();
     res_.solve = res_.fracture->last_solve;
     // The load of the last step is the one u balances.

@@ -46,6 +46,10 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 res.fracture->peak_step, res.broken_bonds, res.fracture->dissipated,
                 res.fracture->reached_fem ? " (warning: bonds with a FEM end were stretched past s0 and kept: "
                                             "widen regions.pd)" : "");
+  if (res.fracture && res.fracture->growths > 0)
+    std::printf("fracture: the PD region grew %d time(s) by %lld nodes in all (fracture.grow_pd); the model "
+                "above is the one the run ended on\n",
+                res.fracture->growths, res.fracture->pd_added);
   if (res.fracture && !res.fracture->large_steps.empty()) {
     std::string steps;
     for (int s : res.fracture->large_steps) steps += (steps.empty() ? "" : ", ") + std::to_string(s);

@@ -58,7 +58,9 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                      {"dissipated_energy", fr.dissipated},
                      {"large_steps", fr.large_steps},
                      {"damage_reached_fem", fr.reached_fem},
-                     {"damage_reached_fem_step", fr.reached_fem_step > 0 ? json(fr.reached_fem_step) : json(nullptr)}};
+                     {"damage_reached_fem_step", fr.reached_fem_step > 0 ? json(fr.reached_fem_step) : json(nullptr)},
+                     {"pd_nodes_added", fr.pd_added},
+                     {"region_growths", fr.growths}};
   }
   const EquilibriumReport& eq = res.equilibrium;
   j["equilibrium"] = {{"sum_f", numbers_or_null(eq.sum_f)},

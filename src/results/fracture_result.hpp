@@ -38,10 +38,14 @@ struct LoadStep {
   int iterations = 0;              // solver iterations at this load factor, all rounds
   int setups = 0;                  // preconditioners built (the others reused the last)
   double seconds = 0;
+  long long pd_nodes = 0;          // PD nodes at the end of the step (global)
+  long long pd_added = 0;          // of those, turned PD in this step (fracture.grow_pd)
 };
 
 struct FractureResult {
   std::vector<LoadStep> history;
+  long long pd_added = 0;  // nodes the PD region gained (fracture.grow_pd), global
+  int growths = 0;         // times it grew
   std::string stop;       // why the stepping ended ("all load factors applied", ...)
   bool failed = false;    // complete failure: the load fell below failure_fraction of its peak, or
                           // the body came apart (a solve failed after breaking)

@@ -108,6 +108,14 @@ struct FractureSpec {
   double failure_fraction = 0.05;         // stop when the load falls below this share of its peak
   double step_warning_fraction = 0.01;    // warn of a load step that breaks more than this share of the bonds
   int output_every = 1;                   // an Exodus step every this many load steps
+  // The PD region grows where finite elements strain towards s0
+  // (src/model/region_growth.hpp): cells whose largest principal strain reaches
+  // `strain` s0 turn their nodes PD, with every node within `margin` horizons of them.
+  struct Growth {
+    double strain = 0.5;
+    double margin = 2.0;
+  };
+  std::optional<Growth> grow_pd;
 };
 
 enum class JobType { ImposedDisplacement, Static };

@@ -491,6 +491,22 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
       throw Error("scene key 'fracture.output_every': must be between 1 and 100000, got " + std::to_string(n));
     spec.output_every = int(n);
   }
+  if (const auto g = f->optional_child("grow_pd")) {
+    if (!g->is_map()) throw Error("scene key 'fracture.grow_pd': must be a map, e.g. {strain: 0.5, margin: 2}");
+    // 1D: a bar's crack has no path to follow, and its transition forces are taken at
+    // the scene's box edges (diagnostics/equilibrium.cpp), which a growing region leaves.
+    if (scene.domain.dim != 2) throw Error("scene key 'fracture.grow_pd': only in 2D scenes");
+    FractureSpec::Growth grow;
+    grow.strain = g->number_or("strain", grow.strain);
+    if (!(grow.strain > 0 && grow.strain <= 1))
+      throw Error("scene key 'fracture.grow_pd.strain': the share of the critical stretch at which a finite "
+                  "element turns PD must lie in (0, 1], got " + format_number(grow.strain));
+    grow.margin = g->number_or("margin", grow.margin);
+    if (!(grow.margin > 0 && grow.margin <= 100))
+      throw Error("scene key 'fracture.grow_pd.margin': the horizons around a strained element that turn PD "
+                  "with it must lie in (0, 100], got " + format_number(grow.margin));
+    spec.grow_pd = grow;
+  }
   spec.failure_fraction = f->number_or("failure_fraction", spec.failure_fraction);
   if (!(spec.failure_fraction > 0 && spec.failure_fraction < 1))
     throw Error("scene key 'fracture.failure_fraction': must lie in (0, 1), got " +

@@ -175,6 +175,66 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
   EXPECT_TRUE(r.solve && r.solve->converged);
 }
 
+// A PD region that grows (fracture.grow_pd, src/model/region_growth.hpp): starting
+// with PD only around the pre-crack (a horizon past its tips), the run follows the
+// band's: the same bonds break through the peak, the peak within 0.1 %, and the
+// plate fails. The region grows before the crack reaches the elements it replaces
+// (no bond with a FEM end reaches s0 before the peak), and it only grows. On any
+// number of ranks the growth and the path are the same.
+SceneOptions growing() {
+  SceneOptions o = coarse();
+  o.overrides[2] = "regions.pd=[{x: [-2.8, 2.8], y: [-0.8, 0.8]}]";
+  o.overrides.push_back("fracture.grow_pd={strain: 0.5, margin: 2}");
+  return o;
+}
+
+TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
+  const RunResult band = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", coarse());
+  const RunResult grow = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", growing());
+  ASSERT_TRUE(band.fracture && grow.fracture);
+  const FractureResult &a = *band.fracture, &b = *grow.fracture;
+  EXPECT_EQ(a.growths, 0);
+  EXPECT_GT(b.growths, 0);
+  EXPECT_GT(b.pd_added, 0);
+  ASSERT_FALSE(b.history.empty());
+  EXPECT_LT(b.history.front().pd_nodes, a.history.front().pd_nodes);
+  EXPECT_EQ(b.history.back().pd_nodes, b.history.front().pd_nodes + b.pd_added);
+  EXPECT_EQ(grow.pd_nodes, b.history.back().pd_nodes);  // summary: the model the run ended on
+  for (size_t k = 1; k < b.history.size(); ++k) {
+    EXPECT_GE(b.history[k].pd_nodes, b.history[k - 1].pd_nodes);
+    EXPECT_EQ(b.history[k].pd_nodes - b.history[k - 1].pd_nodes, b.history[k].pd_added) << "step " << k + 1;
+  }
+  EXPECT_EQ(a.peak_step, b.peak_step);
+  EXPECT_NEAR(b.peak_load / a.peak_load, 1.0, 1e-3);
+  ASSERT_GE(a.history.size(), size_t(a.peak_step));
+  ASSERT_GE(b.history.size(), size_t(a.peak_step));
+  for (int k = 0; k < a.peak_step; ++k) EXPECT_EQ(a.history[size_t(k)].broken_total, b.history[size_t(k)].broken_total) << "step " << k + 1;
+  EXPECT_TRUE(b.failed) << b.stop;
+  EXPECT_TRUE(!b.reached_fem || b.reached_fem_step > b.peak_step);
+}
+
+TEST(Fracture, AGrowingPdRegionGrowsAlikeOnAnyNumberOfRanks) {
+  if (mpi_size(testkit::world()) == 1) GTEST_SKIP() << "one rank: the two runs are the same";
+  if (mpi_size(testkit::world()) > 3) GTEST_SKIP() << "covered at 2 and 3 ranks";
+  const Scene scene = load_scene("inputs/plate2d_fracture.yaml", growing());
+  RunOptions quiet;
+  quiet.quiet = true;
+  const RunResult all = run_scene(scene, MPI_COMM_WORLD, quiet);
+  const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
+  ASSERT_TRUE(all.fracture && one.fracture);
+  const FractureResult &a = *all.fracture, &b = *one.fracture;
+  ASSERT_EQ(a.history.size(), b.history.size());
+  EXPECT_GT(a.growths, 0);
+  EXPECT_EQ(a.growths, b.growths);
+  EXPECT_EQ(a.pd_added, b.pd_added);
+  EXPECT_EQ(a.broken, b.broken);
+  for (size_t k = 0; k < a.history.size(); ++k) {
+    EXPECT_EQ(a.history[k].pd_nodes, b.history[k].pd_nodes) << "step " << k + 1;
+    EXPECT_EQ(a.history[k].broken_step, b.history[k].broken_step) << "step " << k + 1;
+    EXPECT_NEAR(a.history[k].load_measure, b.history[k].load_measure, 1e-8 * a.peak_load) << "step " << k + 1;
+  }
+}
+
 // The crack path does not depend on the partition: the run on all ranks and on each
 // rank alone (MPI_COMM_SELF) break the same number of bonds in the same rounds of the
 // same steps. Each solve stops at a relative residual of 1e-10 along a rank-dependent

@@ -83,3 +83,40 @@ TEST(LPanel, CrackRunsFromTheReentrantCornerAcrossTheVerticalArm) {
   for (double x = column.begin()->first; x <= 250; x += 10) EXPECT_TRUE(column.count(x)) << "gap at x = " << x;
   EXPECT_GE(column.begin()->second.second, 250.0);  // at the far edge, no lower than the corner
 }
+
+// The same panel with PD only at the corner, growing where the elements strain
+// towards s0 (the scene's model = grow): no path given, and the crack finds the box's
+// - the peak within 1 % of the box's, complete failure, the region grown to fewer
+// nodes than the box holds, and the damaged nodes where the box run has them.
+TEST(LPanel, AGrowingPdRegionFindsTheBoxesPathAndPeak) {
+  const RunResult box = testkit::run_file_quiet("inputs/lpanel2d_winkler.yaml", coarse());
+  const RunResult grow = testkit::run_file_quiet("inputs/lpanel2d_winkler.yaml", coarse({"parameters.model=grow"}));
+  ASSERT_TRUE(box.fracture && grow.fracture);
+  const FractureResult &a = *box.fracture, &b = *grow.fracture;
+  EXPECT_TRUE(b.failed) << b.stop;
+  EXPECT_FALSE(b.reached_fem);
+  EXPECT_GT(b.growths, 0);
+  EXPECT_LT(b.history.front().pd_nodes, 50);
+  EXPECT_LT(grow.pd_nodes, box.pd_nodes);
+  EXPECT_NEAR(b.peak_load / a.peak_load, 1.0, 0.01);
+  EXPECT_NEAR(double(grow.broken_bonds) / double(box.broken_bonds), 1.0, 0.02);
+  if (!root()) return;
+  // The path column by column: the mean height of the nodes damaged past 0.35 (the
+  // rows beside the crack) in either run, the same to within a spacing, over the same
+  // columns from the corner across the arm.
+  auto path = [](const NodeTable& t) {
+    std::map<double, std::pair<double, int>> sums;  // x -> (sum of y, count)
+    for (size_t n = 0; n < t.x.size(); ++n)
+      if (t.damage[n] > 0.35) sums[t.x[n]].first += t.y[n], sums[t.x[n]].second += 1;
+    std::map<double, double> mean;
+    for (const auto& [x, s] : sums) mean[x] = s.first / s.second;
+    return mean;
+  };
+  const std::map<double, double> pa = path(box.nodes_table), pb = path(grow.nodes_table);
+  ASSERT_GT(pa.size(), 15u);
+  EXPECT_EQ(pa.size(), pb.size());
+  for (const auto& [x, y] : pa) {
+    ASSERT_TRUE(pb.count(x)) << "the grown run's crack misses x = " << x;
+    EXPECT_LE(std::fabs(pb.at(x) - y), 10.0 + 1e-9) << "x = " << x;
+  }
+}

@@ -63,7 +63,7 @@ def main():
     frac = json.load(open(os.path.join(out, "summary.json")))["fracture"]
     expected = ["step", "load_factor", "rounds", "broken_step", "broken_total", "load_x", "load_y", "reaction_x",
                 "reaction_y", "load_measure", "imbalance_x", "imbalance_y", "stored_energy", "external_work", "energy_rise",
-                "iterations", "setups", "seconds"]
+                "iterations", "setups", "seconds", "pd_nodes"]
     if not rows or list(rows[0].keys()) != expected:
         fail(f"columns {list(rows[0].keys()) if rows else None}")
     if len(rows) != frac["steps"]:

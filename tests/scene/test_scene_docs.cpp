@@ -82,6 +82,14 @@ fracture: {critical_stretch: 0.01, load_factors: [0.5, 1], break: most_stretched
 job: {type: static, constraints: [{point: [0], u: 0}, {point: [1], u: 0.02}]}
 )");
   scenes.push_back(R"(
+domain: {dimension: 2, x: [0, 2], y: [0, 1], spacing: 0.25}
+material: {E: 1, nu: 0.3333333333333333}
+regions: {pd: [{x: [0.5, 1.5], y: [0, 1]}]}
+peridynamics: {m: 2}
+fracture: {critical_stretch: 0.01, load_steps: 2, grow_pd: {strain: 0.6, margin: 1.5}}
+job: {type: static, constraints: [{segment: [[0, 0], [0, 1]], u: 0, v: 0}, {segment: [[2, 0], [2, 1]], u: 0.02}]}
+)");
+  scenes.push_back(R"(
 domain: {dimension: 1, x: [0, 1], spacing: 0.5}
 material: {E: 1, area: 2}
 job: {type: imposed_displacement, displacement: {u: x}}

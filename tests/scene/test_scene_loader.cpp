@@ -65,6 +65,15 @@ job:
   constraints: [{point: [0], u: 0}, {point: [1], u: 0.02}]
 )";
 
+const std::string kFracture2d = R"(
+domain: {dimension: 2, x: [0, 2], y: [0, 1], spacing: 0.25}
+material: {E: 1, nu: 0.3333333333333333}
+regions: {pd: [{x: [0.5, 1.5], y: [0, 1]}]}
+peridynamics: {m: 2}
+fracture: {critical_stretch: 0.01, load_steps: 2}
+job: {type: static, constraints: [{segment: [[0, 0], [0, 1]], u: 0, v: 0}, {segment: [[2, 0], [2, 1]], u: 0.02}]}
+)";
+
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
   if (at == std::string::npos) throw std::logic_error("test setup: '" + from + "' not in scene");
@@ -290,6 +299,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_zero_rounds", kFracture, {"fracture.max_rounds=0"}, "'fracture.max_rounds': must be between 1 and 1000000, got 0"},
         BadScene{"fracture_output_every", kFracture, {"fracture.output_every=0"}, "'fracture.output_every': must be between 1 and 100000, got 0"},
         BadScene{"fracture_fraction", kFracture, {"fracture.failure_fraction=1.5"}, "'fracture.failure_fraction': must lie in (0, 1), got 1.5"},
+        BadScene{"grow_pd_1d", kFracture, {"fracture.grow_pd={}"}, "'fracture.grow_pd': only in 2D scenes"},
+        BadScene{"grow_pd_not_map", kFracture2d, {"fracture.grow_pd=yes"}, "'fracture.grow_pd': must be a map, e.g. {strain: 0.5, margin: 2}"},
+        BadScene{"grow_pd_strain_zero", kFracture2d, {"fracture.grow_pd={strain: 0}"}, "'fracture.grow_pd.strain': the share of the critical stretch at which a finite element turns PD must lie in (0, 1], got 0"},
+        BadScene{"grow_pd_strain_above_one", kFracture2d, {"fracture.grow_pd={strain: 1.5}"}, "'fracture.grow_pd.strain': the share of the critical stretch at which a finite element turns PD must lie in (0, 1], got 1.5"},
+        BadScene{"grow_pd_margin", kFracture2d, {"fracture.grow_pd={margin: -1}"}, "'fracture.grow_pd.margin': the horizons around a strained element that turn PD with it must lie in (0, 100], got -1"},
+        BadScene{"grow_pd_unknown_key", kFracture2d, {"fracture.grow_pd={strain: 0.5, margins: 2}"}, "fracture.grow_pd.margins"},
         BadScene{"fracture_step_warning", kFracture, {"fracture.step_warning_fraction=0"}, "'fracture.step_warning_fraction': must lie in (0, 1], got 0"},
         BadScene{"crack_in_fem", kCracked, {"cracks=[{segment: [[0.25, 0.25], [0.75, 0.3]]}]"},
                  "'cracks[0].segment': the crack runs through the finite element with lower-left node (0, 0)"},
