@@ -101,17 +101,22 @@ void BM_ApplyAssembled(benchmark::State& state) {
 }
 BENCHMARK(BM_ApplyAssembled)->Arg(10000)->Arg(250000)->Unit(benchmark::kMillisecond);
 
-void BM_ApplyMatrixFree(benchmark::State& state) {
-  Plate p(state.range(0));
-  const MatrixFreeRows op = make_matrix_free_rows(p.input);
-  const ColumnImporter importer(MPI_COMM_SELF, 2, p.model.num_nodes(), op.columns);
-  DeviceView<double*> u("u", p.model.owned_dofs()), f("f", p.model.owned_dofs());
+// f = K u matrix-free on a model's rows, u = 1e-3 everywhere.
+void time_matrix_free(benchmark::State& state, const Model& model, const CoupledRowsInput& input) {
+  const MatrixFreeRows op = make_matrix_free_rows(input);
+  const ColumnImporter importer(MPI_COMM_SELF, 2, model.num_nodes(), op.columns);
+  DeviceView<double*> u("u", model.owned_dofs()), f("f", model.owned_dofs());
   Kokkos::deep_copy(u, 1e-3);
   const auto u_col = importer.to_columns(u);
   for (auto _ : state) {
     matrix_free_apply(op, u_col, f);
     Kokkos::fence();
   }
+}
+
+void BM_ApplyMatrixFree(benchmark::State& state) {
+  Plate p(state.range(0));
+  time_matrix_free(state, p.model, p.input);
 }
 BENCHMARK(BM_ApplyMatrixFree)->Arg(10000)->Arg(250000)->Unit(benchmark::kMillisecond);
 
@@ -152,16 +157,8 @@ void BM_CoupledApplyTpetra(benchmark::State& state) {
 BENCHMARK(BM_CoupledApplyTpetra)->Unit(benchmark::kMillisecond);
 
 void BM_CoupledApplyMatrixFree(benchmark::State& state) {
-  CoupledPlate& p = coupled_plate();
-  const MatrixFreeRows op = make_matrix_free_rows(p.input);
-  const ColumnImporter importer(MPI_COMM_SELF, 2, p.model.num_nodes(), op.columns);
-  DeviceView<double*> u("u", p.model.owned_dofs()), f("f", p.model.owned_dofs());
-  Kokkos::deep_copy(u, 1e-3);
-  const auto u_col = importer.to_columns(u);
-  for (auto _ : state) {
-    matrix_free_apply(op, u_col, f);
-    Kokkos::fence();
-  }
+  const CoupledPlate& p = coupled_plate();
+  time_matrix_free(state, p.model, p.input);
 }
 BENCHMARK(BM_CoupledApplyMatrixFree)->Unit(benchmark::kMillisecond);
 

@@ -180,7 +180,7 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
 // band's: the same bonds break through the peak, the peak within 0.1 %, and the
 // plate fails. The region grows before the crack reaches the elements it replaces
 // (no bond with a FEM end reaches s0 before the peak), and it only grows. On any
-// number of ranks the growth and the path are the same.
+// number of ranks the growth and the path are the same (CrackPath below, "grow").
 SceneOptions growing() {
   SceneOptions o = coarse();
   o.overrides[2] = "regions.pd=[{x: [-2.8, 2.8], y: [-0.8, 0.8]}]";
@@ -213,35 +213,14 @@ TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
   EXPECT_TRUE(!b.reached_fem || b.reached_fem_step > b.peak_step);
 }
 
-TEST(Fracture, AGrowingPdRegionGrowsAlikeOnAnyNumberOfRanks) {
-  if (mpi_size(testkit::world()) == 1) GTEST_SKIP() << "one rank: the two runs are the same";
-  if (mpi_size(testkit::world()) > 3) GTEST_SKIP() << "covered at 2 and 3 ranks";
-  const Scene scene = load_scene("inputs/plate2d_fracture.yaml", growing());
-  RunOptions quiet;
-  quiet.quiet = true;
-  const RunResult all = run_scene(scene, MPI_COMM_WORLD, quiet);
-  const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
-  ASSERT_TRUE(all.fracture && one.fracture);
-  const FractureResult &a = *all.fracture, &b = *one.fracture;
-  ASSERT_EQ(a.history.size(), b.history.size());
-  EXPECT_GT(a.growths, 0);
-  EXPECT_EQ(a.growths, b.growths);
-  EXPECT_EQ(a.pd_added, b.pd_added);
-  EXPECT_EQ(a.broken, b.broken);
-  for (size_t k = 0; k < a.history.size(); ++k) {
-    EXPECT_EQ(a.history[k].pd_nodes, b.history[k].pd_nodes) << "step " << k + 1;
-    EXPECT_EQ(a.history[k].broken_step, b.history[k].broken_step) << "step " << k + 1;
-    EXPECT_NEAR(a.history[k].load_measure, b.history[k].load_measure, 1e-8 * a.peak_load) << "step " << k + 1;
-  }
-}
-
 // The crack path does not depend on the partition: the run on all ranks and on each
 // rank alone (MPI_COMM_SELF) break the same number of bonds in the same rounds of the
 // same steps. Each solve stops at a relative residual of 1e-10 along a rank-dependent
 // path, so the loads agree to that accuracy; a bond whose stretch were within that of
 // s0 could break on one partition and not on another (none does here).
-// Bond-based, and state-based, whose rows read the ghost nodes' bonds
-// (src/model/bond_window.hpp).
+// Bond-based, state-based (whose rows read the ghost nodes' bonds,
+// src/model/bond_window.hpp), and bond-based with a growing PD region (each rank sets
+// its own window's flags from every rank's seeds: the same PD nodes at every step).
 class CrackPath : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
@@ -250,7 +229,8 @@ TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
   // and 3 ranks already cover an even and an uneven split.
   if (mpi_size(testkit::world()) > 3) GTEST_SKIP() << "covered at 2 and 3 ranks";
   SceneOptions o = coarse();
-  o.overrides.push_back(std::string("parameters.pd_model=") + GetParam());
+  if (std::string(GetParam()) == "grow") o = growing();
+  else o.overrides.push_back(std::string("parameters.pd_model=") + GetParam());
   const Scene scene = load_scene("inputs/plate2d_fracture.yaml", o);
   RunOptions quiet;
   quiet.quiet = true;
@@ -261,6 +241,7 @@ TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
   ASSERT_EQ(a.history.size(), b.history.size());
   EXPECT_GT(a.broken, 1000);
   EXPECT_EQ(a.broken, b.broken);
+  EXPECT_EQ(a.growths, b.growths);
   EXPECT_EQ(a.peak_step, b.peak_step);
   EXPECT_NEAR(a.peak_load, b.peak_load, 1e-8 * a.peak_load);
   EXPECT_NEAR(a.dissipated, b.dissipated, 1e-6 * a.dissipated);
@@ -268,12 +249,13 @@ TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
     const LoadStep &x = a.history[k], &y = b.history[k];
     EXPECT_EQ(x.rounds, y.rounds) << "step " << x.step;
     EXPECT_EQ(x.broken_step, y.broken_step) << "step " << x.step;
+    EXPECT_EQ(x.pd_nodes, y.pd_nodes) << "step " << x.step;
     EXPECT_NEAR(x.load_measure, y.load_measure, 1e-8 * a.peak_load) << "step " << x.step;
   }
   EXPECT_EQ(all.broken_bonds, one.broken_bonds);
   EXPECT_EQ(all.max_damage, one.max_damage);
 }
-INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps"),
+INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps", "grow"),
                          [](const auto& info) { return std::string(info.param); });
 
 // inputs/strip2d_stable_crack.yaml (dx = 0.1, delta = 0.3): an edge crack in a strip
