@@ -72,6 +72,9 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   e.nodes = d.nx * (dim == 2 ? d.ny : 1);
   e.dofs = e.nodes * dim;
   for (const Box& b : scene.pd_regions) e.pd_nodes += nodes_in_box(b, d);
+  // A PD region that grows (fracture.grow_pd) may end as the whole body: the run must
+  // fit then too, or it would be killed half-way instead of refused here.
+  if (scene.fracture && scene.fracture->grow_pd) e.pd_nodes = e.nodes;
   e.pd_nodes = std::min(e.pd_nodes, e.nodes);
   const long long stencil = scene.peridynamics ? stencil_size(dim, scene.peridynamics->m) : 0;
   const long long family = std::min(stencil, e.nodes - 1);  // no family outgrows the grid

@@ -42,6 +42,21 @@ TEST(ResourceEstimate, CountsBoundTheModel) {
   EXPECT_GE(e.bytes_per_rank * mpi_size(testkit::world()), double(r.matrix_bytes));
 }
 
+// A PD region that grows is estimated as the body it may become: PD everywhere.
+TEST(ResourceEstimate, AGrowingPdRegionIsEstimatedAsPdEverywhere) {
+  SceneOptions grow;
+  grow.overrides = {"parameters.model=grow"};
+  SceneOptions all;
+  all.overrides = {"parameters.model=pd"};
+  const ResourceEstimate g = estimate_resources(load_scene("inputs/plate2d_fracture.yaml", grow), testkit::world(), true);
+  const ResourceEstimate p = estimate_resources(load_scene("inputs/plate2d_fracture.yaml", all), testkit::world(), true);
+  const ResourceEstimate band = estimate_resources(load_scene("inputs/plate2d_fracture.yaml"), testkit::world(), true);
+  EXPECT_EQ(g.pd_nodes, g.nodes);
+  EXPECT_EQ(g.nnz, p.nnz);
+  EXPECT_EQ(g.bytes_host, p.bytes_host);
+  EXPECT_LT(band.pd_nodes, band.nodes);
+}
+
 TEST(ResourceEstimate, RefusesWhatTheMachineCannotHold) {
   // A 4e8-node bar: under the node cap, far beyond 24 GB (GMRES alone keeps 200
   // vectors of 4e8 dofs).
