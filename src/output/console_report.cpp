@@ -44,8 +44,12 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
     std::printf("fracture: %zu load step(s), %s; peak load %.6g at step %d, %lld bonds broken, dissipated %.6g%s\n",
                 res.fracture->history.size(), res.fracture->stop.c_str(), res.fracture->peak_load,
                 res.fracture->peak_step, res.broken_bonds, res.fracture->dissipated,
-                res.fracture->reached_fem ? " (warning: bonds with a FEM end were stretched past s0 and kept: "
-                                            "widen regions.pd)" : "");
+                !res.fracture->reached_fem ? ""
+                : scene.fracture->grow_pd
+                    ? " (warning: bonds with a FEM end were stretched past s0 and kept: lower "
+                      "fracture.grow_pd.strain or raise its margin)"
+                    : " (warning: bonds with a FEM end were stretched past s0 and kept: widen regions.pd, or let "
+                      "it grow with fracture.grow_pd)");
   if (res.fracture && res.fracture->growths > 0)
     std::printf("fracture: the PD region grew %d time(s) by %lld nodes in all (fracture.grow_pd); the model "
                 "above is the one the run ended on\n",

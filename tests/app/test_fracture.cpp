@@ -179,7 +179,7 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
 // with PD only around the pre-crack (a horizon past its tips), the run follows the
 // band's: the same bonds break through the peak, the peak within 0.1 %, and the
 // plate fails. The region grows before the crack reaches the elements it replaces
-// (no bond with a FEM end reaches s0 before the peak), and it only grows. On any
+// (no bond with a FEM end ever reaches s0), and it only grows. On any
 // number of ranks the growth and the path are the same (CrackPath below, "grow").
 SceneOptions growing() {
   SceneOptions o = coarse();
@@ -210,7 +210,10 @@ TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
   ASSERT_GE(b.history.size(), size_t(a.peak_step));
   for (int k = 0; k < a.peak_step; ++k) EXPECT_EQ(a.history[size_t(k)].broken_total, b.history[size_t(k)].broken_total) << "step " << k + 1;
   EXPECT_TRUE(b.failed) << b.stop;
-  EXPECT_TRUE(!b.reached_fem || b.reached_fem_step > b.peak_step);
+  // At this spacing the band's crack wanders to its edge after the peak, where bonds
+  // with a FEM end pass s0 and, unbreakable, hold the plate together for eight steps
+  // more; the grown region is there before the crack.
+  EXPECT_FALSE(b.reached_fem);
 }
 
 // The crack path does not depend on the partition: the run on all ranks and on each
