@@ -59,6 +59,14 @@ DeviceView<double*> imposed_displacement(const Scene& scene, const Model& model)
   return u;
 }
 
+// The bytes of the stored rows (row pointers, columns, values), over all ranks.
+long long stored_matrix_bytes(const CoupledRows& rows, MPI_Comm comm) {
+  const LocalCsr& csr = rows.csr;
+  return sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) + csr.col.extent(0) * sizeof(LO) +
+                                    csr.val.extent(0) * sizeof(double)),
+                        comm);
+}
+
 // A solve that misses its true-residual check is an error, not a result.
 void require_converged(const SolveReport& report, const SolverSpec& spec) {
   if (report.converged) return;
@@ -194,10 +202,7 @@ class SceneRun {
     res_.nnz = system_->global_nnz();
     require_finite_matrix(rows_.csr, rows_, model(), comm_);
     progress_("assembly: " + std::to_string(res_.nnz) + " nonzeros");
-    const LocalCsr& csr = rows_.csr;
-    res_.matrix_bytes = sum_over_ranks((long long)(csr.row_ptr.extent(0) * sizeof(size_t) +
-                                                   csr.col.extent(0) * sizeof(LO) + csr.val.extent(0) * sizeof(double)),
-                                       comm_);
+    res_.matrix_bytes = stored_matrix_bytes(rows_, comm_);
   }
 
   void solve() {
@@ -233,6 +238,7 @@ class SceneRun {
       res_.elements = model().elements;
       res_.bonds = families_->bonds;
       res_.nnz = system_->global_nnz();
+      res_.matrix_bytes = stored_matrix_bytes(rows_, comm_);
     }
     fracture_files_ = fracture_output_->finish();
     res_.solve = res_.fracture->last_solve;

@@ -200,6 +200,9 @@ TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
   EXPECT_LT(b.history.front().pd_nodes, a.history.front().pd_nodes);
   EXPECT_EQ(b.history.back().pd_nodes, b.history.front().pd_nodes + b.pd_added);
   EXPECT_EQ(grow.pd_nodes, b.history.back().pd_nodes);  // summary: the model the run ended on
+  EXPECT_EQ(grow.pd_nodes + grow.fem_nodes, grow.nodes);
+  EXPECT_GE(grow.matrix_bytes, 12 * grow.nnz);  // 8-byte values and 4-byte columns of the last matrix
+  EXPECT_LT(grow.matrix_bytes, 12 * grow.nnz + 8 * (grow.dofs + 8));
   for (size_t k = 1; k < b.history.size(); ++k) {
     EXPECT_GE(b.history[k].pd_nodes, b.history[k - 1].pd_nodes);
     EXPECT_EQ(b.history[k].pd_nodes - b.history[k - 1].pd_nodes, b.history[k].pd_added) << "step " << k + 1;
