@@ -30,13 +30,10 @@ KOKKOS_INLINE_FUNCTION bool cell_is_cut(const Box* boxes, size_t n, const GridDe
 
 KOKKOS_INLINE_FUNCTION bool node_is_removed(const Box* boxes, size_t n, const GridDesc& grid, GO g) {
   if (n == 0) return false;
-  const GO i = grid.ix(g), j = grid.iy(g);
-  for (GO cj = j - 1; cj <= j; ++cj)
-    for (GO ci = i - 1; ci <= i; ++ci) {
-      if (ci < 0 || cj < 0 || ci >= grid.nx - 1 || cj >= grid.ny - 1) continue;
-      if (!cell_is_cut(boxes, n, grid, ci, cj)) return false;
-    }
-  return true;
+  bool all_cut = true;
+  for_each_cell_at_node(grid, grid.ix(g), grid.iy(g),
+                        [&](GO ci, GO cj) { all_cut = all_cut && cell_is_cut(boxes, n, grid, ci, cj); });
+  return all_cut;
 }
 
 KOKKOS_INLINE_FUNCTION bool bond_is_cut(const Box* boxes, size_t n, const GridDesc& grid, GO a, GO b) {

@@ -95,6 +95,18 @@ KOKKOS_INLINE_FUNCTION double segment_fraction_in_box(const Box& B, int dim, dou
   return f < 1e-12 ? 0.0 : (f > 1.0 - 1e-12 ? 1.0 : f);
 }
 
+// The cells (elements) node (i, j) is a corner of, by their lower-left node:
+// f(ci, cj) for ci in i - 1 .. i and, in 2D, cj in j - 1 .. j, inside the grid.
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_cell_at_node(const GridDesc& grid, GO i, GO j, F&& f) {
+  const GO cj_lo = grid.dim == 2 ? j - 1 : j;
+  for (GO cj = cj_lo; cj <= j; ++cj)
+    for (GO ci = i - 1; ci <= i; ++ci) {
+      if (ci < 0 || ci + 1 >= grid.nx || (grid.dim == 2 && (cj < 0 || cj + 1 >= grid.ny))) continue;
+      f(ci, cj);
+    }
+}
+
 // Which nodes are peridynamic: one flag per node over a window of global ids
 // [lo, lo + flags.extent(0)) that holds every node a rank's kernels ask about (its
 // owned nodes and those within the reach of its rows' columns: region_window).

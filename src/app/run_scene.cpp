@@ -160,11 +160,8 @@ class SceneRun {
     const Model& m = model();
     res_.dim = m.dim();
     res_.nodes = m.num_nodes();
-    res_.pd_nodes = m.pd_nodes;
-    res_.fem_nodes = m.fem_nodes;
     res_.removed_nodes = m.removed_nodes;
     res_.dofs = m.num_dofs();
-    res_.elements = m.elements;
     res_.horizon = m.delta;
     res_.m = m.m;
     res_.micromodulus = m.micromodulus;
@@ -172,7 +169,7 @@ class SceneRun {
               (m.removed_nodes > 0 ? ", " + std::to_string(m.removed_nodes) + " in cut-outs" : "") + ")");
     families_.emplace(build_families(m, comm_));
     progress_("neighbours: " + std::to_string(families_->bonds) + " bonds");
-    res_.bonds = families_->bonds;
+    record_regions();
     res_.bonds_cut = families_->bonds_cut;
     res_.broken_bonds = families_->broken_bonds;
     res_.timing.neighbors = families_->seconds;
@@ -199,9 +196,21 @@ class SceneRun {
     rows_ = assemble_coupled_rows(rows_input(model(), *families_));
     system_ = std::make_unique<LinearSystem>(comm_, model().dim(), model().num_nodes(), rows_);
     res_.timing.assembly = max_over_ranks(seconds_since(t0), comm_);
-    res_.nnz = system_->global_nnz();
+    record_matrix();
     require_finite_matrix(rows_.csr, rows_, model(), comm_);
     progress_("assembly: " + std::to_string(res_.nnz) + " nonzeros");
+  }
+
+  // What depends on the regions, for the summary: the model's, and after a PD region
+  // grew during the load steps, the one the run ended on.
+  void record_regions() {
+    res_.pd_nodes = model().pd_nodes;
+    res_.fem_nodes = model().fem_nodes;
+    res_.elements = model().elements;
+    res_.bonds = families_->bonds;
+  }
+  void record_matrix() {
+    res_.nnz = system_->global_nnz();
     res_.matrix_bytes = stored_matrix_bytes(rows_, comm_);
   }
 
@@ -232,14 +241,7 @@ class SceneRun {
       fracture_output_->record(s, state);
     };
     res_.fracture = run_load_steps(scene_, {*model_, *families_, rows_, system_}, bc_, u_, spec, sink, comm_);
-    if (res_.fracture->growths > 0) {  // the model the run ends on
-      res_.pd_nodes = model().pd_nodes;
-      res_.fem_nodes = model().fem_nodes;
-      res_.elements = model().elements;
-      res_.bonds = families_->bonds;
-      res_.nnz = system_->global_nnz();
-      res_.matrix_bytes = stored_matrix_bytes(rows_, comm_);
-    }
+    if (res_.fracture->growths > 0) record_regions(), record_matrix();
     fracture_files_ = fracture_output_->finish();
     res_.solve = res_.fracture->last_solve;
     // The load of the last step is the one u balances.

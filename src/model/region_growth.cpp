@@ -21,14 +21,10 @@ std::vector<long long> strained_fem_nodes(const Model& model, const ColumnLayout
       "fempd::region_growth::strained", RangePolicy(0, model.owned.count), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
         if (is_pd(n) || (has_cutouts && cutouts.node_removed(grid, g))) return;
-        // The cells of which g is a corner: lower-left corners (i - 1 .. i, j - 1 .. j).
-        const GO j_lo = grid.dim == 2 ? j - 1 : 0, j_hi = grid.dim == 2 ? j : 0;
-        for (GO cj = j_lo; cj <= j_hi; ++cj)
-          for (GO ci = i - 1; ci <= i; ++ci) {
-            if (ci < 0 || ci + 1 >= grid.nx || (grid.dim == 2 && (cj < 0 || cj + 1 >= grid.ny))) continue;
-            if (has_cutouts && cutouts.cell_cut(grid, ci, cj)) continue;
-            if (cell_principal_strain(grid, cols, u_col, ci, cj) >= limit) hit(n) = 1;
-          }
+        for_each_cell_at_node(grid, i, j, [&](GO ci, GO cj) {
+          if (has_cutouts && cutouts.cell_cut(grid, ci, cj)) return;
+          if (cell_principal_strain(grid, cols, u_col, ci, cj) >= limit) hit(n) = 1;
+        });
       });
   const std::vector<std::uint8_t> flags = to_host_vector<std::uint8_t>(hit);
   std::vector<long long> out;
