@@ -1,43 +1,68 @@
 #include "linalg/grid_coarsening.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fempd {
 
-std::vector<GO> kept_nodes(const GridLine& fine) {
-  const GO n = fine.size();
-  std::vector<GO> kept;
-  if (n <= 2) {
-    for (GO i = 0; i < n; ++i) kept.push_back(i);
-    return kept;
-  }
-  for (GO i = 0; i < n; i += 2) kept.push_back(i);
-  if (kept.back() != n - 1) kept.push_back(n - 1);
-  return kept;
-}
-
 GridLine coarser(const GridLine& fine) {
+  const GO n = fine.size();
+  if (n <= 2) return fine;
+  const GO intervals = n - 1;
   GridLine out;
-  for (GO i : kept_nodes(fine)) out.position.push_back(fine.position[size_t(i)]);
+  if (intervals % 2 == 0) {
+    for (GO i = 0; i < n; i += 2) out.position.push_back(fine.position[size_t(i)]);
+    return out;
+  }
+  // An odd count: (intervals + 1) / 2 equal intervals between the same ends. Keeping
+  // every other node and the last (a short interval at the edge, where the supports
+  // sit) took the coupled plate at 1e6 dofs from 9 to 12 iterations (docs/benchmarks.md,
+  // "Grids whose intervals do not halve").
+  const GO coarse_intervals = (intervals + 1) / 2;
+  const double first = fine.position.front(), last = fine.position.back();
+  for (GO c = 0; c < coarse_intervals; ++c)
+    out.position.push_back(first + (last - first) * double(c) / double(coarse_intervals));
+  out.position.push_back(last);
   return out;
 }
 
-LineWeights line_weights(const GridLine& fine, const std::vector<GO>& kept, GO i) {
+LineWeights line_weights(const GridLine& fine, const GridLine& coarse, GO i) {
   LineWeights w;
-  const GO k = GO(std::lower_bound(kept.begin(), kept.end(), i) - kept.begin());
-  if (kept[size_t(k)] == i) {
+  const double p = fine.position[size_t(i)];
+  const auto& cp = coarse.position;
+  // The first coarse node at or beyond p (p lies within the coarse line's ends).
+  const GO k = std::min<GO>(GO(std::lower_bound(cp.begin(), cp.end(), p) - cp.begin()), coarse.size() - 1);
+  // A coarse node at p: nested levels share nodes exactly; a uniform line over an
+  // odd count shares only its ends, up to rounding.
+  const double spacing = coarse.size() > 1 ? (cp.back() - cp.front()) / double(coarse.size() - 1) : 1.0;
+  const double tie = 1e-9 * spacing;
+  if (std::abs(cp[size_t(k)] - p) <= tie || k == 0) {
     w.count = 1;
     w.coarse[0] = k;
     w.weight[0] = 1.0;
     return w;
   }
-  // Between kept[k - 1] and kept[k] (k >= 1: node 0 is always kept).
-  const double a = fine.position[size_t(kept[size_t(k - 1)])], b = fine.position[size_t(kept[size_t(k)])];
-  const double t = (fine.position[size_t(i)] - a) / (b - a);
+  const double a = cp[size_t(k - 1)], b = cp[size_t(k)];
+  if (std::abs(p - a) <= tie) {
+    w.count = 1;
+    w.coarse[0] = k - 1;
+    w.weight[0] = 1.0;
+    return w;
+  }
+  const double t = (p - a) / (b - a);
   w.count = 2;
   w.coarse = {k - 1, k};
   w.weight = {1.0 - t, t};
   return w;
+}
+
+GO nearest_node(const GridLine& fine, double position) {
+  const auto& fp = fine.position;
+  const GO k = GO(std::lower_bound(fp.begin(), fp.end(), position) - fp.begin());
+  if (k == 0) return 0;
+  if (k >= fine.size()) return fine.size() - 1;
+  // Ties go to the lower node, so that every rank decides alike.
+  return position - fp[size_t(k - 1)] <= fp[size_t(k)] - position ? k - 1 : k;
 }
 
 std::vector<GridLevel> grid_hierarchy(GO nx, GO ny, GO max_coarse_nodes) {

@@ -3,12 +3,15 @@
 // and the linear interpolation from them. Free of Trilinos, so it is tested alone
 // (tests/linalg/test_grid_coarsening.cpp).
 //
-// Along each direction the coarse level keeps every other node and always the last,
-// so the ends (where supports and loads sit) stay nodes of every level; a grid of
-// 2 nodes along a direction is not coarsened along it. Interpolation is the tensor
-// product of 1D linear interpolation between the kept neighbours: it reproduces
-// every bilinear field, the rigid-body modes among them (translations, the in-plane
-// rotation), which is what the coarse levels must represent for elasticity.
+// Along each direction a coarser level halves the number of intervals: where the
+// count is even it keeps every other node; where it is odd it lays (count + 1) / 2
+// equal intervals between the same ends, whose inner nodes fall between fine nodes.
+// Either way the ends (where supports and loads sit) stay nodes of every level, every
+// level is uniform, and a line of 2 nodes is not coarsened. Interpolation is the
+// tensor product of 1D linear interpolation between the coarse neighbours: it
+// reproduces every bilinear field, the rigid-body modes among them (translations,
+// the in-plane rotation), which is what the coarse levels must represent for
+// elasticity.
 #pragma once
 
 #include <array>
@@ -25,19 +28,23 @@ struct GridLine {
   GO size() const { return GO(position.size()); }
 };
 
-// The kept nodes of `fine` (indices into it), ascending, ends included.
-std::vector<GO> kept_nodes(const GridLine& fine);
+// The next coarser line: positions ascending, both ends included.
 GridLine coarser(const GridLine& fine);
 
-// A fine node's interpolation from the coarse line: one or two (coarse index, weight)
-// pairs, weights summing to one.
+// A fine node's interpolation from the coarse line: one (a coarse node at the same
+// place) or two (the coarse neighbours) (coarse index, weight) pairs, weights summing
+// to one.
 struct LineWeights {
   int count = 0;
   std::array<GO, 2> coarse{};
   std::array<double, 2> weight{};
 };
-// `kept`: kept_nodes(fine); `i`: the fine node.
-LineWeights line_weights(const GridLine& fine, const std::vector<GO>& kept, GO i);
+// `coarse`: coarser(fine); `i`: the fine node.
+LineWeights line_weights(const GridLine& fine, const GridLine& coarse, GO i);
+
+// The index of the node of `line` nearest to `position` (ties to the lower index).
+// A coarse node belongs to the rank that owns its nearest fine node.
+GO nearest_node(const GridLine& line, double position);
 
 // A level of the hierarchy: its lines along x and y (ny = 1 in 1D).
 struct GridLevel {

@@ -1,5 +1,5 @@
 // Geometric multigrid on fempd's structured grid (`solver.preconditioner: geometric`,
-// docs/scenes.md): a V-cycle whose coarse levels are the grid with every other node
+// docs/scenes.md): a V-cycle whose coarse levels are the grid with half its intervals
 // (src/linalg/grid_coarsening.hpp), the prolongation P linear interpolation, the
 // restriction P^T and the coarse operators Galerkin products P^T A P (Tpetra's
 // triple product). Every node of fempd's grid is a node of the one matrix, FEM, PD
@@ -55,7 +55,9 @@ MultigridOptions read_options(const YAML::Node& params) {
   if (own_smoother) o.smoother = params["smoother: type"].as<std::string>();
   std::transform(o.smoother.begin(), o.smoother.end(), o.smoother.begin(), ::toupper);
   // Chebyshev of degree 2 between lambda_max / 7 and lambda_max of D^-1 A. On the
-  // coupled plate at 4e5 and 1e6 dofs: 9 and 12 iterations, 0.83x and 0.93x the
+  // coupled plate at 4e5 and 1e6 dofs, with the coarsening of the time (a short last
+  // interval where a count was odd; 9 and 9 iterations with equal intervals since):
+  // 9 and 12 iterations, 0.83x and 0.93x the
   // time of degree 3 on [lambda_max / 20, lambda_max] (9 and 11 iterations, each
   // dearer by two products with A per cycle); degree 2 on the wider interval took
   // 13-14 (docs/benchmarks.md, "Preconditioner choices"). The narrower interval
@@ -87,27 +89,33 @@ RCP<const Map> contiguous_map(GO count, const Teuchos::RCP<const Teuchos::Comm<i
 }
 
 // P from level `fine` to `coarse` on the rows of `fine_map` (this rank's dofs of the
-// fine level, contiguous, node-major). The coarse nodes a rank owns are those whose
-// fine node it owns: both numberings run x fastest, so they are a contiguous range in
-// rank order, and the coarse map is the contiguous one.
+// fine level, contiguous, node-major). A coarse node belongs to the rank that owns the
+// fine node nearest to it (the node itself where the levels share it): nearest nodes
+// are ordered as the coarse nodes are and both numberings run x fastest, so the coarse
+// nodes a rank owns are a contiguous range in rank order, and the coarse map is the
+// contiguous one.
 RCP<Matrix> prolongation(const GridLevel& fine, const GridLevel& coarse, int dofs, const RCP<const Map>& fine_map) {
-  const GO nx = fine.x.size(), ncx = coarse.x.size();
-  // Each fine node's weights along x and along y, once per grid line. A node is kept
-  // (a coarse node) where both are a single weight of 1.
-  const std::vector<GO> kx = kept_nodes(fine.x), ky = kept_nodes(fine.y);
+  const GO nx = fine.x.size(), ncx = coarse.x.size(), ncy = coarse.y.size();
+  // Each fine node's weights along x and along y, once per grid line.
   std::vector<LineWeights> along_x, along_y;
-  for (GO i = 0; i < nx; ++i) along_x.push_back(line_weights(fine.x, kx, i));
-  for (GO j = 0; j < fine.y.size(); ++j) along_y.push_back(line_weights(fine.y, ky, j));
+  for (GO i = 0; i < nx; ++i) along_x.push_back(line_weights(fine.x, coarse.x, i));
+  for (GO j = 0; j < fine.y.size(); ++j) along_y.push_back(line_weights(fine.y, coarse.y, j));
   auto interpolation = [&](GO g) { return std::make_pair(along_x[size_t(g % nx)], along_y[size_t(g / nx)]); };
   const LO n_local = LO(fine_map->getNodeNumElements());
   const GO node0 = n_local > 0 ? fine_map->getMinGlobalIndex() / dofs : 0;
   const GO n_nodes = n_local / dofs;
+  std::vector<GO> nearest_x(size_t(ncx), 0);
+  for (GO ci = 0; ci < ncx; ++ci) nearest_x[size_t(ci)] = nearest_node(fine.x, coarse.x.position[size_t(ci)]);
   GO owned_coarse = 0, first_coarse = -1;
-  for (GO g = node0; g < node0 + n_nodes; ++g) {
-    const auto [wx, wy] = interpolation(g);
-    if (wx.count != 1 || wy.count != 1) continue;
-    if (first_coarse < 0) first_coarse = wx.coarse[0] + ncx * wy.coarse[0];
-    ++owned_coarse;
+  for (GO cj = 0; cj < ncy && n_nodes > 0; ++cj) {
+    const GO row = nearest_node(fine.y, coarse.y.position[size_t(cj)]) * nx;
+    if (row + nx <= node0 || row >= node0 + n_nodes) continue;
+    for (GO ci = 0; ci < ncx; ++ci) {
+      const GO g = row + nearest_x[size_t(ci)];
+      if (g < node0 || g >= node0 + n_nodes) continue;
+      if (first_coarse < 0) first_coarse = ci + ncx * cj;
+      ++owned_coarse;
+    }
   }
   const RCP<const Map> coarse_map = contiguous_map(owned_coarse * dofs, fine_map->getComm());
   // Decided together, so that every rank throws or none does.

@@ -32,8 +32,9 @@ double relative_difference(const RunResult& a, const RunResult& b) {
 }
 
 // The coupled plate of Table 1 at a spacing that makes both node counts even
-// (x: 0..79.5 and y: 0..39.5 at 0.5: 160 x 80 nodes), so every level ends on an
-// interval of one step.
+// (x: 0..79.5 and y: 0..39.5 at 0.5: 160 x 80 nodes), so both interval counts are
+// odd and the first coarse level's inner nodes fall between fine nodes
+// (src/linalg/grid_coarsening.hpp).
 const char* kUnevenPlate = R"(
 domain: {dimension: 2, x: [0, 79.5], y: [0, 39.5], spacing: 0.5}
 material: {E: 1, nu: 0.3333333333333333, thickness: 1, plane: stress}
@@ -69,8 +70,8 @@ TEST(GeometricMultigrid, ReachesTheDirectSolutionOfTheCoupledPlateInFewIteration
   const RunResult direct = testkit::run_file_quiet("inputs/plate2d_table1.yaml", o);
   ASSERT_TRUE(gmg.solve && gmg.solve->converged);
   EXPECT_EQ(gmg.solve->method, "GMRES + geometric multigrid");
-  // Linear interpolation holds the rigid-body modes: 11-14 iterations to 1e-8 at 1e5
-  // to 1e6 dofs (docs/benchmarks.md); a wrong weight or level costs tens more.
+  // Linear interpolation holds the rigid-body modes: 9 iterations to 1e-8 at 1.6e5 to
+  // 1e6 dofs (docs/benchmarks.md); a wrong weight or level costs tens more.
   EXPECT_LE(gmg.solve->iterations, 16);
   EXPECT_LT(relative_difference(gmg, direct), 1e-9);
   EXPECT_NEAR(gmg.equilibrium.e_r[1], direct.equilibrium.e_r[1], 1e-9);
@@ -99,6 +100,25 @@ TEST(GeometricMultigrid, UnevenLevelsAndEverySmootherSolveTheSamePlate) {
     EXPECT_LT(relative_difference(r, direct), 1e-8) << side;
     EXPECT_NE(r.solve->relative_residual, cheb.solve->relative_residual) << side;
   }
+}
+
+TEST(GeometricMultigrid, OddIntervalCountsCostNoMoreIterationsThanEvenOnes) {
+  // The coupled Table 1 plate at dx = 0.2 (401 x 201 nodes: 400 and 200 intervals,
+  // odd after four and three halvings) and at dx = 0.25 (321 x 161: even down to the
+  // coarsest level). Keeping every other node and the last one took the first 11
+  // iterations against the second's 9; equal intervals take 9 on both, as they do at
+  // 1e6 dofs (docs/benchmarks.md, "Grids whose intervals do not halve").
+  auto iterations = [](const char* spacing) {
+    SceneOptions o;
+    o.overrides = {"parameters.model=coupled", std::string("domain.spacing=") + spacing, "solver.type=iterative",
+                   "solver.preconditioner=geometric", "solver.tolerance=1e-8"};
+    const RunResult r = testkit::run_file_quiet("inputs/plate2d_table1.yaml", o);
+    EXPECT_TRUE(r.solve && r.solve->converged) << spacing;
+    return r.solve ? r.solve->iterations : -1;
+  };
+  const int odd = iterations("0.2"), even = iterations("0.25");
+  EXPECT_GT(even, 0);
+  EXPECT_LE(odd, even);
 }
 
 TEST(GeometricMultigrid, SolvesA1DBarAndACrackedPlate) {

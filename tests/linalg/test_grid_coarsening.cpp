@@ -1,6 +1,7 @@
 // The grid hierarchy of the geometric multigrid (src/linalg/grid_coarsening.hpp):
-// which nodes each level keeps, and that its interpolation is exact on linear
-// fields, checked by hand-counted sizes and by evaluating fields on both levels.
+// where each level's nodes lie, which rank's node a coarse node belongs to, and that
+// its interpolation is exact on linear fields, checked by hand-counted sizes and
+// positions and by evaluating fields on both levels.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,25 +20,37 @@ GridLine line(GO n) {
 
 }  // namespace
 
-TEST(GridCoarsening, EveryOtherNodeAndBothEndsAreKept) {
-  EXPECT_EQ(kept_nodes(line(5)), (std::vector<GO>{0, 2, 4}));
-  EXPECT_EQ(kept_nodes(line(6)), (std::vector<GO>{0, 2, 4, 5}));  // the last interval is one step
-  EXPECT_EQ(kept_nodes(line(3)), (std::vector<GO>{0, 2}));
-  EXPECT_EQ(kept_nodes(line(2)), (std::vector<GO>{0, 1}));  // nothing to drop
-  EXPECT_EQ(kept_nodes(line(1)), (std::vector<GO>{0}));
+TEST(GridCoarsening, EvenCountsKeepEveryOtherNodeOddCountsLayEqualIntervals) {
+  EXPECT_EQ(coarser(line(5)).position, (std::vector<double>{0, 2, 4}));
+  EXPECT_EQ(coarser(line(3)).position, (std::vector<double>{0, 2}));
+  EXPECT_EQ(coarser(line(2)).position, (std::vector<double>{0, 1}));  // nothing to drop
+  EXPECT_EQ(coarser(line(1)).position, (std::vector<double>{0}));
+  // 5 intervals become 3 of 5/3 each, between the same ends.
   const GridLine c = coarser(line(6));
-  EXPECT_EQ(c.position, (std::vector<double>{0, 2, 4, 5}));
+  ASSERT_EQ(c.size(), 4);
+  EXPECT_EQ(c.position.front(), 0.0);
+  EXPECT_EQ(c.position.back(), 5.0);
+  EXPECT_NEAR(c.position[1], 5.0 / 3, 1e-15);
+  EXPECT_NEAR(c.position[2], 10.0 / 3, 1e-15);
 }
 
-TEST(GridCoarsening, LinearInterpolationReproducesLinearFieldsOnUnevenLines) {
-  // Three levels from 12 nodes: 12 -> 7 (0, 2, ..., 10, 11) -> 4 (0, 4, 8, 11), so
-  // intervals of unequal length appear at the end.
+TEST(GridCoarsening, ACoarseNodeBelongsToItsNearestFineNode) {
+  EXPECT_EQ(nearest_node(line(12), 11.0 / 6), 2);
+  EXPECT_EQ(nearest_node(line(12), 11.0 / 3), 4);
+  EXPECT_EQ(nearest_node(line(4), 1.5), 1);  // a tie goes to the lower node
+  EXPECT_EQ(nearest_node(line(4), 0.0), 0);
+  EXPECT_EQ(nearest_node(line(4), 3.0), 3);
+  EXPECT_EQ(nearest_node(line(4), 3.0 + 1e-13), 3);
+}
+
+TEST(GridCoarsening, LinearInterpolationReproducesLinearFieldsOnOddAndEvenLines) {
+  // 12 nodes (11 intervals) -> 7 nodes at multiples of 11/6 -> 4 nodes at 0, 11/3,
+  // 22/3, 11: an odd count, then an even one.
   GridLine fine = line(12);
   for (int level = 0; level < 2; ++level) {
-    const std::vector<GO> kept = kept_nodes(fine);
     const GridLine coarse = coarser(fine);
     for (GO i = 0; i < fine.size(); ++i) {
-      const LineWeights w = line_weights(fine, kept, i);
+      const LineWeights w = line_weights(fine, coarse, i);
       double value = 0, sum = 0;
       for (int k = 0; k < w.count; ++k) {
         EXPECT_GE(w.weight[size_t(k)], 0.0);
@@ -46,11 +59,16 @@ TEST(GridCoarsening, LinearInterpolationReproducesLinearFieldsOnUnevenLines) {
       }
       EXPECT_NEAR(sum, 1.0, 1e-15) << "level " << level << " node " << i;
       EXPECT_NEAR(value, 3.0 - 0.7 * fine.position[size_t(i)], 1e-13) << "level " << level << " node " << i;
-      EXPECT_EQ(w.count, std::binary_search(kept.begin(), kept.end(), i) ? 1 : 2);
+      // One weight exactly where a coarse node sits on the fine node: the ends of the
+      // odd line, every other node of the even one.
+      const bool shared = level == 0 ? (i == 0 || i == 11) : (i % 2 == 0);
+      EXPECT_EQ(w.count, shared ? 1 : 2) << "level " << level << " node " << i;
     }
     fine = coarse;
   }
-  EXPECT_EQ(fine.position, (std::vector<double>{0, 4, 8, 11}));
+  ASSERT_EQ(fine.size(), 4);
+  EXPECT_NEAR(fine.position[1], 11.0 / 3, 1e-14);
+  EXPECT_EQ(fine.position.back(), 11.0);
 }
 
 TEST(GridCoarsening, TheTable1PlateCoarsensToSixBySixNodes) {
@@ -68,4 +86,22 @@ TEST(GridCoarsening, TheTable1PlateCoarsensToSixBySixNodes) {
   EXPECT_EQ(bar.back().x.size(), 3);  // 101, 51, 26, 14, 8, 5, 3
   EXPECT_EQ(bar.size(), 7u);
   EXPECT_EQ(grid_hierarchy(9, 2, 1).back().num_nodes(), 4);
+}
+
+TEST(GridCoarsening, EveryLevelOfTheMillionDofPlateIsUniform) {
+  // dx = 0.08 on 80 x 40: 1001 x 501 nodes, 1000 and 500 intervals; 125 intervals along
+  // y after two halvings, 125 along x after three.
+  const std::vector<GridLevel> levels = grid_hierarchy(1001, 501, 200);
+  ASSERT_EQ(levels.size(), 7u);
+  EXPECT_EQ(levels[3].y.size(), 64);  // 125 -> 63 intervals
+  EXPECT_EQ(levels[3].x.size(), 126);
+  for (const GridLevel& l : levels)
+    for (const GridLine* g : {&l.x, &l.y}) {
+      const double h = (g->position.back() - g->position.front()) / double(g->size() - 1);
+      for (GO i = 0; i + 1 < g->size(); ++i)
+        EXPECT_NEAR(g->position[size_t(i) + 1] - g->position[size_t(i)], h, 1e-12 * h);
+      EXPECT_EQ(g->position.front(), 0.0);
+    }
+  EXPECT_EQ(levels.back().x.position.back(), 1000.0);
+  EXPECT_EQ(levels.back().y.position.back(), 500.0);
 }
