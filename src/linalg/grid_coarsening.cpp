@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kokkos_kernels/grid.hpp"
+
 namespace fempd {
 
 GridLine coarser(const GridLine& fine) {
@@ -35,7 +37,7 @@ LineWeights line_weights(const GridLine& fine, const GridLine& coarse, GO i) {
   // A coarse node at p: nested levels share nodes exactly; a uniform line over an
   // odd count shares only its ends, up to rounding.
   const double spacing = coarse.size() > 1 ? (cp.back() - cp.front()) / double(coarse.size() - 1) : 1.0;
-  const double tie = 1e-9 * spacing;
+  const double tie = kOnGridTolerance * spacing;
   if (std::abs(cp[size_t(k)] - p) <= tie || k == 0) {
     w.count = 1;
     w.coarse[0] = k;
