@@ -5,7 +5,10 @@
 // iterations). Between chunks fempd prints its own progress line and checks the
 // true residual: a chunk that does not lower it by kStagnation stops the solve
 // (a preconditioner that no longer helps would otherwise iterate up to
-// max_iterations: hours at 1e8). A chunk that Belos ends early without
+// max_iterations: hours at 1e8), and so does one whose rate, kept up, would need
+// kProjectionMargin times the iterations left (a smoother made unstable by a
+// short eigenvalue estimate took the coupled plate at 1.6e5 dofs 264 s to reach
+// max_iterations at a residual of 8e-3). A chunk that Belos ends early without
 // convergence (its implicit residual met a tolerance the true one cannot: a
 // tolerance below round-off) also ends the solve. Within the first chunk this is
 // the single Belos solve of before. The caller judges the result by its true
@@ -33,6 +36,10 @@ namespace {
 
 constexpr int kChunkIterations = 1000;
 constexpr double kStagnation = 0.9;  // a chunk must reach below 0.9x the residual before it
+// A solve whose last chunk's rate would need more than this many times the iterations
+// left in its budget stops there: GMRES can speed up, but not by this much, and a
+// 1e6-dof solve spends minutes per chunk.
+constexpr double kProjectionMargin = 4.0;
 
 double relative_residual(const Matrix& A, const MV& x, const MV& b) {
   MV r(b.getMap(), 1);
@@ -182,6 +189,17 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
       stop = "stagnated: " + std::to_string(done) + " iterations left the relative residual at " + sci(now) +
              " (it fell by less than " + std::to_string(int(std::lround(100 * (1 - kStagnation)))) +
              " % over the last " + std::to_string(used) + ")";
+      break;
+    }
+    // The iterations the tolerance still needs at the last chunk's rate (the residual
+    // fell in it, or the test above would have stopped the solve).
+    const double needed = std::log(spec.tolerance / now) / (std::log(now / previous) / used);
+    if (needed > kProjectionMargin * (max_iterations - done)) {
+      stop = "too slow: the last " + std::to_string(used) + " iterations lowered the relative residual from " +
+             sci(previous) + " to " + sci(now) + "; at that rate solver.tolerance = " + sci(spec.tolerance) +
+             " needs about " + std::to_string(std::llround(std::min(needed, 1e15))) +
+             " more, beyond the " + std::to_string(max_iterations - done) + " left of solver.max_iterations = " +
+             std::to_string(max_iterations);
       break;
     }
     previous = now;

@@ -91,6 +91,35 @@ TEST(Adversarial, SolveWithoutProgressStopsAndSaysSo) {
   }
 }
 
+TEST(Adversarial, ASolveTooSlowForItsBudgetStopsEarlyAndSaysSo) {
+  // GMRES(10) without a preconditioner on a 500-node bar lowers the residual by about
+  // 25 % per 1000 iterations: it falls, so it does not stagnate, but at that rate the
+  // tolerance needs some 9e4 iterations more. The solve used to run all 5000 and fail
+  // there at a residual of 4e-2; it now stops after the second chunk and says why.
+  try {
+    bar({"domain.spacing=2e-3", "solver.preconditioner=none", "solver.restart=10"});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the solve failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("too slow: the last 1000 iterations lowered the relative residual"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("beyond the 3000 left of solver.max_iterations = 5000"), std::string::npos) << what;
+  }
+}
+
+TEST(Adversarial, ASlowSolveThatWillMakeItIsNotStopped) {
+  // GMRES(30) without a preconditioner on a 100-node bar needs 4632 to 4983
+  // iterations (1 to 4 ranks), most of a 6000-iteration budget: its rate, checked
+  // every 990 iterations, promises it, so the solve is let through.
+  const RunResult r = bar({"domain.spacing=1e-2", "solver.preconditioner=none", "solver.restart=30",
+                           "solver.max_iterations=6000"});
+  ASSERT_TRUE(r.solve);
+  EXPECT_TRUE(r.solve->converged) << r.solve->solver_status;
+  EXPECT_GT(r.solve->iterations, 3000);
+  expect_end_displacement(r, 1.0, 1e-8);
+}
+
 TEST(Adversarial, TenToTheFiveNodeBarSolvesOnEveryRankCount) {
   // Reported as solving on 1 rank and failing on 2 and 3 with the default solver.
   // The default tolerance (relative residual 1e-10) on kappa ~ N^2 = 1e10: u(1)
