@@ -38,19 +38,15 @@ LineWeights line_weights(const GridLine& fine, const GridLine& coarse, GO i) {
   // odd count shares only its ends, up to rounding.
   const double spacing = coarse.size() > 1 ? (cp.back() - cp.front()) / double(coarse.size() - 1) : 1.0;
   const double tie = kOnGridTolerance * spacing;
-  if (std::abs(cp[size_t(k)] - p) <= tie || k == 0) {
+  auto single = [&w](GO c) {
     w.count = 1;
-    w.coarse[0] = k;
+    w.coarse[0] = c;
     w.weight[0] = 1.0;
     return w;
-  }
+  };
+  if (k == 0 || std::abs(cp[size_t(k)] - p) <= tie) return single(k);
   const double a = cp[size_t(k - 1)], b = cp[size_t(k)];
-  if (std::abs(p - a) <= tie) {
-    w.count = 1;
-    w.coarse[0] = k - 1;
-    w.weight[0] = 1.0;
-    return w;
-  }
+  if (p - a <= tie) return single(k - 1);  // a < p: lower_bound found the first node at or beyond p
   const double t = (p - a) / (b - a);
   w.count = 2;
   w.coarse = {k - 1, k};

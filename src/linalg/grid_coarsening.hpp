@@ -22,7 +22,7 @@
 namespace fempd {
 
 // One direction of one level: the positions (in fine-grid node indices of level 0,
-// so the spacing doubles per level) of its nodes.
+// so the spacing about doubles per level) of its nodes.
 struct GridLine {
   std::vector<double> position;
   GO size() const { return GO(position.size()); }

@@ -55,9 +55,8 @@ MultigridOptions read_options(const YAML::Node& params) {
   if (own_smoother) o.smoother = params["smoother: type"].as<std::string>();
   std::transform(o.smoother.begin(), o.smoother.end(), o.smoother.begin(), ::toupper);
   // Chebyshev of degree 2 between lambda_max / 7 and lambda_max of D^-1 A. On the
-  // coupled plate at 4e5 and 1e6 dofs, with the coarsening of the time (a short last
-  // interval where a count was odd; 9 and 9 iterations with equal intervals since):
-  // 9 and 12 iterations, 0.83x and 0.93x the
+  // coupled plate at 4e5 and 1e6 dofs, measured before odd interval counts coarsened
+  // to equal intervals (now 9 iterations at both): 9 and 12 iterations, 0.83x and 0.93x the
   // time of degree 3 on [lambda_max / 20, lambda_max] (9 and 11 iterations, each
   // dearer by two products with A per cycle); degree 2 on the wider interval took
   // 13-14 (docs/benchmarks.md, "Preconditioner choices"). The narrower interval

@@ -194,12 +194,12 @@ void solve_iterative(const RCP<const Matrix>& A, const RCP<MV>& x, const RCP<con
     // The iterations the tolerance still needs at the last chunk's rate (the residual
     // fell in it, or the test above would have stopped the solve).
     const double needed = std::log(spec.tolerance / now) / (std::log(now / previous) / used);
-    if (needed > kProjectionMargin * (max_iterations - done)) {
+    const int left = max_iterations - done;
+    if (needed > kProjectionMargin * left) {
       stop = "too slow: the last " + std::to_string(used) + " iterations lowered the relative residual from " +
              sci(previous) + " to " + sci(now) + "; at that rate solver.tolerance = " + sci(spec.tolerance) +
-             " needs about " + std::to_string(std::llround(std::min(needed, 1e15))) +
-             " more, beyond the " + std::to_string(max_iterations - done) + " left of solver.max_iterations = " +
-             std::to_string(max_iterations);
+             " needs about " + std::to_string(std::llround(std::min(needed, 1e15))) + " more, beyond the " +
+             std::to_string(left) + " left of solver.max_iterations = " + std::to_string(max_iterations);
       break;
     }
     previous = now;
