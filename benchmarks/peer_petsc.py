@@ -14,7 +14,10 @@ parameters.model=coupled, one rank, GMRES(200), relative tolerance 1e-8):
      the preconditioner setup, the Krylov iterations and fempd's true-residual check);
   3. PETSc solves the same matrix, alternating with fempd's two multigrids, each solve in a
      fresh process as fempd's is (both pay for first-touching the memory their setup
-     allocates; the matrix is loaded from PETSc's binary format first): GMRES(200) +
+     allocates; the matrix is loaded from PETSc's binary format first), and every timed
+     process, fempd's and PETSc's, right after benchmarks/settle_memory.py (on this VM a
+     process started after a large one that freed its memory otherwise waits for the
+     host to supply it again: --settle-gib): GMRES(200) +
      GAMG with the rigid-body near-null space and block size 2; hypre BoomerAMG
      with nodal coarsening and vector interpolation; MUMPS LU (small sizes only).
      Times: KSPSetUp + KSPSolve; every solution is checked by its true residual.
@@ -81,8 +84,20 @@ CONFIGS = {
 FEMPD_PEERS = {"fempd GMRES + geometric multigrid": [], "fempd GMRES + MueLu": MUELU_ON}
 
 
+# Memory touched and freed before each timed process (benchmarks/settle_memory.py);
+# 0: none (the protocol before 2026-12-18).
+SETTLE_GIB = 2.0
+
+
+def settle():
+    if SETTLE_GIB > 0:
+        subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "settle_memory.py"), str(SETTLE_GIB)],
+                       check=True, env=CLEAN_ENV)
+
+
 def fempd(spacing, sets, out=None):
     """One fempd run; returns its summary.json."""
+    settle()
     with tempfile.TemporaryDirectory() as tmp:
         out = out or tmp
         cmd = ["mpirun", "-np", "1", FEMPD, "run", PLATE, "--quiet", "--out", out]
@@ -146,6 +161,7 @@ def solve_one(kind, cache):
 
 def petsc_solve_fresh(kind, cache):
     env = dict(CLEAN_ENV, PETSC_DIR=os.environ["PETSC_DIR"])
+    settle()
     p = subprocess.run([sys.executable, os.path.abspath(__file__), "--solve-one", kind, cache],
                        capture_output=True, text=True, env=env)
     if p.returncode != 0:
@@ -209,6 +225,7 @@ def write(name, rows):
 
 
 def main():
+    global SETTLE_GIB
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--spacings", type=float, nargs="+", default=[0.125, 0.08])
     p.add_argument("--repeats", type=int, default=3)
@@ -216,11 +233,14 @@ def main():
     p.add_argument("--boomeramg-max-dofs", type=float, default=5e5)
     p.add_argument("--configs", nargs="*", default=list(CONFIGS), help="fempd configurations to measure")
     p.add_argument("--suffix", default="")
+    p.add_argument("--settle-gib", type=float, default=SETTLE_GIB,
+                   help="memory touched and freed before each timed process (0: none)")
     p.add_argument("--solve-one", nargs=2, metavar=("KIND", "CACHE"), help=argparse.SUPPRESS)
     args = p.parse_args()
     if args.solve_one:
         solve_one(*args.solve_one)
         return 0
+    SETTLE_GIB = args.settle_gib
     peer_rows, config_rows = [], []
     for dx in args.spacings:
         cache = tempfile.mkdtemp()
