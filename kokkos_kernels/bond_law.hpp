@@ -4,7 +4,7 @@
 //   f_ij = c * beta * V_i V_j / |xi| * (e . (u_j - u_i)) e,   e = xi / |xi|.
 // The equilibrium row of PD node i holds sum_j k_ij (e (x) e) (u_i - u_j), with
 // k_ij = c beta V_i V_j / |xi|: positive diagonal block, negative off-diagonal.
-// Micromoduli from E (shared/CONVENTIONS.md):
+// Micromoduli from E (docs/theory.md, "Peridynamics"):
 //   1D:            c = 2 E / (A delta^2)
 //   plane stress:  c = 9 E / (pi t delta^3)      (nu = 1/3 implied)
 //   plane strain:  c = 48 E / (5 pi t delta^3)   (nu = 1/4 implied)

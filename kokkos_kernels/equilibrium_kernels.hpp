@@ -1,4 +1,4 @@
-// Reductions behind the out-of-balance diagnostics (seed Eqs. 6, 8; CONVENTIONS.md).
+// Reductions behind the out-of-balance diagnostics (seed Eqs. 6, 8; docs/theory.md "Out-of-balance diagnostics").
 #pragma once
 
 #include <algorithm>

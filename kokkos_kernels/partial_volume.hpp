@@ -2,9 +2,9 @@
 //
 // beta(xi) is the fraction of the cell of family node j that lies inside the
 // horizon disk (or interval) of the source node i. Definitions follow
-// P. Seleson, CMAME 282 (2014) 184-217, Sec. 3; the 1D rule is the one of
-// shared/CONVENTIONS.md (PA-HHB), which reproduces the seed's Eq. (5) (b/4 entries
-// for a node at r = delta = 2 dx). Everything here works in units of the grid
+// P. Seleson, CMAME 282 (2014) 184-217, Sec. 3; the 1D rule is PA-HHB (fempd's
+// base rule, docs/theory.md "Partial volumes"), which reproduces the seed's Eq. (5)
+// (b/4 entries for a node at r = delta = 2 dx). Everything here works in units of the grid
 // spacing: offsets are integers and the horizon is the ratio m = delta / dx, so
 // grid distances such as 3 * 0.02 vs 0.06 never meet floating-point ties.
 #pragma once
@@ -15,7 +15,7 @@ namespace fempd::pd {
 
 enum class PartialVolumeRule : int {
   FullArea = 0,    // FA: beta = 1 when |xi| <= delta
-  HHB = 1,         // PA-HHB: linear ramp over delta -/+ dx/2 (CONVENTIONS default)
+  HHB = 1,         // PA-HHB: linear ramp over delta -/+ dx/2 (the base rule of `moment`)
   PDLAMMPS = 2,    // PA-PDLAMMPS: the HHB ramp, cut off at |xi| = delta
   AnalyticArea = 3 // PA-AC: exact area of the neighbour cell inside the disk (2D)
 };
