@@ -7,9 +7,9 @@ reporting: /sys/module/page_reporting), and the next process to touch it waits f
 the host to supply it again, at about 0.5 GB/s. A process started right after a
 large one that freed its memory got it slow; one started right after this script gets
 memory that is ready. Measured (benchmarks/notes.md, "The peer study and the memory
-the previous process freed"): fempd's 4e5-dof solve took 0.82-0.86 s after another
-fempd run or after this script, 1.04-1.09 s after a PETSc run; PETSc GAMG's did not
-change.
+the previous process freed"): fempd's 4e5-dof solve took 0.82-0.85 s after another
+fempd run, 0.82-0.95 s after this script and 1.04-1.10 s after a PETSc run; PETSc
+GAMG's did not change.
 
 usage: settle_memory.py [GIB]   (default 2)
 """
