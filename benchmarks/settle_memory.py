@@ -18,7 +18,8 @@ import sys
 
 size = int(float(sys.argv[1] if len(sys.argv) > 1 else 2.0) * 2**30)
 block = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS)
-block.madvise(mmap.MADV_HUGEPAGE)  # as fempd's large arrays are (src/core/runtime.cpp)
+# Huge pages, as fempd asks for them (kokkos_kernels/streaming_alloc.hpp, src/core/runtime.cpp).
+block.madvise(mmap.MADV_HUGEPAGE)
 for offset in range(0, size, mmap.PAGESIZE):
     block[offset] = 1
 block.close()
