@@ -15,7 +15,8 @@ using namespace detail;
 
 GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, bool state_based) {
   const GO r = any_pd ? std::max<GO>(1, (state_based ? 2 : 1) * pd::stencil_radius(horizon_ratio)) : 1;
-  return grid.dim == 1 ? r : r * grid.nx + r;
+  if (grid.dim == 1) return r;
+  return grid.dim == 2 ? r * grid.nx + r : r * grid.nx * grid.ny + r * grid.nx + r;
 }
 
 namespace detail {
@@ -58,23 +59,43 @@ bool scaled_rows(const CoupledRowsInput& in) {
   return factors > 0 || !in.zones.empty();
 }
 
-DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in) {
+BondBlockTable bond_block_table(const CoupledRowsInput& in) {
   const auto stencil = in.stencil;
   const int n_stencil = int(stencil.extent(0));
   const int dim = in.grid.dim;
-  DeviceView<double* [3]> coef("fempd::coupled::bond_blocks", n_stencil);
+  BondBlockTable coef("fempd::coupled::bond_blocks", n_stencil);
   const double c = in.micromodulus, V = in.node_volume, dx = in.grid.dx;
   Kokkos::parallel_for(
       "fempd::coupled::bond_block_table", RangePolicy(0, n_stencil), KOKKOS_LAMBDA(const int s) {
         const pd::StencilEntry& e = stencil(s);
         const double r = e.s * dx;
         double blk[kMaxDim][kMaxDim] = {};
-        pd::bond_block(dim, pd::bond_stiffness(c, e.beta, V, V, r), e.di * dx, e.dj * dx, r, blk);
+        pd::bond_block(dim, pd::bond_stiffness(c, e.beta, V, V, r), e.di * dx, e.dj * dx, r, blk, e.dk * dx);
+        const bool plane = dim >= 2, three = dim == 3;
         coef(s, 0) = blk[0][0];
-        coef(s, 1) = dim == 2 ? blk[0][1] : 0.0;
-        coef(s, 2) = dim == 2 ? blk[1][1] : 0.0;
+        coef(s, 1) = plane ? blk[0][1] : 0.0;
+        coef(s, 2) = plane ? blk[1][1] : 0.0;
+        coef(s, 3) = three ? blk[0][2] : 0.0;
+        coef(s, 4) = three ? blk[1][2] : 0.0;
+        coef(s, 5) = three ? blk[2][2] : 0.0;
       });
   return coef;
+}
+
+void check_3d_rows(const CoupledRowsInput& in) {
+  if (in.grid.dim != 3) return;
+  auto refuse = [](const std::string& why) {
+    throw std::logic_error("fempd: 3D rows are bond-based PD rows only so far (issue #12): " + why);
+  };
+  if (in.state_based) refuse("state-based rows are 1D and 2D");
+  if (in.rule.complement()) refuse("the complement rule needs 3D element rows");
+  if (!in.zones.empty()) refuse("material zones and cut-outs are 2D");
+  const auto is_pd = in.owned_is_pd;
+  GO fem_nodes = 0;
+  Kokkos::parallel_reduce(
+      "fempd::coupled::count_fem_rows_3d", RangePolicy(0, in.n_owned),
+      KOKKOS_LAMBDA(const GO n, GO& count) { count += is_pd(n) ? 0 : 1; }, fem_nodes);
+  if (fem_nodes > 0) refuse(std::to_string(fem_nodes) + " owned nodes are FEM and hexahedra are not implemented");
 }
 
 }  // namespace detail
@@ -104,6 +125,7 @@ void allocate_rows(CoupledRows& out, GO n_owned, const CoupledRows* recycle) {
 }  // namespace detail
 
 CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle) {
+  check_3d_rows(in);
   if (in.state_based)
     throw std::logic_error("fempd: state-based rows are assembled whole (assemble_lps_rows, lps_rows.hpp)");
   CoupledRows out;
@@ -157,9 +179,8 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
           });
           all_owned = n_mine == n_all;
         }
-        for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int q, GO col, double b00, double b01, double b10,
-                                                            double b11) {
-          writer(begin, ncols, all_owned ? q : sorted_slot(q, col, n0, n1, n_left, n_mine), col, b00, b01, b10, b11);
+        for_each_row_entry<Scaled, kBlockDim<Dim>>(rules, coef, Ke, n, [&](int q, GO col, const auto& b) {
+          writer(begin, ncols, all_owned ? q : sorted_slot(q, col, n0, n1, n_left, n_mine), col, b);
         });
       });
 }
@@ -167,12 +188,14 @@ void fill_rows(const CoupledRowsInput& in, CoupledRows& rows) {
 template <bool Scaled, bool ValuesOnly>
 void fill_rows_of_dim(const CoupledRowsInput& in, CoupledRows& rows) {
   if (in.grid.dim == 1) fill_rows<Scaled, 1, ValuesOnly>(in, rows);
-  else fill_rows<Scaled, 2, ValuesOnly>(in, rows);
+  else if (in.grid.dim == 2) fill_rows<Scaled, 2, ValuesOnly>(in, rows);
+  else fill_rows<Scaled, 3, ValuesOnly>(in, rows);
 }
 
 }  // namespace
 
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+  check_3d_rows(in);
   if (in.state_based && values_only) return refill_lps_rows(in, rows);
   if (in.state_based)
     throw std::logic_error("fempd: state-based rows are assembled whole (assemble_lps_rows, lps_rows.hpp)");
@@ -184,6 +207,7 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
 }
 
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
+  check_3d_rows(in);
   if (in.state_based) return assemble_lps_rows(in);
   CoupledRows rows = build_coupled_graph(in);
   fill_coupled_rows(in, rows, false);

@@ -7,6 +7,21 @@
 
 namespace fempd::detail {
 
+// One dim x dim block of K at a node column, as every traversal hands it on. BD is 2
+// for 1D and 2D rows (a 1D block is v[0][0], its other entries 0) and 3 in 3D.
+template <int BD>
+struct Block {
+  double v[BD][BD];
+};
+
+// The block size of a grid dimension's rows.
+template <int Dim>
+inline constexpr int kBlockDim = Dim == 3 ? 3 : 2;
+
+// Bond blocks k e (x) e per stencil offset, symmetric: (xx, xy, yy, xz, yz, zz); the
+// last three are 0 below 3D.
+using BondBlockTable = DeviceView<double* [6]>;
+
 // The 3 (1D) or 3x3 (2D) box of nodes around a FEM node: box position
 // p = (ox + 1) + 3 (oy + 1). Visits in increasing global id.
 template <class F>
@@ -27,11 +42,11 @@ KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, 
 template <bool Zoned>
 KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
                                            const MaterialZones& zones, GO i, GO j, bool check_cells,
-                                           const RegionMap& regions, double acc[9][kMaxDim][kMaxDim]) {
+                                           const RegionMap& regions, double acc[9][fem::kMaxElementDim][fem::kMaxElementDim]) {
   const int dim = grid.dim;
   for (int p = 0; p < 9; ++p)
-    for (int a = 0; a < kMaxDim; ++a)
-      for (int b = 0; b < kMaxDim; ++b) acc[p][a][b] = 0.0;
+    for (int a = 0; a < fem::kMaxElementDim; ++a)
+      for (int b = 0; b < fem::kMaxElementDim; ++b) acc[p][a][b] = 0.0;
   const int cy_lo = dim == 1 ? 0 : -1;
   const int nbx = 2, nby = dim == 1 ? 1 : 2;  // nodes per element along each axis
   for (int cy = cy_lo; cy <= 0; ++cy)
@@ -98,38 +113,38 @@ struct RowWriter {
   DeviceView<double*> valv;
   GO n0, n1;
 
-  KOKKOS_INLINE_FUNCTION void operator()(size_t begin, int ncols, int slot, GO col_node, double b00, double b01,
-                                         double b10, double b11) const {
-    const double blk[2][2] = {{b00, b01}, {b10, b11}};
+  KOKKOS_INLINE_FUNCTION void operator()(size_t begin, int ncols, int slot, GO col_node,
+                                         const Block<kBlockDim<Dim>>& blk) const {
     LO lc = 0;
     if constexpr (!ValuesOnly) lc = col_node >= n0 && col_node < n1 ? LO(col_node - n0) : local_col.local(col_node);
     for (int r = 0; r < Dim; ++r) {
       const size_t base = size_t(Dim) * (size_t(Dim) * begin + size_t(r) * ncols) + size_t(slot) * Dim;
       for (int cc = 0; cc < Dim; ++cc) {
         if constexpr (!ValuesOnly) colv(base + cc) = lc * Dim + cc;
-        valv(base + cc) = blk[r][cc];
+        valv(base + cc) = blk.v[r][cc];
       }
     }
   }
 };
 
-// The element row of node g in global column order: visit(q, col, b00, b01, b10, b11)
-// with the summed element blocks of fem_row_blocks.
+// The element row of node g in global column order: visit(q, col, block) with the
+// summed element blocks of fem_row_blocks (1D and 2D).
 template <bool Zoned, class Visit>
 KOKKOS_INLINE_FUNCTION void for_each_element_row_entry(const GridDesc& grid, const fem::ElementMatrix& Ke,
                                                        const MaterialZones& zones, GO g, bool check_cells,
                                                        const RegionMap& regions, Visit&& visit) {
-  double acc[9][kMaxDim][kMaxDim];
+  double acc[9][fem::kMaxElementDim][fem::kMaxElementDim];
   const GO i = grid.ix(g), j = grid.iy(g);
   fem_row_blocks<Zoned>(grid, Ke, zones, i, j, check_cells, regions, acc);
   const bool two = grid.dim == 2;
   int q = 0;
   for_each_box_node(grid, i, j, [&](int p, GO col) {
-    visit(q++, col, acc[p][0][0], two ? acc[p][0][1] : 0.0, two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0);
+    const Block<2> b{{{acc[p][0][0], two ? acc[p][0][1] : 0.0}, {two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0}}};
+    visit(q++, col, b);
   });
 }
 
-// The element row of node g written through `write(slot, col, blocks)` in local
+// The element row of node g written through `write(slot, col, block)` in local
 // column order (sorted_slot), for the state-based rows' element nodes (lps_rows.cpp).
 template <bool Zoned, class Write>
 KOKKOS_INLINE_FUNCTION void write_fem_row(const GridDesc& grid, const fem::ElementMatrix& Ke,
@@ -140,10 +155,9 @@ KOKKOS_INLINE_FUNCTION void write_fem_row(const GridDesc& grid, const fem::Eleme
     if (col < n0) ++n_left;
     else if (col < n1) ++n_mine;
   });
-  for_each_element_row_entry<Zoned>(grid, Ke, zones, g, check_cells, regions,
-                                    [&](int q, GO col, double b00, double b01, double b10, double b11) {
-                                      write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, b00, b01, b10, b11);
-                                    });
+  for_each_element_row_entry<Zoned>(grid, Ke, zones, g, check_cells, regions, [&](int q, GO col, const Block<2>& b) {
+    write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, b);
+  });
 }
 
 // Row pointers and storage for rows whose node column counts sit at node_ptr(n + 1)
@@ -187,11 +201,12 @@ struct RowRules {
       }
       return;
     }
-    const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+    const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
     for (int s = 0; s < int(stencil.extent(0)); ++s) {
-      const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
-      if (!grid.inside(ii, jj) || !regions.is_pd(grid.node(ii, jj))) continue;
-      const GO col = grid.node(ii, jj);
+      const GO ii = i + stencil(s).di, jj = j + stencil(s).dj, kk = k + stencil(s).dk;
+      if (!grid.inside(ii, jj, kk)) continue;
+      const GO col = grid.node(ii, jj, kk);
+      if (!regions.is_pd(col)) continue;
       if constexpr (Scaled) f(col, s, zones.bond_scale(grid, g, col));
       else f(col, s, 1.0);
     }
@@ -219,31 +234,52 @@ KOKKOS_INLINE_FUNCTION void for_each_row_column(const RowRules& rules, GO n, F&&
   for_each_box_node(rules.grid, rules.grid.ix(g), rules.grid.iy(g), [&](int, GO col) { f(col); });
 }
 
-// for_each_row_entry: visit(q, col, b00, b01, b10, b11), K's block at column col.
+// The block of stencil offset st scaled by s (a bond's factor), and its negative.
+template <int BD>
+KOKKOS_INLINE_FUNCTION Block<BD> bond_block_of(const BondBlockTable& coef, int st, double s) {
+  Block<BD> b;
+  b.v[0][0] = s * coef(st, 0);
+  b.v[0][1] = b.v[1][0] = s * coef(st, 1);
+  b.v[1][1] = s * coef(st, 2);
+  if constexpr (BD == 3) {
+    b.v[0][2] = b.v[2][0] = s * coef(st, 3);
+    b.v[1][2] = b.v[2][1] = s * coef(st, 4);
+    b.v[2][2] = s * coef(st, 5);
+  }
+  return b;
+}
+
+// for_each_row_entry: visit(q, col, block), K's block at column col (BD: kBlockDim).
 // Element rows visit in global order. A bond row visits its bonds (blocks -k e e^T)
 // in global order and then its diagonal (the sum of their k e e^T) with the
 // diagonal's own q, so that the diagonal's value is known when it is visited.
-template <bool Scaled, class Visit>
-KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const DeviceView<double* [3]>& coef,
+// Element rows are 1D and 2D only: 3D rows are bond rows (check_3d_rows).
+template <bool Scaled, int BD = 2, class Visit>
+KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const BondBlockTable& coef,
                                                const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
   const GridDesc& grid = rules.grid;
   const GO g = rules.n0 + n;
   if (rules.bond_row(n)) {
-    double s00 = 0, s01 = 0, s11 = 0;
+    Block<BD> sum{};
     int q = 0, self_q = -1;
     rules.for_each_bond<Scaled>(n, [&](GO col, int st, double s) {
       if (self_q < 0 && col > g) self_q = q++;
-      const double b00 = s * coef(st, 0), b01 = s * coef(st, 1), b11 = s * coef(st, 2);
-      s00 += b00;
-      s01 += b01;
-      s11 += b11;
-      visit(q, col, -b00, -b01, -b01, -b11);
+      const Block<BD> b = bond_block_of<BD>(coef, st, s);
+      Block<BD> minus;
+      for (int a = 0; a < BD; ++a)
+        for (int c = 0; c < BD; ++c) {
+          sum.v[a][c] += b.v[a][c];
+          minus.v[a][c] = -b.v[a][c];
+        }
+      visit(q, col, minus);
       ++q;
     });
-    visit(self_q < 0 ? q : self_q, g, s00, s01, s01, s11);
+    visit(self_q < 0 ? q : self_q, g, sum);
     return;
   }
-  for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.rule.element_cells_tested(), rules.regions, visit);
+  if constexpr (BD == 2)
+    for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.rule.element_cells_tested(), rules.regions,
+                                       visit);
 }
 
 // Rows need per-bond and per-element scales when bonds carry factors or elements
@@ -251,8 +287,13 @@ KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const Devi
 // input without them is a caller's error, refused rather than assembled unzoned.
 bool scaled_rows(const CoupledRowsInput& in);
 
-// Bond blocks k e (x) e per stencil offset (xx, xy, yy), k = c beta V^2 / r.
-DeviceView<double* [3]> bond_block_table(const CoupledRowsInput& in);
+// Bond blocks k e (x) e per stencil offset (BondBlockTable), k = c beta V^2 / r.
+BondBlockTable bond_block_table(const CoupledRowsInput& in);
+
+// What 3D rows can be so far (issue #12): bond-based, the coupled rule, every owned
+// node PD, one material, no cut-outs. Throws std::logic_error otherwise; a no-op
+// below 3D.
+void check_3d_rows(const CoupledRowsInput& in);
 
 // The farthest column any row of `in` can have, in global-id distance.
 GO row_column_reach(const CoupledRowsInput& in);

@@ -14,6 +14,9 @@
 namespace fempd::fem {
 
 inline constexpr int kMaxElementDofs = 8;
+// Elements are bars and Q4s (1D, 2D): the element rows' blocks are at most 2 x 2,
+// whatever kMaxDim allows the bonds (kokkos_types.hpp).
+inline constexpr int kMaxElementDim = 2;
 
 struct ElementMatrix {
   int ndofs = 0;  // 2 (bar) or 8 (Q4)

@@ -1,7 +1,8 @@
-// Structured uniform grid (1D or 2D) and the PD/FEM region flags.
+// Structured uniform grid (1D, 2D or 3D) and the PD/FEM region flags.
 //
-// Node numbering is row-major: g = i + nx * j, so a user reads a node back from its
-// integer coordinates. In 1D ny = 1 and j = 0. Ranks own contiguous ranges of g.
+// Node numbering is row-major: g = i + nx * (j + ny * k), so a user reads a node back
+// from its integer coordinates. In 1D ny = nz = 1 and j = k = 0; in 2D nz = 1 and
+// k = 0. Ranks own contiguous ranges of g.
 #pragma once
 
 #include "kokkos_types.hpp"
@@ -12,19 +13,30 @@ struct GridDesc {
   int dim = 1;
   GO nx = 1, ny = 1;
   double x0 = 0.0, y0 = 0.0, dx = 1.0;
+  // The third axis (3D only), last so that a 1D or 2D grid is written as before.
+  GO nz = 1;
+  double z0 = 0.0;
 
-  KOKKOS_INLINE_FUNCTION GO num_nodes() const { return nx * ny; }
+  KOKKOS_INLINE_FUNCTION GO num_nodes() const { return nx * ny * nz; }
   KOKKOS_INLINE_FUNCTION GO num_cells() const {
-    return dim == 1 ? nx - 1 : (nx - 1) * (ny - 1);
+    return dim == 1 ? nx - 1 : dim == 2 ? (nx - 1) * (ny - 1) : (nx - 1) * (ny - 1) * (nz - 1);
   }
   KOKKOS_INLINE_FUNCTION GO ix(GO g) const { return g % nx; }
-  KOKKOS_INLINE_FUNCTION GO iy(GO g) const { return g / nx; }
+  // Below 3D the grid is one plane and j = g / nx; the branch costs the 2D fill
+  // nothing measurable (benchmarks/notes.md, "3D families").
+  KOKKOS_INLINE_FUNCTION GO iy(GO g) const { return dim == 3 ? (g / nx) % ny : g / nx; }
+  KOKKOS_INLINE_FUNCTION GO iz(GO g) const { return dim == 3 ? g / (nx * ny) : 0; }
   KOKKOS_INLINE_FUNCTION GO node(GO i, GO j) const { return i + nx * j; }
+  KOKKOS_INLINE_FUNCTION GO node(GO i, GO j, GO k) const { return i + nx * (j + ny * k); }
   KOKKOS_INLINE_FUNCTION bool inside(GO i, GO j) const {
     return i >= 0 && i < nx && j >= 0 && j < ny;
   }
+  KOKKOS_INLINE_FUNCTION bool inside(GO i, GO j, GO k) const { return inside(i, j) && k >= 0 && k < nz; }
+  // Global-id distance of the grid offset (di, dj, dk).
+  KOKKOS_INLINE_FUNCTION GO offset(GO di, GO dj, GO dk) const { return di + nx * (dj + ny * dk); }
   KOKKOS_INLINE_FUNCTION double x(GO g) const { return x0 + dx * double(ix(g)); }
   KOKKOS_INLINE_FUNCTION double y(GO g) const { return y0 + dx * double(iy(g)); }
+  KOKKOS_INLINE_FUNCTION double z(GO g) const { return z0 + dx * double(iz(g)); }
 };
 
 // Geometric tolerances, as fractions of the grid spacing, one name per purpose:
@@ -41,13 +53,10 @@ inline constexpr double kUnbounded = 1e300;
 // How coarsely double precision resolves this grid's coordinates: eps times the
 // largest coordinate magnitude (a node's x0 + dx i carries about that error).
 inline double coordinate_resolution(const GridDesc& g) {
-  const double xa = g.x0 < 0 ? -g.x0 : g.x0, ya = g.y0 < 0 ? -g.y0 : g.y0;
-  double x1 = g.x0 + g.dx * double(g.nx - 1), y1 = g.y0 + g.dx * double(g.ny - 1);
-  x1 = x1 < 0 ? -x1 : x1;
-  y1 = y1 < 0 ? -y1 : y1;
-  double m = xa > ya ? xa : ya;
-  m = m > x1 ? m : x1;
-  m = m > y1 ? m : y1;
+  auto larger = [](double m, double v) { return m > (v < 0 ? -v : v) ? m : (v < 0 ? -v : v); };
+  double m = larger(larger(0.0, g.x0), g.y0);
+  m = larger(larger(m, g.x0 + g.dx * double(g.nx - 1)), g.y0 + g.dx * double(g.ny - 1));
+  if (g.dim == 3) m = larger(larger(m, g.z0), g.z0 + g.dx * double(g.nz - 1));
   return m * 2.220446049250313e-16;
 }
 

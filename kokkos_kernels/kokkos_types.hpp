@@ -26,6 +26,6 @@ using DeviceView = Kokkos::View<T, Device>;
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 
 // Largest spatial dimension fempd handles; small fixed arrays in kernels use it.
-inline constexpr int kMaxDim = 2;
+inline constexpr int kMaxDim = 3;
 
 }  // namespace fempd

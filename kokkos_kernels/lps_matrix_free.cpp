@@ -93,7 +93,7 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
             f1 -= t * o.n1;
           }
         } else {
-          double acc[9][kMaxDim][kMaxDim];
+          double acc[9][fem::kMaxElementDim][fem::kMaxElementDim];
           if (has_cutouts) fem_row_blocks<true>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
           else fem_row_blocks<false>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
           for_each_box_node(grid, i, j, [&](int p, GO col) {
@@ -144,7 +144,7 @@ struct LpsCrossing : DoubleDoubleReduceBase {
       k.for_each_touched(g, touched, [&](int p, GO col) { add(col, blk[p]); });
       return;
     }
-    double box[9][kMaxDim][kMaxDim];
+    double box[9][fem::kMaxElementDim][fem::kMaxElementDim];
     if (zones.cutouts.count() > 0) fem_row_blocks<true>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
     else fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
     for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int p, GO col) {

@@ -37,9 +37,7 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
         const GO g = n0 + n;
         const size_t begin = node_ptr(n);
         const int ncols = int(node_ptr(n + 1) - begin);
-        auto write = [&](int slot, GO col, double b00, double b01, double b10, double b11) {
-          writer(begin, ncols, slot, col, b00, b01, b10, b11);
-        };
+        auto write = [&](int slot, GO col, const Block<2>& b) { writer(begin, ncols, slot, col, b); };
         if (!rules.bond_row(n)) {
           // Scaled only for cut-outs' cells: material zones are bond-based only.
           if (cut_cells) write_fem_row<true>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
@@ -61,7 +59,8 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
           int q = 0;
           k.for_each_bulk_entry(g, [&](int, GO col) {
             const int slot = sorted_slot(q, col, n0, n1, n_left, n_mine);
-            write(slot, col, k.bulk_values(q, 0), k.bulk_values(q, 1), k.bulk_values(q, 2), k.bulk_values(q, 3));
+            const Block<2> b{{{k.bulk_values(q, 0), k.bulk_values(q, 1)}, {k.bulk_values(q, 2), k.bulk_values(q, 3)}}};
+            write(slot, col, b);
             ++q;
           });
           return;
@@ -76,8 +75,8 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
         });
         int q = 0;
         k.for_each_touched(g, touched, [&](int p, GO col) {
-          write(sorted_slot(q++, col, n0, n1, n_left, n_mine), col, blk[p][0][0], blk[p][0][1], blk[p][1][0],
-                blk[p][1][1]);
+          const Block<2> b{{{blk[p][0][0], blk[p][0][1]}, {blk[p][1][0], blk[p][1][1]}}};
+          write(sorted_slot(q++, col, n0, n1, n_left, n_mine), col, b);
         });
       });
 }

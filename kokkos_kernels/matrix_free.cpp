@@ -5,11 +5,15 @@
 #include "lps_rows.hpp"
 #include "mirror_pairs.hpp"
 
+#include <stdexcept>
+
 namespace fempd {
 
 using namespace detail;
 
 MatrixFreeRows make_matrix_free_rows(const CoupledRowsInput& in) {
+  if (in.grid.dim == 3)
+    throw std::logic_error("fempd: the matrix-free operator is 1D and 2D (3D rows: assemble_coupled_rows)");
   MatrixFreeRows op;
   op.input = in;
   if (in.state_based) {  // lps_matrix_free.cpp
@@ -26,7 +30,7 @@ namespace {
 template <bool Scaled>
 struct CrossingFunctor : DoubleDoubleReduceBase {
   RowRules rules;
-  DeviceView<double* [3]> coef;
+  BondBlockTable coef;
   fem::ElementMatrix Ke;
   ColumnLayout cols;
   DeviceView<const double*> u;
@@ -41,12 +45,11 @@ struct CrossingFunctor : DoubleDoubleReduceBase {
     const GO g = rules.n0 + n;
     const bool right = grid.x(g) > cut;
     const double side = right ? 1.0 : -1.0;
-    for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, double b00, double b01, double b10, double b11) {
+    for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, const Block<2>& blk) {
       if ((grid.x(col) > cut) == right) return;
       const LO lc = cols.local(col);
-      const double blk[2][2] = {{b00, b01}, {b10, b11}};
       double f = 0;
-      for (int c = 0; c < dim; ++c) f += blk[comp][c] * (u(n * dim + c) - u(lc * dim + c));
+      for (int c = 0; c < dim; ++c) f += blk.v[comp][c] * (u(n * dim + c) - u(lc * dim + c));
       acc.add(-side * f);  // the force col exerts on g, tension positive
     });
   }
@@ -66,11 +69,11 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
         // there in mirror pairs of columns (mirror_pairs.hpp).
         const GO g = rules.n0 + n;
         const double ux_i = u_col(n * dim), uy_i = dim == 2 ? u_col(n * dim + 1) : 0.0;
-        auto term = [&](GO col, double b00, double b01, double b10, double b11, double& t0, double& t1) {
+        auto term = [&](GO col, const Block<2>& b, double& t0, double& t1) {
           const LO lc = cols.local(col);
           const double ux = u_col(lc * dim) - ux_i, uy = dim == 2 ? u_col(lc * dim + 1) - uy_i : 0.0;
-          t0 = b00 * ux + b01 * uy;
-          t1 = b10 * ux + b11 * uy;
+          t0 = b.v[0][0] * ux + b.v[0][1] * uy;
+          t1 = b.v[1][0] * ux + b.v[1][1] * uy;
         };
         double f0 = 0, f1 = 0;
         if (rules.bond_row(n) && rules.rule.partners_are_family()) {
@@ -81,7 +84,8 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
             const int st = rules.fam_st(q);
             double s = 1.0;
             if constexpr (Scaled) s = rules.fam_factor(q);
-            term(col, -s * coef(st, 0), -s * coef(st, 1), -s * coef(st, 1), -s * coef(st, 2), t0, t1);
+            const Block<2> b{{{-s * coef(st, 0), -s * coef(st, 1)}, {-s * coef(st, 1), -s * coef(st, 2)}}};
+            term(col, b, t0, t1);
           };
           for_mirror_pairs(
               q1 - q0,
@@ -102,10 +106,10 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
           // Element rows: the 3 x 3 box, position p (absent ones zero); the middle
           // one is the node itself, whose difference term is zero and is left out.
           double t0[9] = {}, t1[9] = {};
-          for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, double b00, double b01, double b10, double b11) {
+          for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, const Block<2>& b) {
             const GO di = rules.grid.ix(col) - rules.grid.ix(g), dj = rules.grid.iy(col) - rules.grid.iy(g);
             const int p = int(di + 1) + 3 * int(dj + 1);
-            term(col, b00, b01, b10, b11, t0[p], t1[p]);
+            term(col, b, t0[p], t1[p]);
           });
           for_mirror_pairs(
               9,
@@ -116,9 +120,9 @@ void apply_rows(const MatrixFreeRows& op, const DeviceView<const double*>& u_col
               [&](size_t) {});
         } else {
           // Complement bond rows (out-of-balance forces): in visiting order.
-          for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, double b00, double b01, double b10, double b11) {
+          for_each_row_entry<Scaled>(rules, coef, Ke, n, [&](int, GO col, const Block<2>& b) {
             double a0, a1;
-            term(col, b00, b01, b10, b11, a0, a1);
+            term(col, b, a0, a1);
             f0 += a0;
             f1 += a1;
           });

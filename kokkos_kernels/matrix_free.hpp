@@ -12,7 +12,7 @@ namespace fempd {
 struct MatrixFreeRows {
   CoupledRowsInput input;            // the rows' rules (coupled or complement)
   ColumnLayout columns;              // where u_col comes from
-  DeviceView<double* [3]> bond_blocks;  // per stencil offset (bond-based; state-based rows: lps_rows.hpp)
+  DeviceView<double* [6]> bond_blocks;  // per stencil offset (bond-based; state-based rows: lps_rows.hpp)
 };
 
 MatrixFreeRows make_matrix_free_rows(const CoupledRowsInput& in);

@@ -8,6 +8,11 @@
 // With both matched the discrete PD operator equals the continuum one on every
 // quadratic field (exact elastic force in the bulk). In 1D the one condition
 // sum_j w_j |xi| = m^2 gives w = a beta (a = 1 for PA-HHB at integer m).
+// In 3D (cell volume 1) the cubic lattice's tensor also has two entries; with
+// q_j = (xi_x^2 xi_y^2 + xi_y^2 xi_z^2 + xi_z^2 xi_x^2) / |xi|^4, the cubic invariant,
+// they are matched to the sphere's integrals
+//   S_xxxx = int xi_x^4 / |xi|^3 dV        = (m^4 / 4)(4 pi / 5)  = pi m^4 / 5
+//   S_xxyy = int xi_x^2 xi_y^2 / |xi|^3 dV = (m^4 / 4)(4 pi / 15) = pi m^4 / 15.
 #pragma once
 
 #include <vector>
@@ -17,6 +22,7 @@ namespace fempd::pd {
 struct Offset {
   int di, dj;
   double beta;  // base rule's factor
+  int dk = 0;   // 3D only
 };
 
 // Rescales the offsets' beta in place; throws KernelError (kernel_error.hpp) when the

@@ -13,11 +13,13 @@ struct StencilEntry {
   int di, dj;
   double s;     // |xi| / dx
   double beta;  // partial-volume factor, > 0
+  int dk = 0;   // the third axis' offset (3D only)
 };
 
-// All offsets with beta > 0 (self excluded), ordered by (dj, di) so that the
+// All offsets with beta > 0 (self excluded), ordered by (dk, dj, di) so that the
 // neighbours of a node come out in increasing global id. moment: rescale the
-// rule's factors to match the continuum moments (moment_weights.hpp).
+// rule's factors to match the continuum moments (moment_weights.hpp). Throws
+// KernelError for a rule the dimension does not have (partial_volume.hpp).
 DeviceView<StencilEntry*> make_stencil(int dim, double m, PartialVolumeRule rule, bool moment = false);
 
 // Families of the owned nodes [n0, n0 + n_owned). Only PD nodes have bonds; FEM

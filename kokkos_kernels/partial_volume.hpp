@@ -1,7 +1,7 @@
 // Partial-volume factors beta for one-point quadrature of the PD integral.
 //
 // beta(xi) is the fraction of the cell of family node j that lies inside the
-// horizon disk (or interval) of the source node i. Definitions follow
+// horizon disk (interval, sphere) of the source node i. Definitions follow
 // P. Seleson, CMAME 282 (2014) 184-217, Sec. 3; the 1D rule is PA-HHB (fempd's
 // base rule, docs/theory.md "Partial volumes"), which reproduces the seed's Eq. (5)
 // (b/4 entries for a node at r = delta = 2 dx). Everything here works in units of the grid
@@ -54,23 +54,9 @@ KOKKOS_INLINE_FUNCTION double cell_disk_area(double cx, double cy, double R) {
          signed_corner_area(x2, y1, R) + signed_corner_area(x1, y1, R);
 }
 
-// beta for a bond with offset (sx, sy) in units of dx (any real offset: grids and
-// general point sets alike) and horizon ratio m = delta/dx. dim = 1 ignores sy.
-// Returns 0 for the source node itself.
-KOKKOS_INLINE_FUNCTION double partial_volume_at(PartialVolumeRule rule, int dim, double sx, double sy,
-                                                double m) {
-  if (dim == 1) sy = 0.0;
-  const double s = Kokkos::Experimental::sqrt(sx * sx + sy * sy);
-  if (s < kDistanceTol) return 0.0;
-  if (dim == 1) {
-    // In 1D the HHB ramp is exact interval overlap, so FA/HHB/PDLAMMPS/AC coincide
-    // except at the cut-off; AC and HHB are the same rule on a line.
-    if (rule == PartialVolumeRule::FullArea) return s <= m + kDistanceTol ? 1.0 : 0.0;
-    if (s <= m - 0.5 + kDistanceTol) return 1.0;
-    if (rule == PartialVolumeRule::PDLAMMPS && s > m + kDistanceTol) return 0.0;
-    if (s < m + 0.5 - kDistanceTol) return m + 0.5 - s;
-    return 0.0;
-  }
+// beta of the rules that depend on |xi| alone (FA, HHB, PDLAMMPS), s = |xi| / dx,
+// in 2D and 3D alike: the ramp over delta -/+ dx/2 is the same function of s.
+KOKKOS_INLINE_FUNCTION double radial_partial_volume(PartialVolumeRule rule, double s, double m) {
   switch (rule) {
     case PartialVolumeRule::FullArea:
       return s <= m + kDistanceTol ? 1.0 : 0.0;
@@ -82,18 +68,48 @@ KOKKOS_INLINE_FUNCTION double partial_volume_at(PartialVolumeRule rule, int dim,
       if (s <= m - 0.5 + kDistanceTol) return 1.0;
       if (s <= m + kDistanceTol) return m + 0.5 - s;
       return 0.0;
-    case PartialVolumeRule::AnalyticArea: {
-      const double a = cell_disk_area(sx, sy, m);
-      return a > 1e-14 ? (a < 1.0 ? a : 1.0) : 0.0;
-    }
+    case PartialVolumeRule::AnalyticArea:
+      break;  // not radial: partial_volume_at
   }
   return 0.0;
 }
 
-// beta for a bond with integer grid offset (di, dj).
+// Whether a rule exists in this dimension: the exact cell-in-disk area (AC) is a
+// 2D rule (a line has HHB as its exact overlap; a cube-in-sphere volume is not
+// implemented).
+inline bool partial_volume_rule_available(PartialVolumeRule rule, int dim) {
+  return !(dim == 3 && rule == PartialVolumeRule::AnalyticArea);
+}
+
+// beta for a bond with offset (sx, sy, sz) in units of dx (any real offset: grids
+// and general point sets alike) and horizon ratio m = delta/dx. dim = 1 ignores sy
+// and sz, dim = 2 sz. Returns 0 for the source node itself, and for AC in 3D
+// (partial_volume_rule_available).
+KOKKOS_INLINE_FUNCTION double partial_volume_at(PartialVolumeRule rule, int dim, double sx, double sy,
+                                                double m, double sz = 0.0) {
+  if (dim == 1) sy = 0.0;
+  if (dim != 3) sz = 0.0;
+  const double s = Kokkos::Experimental::sqrt(sx * sx + sy * sy + sz * sz);
+  if (s < kDistanceTol) return 0.0;
+  if (dim == 1) {
+    // In 1D the HHB ramp is exact interval overlap, so FA/HHB/PDLAMMPS/AC coincide
+    // except at the cut-off; AC and HHB are the same rule on a line.
+    if (rule == PartialVolumeRule::FullArea) return s <= m + kDistanceTol ? 1.0 : 0.0;
+    if (s <= m - 0.5 + kDistanceTol) return 1.0;
+    if (rule == PartialVolumeRule::PDLAMMPS && s > m + kDistanceTol) return 0.0;
+    if (s < m + 0.5 - kDistanceTol) return m + 0.5 - s;
+    return 0.0;
+  }
+  if (rule != PartialVolumeRule::AnalyticArea) return radial_partial_volume(rule, s, m);
+  if (dim == 3) return 0.0;
+  const double a = cell_disk_area(sx, sy, m);
+  return a > 1e-14 ? (a < 1.0 ? a : 1.0) : 0.0;
+}
+
+// beta for a bond with integer grid offset (di, dj, dk).
 KOKKOS_INLINE_FUNCTION double partial_volume(PartialVolumeRule rule, int dim, int di, int dj,
-                                             double m) {
-  return partial_volume_at(rule, dim, double(di), double(dj), m);
+                                             double m, int dk = 0) {
+  return partial_volume_at(rule, dim, double(di), double(dj), m, double(dk));
 }
 
 // Largest integer offset (per axis) that can have beta > 0.
