@@ -85,4 +85,65 @@ inline ElementMatrix quad4_element(double E, double nu, double t, double h,
   return K;
 }
 
+// Isotropic elasticity in 3D (Voigt: xx, yy, zz, xy, yz, zx; engineering shears).
+inline void solid_elasticity(double E, double nu, double D[6][6]) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) D[i][j] = 0.0;
+  const double lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), mu = E / (2.0 * (1.0 + nu));
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) D[i][j] = lambda;
+    D[i][i] = lambda + 2.0 * mu;
+    D[3 + i][3 + i] = mu;
+  }
+}
+
+// The 8-node hexahedron (trilinear brick) of a cubic cell of side h, full 2x2x2
+// Gauss: K = sum_gauss B^T D B det(J). Local node b = bx + 2 by + 4 bz at offset
+// (bx, by, bz) from the cell's lowest corner, dof 3 b + component (the Q4's tensor
+// order, one axis more). 24 x 24, so it is its own type rather than an
+// ElementMatrix (whose 8 x 8 every 2D kernel captures). For issue #12's 3D element
+// rows; tested on its own (tests/kokkos_kernels/test_bond_law_and_elements.cpp).
+struct Hex8Matrix {
+  double k[24][24] = {};
+};
+
+inline Hex8Matrix hex8_element(double E, double nu, double h) {
+  Hex8Matrix K;
+  double D[6][6];
+  solid_elasticity(E, nu, D);
+  const double g = 1.0 / 1.7320508075688772;  // 1/sqrt(3)
+  const double gauss[2] = {-g, g};
+  const double detJ = 0.125 * h * h * h;
+  for (double xi : gauss)
+    for (double eta : gauss)
+      for (double zeta : gauss) {
+        double B[6][24] = {};
+        for (int b = 0; b < 8; ++b) {
+          const double sx = b % 2 ? 1.0 : -1.0, sy = (b / 2) % 2 ? 1.0 : -1.0, sz = b / 4 ? 1.0 : -1.0;
+          // N_b = (1 + sx xi)(1 + sy eta)(1 + sz zeta) / 8, d/dx = (2/h) d/dxi.
+          const double dx = 0.125 * sx * (1.0 + sy * eta) * (1.0 + sz * zeta) * (2.0 / h);
+          const double dy = 0.125 * sy * (1.0 + sx * xi) * (1.0 + sz * zeta) * (2.0 / h);
+          const double dz = 0.125 * sz * (1.0 + sx * xi) * (1.0 + sy * eta) * (2.0 / h);
+          const int c = 3 * b;
+          B[0][c] = dx;
+          B[1][c + 1] = dy;
+          B[2][c + 2] = dz;
+          B[3][c] = dy;
+          B[3][c + 1] = dx;
+          B[4][c + 1] = dz;
+          B[4][c + 2] = dy;
+          B[5][c] = dz;
+          B[5][c + 2] = dx;
+        }
+        for (int p = 0; p < 24; ++p)
+          for (int q = 0; q < 24; ++q) {
+            double sum = 0.0;
+            for (int i = 0; i < 6; ++i)
+              for (int j = 0; j < 6; ++j) sum += B[i][p] * D[i][j] * B[j][q];
+            K.k[p][q] += sum * detJ;  // Gauss weights are 1
+          }
+      }
+  return K;
+}
+
 }  // namespace fempd::fem

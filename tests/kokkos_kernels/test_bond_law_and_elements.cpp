@@ -95,3 +95,63 @@ TEST(Quad4Closed, PlaneStressSquareMatchesClosedForm) {
 
 INSTANTIATE_TEST_SUITE_P(PlaneModels, Quad4,
                          ::testing::Values(pd::PlaneModel::Stress, pd::PlaneModel::Strain));
+
+namespace {
+
+// (1/2) u^T K u of the hexahedron for nodal values u_c(x_b) = f(c, x, y, z), the
+// nodes at the cube's corners (0 or h along each axis, b = bx + 2 by + 4 bz).
+template <class F>
+double hex8_energy(const fem::Hex8Matrix& K, double h, F&& f) {
+  double u[24];
+  for (int b = 0; b < 8; ++b)
+    for (int c = 0; c < 3; ++c) u[3 * b + c] = f(c, h * (b % 2), h * ((b / 2) % 2), h * (b / 4));
+  double e = 0;
+  for (int p = 0; p < 24; ++p)
+    for (int q = 0; q < 24; ++q) e += 0.5 * u[p] * K.k[p][q] * u[q];
+  return e;
+}
+
+}  // namespace
+
+// The hexahedron (fem_elements.hpp) against energies integrated by hand: symmetric,
+// no energy in the six rigid-body modes, (h^3 / 2) eps : C : eps for a uniform
+// strain, and h^5 (lambda + 3 mu) / 6 for u_x = x y (a field of varying strain that
+// trilinear shape functions hold exactly and 2x2x2 Gauss integrates exactly).
+TEST(FemElements, Hex8EnergiesMatchTheContinuum) {
+  const double E = 2.5, nu = 0.3, h = 0.4;
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+  const fem::Hex8Matrix K = fem::hex8_element(E, nu, h);
+  double scale = 0;
+  for (int p = 0; p < 24; ++p)
+    for (int q = 0; q < 24; ++q) {
+      EXPECT_NEAR(K.k[p][q], K.k[q][p], 1e-14 * E * h);
+      scale = std::max(scale, std::fabs(K.k[p][q]));
+    }
+  EXPECT_GT(scale, 0.1 * E * h);
+  // Rigid-body modes: three translations, three rotations (u = w x x).
+  for (int k = 0; k < 6; ++k) {
+    const double e = hex8_energy(K, h, [&](int c, double x, double y, double z) {
+      if (k < 3) return c == k ? 1.0 : 0.0;
+      const double w[3] = {k == 3 ? 1.0 : 0.0, k == 4 ? 1.0 : 0.0, k == 5 ? 1.0 : 0.0};
+      const double r[3] = {x, y, z};
+      return w[(c + 1) % 3] * r[(c + 2) % 3] - w[(c + 2) % 3] * r[(c + 1) % 3];
+    });
+    EXPECT_NEAR(e, 0.0, 1e-14 * scale * h * h) << "mode " << k;
+  }
+  // A uniform strain (and a rotation mixed in: G not symmetric).
+  const double G[3][3] = {{1e-3, 4e-4, -2e-4}, {1e-4, -5e-4, 3e-4}, {6e-4, -1e-4, 2e-4}};
+  double eps[3][3], tr = 0, ee = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) eps[a][b] = 0.5 * (G[a][b] + G[b][a]);
+  for (int a = 0; a < 3; ++a) {
+    tr += eps[a][a];
+    for (int b = 0; b < 3; ++b) ee += eps[a][b] * eps[a][b];
+  }
+  const double uniform = hex8_energy(K, h, [&](int c, double x, double y, double z) {
+    return G[c][0] * x + G[c][1] * y + G[c][2] * z;
+  });
+  EXPECT_NEAR(uniform, h * h * h * (0.5 * lambda * tr * tr + mu * ee), 1e-13 * uniform);
+  const double bending = hex8_energy(K, h, [](int c, double x, double y, double) { return c == 0 ? x * y : 0.0; });
+  const double expected = std::pow(h, 5) * (lambda + 3 * mu) / 6;
+  EXPECT_NEAR(bending, expected, 1e-13 * expected);
+}
