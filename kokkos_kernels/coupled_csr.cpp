@@ -207,8 +207,10 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
 }
 
 CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
-  check_3d_rows(in);
-  if (in.state_based) return assemble_lps_rows(in);
+  if (in.state_based) {
+    check_3d_rows(in);  // the bond-based phases below check for themselves
+    return assemble_lps_rows(in);
+  }
   CoupledRows rows = build_coupled_graph(in);
   fill_coupled_rows(in, rows, false);
   return rows;
