@@ -85,17 +85,19 @@ BondBlockTable bond_block_table(const CoupledRowsInput& in) {
 void check_3d_rows(const CoupledRowsInput& in) {
   if (in.grid.dim != 3) return;
   auto refuse = [](const std::string& why) {
-    throw std::logic_error("fempd: 3D rows are bond-based PD rows only so far (issue #12): " + why);
+    throw std::logic_error("fempd: 3D rows are bond-based PD rows and hexahedra so far (issue #12): " + why);
   };
   if (in.state_based) refuse("state-based rows are 1D and 2D");
-  if (in.rule.complement()) refuse("the complement rule needs 3D element rows");
   if (!in.zones.empty()) refuse("material zones and cut-outs are 2D");
+  if (in.hex8.is_allocated()) return;
+  if (in.rule.complement()) refuse("the complement's PD rows hold hexahedra: in.hex8 is not set (fem::hex8_table)");
   const auto is_pd = in.owned_is_pd;
   GO fem_nodes = 0;
   Kokkos::parallel_reduce(
       "fempd::coupled::count_fem_rows_3d", RangePolicy(0, in.n_owned),
       KOKKOS_LAMBDA(const GO n, GO& count) { count += is_pd(n) ? 0 : 1; }, fem_nodes);
-  if (fem_nodes > 0) refuse(std::to_string(fem_nodes) + " owned nodes are FEM and hexahedra are not implemented");
+  if (fem_nodes > 0)
+    refuse(std::to_string(fem_nodes) + " owned nodes are FEM and in.hex8 is not set (fem::hex8_table)");
 }
 
 }  // namespace detail

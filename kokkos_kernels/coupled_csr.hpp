@@ -50,8 +50,10 @@ struct CoupledRowsInput {
   bool state_based = false;
   pd::LpsMaterial lps;
   pd::BondWindow bond_window;
-  // Finite elements (used by FEM rows only).
+  // Finite elements (used by element rows only): the bar or Q4 (1D, 2D), or the
+  // hexahedron (3D: fem::hex8_table; needed when a 3D row holds elements).
   fem::ElementMatrix element;
+  fem::Hex8Table hex8;
   // Zones of another modulus (empty: one material). Scale elements and bonds.
   MaterialZones zones;
   // Which terms the rows hold (coupling_rule.hpp); the complement reads the regions.

@@ -22,14 +22,33 @@ inline constexpr int kBlockDim = Dim == 3 ? 3 : 2;
 // last three are 0 below 3D.
 using BondBlockTable = DeviceView<double* [6]>;
 
-// The 3 (1D) or 3x3 (2D) box of nodes around a FEM node: box position
-// p = (ox + 1) + 3 (oy + 1). Visits in increasing global id.
-template <class F>
-KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, F&& f) {
+// One layer (fixed k) of the box of nodes around node (i, j, k): f(p0 + (ox + 1) +
+// 3 (oy + 1), node) for oy in -1..1 (0 in 1D) and ox in -1..1, inside the grid.
+template <bool Three, class F>
+KOKKOS_INLINE_FUNCTION void for_each_box_layer_node(const GridDesc& grid, GO i, GO j, GO k, int p0, F&& f) {
   const int oy_lo = grid.dim == 1 ? 0 : -1, oy_hi = grid.dim == 1 ? 0 : 1;
   for (int oy = oy_lo; oy <= oy_hi; ++oy)
-    for (int ox = -1; ox <= 1; ++ox)
-      if (grid.inside(i + ox, j + oy)) f((ox + 1) + 3 * (oy + 1), grid.node(i + ox, j + oy));
+    for (int ox = -1; ox <= 1; ++ox) {
+      const int p = p0 + (ox + 1) + 3 * (oy + 1);
+      if constexpr (Three) {
+        if (grid.inside(i + ox, j + oy, k)) f(p, grid.node(i + ox, j + oy, k));
+      } else if (grid.inside(i + ox, j + oy)) {
+        f(p, grid.node(i + ox, j + oy));
+      }
+    }
+}
+
+// The box of nodes around a FEM node g: 3 (1D), 3 x 3 (2D) or 3 x 3 x 3 (3D), at
+// offsets o in {-1, 0, 1}, box position p = (ox + 1) + 3 (oy + 1) + 9 (oz + 1) in 3D;
+// oy = 0 in 1D and p < 9 below 3D. Visits in increasing global id. The planar walk
+// has no third loop: with one, the 2D patch's column marking took 3 % more
+// instructions (callgrind, inputs/plate2d_patch.yaml at spacing 0.1).
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO g, F&& f) {
+  const GO i = grid.ix(g), j = grid.iy(g);
+  if (grid.dim != 3) return for_each_box_layer_node<false>(grid, i, j, 0, 0, f);
+  const GO k = grid.iz(g);
+  for (int oz = -1; oz <= 1; ++oz) for_each_box_layer_node<true>(grid, i, j, k + oz, 9 * (oz + 1), f);
 }
 
 // Sum of the element blocks of every element around node (i, j), per box node.
@@ -38,9 +57,12 @@ KOKKOS_INLINE_FUNCTION void for_each_box_node(const GridDesc& grid, GO i, GO j, 
 // Elements inside a material zone are scaled by its modulus ratio. Zoned is a
 // template parameter so that scenes without zones pay nothing in the hot loops (a
 // run-time test there cost 45 % of the values phase, by fempd_bench_assembly on a
-// 1e6-node grid against the build before zones).
+// 1e6-node grid against the build before zones). Forced inline: once the box walk
+// knew 3D, GCC called it out of line from the matrix-free apply, whose 2D element
+// rows then took 15 % more instructions (callgrind, inputs/plate2d_patch.yaml at
+// spacing 0.1; benchmarks/notes.md, "3D element rows").
 template <bool Zoned>
-KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
+KOKKOS_FORCEINLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
                                            const MaterialZones& zones, GO i, GO j, bool check_cells,
                                            const RegionMap& regions, double acc[9][fem::kMaxElementDim][fem::kMaxElementDim]) {
   const int dim = grid.dim;
@@ -71,6 +93,34 @@ KOKKOS_INLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem::Elem
             for (int c = 0; c < dim; ++c) acc[p][r][c] += s * Ke.k[dim * a + r][dim * b + c];
         }
     }
+}
+
+// The 3D element row of node (i, j, k): the summed hexahedron blocks of every cell
+// around it, per box node p (for_each_box_node's numbering). Cells as in
+// fem_row_blocks: around a PD node (check_cells) a cell of eight PD nodes is no
+// element. One material: check_3d_rows refuses zones in 3D.
+KOKKOS_INLINE_FUNCTION void hex8_row_blocks(const GridDesc& grid, const fem::Hex8Table& Ke, GO i, GO j, GO k,
+                                            bool check_cells, const RegionMap& regions, double acc[27][3][3]) {
+  for (int p = 0; p < 27; ++p)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) acc[p][a][b] = 0.0;
+  for (int cz = -1; cz <= 0; ++cz)
+    for (int cy = -1; cy <= 0; ++cy)
+      for (int cx = -1; cx <= 0; ++cx) {
+        const GO ci = i + cx, cj = j + cy, ck = k + cz;  // the cell's lowest corner
+        if (ci < 0 || ci >= grid.nx - 1 || cj < 0 || cj >= grid.ny - 1 || ck < 0 || ck >= grid.nz - 1) continue;
+        if (check_cells) {
+          bool all_pd = true;
+          for (int b = 0; b < 8; ++b) all_pd = all_pd && regions.is_pd(grid.node(ci + b % 2, cj + (b / 2) % 2, ck + b / 4));
+          if (all_pd) continue;
+        }
+        const int a = -cx + 2 * -cy + 4 * -cz;  // this node inside the cell
+        for (int b = 0; b < 8; ++b) {
+          const int p = (cx + b % 2 + 1) + 3 * (cy + (b / 2) % 2 + 1) + 9 * (cz + b / 4 + 1);
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) acc[p][r][c] += Ke(3 * a + r, 3 * b + c);
+        }
+      }
 }
 
 // Position of a column inside a row whose columns, in global order, split into
@@ -134,12 +184,27 @@ KOKKOS_INLINE_FUNCTION void for_each_element_row_entry(const GridDesc& grid, con
                                                        const MaterialZones& zones, GO g, bool check_cells,
                                                        const RegionMap& regions, Visit&& visit) {
   double acc[9][fem::kMaxElementDim][fem::kMaxElementDim];
-  const GO i = grid.ix(g), j = grid.iy(g);
-  fem_row_blocks<Zoned>(grid, Ke, zones, i, j, check_cells, regions, acc);
+  fem_row_blocks<Zoned>(grid, Ke, zones, grid.ix(g), grid.iy(g), check_cells, regions, acc);
   const bool two = grid.dim == 2;
   int q = 0;
-  for_each_box_node(grid, i, j, [&](int p, GO col) {
+  for_each_box_node(grid, g, [&](int p, GO col) {
     const Block<2> b{{{acc[p][0][0], two ? acc[p][0][1] : 0.0}, {two ? acc[p][1][0] : 0.0, two ? acc[p][1][1] : 0.0}}};
+    visit(q++, col, b);
+  });
+}
+
+// The 3D element row of node g in global column order: visit(q, col, block) with the
+// summed hexahedron blocks of hex8_row_blocks.
+template <class Visit>
+KOKKOS_INLINE_FUNCTION void for_each_hex8_row_entry(const GridDesc& grid, const fem::Hex8Table& Ke, GO g,
+                                                    bool check_cells, const RegionMap& regions, Visit&& visit) {
+  double acc[27][3][3];
+  hex8_row_blocks(grid, Ke, grid.ix(g), grid.iy(g), grid.iz(g), check_cells, regions, acc);
+  int q = 0;
+  for_each_box_node(grid, g, [&](int p, GO col) {
+    Block<3> b;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) b.v[r][c] = acc[p][r][c];
     visit(q++, col, b);
   });
 }
@@ -151,7 +216,7 @@ KOKKOS_INLINE_FUNCTION void write_fem_row(const GridDesc& grid, const fem::Eleme
                                           const MaterialZones& zones, GO g, bool check_cells,
                                           const RegionMap& regions, GO n0, GO n1, const Write& write) {
   int n_left = 0, n_mine = 0;
-  for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) {
+  for_each_box_node(grid, g, [&](int, GO col) {
     if (col < n0) ++n_left;
     else if (col < n1) ++n_mine;
   });
@@ -177,12 +242,13 @@ struct RowRules {
   CouplingRule rule;
   RegionMap regions;
   MaterialZones zones;
+  fem::Hex8Table hex8;  // 3D element rows
 
   explicit RowRules(const CoupledRowsInput& in)
       : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
         fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
         fam_factor(in.families.factor), stencil(in.stencil), rule(in.rule), regions(in.regions),
-        zones(in.zones) {}
+        zones(in.zones), hex8(in.hex8) {}
 
   // Rows with bonds: PD rows (coupled) or FEM rows (complement).
   KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return rule.bond_row(is_pd(n) != 0); }
@@ -231,7 +297,7 @@ KOKKOS_INLINE_FUNCTION void for_each_row_column(const RowRules& rules, GO n, F&&
     if (!self_done) f(g);
     return;
   }
-  for_each_box_node(rules.grid, rules.grid.ix(g), rules.grid.iy(g), [&](int, GO col) { f(col); });
+  for_each_box_node(rules.grid, g, [&](int, GO col) { f(col); });
 }
 
 // The block of stencil offset st scaled by s (a bond's factor), and its negative.
@@ -253,7 +319,7 @@ KOKKOS_INLINE_FUNCTION Block<BD> bond_block_of(const BondBlockTable& coef, int s
 // Element rows visit in global order. A bond row visits its bonds (blocks -k e e^T)
 // in global order and then its diagonal (the sum of their k e e^T) with the
 // diagonal's own q, so that the diagonal's value is known when it is visited.
-// Element rows are 1D and 2D only: 3D rows are bond rows (check_3d_rows).
+// Element rows are bars and Q4s (BD = 2) or hexahedra (BD = 3).
 template <bool Scaled, int BD = 2, class Visit>
 KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const BondBlockTable& coef,
                                                const fem::ElementMatrix& Ke, GO n, Visit&& visit) {
@@ -280,6 +346,8 @@ KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const Bond
   if constexpr (BD == 2)
     for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.rule.element_cells_tested(), rules.regions,
                                        visit);
+  else
+    for_each_hex8_row_entry(grid, rules.hex8, g, rules.rule.element_cells_tested(), rules.regions, visit);
 }
 
 // Rows need per-bond and per-element scales when bonds carry factors or elements
@@ -290,9 +358,9 @@ bool scaled_rows(const CoupledRowsInput& in);
 // Bond blocks k e (x) e per stencil offset (BondBlockTable), k = c beta V^2 / r.
 BondBlockTable bond_block_table(const CoupledRowsInput& in);
 
-// What 3D rows can be so far (issue #12): bond-based, the coupled rule, every owned
-// node PD, one material, no cut-outs. Throws std::logic_error otherwise; a no-op
-// below 3D.
+// What 3D rows can be so far (issue #12): bond-based PD and hexahedra (whose
+// matrix, in.hex8, element rows need), one material, no cut-outs. Throws
+// std::logic_error otherwise; a no-op below 3D.
 void check_3d_rows(const CoupledRowsInput& in);
 
 // The farthest column any row of `in` can have, in global-id distance.

@@ -101,8 +101,8 @@ inline void solid_elasticity(double E, double nu, double D[6][6]) {
 // Gauss: K = sum_gauss B^T D B det(J). Local node b = bx + 2 by + 4 bz at offset
 // (bx, by, bz) from the cell's lowest corner, dof 3 b + component (the Q4's tensor
 // order, one axis more). 24 x 24, so it is its own type rather than an
-// ElementMatrix (whose 8 x 8 every 2D kernel captures). For issue #12's 3D element
-// rows; tested on its own (tests/kokkos_kernels/test_bond_law_and_elements.cpp).
+// ElementMatrix (whose 8 x 8 every 2D kernel captures); the 3D rows read it from a
+// Hex8Table. Tested on its own (tests/kokkos_kernels/test_bond_law_and_elements.cpp).
 struct Hex8Matrix {
   double k[24][24] = {};
 };
@@ -144,6 +144,20 @@ inline Hex8Matrix hex8_element(double E, double nu, double h) {
           }
       }
   return K;
+}
+
+// The hexahedron's matrix where the 3D element rows read it (coupled_rows_detail.hpp):
+// a View rather than a captured struct, since 4.6 KB is more than a GPU kernel's
+// arguments may hold. Unallocated in 1D and 2D.
+using Hex8Table = DeviceView<double[24][24]>;
+
+inline Hex8Table hex8_table(const Hex8Matrix& K) {
+  Hex8Table t("fempd::hex8_element");
+  auto h = Kokkos::create_mirror_view(t);
+  for (int p = 0; p < 24; ++p)
+    for (int q = 0; q < 24; ++q) h(p, q) = K.k[p][q];
+  Kokkos::deep_copy(t, h);
+  return t;
 }
 
 }  // namespace fempd::fem

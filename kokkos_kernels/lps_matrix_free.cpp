@@ -96,7 +96,7 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
           double acc[9][fem::kMaxElementDim][fem::kMaxElementDim];
           if (has_cutouts) fem_row_blocks<true>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
           else fem_row_blocks<false>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
-          for_each_box_node(grid, i, j, [&](int p, GO col) {
+          for_each_box_node(grid, g, [&](int p, GO col) {
             const LO lc = column_of(cols, col);
             const double d0 = u(lc * Dim) - u(n * Dim), d1 = Dim == 2 ? u(lc * Dim + 1) - u(n * Dim + 1) : 0.0;
             f0 += acc[p][0][0] * d0 + (Dim == 2 ? acc[p][0][1] * d1 : 0.0);
@@ -147,7 +147,7 @@ struct LpsCrossing : DoubleDoubleReduceBase {
     double box[9][fem::kMaxElementDim][fem::kMaxElementDim];
     if (zones.cutouts.count() > 0) fem_row_blocks<true>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
     else fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
-    for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int p, GO col) {
+    for_each_box_node(grid, g, [&](int p, GO col) {
       const double b[2][2] = {{box[p][0][0], Dim == 2 ? box[p][0][1] : 0.0},
                               {Dim == 2 ? box[p][1][0] : 0.0, Dim == 2 ? box[p][1][1] : 0.0}};
       add(col, b);

@@ -317,7 +317,7 @@ ColumnLayout lps_mark_columns(const LpsRowKernel<Dim>& k, const CoupledRowsInput
           k.template row<false, false>(g, touched, nullptr);
           k.for_each_touched(g, touched, [&](int, GO col) { mark(col); });
         } else {
-          for_each_box_node(grid, grid.ix(g), grid.iy(g), [&](int, GO col) { mark(col); });
+          for_each_box_node(grid, g, [&](int, GO col) { mark(col); });
         }
         if (counting) node_ptr(n + 1) = mark.count;
       });

@@ -13,6 +13,7 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_neighbor_list.cpp
           kokkos_kernels/test_families_3d.cpp
           kokkos_kernels/test_rows_3d.cpp
+          kokkos_kernels/test_element_rows_3d.cpp
           kokkos_kernels/test_coupled_csr.cpp
           kokkos_kernels/test_lps_rows.cpp
           kokkos_kernels/test_material_zones.cpp
