@@ -81,6 +81,7 @@ add_library(fempd_lib STATIC
   src/output/summary_json.cpp
   src/output/vtu_writer.cpp
   src/scene/expression.cpp
+  src/scene/scene_3d_checks.cpp
   src/scene/scene_loader.cpp
   src/scene/scene_node.cpp
   src/scene/yaml_checks.cpp)

@@ -68,14 +68,17 @@ inline double region_tolerance(const GridDesc& g) {
   return t > r ? t : r;
 }
 
-// Axis-aligned box; in 1D only [xmin, xmax] matters.
+// Axis-aligned box; in 1D only [xmin, xmax] matters, below 3D only x and y. z last
+// and unbounded unless set, so that 1D and 2D boxes are written as before.
 struct Box {
   double xmin, xmax, ymin, ymax;
+  double zmin = -kUnbounded, zmax = kUnbounded;
 };
 
-KOKKOS_INLINE_FUNCTION bool box_contains(const Box& B, int dim, double x, double y, double tol) {
+KOKKOS_INLINE_FUNCTION bool box_contains(const Box& B, int dim, double x, double y, double tol, double z = 0.0) {
   return x >= B.xmin - tol && x <= B.xmax + tol &&
-         (dim == 1 || (y >= B.ymin - tol && y <= B.ymax + tol));
+         (dim == 1 || (y >= B.ymin - tol && y <= B.ymax + tol)) &&
+         (dim < 3 || (z >= B.zmin - tol && z <= B.zmax + tol));
 }
 
 // Length of {t in [0, 1] : (xa, ya) + t (ex, ey) inside the box} (Liang-Barsky).
@@ -139,9 +142,9 @@ inline RegionMap region_map_from_boxes(const GridDesc& grid, const DeviceView<co
   auto flags = r.flags;
   Kokkos::parallel_for(
       "fempd::region_flags", RangePolicy(0, hi - lo), KOKKOS_LAMBDA(const GO k) {
-        const double x = grid.x(lo + k), y = grid.y(lo + k);
+        const double x = grid.x(lo + k), y = grid.y(lo + k), z = grid.z(lo + k);
         bool pd = false;
-        for (size_t b = 0; b < boxes.extent(0); ++b) pd = pd || box_contains(boxes(b), grid.dim, x, y, tol);
+        for (size_t b = 0; b < boxes.extent(0); ++b) pd = pd || box_contains(boxes(b), grid.dim, x, y, tol, z);
         flags(k) = pd ? 1 : 0;
       });
   return r;

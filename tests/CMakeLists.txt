@@ -58,7 +58,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_material_zones.cpp
           app/test_adversarial.cpp
           app/test_cracks.cpp
-          app/test_cutouts.cpp)
+          app/test_cutouts.cpp
+          app/test_cube3d.cpp)
 # Crack growth, bond-based and state-based: load-stepped runs of seconds each, on their
 # own time budget (the rank-invariance check skips above 3 ranks).
 fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick
@@ -100,6 +101,8 @@ fempd_add_cli_test(NAME cli.table2_gamma3 RANKS 2
   ARGS run inputs/bar1d_table2.yaml --set parameters.gamma=3 --out ${CMAKE_BINARY_DIR}/cli_runs/t2g3
   EXPECT_OUTPUT "e_r +x: +2.954210e-04.*FEM force +0.0072040, PD force flux +0.0072120")
 fempd_add_cli_test(NAME cli.no_subcommand RANKS 1 2 ARGS EXPECT_FAIL "subcommand")
+fempd_add_cli_test(NAME cli.cube_nu RANKS 1 2 ARGS run inputs/cube3d_patch.yaml --set material.nu=0.3
+  EXPECT_FAIL "scene key 'material.nu': bond-based PD in 3D has nu = 1/4, got 0.3")
 fempd_add_cli_test(NAME cli.missing_file RANKS 1 2 ARGS run no/such/scene.yaml
   EXPECT_FAIL "cannot open scene file 'no/such/scene.yaml'")
 fempd_add_cli_test(NAME cli.unknown_key RANKS 1 2
@@ -241,7 +244,11 @@ fempd_add_cli_test(NAME cli.micromodulus_mismatch RANKS 1 2
 fempd_add_shell_test(NAME output.read_with_vtk RANKS 1 2 3
   SCRIPT "d=@BUILD@/cli_runs/vtk_read-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_patch.yaml --quiet --out $d && /usr/bin/python3 tests/output/read_with_vtk.py $d @NP@"
   EXPECT_OUTPUT "vtk-read-ok")
-# The same with a cut-out: its cells are in neither file, its nodes in both.
+# A 3D run: hexahedra in both writers (inputs/cube3d_patch.yaml).
+fempd_add_shell_test(NAME output.read_cube_with_vtk RANKS 1 2 3
+  SCRIPT "d=@BUILD@/cli_runs/vtk_cube-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/cube3d_patch.yaml --quiet --out $d && /usr/bin/python3 tests/output/read_cube_with_vtk.py $d @NP@"
+  EXPECT_OUTPUT "vtk-cube-ok")
+# The 2D patch with a cut-out: its cells are in neither file, its nodes in both.
 fempd_add_shell_test(NAME output.read_with_vtk_cutout RANKS 1 2
   SCRIPT "d=@BUILD@/cli_runs/vtk_read_cutout-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/plate2d_patch.yaml --quiet --out $d --set 'domain.cutouts=[{x: [15, 20], y: [0, 5]}]' && /usr/bin/python3 tests/output/read_with_vtk.py $d @NP@ cutout"
   EXPECT_OUTPUT "vtk-read-ok")

@@ -42,17 +42,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// u(x, y) of the scene at the owned nodes (user expressions run on the host).
+// u(x, y, z) of the scene at the owned nodes (user expressions run on the host).
 DeviceView<double*> imposed_displacement(const Scene& scene, const Model& model) {
   const int dim = model.dim();
   DeviceView<double*> u("fempd::u", model.owned_dofs());
   auto h = Kokkos::create_mirror_view(u);
   for (int c = 0; c < dim; ++c) {
     const Expression expr(scene.displacement[c], scene.parameters,
-                          std::string("scene key 'job.displacement.") + (c == 0 ? "u" : "v") + "'");
+                          std::string("scene key 'job.displacement.") + "uvw"[c] + "'");
     for (GO n = 0; n < model.owned.count; ++n) {
       const GO g = model.owned.first + n;
-      h(n * dim + c) = expr(model.grid.x(g), model.grid.y(g));
+      h(n * dim + c) = expr(model.grid.x(g), model.grid.y(g), model.grid.z(g));
     }
   }
   Kokkos::deep_copy(u, h);

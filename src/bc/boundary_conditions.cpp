@@ -15,7 +15,7 @@ namespace fempd {
 
 namespace {
 
-const char* kComp[2] = {"u", "v"};
+const char* kComp[3] = {"u", "v", "w"};
 
 // Rigid-body modes of the plane (two translations, one rotation) or the line (one
 // translation) must all be stopped by the constrained dofs: the matrix of the modes

@@ -47,13 +47,17 @@ void classify_nodes(Model& model, MPI_Comm comm) {
   Kokkos::parallel_reduce(
       "fempd::model::count_elements", RangePolicy(0, n_owned),
       KOKKOS_LAMBDA(const GO n, long long& count) {
-        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
-        if (i + 1 >= grid.nx || (grid.dim == 2 && j + 1 >= grid.ny)) return;
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
+        if (i + 1 >= grid.nx || (grid.dim >= 2 && j + 1 >= grid.ny) || (grid.dim == 3 && k + 1 >= grid.nz)) return;
         if (has_cutouts && cutouts.cell_cut(grid, i, j)) return;
-        bool any_fem = !regions.is_pd(g) || !regions.is_pd(grid.node(i + 1, j));
-        if (grid.dim == 2)
-          any_fem = any_fem || !regions.is_pd(grid.node(i, j + 1)) ||
-                    !regions.is_pd(grid.node(i + 1, j + 1));
+        bool any_fem = false;
+        if (grid.dim == 3) {
+          for (int b = 0; b < 8; ++b) any_fem = any_fem || !regions.is_pd(grid.node(i + b % 2, j + (b / 2) % 2, k + b / 4));
+        } else {
+          any_fem = !regions.is_pd(g) || !regions.is_pd(grid.node(i + 1, j));
+          if (grid.dim == 2)
+            any_fem = any_fem || !regions.is_pd(grid.node(i, j + 1)) || !regions.is_pd(grid.node(i + 1, j + 1));
+        }
         if (any_fem) ++count;
       },
       local_cells);
@@ -95,8 +99,11 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
     model.zones.boxes = to_device("fempd::zone_boxes", boxes);
     model.zones.scale = to_device("fempd::zone_scales", scales);
   }
-  model.node_volume = d.dim == 1 ? mat.area * grid.dx : mat.thickness * grid.dx * grid.dx;
-  if (model.fem_nodes > 0)
+  model.node_volume = d.dim == 1 ? mat.area * grid.dx
+                      : d.dim == 2 ? mat.thickness * grid.dx * grid.dx
+                                   : grid.dx * grid.dx * grid.dx;
+  if (model.fem_nodes > 0 && d.dim == 3) model.hex8 = fem::hex8_table(fem::hex8_element(mat.E, mat.nu, grid.dx));
+  else if (model.fem_nodes > 0)
     model.element = d.dim == 1 ? fem::bar_element(mat.E, mat.area, grid.dx)
                                : fem::quad4_element(mat.E, mat.nu, mat.thickness, grid.dx, mat.plane);
   if (scene.peridynamics) {
@@ -112,7 +119,8 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
       model.lps = d.dim == 1 ? pd::lps_material_1d(mat.E) : pd::lps_material_2d(mat.E, mat.nu, mat.plane);
     model.micromodulus = p.micromodulus ? *p.micromodulus
                          : d.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, p.delta)
-                                        : pd::micromodulus_2d(mat.E, mat.thickness, p.delta, mat.plane);
+                         : d.dim == 2   ? pd::micromodulus_2d(mat.E, mat.thickness, p.delta, mat.plane)
+                                        : pd::micromodulus_3d(mat.E, p.delta);
   }
   return model;
 }
@@ -140,6 +148,7 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, Coupli
   in.node_volume = model.node_volume;
   in.horizon_ratio = model.m;
   in.element = model.element;
+  in.hex8 = model.hex8;
   in.zones = model.zones;
   in.rule = rule;
   in.regions = model.regions;

@@ -25,14 +25,15 @@ struct Model {
   long long pd_nodes = 0, fem_nodes = 0;    // global counts of the body's nodes
   long long removed_nodes = 0;              // global: inside cut-outs (neither PD nor FEM)
   long long elements = 0;                   // global: uncut cells with at least one FEM node
-  double node_volume = 0;                   // A dx (1D), t dx^2 (2D)
+  double node_volume = 0;                   // A dx (1D), t dx^2 (2D), dx^3 (3D)
   // Peridynamics (meaningful when pd_nodes > 0).
   double m = 0, delta = 0, micromodulus = 0;
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
   bool moment = false;  // moment-matched weights on top of `rule`
   bool state_based = false;                 // LPS rows (lps_rows.hpp) instead of bond-based
   pd::LpsMaterial lps;
-  fem::ElementMatrix element;               // of the base material
+  fem::ElementMatrix element;               // of the base material (bar, Q4)
+  fem::Hex8Table hex8;                      // 3D: the hexahedron of the base material
   MaterialZones zones;                      // other moduli, and cut-outs, as scales of elements and bonds
   std::vector<CrackSpec> cracks;            // pre-cracks (host), checked by build_families
   bool bonds_break = false;                 // fracture: bonds need a state even when all are intact

@@ -24,10 +24,12 @@ long long stencil_size(int dim, double m) {
   const double reach = m + 0.5 + kOnGridTolerance;
   const long long R = (long long)std::floor(reach);
   if (dim == 1) return 2 * R;
+  const long long Rz = dim == 3 ? R : 0;
   long long count = 0;
-  for (long long i = -R; i <= R; ++i)
-    for (long long j = -R; j <= R; ++j)
-      if ((i != 0 || j != 0) && double(i * i + j * j) <= reach * reach) ++count;
+  for (long long k = -Rz; k <= Rz; ++k)
+    for (long long i = -R; i <= R; ++i)
+      for (long long j = -R; j <= R; ++j)
+        if ((i != 0 || j != 0 || k != 0) && double(i * i + j * j + k * k) <= reach * reach) ++count;
   return count;
 }
 
@@ -69,7 +71,7 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   const DomainSpec& d = scene.domain;
   const int dim = d.dim, ranks = mpi_size(comm);
   ResourceEstimate e;
-  e.nodes = d.nx * (dim == 2 ? d.ny : 1);
+  e.nodes = d.num_nodes();
   e.dofs = e.nodes * dim;
   for (const Box& b : scene.pd_regions) e.pd_nodes += nodes_in_box(b, d);
   // A PD region that grows (fracture.grow_pd) may end as the whole body: the run must
@@ -79,7 +81,7 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   const long long stencil = scene.peridynamics ? stencil_size(dim, scene.peridynamics->m) : 0;
   const long long family = std::min(stencil, e.nodes - 1);  // no family outgrows the grid
   e.bonds = e.pd_nodes * family;
-  const long long fem_blocks = dim == 1 ? 3 : 9;  // a node and its element neighbours
+  const long long fem_blocks = dim == 1 ? 3 : dim == 2 ? 9 : 27;  // a node and its element neighbours
   const long long fem_nodes = e.nodes - e.pd_nodes;
   // A state-based PD row reaches a partner's partners: offsets within 2 (m + 1/2).
   const bool lps = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
@@ -96,7 +98,7 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   const double bond_state = scene.material.zones.empty() && scene.cracks.empty() && !scene.fracture ? 0.0 : 8.0;
   // State-based rows with bond state read a dense table of factors, one per stencil
   // offset, over the owned nodes and a horizon of ghosts on each side (model/bond_window.hpp).
-  const double ghost_row = dim == 2 ? double(d.nx) : 1.0;
+  const double ghost_row = dim == 1 ? 1.0 : dim == 2 ? double(d.nx) : double(d.nx * d.ny);
   const double window =
       lps && bond_state > 0 ? 8.0 * double(stencil) * (nodes_r + 2.0 * ghost_row * (scene.peridynamics->m + 1)) : 0.0;
   double bytes = nodes_r                       // region flags

@@ -7,7 +7,7 @@ namespace fempd {
 
 namespace {
 void print_vector(const char* label, const std::vector<double>& v) {
-  const char* comp[2] = {"x", "y"};
+  const char* comp[3] = {"x", "y", "z"};
   std::printf("  %-14s", label);
   for (size_t c = 0; c < v.size(); ++c) {
     if (std::isfinite(v[c])) std::printf("  %s: % .6e", comp[c], v[c]);

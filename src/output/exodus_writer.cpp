@@ -27,7 +27,7 @@ void check(int status, const std::string& path, const char* what) {
 
 std::vector<std::string> variable_names(int dim) {
   std::vector<std::string> names;
-  const char* axes[] = {"_x", "_y"};
+  const char* axes[] = {"_x", "_y", "_z"};
   for (const char* v : NodePiece::kFieldNames)
     for (int c = 0; c < dim; ++c) names.push_back(std::string(v) + axes[c]);
   names.push_back("region");
@@ -63,16 +63,18 @@ ExodusSeries::ExodusSeries(const std::string& dir, const GridDesc& grid, const N
     for (std::size_t c = 0; c < piece.cells.size(); ++c)
       (piece.fem_element(grid, c) ? fem_cells_ : pd_cells_).push_back(GO(c));
     check(ex_put_init(exoid_, "fempd: FEM-PD coupled model", dim_, n, GO(piece.cells.size()), 2, 0, 0), path_, "init");
-    check(ex_put_coord(exoid_, piece.x.data(), dim_ == 2 ? piece.y.data() : nullptr, nullptr), path_, "coordinates");
-    char x_name[] = "x", y_name[] = "y";
-    char* coord_names[] = {x_name, y_name};
+    check(ex_put_coord(exoid_, piece.x.data(), dim_ >= 2 ? piece.y.data() : nullptr,
+                       dim_ == 3 ? piece.z.data() : nullptr),
+          path_, "coordinates");
+    char x_name[] = "x", y_name[] = "y", z_name[] = "z";
+    char* coord_names[] = {x_name, y_name, z_name};
     check(ex_put_coord_names(exoid_, coord_names), path_, "coordinate names");
     std::vector<std::int64_t> ids(n);
     for (GO k = 0; k < n; ++k) ids[k] = piece.first + k + 1;  // Exodus ids are 1-based
     check(ex_put_id_map(exoid_, EX_NODE_MAP, ids.data()), path_, "node ids");
 
-    const int per_cell = dim_ == 1 ? 2 : 4;
-    const char* type = dim_ == 1 ? "BAR2" : "QUAD4";
+    const int per_cell = piece.cell_node_count();
+    const char* type = dim_ == 1 ? "BAR2" : dim_ == 2 ? "QUAD4" : "HEX8";
     const std::vector<GO>* blocks[2] = {&fem_cells_, &pd_cells_};
     const char* block_names[2] = {"fem_elements", "pd_cells"};
     std::vector<std::int64_t> elem_ids;
@@ -83,7 +85,7 @@ ExodusSeries::ExodusSeries(const std::string& dir, const GridDesc& grid, const N
       std::vector<std::int64_t> conn;
       conn.reserve(cells.size() * per_cell);
       for (GO c : cells) {
-        GO nodes[4];
+        GO nodes[NodePiece::kMaxCellNodes];
         piece.cell_nodes(grid, std::size_t(c), nodes);
         for (int k = 0; k < per_cell; ++k) conn.push_back(nodes[k] + 1);
         elem_ids.push_back(piece.cells[c] + 1);  // global: the cell's lower-left node

@@ -38,10 +38,11 @@ NodeTable gather_node_table(const Model& model, const NodeFields& in, MPI_Comm c
   const auto &u = in.u, &f = in.f, &loads = in.loads, &reactions = in.reactions, &out_of_balance = in.out_of_balance,
              &damage = in.damage;
   const auto& fixed = in.fixed;
-  std::vector<double> x, y;
+  std::vector<double> x, y, z;
   for (GO n = 0; n < model.owned.count; ++n) {
     x.push_back(model.grid.x(model.owned.first + n));
     y.push_back(model.grid.y(model.owned.first + n));
+    if (model.dim() == 3) z.push_back(model.grid.z(model.owned.first + n));
   }
   const auto pd8 = to_host_vector<std::uint8_t>(model.owned_is_pd);
   const std::vector<int> pd(pd8.begin(), pd8.end());
@@ -57,6 +58,7 @@ NodeTable gather_node_table(const Model& model, const NodeFields& in, MPI_Comm c
   NodeTable t;
   t.x = gather_to_root(x, MPI_DOUBLE, comm);
   t.y = gather_to_root(y, MPI_DOUBLE, comm);
+  if (model.dim() == 3) t.z = gather_to_root(z, MPI_DOUBLE, comm);
   t.is_pd = gather_to_root(pd, MPI_INT, comm);
   t.removed = gather_to_root(removed, MPI_INT, comm);
   t.u = gather_to_root(to_host_vector<double>(u), MPI_DOUBLE, comm);
@@ -102,11 +104,14 @@ void write_node_csv(const RunResult& res, const std::string& dir, MPI_Comm comm)
     if (!out) return false;
     {
       const bool cracked = !res.bonds_cut.empty() || res.fracture.has_value();
-      std::fprintf(out, dim == 1 ? "node,x,region,u,fx,rx,ox" : "node,x,y,region,u,v,fx,fy,rx,ry,ox,oy");
+      std::fprintf(out, dim == 1   ? "node,x,region,u,fx,rx,ox"
+                        : dim == 2 ? "node,x,y,region,u,v,fx,fy,rx,ry,ox,oy"
+                                   : "node,x,y,z,region,u,v,w,fx,fy,fz,rx,ry,rz,ox,oy,oz");
       std::fprintf(out, cracked ? ",damage\n" : "\n");
       for (size_t n = 0; n < t.x.size(); ++n) {
         std::fprintf(out, "%zu,%.17g", n, t.x[n]);
-        if (dim == 2) std::fprintf(out, ",%.17g", t.y[n]);
+        if (dim >= 2) std::fprintf(out, ",%.17g", t.y[n]);
+        if (dim == 3) std::fprintf(out, ",%.17g", t.z[n]);
         std::fprintf(out, ",%s", t.removed[n] ? "cutout" : t.is_pd[n] ? "pd" : "fem");
         for (int c = 0; c < dim; ++c) std::fprintf(out, ",%.17g", t.u[n * dim + c]);
         for (int c = 0; c < dim; ++c) std::fprintf(out, ",%.17g", t.f[n * dim + c]);

@@ -48,11 +48,11 @@ void write_xml_arrays(std::FILE* out, const std::vector<Array>& arrays, std::siz
 bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece& p) {
   const GO n = p.num_nodes();
   const std::size_t n_cells = p.cells.size();
-  const int per_cell = p.dim == 1 ? 2 : 4;
+  const int per_cell = p.cell_node_count();
   std::vector<int> fem(n_cells);
   std::vector<std::int64_t> conn(n_cells * per_cell), offsets(n_cells);
   for (std::size_t c = 0; c < n_cells; ++c) {
-    GO nodes[4];
+    GO nodes[NodePiece::kMaxCellNodes];
     p.cell_nodes(grid, c, nodes);
     for (int k = 0; k < per_cell; ++k) conn[c * per_cell + k] = nodes[k];
     offsets[c] = std::int64_t((c + 1) * per_cell);
@@ -63,7 +63,7 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece&
   std::vector<std::uint8_t> ghost(n);
   for (GO k = 0; k < n; ++k) ghost[k] = p.duplicate(k) ? 1 : 0;
   std::vector<double> points(3 * n, 0.0);
-  for (GO k = 0; k < n; ++k) points[3 * k] = p.x[k], points[3 * k + 1] = p.y[k];
+  for (GO k = 0; k < n; ++k) points[3 * k] = p.x[k], points[3 * k + 1] = p.y[k], points[3 * k + 2] = p.z[k];
 
   std::vector<Array> arrays;  // point data, cell data, points, cells: in this order
   arrays.push_back(make_array("Int32", "region", 1, p.is_pd));
@@ -76,7 +76,9 @@ bool write_piece(const std::string& path, const GridDesc& grid, const NodePiece&
   arrays.push_back(make_array("Float64", "", 3, points));
   arrays.push_back(make_array("Int64", "connectivity", 1, conn));
   arrays.push_back(make_array("Int64", "offsets", 1, offsets));
-  arrays.push_back(make_array("UInt8", "types", 1, std::vector<std::uint8_t>(n_cells, p.dim == 1 ? 3 : 9)));
+  // VTK_LINE, VTK_QUAD, VTK_HEXAHEDRON.
+  const std::uint8_t type = p.dim == 1 ? 3 : p.dim == 2 ? 9 : 12;
+  arrays.push_back(make_array("UInt8", "types", 1, std::vector<std::uint8_t>(n_cells, type)));
 
   std::FILE* out = std::fopen(path.c_str(), "wb");
   if (!out) return false;

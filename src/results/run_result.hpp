@@ -21,7 +21,7 @@ struct Timings {
 
 // Node data gathered on rank 0 (empty elsewhere), node-major dofs.
 struct NodeTable {
-  std::vector<double> x, y, u, f, external, reaction, out_of_balance;
+  std::vector<double> x, y, z, u, f, external, reaction, out_of_balance;  // z in 3D only
   std::vector<double> damage;  // one per node (bond_state.hpp)
   std::vector<int> is_pd, fixed;
   std::vector<int> removed;  // 1 inside domain.cutouts (kokkos_kernels/cutouts.hpp)

@@ -23,7 +23,7 @@ void require_one_value(mu::Parser& parser, const std::string& text, const std::s
 
 struct Expression::Impl {
   mu::Parser parser;
-  mutable double x = 0.0, y = 0.0;
+  mutable double x = 0.0, y = 0.0, z = 0.0;
 };
 
 Expression::Expression(const std::string& text, const ParameterTable& params,
@@ -33,6 +33,7 @@ Expression::Expression(const std::string& text, const ParameterTable& params,
     for (const auto& [name, value] : params) impl_->parser.DefineConst(name, value);
     impl_->parser.DefineVar("x", &impl_->x);
     impl_->parser.DefineVar("y", &impl_->y);
+    impl_->parser.DefineVar("z", &impl_->z);
     impl_->parser.SetExpr(text);
     impl_->parser.Eval();  // forces parsing now, so errors surface at load time
   } catch (const mu::Parser::exception_type& e) {
@@ -45,9 +46,10 @@ Expression::~Expression() = default;
 Expression::Expression(Expression&&) noexcept = default;
 Expression& Expression::operator=(Expression&&) noexcept = default;
 
-double Expression::operator()(double x, double y) const {
+double Expression::operator()(double x, double y, double z) const {
   impl_->x = x;
   impl_->y = y;
+  impl_->z = z;
   double v = 0.0;
   try {
     v = impl_->parser.Eval();
@@ -56,7 +58,7 @@ double Expression::operator()(double x, double y) const {
   }
   if (!std::isfinite(v))
     throw Error(where_ + ": expression '" + brief(text_) + "' is not finite at x = " +
-                std::to_string(x) + ", y = " + std::to_string(y));
+                std::to_string(x) + ", y = " + std::to_string(y) + ", z = " + std::to_string(z));
   return v;
 }
 

@@ -1,4 +1,4 @@
-// User expressions (muparser): displacement fields u(x, y) and numeric scene
+// User expressions (muparser): displacement fields u(x, y, z) and numeric scene
 // values written in terms of named parameters.
 #pragma once
 
@@ -12,14 +12,14 @@ using ParameterTable = std::map<std::string, double>;
 
 class Expression {
  public:
-  // Compiles text with variables x and y and the parameters as constants.
+  // Compiles text with variables x, y and z and the parameters as constants.
   // Throws Error naming `where` when the text does not parse.
   Expression(const std::string& text, const ParameterTable& params, const std::string& where);
   ~Expression();
   Expression(Expression&&) noexcept;
   Expression& operator=(Expression&&) noexcept;
 
-  double operator()(double x, double y = 0.0) const;
+  double operator()(double x, double y = 0.0, double z = 0.0) const;
   const std::string& text() const { return text_; }
 
  private:
@@ -29,7 +29,7 @@ class Expression {
   std::string where_;
 };
 
-// Evaluates a constant expression of parameters (no x, y).
+// Evaluates a constant expression of parameters (no x, y, z).
 double evaluate_constant(const std::string& text, const ParameterTable& params,
                          const std::string& where);
 

@@ -20,9 +20,10 @@ namespace fempd {
 
 struct DomainSpec {
   int dim = 1;
-  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
-  double spacing = 0;  // dx = dy
-  long long nx = 0, ny = 1;
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0, zmin = 0, zmax = 0;
+  double spacing = 0;  // dx = dy = dz
+  long long nx = 0, ny = 1, nz = 1;  // ny = 1 in 1D, nz = 1 below 3D
+  long long num_nodes() const { return nx * ny * nz; }
   // Boxes taken out of the rectangle (2D, edges on grid lines): kokkos_kernels/cutouts.hpp.
   std::vector<Box> cutouts;
 };
@@ -142,7 +143,7 @@ struct Scene {
   std::vector<CrackSpec> cracks;
   std::optional<FractureSpec> fracture;  // static jobs with PD only
   JobType job = JobType::ImposedDisplacement;
-  std::vector<std::string> displacement;  // imposed: one expression per component
+  std::vector<std::string> displacement;  // imposed: one expression of x, y, z per component
   bool matrix_free = true;                // imposed: f = K u without storing K
   std::vector<Constraint> constraints;
   std::vector<PointLoad> loads;
@@ -157,14 +158,16 @@ struct SceneOptions {
   std::string case_name;               // --case X: shorthand for --set parameters.case=X
 };
 
-// The grid a domain describes (x0, y0, dx, nx, ny).
+// The grid a domain describes (x0, y0, z0, dx, nx, ny, nz).
 inline GridDesc grid_of(const DomainSpec& d) {
   GridDesc g;
   g.dim = d.dim;
   g.nx = d.nx;
-  g.ny = d.dim == 2 ? d.ny : 1;
+  g.ny = d.dim >= 2 ? d.ny : 1;
+  g.nz = d.dim == 3 ? d.nz : 1;
   g.x0 = d.xmin;
-  g.y0 = d.dim == 2 ? d.ymin : 0.0;
+  g.y0 = d.dim >= 2 ? d.ymin : 0.0;
+  g.z0 = d.dim == 3 ? d.zmin : 0.0;
   g.dx = d.spacing;
   return g;
 }

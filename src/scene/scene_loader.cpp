@@ -11,6 +11,7 @@
 #include "kokkos_kernels/cutouts.hpp"
 #include "kokkos_kernels/lps_law.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_3d_checks.hpp"
 #include "scene/scene_node.hpp"
 #include "scene/yaml_checks.hpp"
 
@@ -21,7 +22,7 @@ namespace {
 // Whether text names the coordinate x or y as a variable (not inside another name).
 bool mentions_coordinates(const std::string& text) {
   for (size_t k = 0; k < text.size(); ++k) {
-    if (text[k] != 'x' && text[k] != 'y') continue;
+    if (text[k] != 'x' && text[k] != 'y' && text[k] != 'z') continue;
     const auto part_of_name = [&](size_t q) { return std::isalnum((unsigned char)text[q]) || text[q] == '_'; };
     if ((k == 0 || !part_of_name(k - 1)) && (k + 1 == text.size() || !part_of_name(k + 1))) return true;
   }
@@ -134,8 +135,8 @@ void read_parameters(const SceneNode& root, Scene& scene) {
                          return std::isalnum(c) || c == '_';
                        });
     if (!ident) throw Error("scene key 'parameters." + name + "': not a valid parameter name");
-    if (name == "x" || name == "y")
-      throw Error("scene key 'parameters." + name + "': x and y are reserved for coordinates");
+    if (name == "x" || name == "y" || name == "z")
+      throw Error("scene key 'parameters." + name + "': x, y and z are reserved for coordinates");
     // Earlier parameters may be used by later ones (node reads with `params`).
     params[name] = node->number(name);
   }
@@ -145,11 +146,12 @@ DomainSpec read_domain(const SceneNode& root) {
   const SceneNode d = root.child("domain");
   DomainSpec dom;
   const long long dim = d.integer("dimension");
-  if (dim != 1 && dim != 2)
-    throw Error("scene key 'domain.dimension': must be 1 or 2, got " + std::to_string(dim));
+  if (dim < 1 || dim > 3)
+    throw Error("scene key 'domain.dimension': must be 1, 2 or 3, got " + std::to_string(dim));
   dom.dim = int(dim);
   std::tie(dom.xmin, dom.xmax) = read_range(d, "x");
-  if (dom.dim == 2) std::tie(dom.ymin, dom.ymax) = read_range(d, "y");
+  if (dom.dim >= 2) std::tie(dom.ymin, dom.ymax) = read_range(d, "y");
+  if (dom.dim == 3) std::tie(dom.zmin, dom.zmax) = read_range(d, "z");
   const bool has_spacing = d.has("spacing"), has_nodes = d.has("nodes");
   if (has_spacing == has_nodes)
     throw Error("scene key 'domain': give exactly one of 'spacing' or 'nodes'");
@@ -158,14 +160,18 @@ DomainSpec read_domain(const SceneNode& root) {
     dom.spacing = d.number("spacing");
     if (!(dom.spacing > 0))
       throw Error("scene key 'domain.spacing': must be positive, got " + format_number(dom.spacing));
-    const double nx = (dom.xmax - dom.xmin) / dom.spacing;
-    const double ny = dom.dim == 2 ? (dom.ymax - dom.ymin) / dom.spacing : 0.0;
-    if (nx + 1 > kMaxNodes || (ny + 1) * (nx + 1) > kMaxNodes)
+    // Node counts as doubles first: a tiny spacing must not overflow an integer.
+    double nodes = (dom.xmax - dom.xmin) / dom.spacing + 1;
+    if (dom.dim >= 2) nodes *= (dom.ymax - dom.ymin) / dom.spacing + 1;
+    if (dom.dim == 3) nodes *= (dom.zmax - dom.zmin) / dom.spacing + 1;
+    if (nodes > kMaxNodes)
       throw Error("scene key 'domain.spacing': " + format_number(dom.spacing) +
                   " gives more than " + std::to_string(kMaxNodes) + " nodes");
     dom.nx = spacing_count(dom.xmin, dom.xmax, dom.spacing, "scene key 'domain.spacing' (x)") + 1;
-    if (dom.dim == 2)
+    if (dom.dim >= 2)
       dom.ny = spacing_count(dom.ymin, dom.ymax, dom.spacing, "scene key 'domain.spacing' (y)") + 1;
+    if (dom.dim == 3)
+      dom.nz = spacing_count(dom.zmin, dom.zmax, dom.spacing, "scene key 'domain.spacing' (z)") + 1;
   } else if (dom.dim == 1) {
     dom.nx = d.integer("nodes");
     if (dom.nx < 2 || dom.nx > kMaxNodes)
@@ -174,17 +180,27 @@ DomainSpec read_domain(const SceneNode& root) {
     dom.spacing = (dom.xmax - dom.xmin) / double(dom.nx - 1);
   } else {
     const std::vector<double> n = d.numbers("nodes");
-    if (n.size() != 2 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]) || n[0] < 2 ||
-        n[1] < 2 || n[0] * n[1] > kMaxNodes)
-      throw Error("scene key 'domain.nodes': expected [nx, ny], whole numbers >= 2 (at most " +
-                  std::to_string(kMaxNodes) + " nodes)");
+    const size_t want = size_t(dom.dim);
+    bool ok = n.size() == want;
+    double total = 1;
+    for (size_t a = 0; ok && a < want; ++a) {
+      ok = n[a] == std::floor(n[a]) && n[a] >= 2;
+      total *= n[a];
+    }
+    if (!ok || total > kMaxNodes)
+      throw Error("scene key 'domain.nodes': expected " + std::string(dom.dim == 2 ? "[nx, ny]" : "[nx, ny, nz]") +
+                  ", whole numbers >= 2 (at most " + std::to_string(kMaxNodes) + " nodes)");
     dom.nx = (long long)n[0];
     dom.ny = (long long)n[1];
+    if (dom.dim == 3) dom.nz = (long long)n[2];
     dom.spacing = (dom.xmax - dom.xmin) / double(dom.nx - 1);
     const double dy = (dom.ymax - dom.ymin) / double(dom.ny - 1);
-    if (std::fabs(dy - dom.spacing) > kOnGridTolerance * dom.spacing)
-      throw Error("scene key 'domain.nodes': the grid must be square (dx = dy); got dx = " +
-                  format_number(dom.spacing) + ", dy = " + format_number(dy));
+    const double dz = dom.dim == 3 ? (dom.zmax - dom.zmin) / double(dom.nz - 1) : dom.spacing;
+    if (std::fabs(dy - dom.spacing) > kOnGridTolerance * dom.spacing ||
+        std::fabs(dz - dom.spacing) > kOnGridTolerance * dom.spacing)
+      throw Error("scene key 'domain.nodes': the grid must be square (dx = dy" + std::string(dom.dim == 3 ? " = dz" : "") +
+                  "); got dx = " + format_number(dom.spacing) + ", dy = " + format_number(dy) +
+                  (dom.dim == 3 ? ", dz = " + format_number(dz) : std::string()));
   }
   // Regions and selectors are matched to nodes within kOnGridTolerance dx (regions) and
   // kCoordinateResolution dx (points; kokkos_kernels/grid.hpp): coordinates must resolve a small fraction of the spacing. Far from the
@@ -205,15 +221,19 @@ Box read_box_inside(const SceneNode& node, const DomainSpec& dom, const std::str
   const double big = kUnbounded, tol = kOnGridTolerance * dom.spacing;
   Box box{};
   std::tie(box.xmin, box.xmax) = read_range(node, "x");
-  if (dom.dim == 2) std::tie(box.ymin, box.ymax) = read_range(node, "y");
+  if (dom.dim >= 2) std::tie(box.ymin, box.ymax) = read_range(node, "y");
   else box.ymin = -big, box.ymax = big;
+  if (dom.dim == 3) std::tie(box.zmin, box.zmax) = read_range(node, "z");
   const bool inside = box.xmin >= dom.xmin - tol && box.xmax <= dom.xmax + tol &&
-                      (dom.dim == 1 || (box.ymin >= dom.ymin - tol && box.ymax <= dom.ymax + tol));
+                      (dom.dim == 1 || (box.ymin >= dom.ymin - tol && box.ymax <= dom.ymax + tol)) &&
+                      (dom.dim < 3 || (box.zmin >= dom.zmin - tol && box.zmax <= dom.zmax + tol));
+  auto range = [](const char* axis, double lo, double hi) {
+    return std::string(", ") + axis + " in [" + format_number(lo) + ", " + format_number(hi) + "]";
+  };
   if (!inside)
     throw Error("scene key '" + node.path() + "': the " + what + " x in [" + format_number(box.xmin) + ", " +
-                format_number(box.xmax) + "]" +
-                (dom.dim == 2 ? ", y in [" + format_number(box.ymin) + ", " + format_number(box.ymax) + "]" : "") +
-                " lies outside the domain");
+                format_number(box.xmax) + "]" + (dom.dim >= 2 ? range("y", box.ymin, box.ymax) : "") +
+                (dom.dim == 3 ? range("z", box.zmin, box.zmax) : "") + " lies outside the domain");
   return box;
 }
 
@@ -229,6 +249,7 @@ std::vector<Box> read_cutouts(const SceneNode& root, const DomainSpec& dom) {
   const SceneNode d = root.child("domain");
   const auto list = d.optional_child("cutouts");
   if (!list) return boxes;
+  if (dom.dim == 3) throw Error("scene key 'domain.cutouts': cut-outs are 2D only so far (issue #12)");
   if (dom.dim != 2)
     throw Error("scene key 'domain.cutouts': cut-outs need a 2D domain (domain.y); in 1D one would split the bar");
   if (!list->is_sequence()) throw Error("scene key 'domain.cutouts': expected a list of boxes {x: [a, b], y: [c, d]}");
@@ -290,6 +311,11 @@ MaterialSpec read_material(const SceneNode& root, const DomainSpec& dom, std::ve
     mat.area = m.number_or("area", 1.0);
     if (!(mat.area > 0))
       throw Error("scene key 'material.area': must be positive, got " + format_number(mat.area));
+  } else if (dim == 3) {
+    // A solid: no thickness or plane model. nu defaults to bond-based PD's 1/4.
+    mat.nu = m.number_or("nu", 0.25);
+    if (!(mat.nu > -1.0 && mat.nu < 0.5))
+      throw Error("scene key 'material.nu': must lie in (-1, 0.5), got " + format_number(mat.nu));
   } else {
     mat.thickness = m.number_or("thickness", 1.0);
     if (!(mat.thickness > 0))
@@ -318,7 +344,9 @@ std::vector<Box> read_regions(const SceneNode& root, const DomainSpec& dom) {
     if (lower(pd->as_text()) != "all")
       throw Error("scene key 'regions.pd': expected a list of boxes or 'all', got '" +
                   pd->as_text() + "'");
-    boxes.push_back({dom.xmin, dom.xmax, dom.dim == 2 ? dom.ymin : -big, dom.dim == 2 ? dom.ymax : big});
+    Box all{dom.xmin, dom.xmax, dom.dim >= 2 ? dom.ymin : -big, dom.dim >= 2 ? dom.ymax : big};
+    if (dom.dim == 3) all.zmin = dom.zmin, all.zmax = dom.zmax;
+    boxes.push_back(all);
     return boxes;
   }
   if (!pd->is_sequence()) throw Error("scene key 'regions.pd': expected a list of boxes or 'all'");
@@ -396,6 +424,7 @@ std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
   if (!list) return cracks;
   if (!list->is_sequence())
     throw Error("scene key 'cracks': expected a list of cracks, each '- segment: [[x1, y1], [x2, y2]]'");
+  if (scene.domain.dim == 3) throw Error("scene key 'cracks': pre-cracks are 2D segments, not yet 3D surfaces (issue #12)");
   if (scene.domain.dim != 2)
     throw Error("scene key 'cracks': pre-cracks need a 2D domain (domain.y); in 1D a crack would split the bar");
   if (scene.pd_regions.empty())
@@ -561,7 +590,7 @@ void read_job(const SceneNode& root, Scene& scene) {
   const SceneNode job = root.child("job");
   const std::string type = lower(job.text("type"));
   const int dim = scene.domain.dim;
-  const char* comp_names[2] = {"u", "v"};
+  const char* comp_names[3] = {"u", "v", "w"};
   const char* force_names[2] = {"fx", "fy"};
   if (type == "imposed_displacement" || type == "imposed") {
     scene.job = JobType::ImposedDisplacement;
@@ -573,6 +602,9 @@ void read_job(const SceneNode& root, Scene& scene) {
       scene.displacement.push_back(text);
     }
   } else if (type == "static") {
+    if (dim == 3)
+      throw Error("scene key 'job.type': 3D scenes are imposed_displacement runs so far (static 3D solves: "
+                  "issue #12)");
     scene.job = JobType::Static;
     if (const auto cons = job.optional_child("constraints")) {
       if (!cons->is_sequence()) throw Error("scene key 'job.constraints': expected a list");
@@ -717,7 +749,7 @@ void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
   const MaterialSpec& mat = scene.material;
   long long pd_nodes = 0;
   for (const Box& b : scene.pd_regions) pd_nodes += nodes_in_box(b, dom);
-  const bool coupled = pd_nodes < dom.nx * (dom.dim == 2 ? dom.ny : 1);
+  const bool coupled = pd_nodes < dom.num_nodes();
   if (pd.micromodulus && coupled) {
     const double from_E = dom.dim == 1 ? pd::micromodulus_1d(mat.E, mat.area, pd.delta)
                                        : pd::micromodulus_2d(mat.E, mat.thickness, pd.delta, mat.plane);
@@ -741,10 +773,12 @@ void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
   if (!coupled) return;
   for (size_t i = 0; i < scene.pd_regions.size(); ++i) {
     const Box& b = scene.pd_regions[i];
-    const double wx = b.xmax - b.xmin, wy = dom.dim == 2 ? b.ymax - b.ymin : wx;
+    const double wx = b.xmax - b.xmin, wy = dom.dim >= 2 ? b.ymax - b.ymin : wx, wz = dom.dim == 3 ? b.zmax - b.zmin : wx;
     const bool full_x = b.xmin <= dom.xmin && b.xmax >= dom.xmax;
     const bool full_y = dom.dim == 1 || (b.ymin <= dom.ymin && b.ymax >= dom.ymax);
-    const double narrow = std::min(full_x ? kUnbounded : wx, full_y ? kUnbounded : wy);
+    const bool full_z = dom.dim < 3 || (b.zmin <= dom.zmin && b.zmax >= dom.zmax);
+    const double narrow =
+        std::min({full_x ? kUnbounded : wx, full_y ? kUnbounded : wy, full_z ? kUnbounded : wz});
     if (narrow < 2.0 * pd.delta * (1 - kOnGridTolerance))
       warnings.push_back("regions.pd[" + std::to_string(i) + "] is " + format_number(narrow) +
                          " wide, less than two horizons (2 delta = " + format_number(2 * pd.delta) +
@@ -815,7 +849,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
                              " is below what double-precision residuals reach; the solve stops where the "
                              "residual stops falling (docs/stability.md)");
   // Per-node text output only for small runs unless the scene asks for it.
-  const bool small = scene.domain.nx * scene.domain.ny <= OutputSpec::kSmallRunNodes;
+  const bool small = scene.domain.num_nodes() <= OutputSpec::kSmallRunNodes;
   scene.output.csv = scene.output.vtu = small;
   if (const auto out = top.optional_child("output")) {
     scene.output.exodus = out->flag_or("exodus", true);
@@ -826,6 +860,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
       throw Error("scene key 'output.matrix': only static jobs solve a system (an imposed-displacement job "
                   "computes f = K u, with job.matrix_free: false if K is to be stored)");
   }
+  check_3d_scene(scene);
   check_unknown_keys(root, *tracker);
   if (keys_out) *keys_out = *tracker;
   return scene;
@@ -841,7 +876,9 @@ long long nodes_in_box(const Box& b, const DomainSpec& dom) {
     return last >= first ? (long long)(last - first) + 1 : 0LL;
   };
   const long long nx = count(b.xmin, b.xmax, dom.xmin, dom.nx);
-  return dom.dim == 1 ? nx : nx * count(b.ymin, b.ymax, dom.ymin, dom.ny);
+  if (dom.dim == 1) return nx;
+  const long long nxy = nx * count(b.ymin, b.ymax, dom.ymin, dom.ny);
+  return dom.dim == 2 ? nxy : nxy * count(b.zmin, b.zmax, dom.zmin, dom.nz);
 }
 
 namespace {

@@ -44,6 +44,15 @@ std::string alias_bomb() {
 
 // A plate with a valid pre-crack: PD box [1, 5]^2, delta = 1 (m = 2), the crack
 // 1.5 from the FEM region on every side.
+// A coupled cube (issue #12's 3D scenes: imposed fields only so far).
+const std::string kCube = R"(
+domain: {dimension: 3, x: [0, 1], y: [0, 1], z: [0, 1], spacing: 0.125}
+material: {E: 1, nu: 0.25}
+regions: {pd: [{x: [0.25, 0.75], y: [0.25, 0.75], z: [0.25, 0.75]}]}
+peridynamics: {m: 2}
+job: {type: imposed_displacement, displacement: {u: "x * y", v: "z", w: "x * z"}}
+)";
+
 const std::string kCracked = R"(
 domain: {dimension: 2, x: [0, 6], y: [0, 6], spacing: 0.5}
 material: {E: 1, nu: 0.3333333333333333}
@@ -280,6 +289,20 @@ INSTANTIATE_TEST_SUITE_P(
     Table, MalformedScene,
     ::testing::Values(
         BadScene{"empty", "", {}, "is empty"},
+        // 3D: what it needs and what it does not do yet (issue #12).
+        BadScene{"cube_without_z", replace(kCube, "z: [0, 1], ", ""), {}, "'domain.z' is missing"},
+        BadScene{"cube_region_without_z", replace(kCube, ", z: [0.25, 0.75]", ""), {}, "'regions.pd[0].z' is missing"},
+        BadScene{"cube_region_outside", kCube, {"regions.pd=[{x: [0.25, 0.75], y: [0.25, 0.75], z: [0.5, 1.5]}]"}, "'regions.pd[0]': the PD region x in [0.25, 0.75], y in [0.25, 0.75], z in [0.5, 1.5] lies outside the domain"},
+        BadScene{"cube_nu", kCube, {"material.nu=0.3"}, "'material.nu': bond-based PD in 3D has nu = 1/4, got 0.3"},
+        BadScene{"cube_static", kCube, {"job.type=static"}, "'job.type': 3D scenes are imposed_displacement runs so far"},
+        BadScene{"cube_lps", kCube, {"peridynamics.model=lps"}, "'peridynamics.model': state-based PD is 1D and 2D only"},
+        BadScene{"cube_zones", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], z: [0, 1], E: 2}]"}, "'material.zones': material zones are 1D and 2D only"},
+        BadScene{"cube_cutouts", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0, 0.5]}]"}, "'domain.cutouts': cut-outs are 2D only so far"},
+        BadScene{"cube_crack", kCube, {"cracks=[{segment: [[0.3, 0.5], [0.6, 0.5]]}]"}, "'cracks': pre-cracks are 2D segments, not yet 3D surfaces"},
+        BadScene{"cube_thickness", kCube, {"material.thickness=2"}, "unknown scene key 'material.thickness'"},
+        BadScene{"cube_nodes_of_two", replace(kCube, "spacing: 0.125", "nodes: [9, 9]"), {}, "'domain.nodes': expected [nx, ny, nz]"},
+        BadScene{"cube_not_cubic", replace(kCube, "spacing: 0.125", "nodes: [9, 9, 5]"), {}, "the grid must be square (dx = dy = dz)"},
+        BadScene{"parameter_z", kCube + "parameters: {z: 1}\n", {}, "x, y and z are reserved for coordinates"},
         // State-based PD (peridynamics.model: lps): what it does not do yet, and its limits.
         BadScene{"lps_unknown_model", kStatic, {"peridynamics.model=ordinary"}, "'peridynamics.model': unknown model 'ordinary' (expected bond or lps)"},
         BadScene{"lps_micromodulus", kStatic, {"peridynamics.model=lps", "peridynamics.micromodulus=5"}, "'peridynamics.micromodulus': only with model: bond"},
@@ -358,7 +381,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"zero_area", kGood, {"material.area=0"}, "'material.area': must be positive"},
         BadScene{"huge_number", kGood, {"material.E=1e400"}, "out of the range"},
         BadScene{"nan", kGood, {"material.E=nan"}, "material.E"},
-        BadScene{"bad_dimension", kGood, {"domain.dimension=3"}, "must be 1 or 2"},
+        BadScene{"bad_dimension", kGood, {"domain.dimension=4"}, "must be 1, 2 or 3"},
         BadScene{"fractional_dimension", kGood, {"domain.dimension=1.5"}, "expected a whole number"},
         BadScene{"reversed_range", kGood, {"domain.x=[1, 0]"}, "'domain.x': max 0 must exceed min 1"},
         BadScene{"range_of_three", kGood, {"domain.x=[0, 1, 2]"}, "expected [min, max]"},

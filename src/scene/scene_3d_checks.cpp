@@ -1,0 +1,33 @@
+#include "scene/scene_3d_checks.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace fempd {
+
+void check_3d_scene(const Scene& scene) {
+  if (scene.domain.dim != 3) return;
+  auto refuse = [](const std::string& key, const std::string& why) {
+    throw Error("scene key '" + key + "': " + why + " (3D scenes are imposed-displacement runs of one material "
+                "with bond-based PD so far: issue #12)");
+  };
+  if (!scene.material.zones.empty()) refuse("material.zones", "material zones are 1D and 2D only");
+  if (scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
+    refuse("peridynamics.model", "state-based PD is 1D and 2D only");
+  // Bond-based PD in 3D has nu = 1/4 whatever the scene says (docs/theory.md,
+  // "Peridynamics"): with another nu the FEM and PD regions would be two materials.
+  const bool has_pd = !scene.pd_regions.empty() && scene.peridynamics;
+  constexpr double same_nu = 1e-9;  // 0.25 typed in full
+  if (has_pd && std::fabs(scene.material.nu - 0.25) > same_nu) {
+    std::ostringstream nu;
+    nu.precision(10);
+    nu << scene.material.nu;
+    throw Error("scene key 'material.nu': bond-based PD in 3D has nu = 1/4, got " + nu.str() +
+                "; set material.nu: 0.25 (the finite elements take it too)");
+  }
+}
+
+}  // namespace fempd
