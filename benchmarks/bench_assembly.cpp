@@ -1,7 +1,7 @@
 // Assembly benchmark: time per phase against the horizon ratio m, beside a STREAM
 // write of the same bytes measured in the same run, and the naive Tpetra fill.
 //
-//   mpirun -np 2 build/bin/fempd_bench_assembly --dim 2 --nodes 1000000 --m 1,2,3 --repeats 5
+//   mpirun -np 2 build/bin/fempd_bench_assembly --dim 2 --nodes 1000000 --m 1,2,3 --repeats 5 (--dim 1, 2, 3)
 //     --naive-m 3 --csv out.csv          (one command line)
 //
 // All-PD grids (the heaviest rows). Phases (each a median over repeats, max over
@@ -69,6 +69,11 @@ std::string scene_yaml(int dim, long long nodes) {
   std::ostringstream y;
   if (dim == 1) {
     y << "domain: {dimension: 1, x: [0, " << nodes - 1 << "], spacing: 1}\nmaterial: {E: 1}\n";
+  } else if (dim == 3) {  // the largest cube of at most `nodes` nodes; nu = 1/4, 3D bond-based PD's
+    long long nx = 1;
+    while ((nx + 1) * (nx + 1) * (nx + 1) <= nodes) ++nx;
+    y << "domain: {dimension: 3, x: [0, " << nx - 1 << "], y: [0, " << nx - 1 << "], z: [0, " << nx - 1
+      << "], spacing: 1}\nmaterial: {E: 1, nu: 0.25}\n";
   } else {
     long long nx = 1;
     while ((nx + 1) * (nx + 1) <= nodes) ++nx;
@@ -90,7 +95,13 @@ int main(int argc, char** argv) {
   Options opt;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
-    if (k == "--dim") opt.dim = std::stoi(v);
+    if (k == "--dim") {
+      opt.dim = std::stoi(v);
+      if (opt.dim < 1 || opt.dim > 3) {
+        if (rank == 0) std::fprintf(stderr, "fempd_bench_assembly: --dim must be 1, 2 or 3, got %s\n", v.c_str());
+        return 2;
+      }
+    }
     else if (k == "--nodes") opt.nodes = std::stoll(v);
     else if (k == "--m") opt.m = parse_list(v);
     else if (k == "--repeats") opt.repeats = std::max(2, std::stoi(v));
@@ -178,10 +189,12 @@ int main(int argc, char** argv) {
           naive = bench::naive_insert_assembly(comm, rows, model.dim(), model.num_nodes());
         continue;
       }
-      t_cells.push_back(timed(comm, [&] {
-        pd::build_neighbor_list_cells(model.dim(), points, model.owned.first, model.owned.count,
-                                      model.owned_is_pd, model.grid.dx, model.m, model.rule);
-      }));
+      // The point-set path takes 1D and 2D points (neighbor_list.hpp): 0 in 3D.
+      if (model.dim() < 3)
+        t_cells.push_back(timed(comm, [&] {
+          pd::build_neighbor_list_cells(model.dim(), points, model.owned.first, model.owned.count,
+                                        model.owned_is_pd, model.grid.dx, model.m, model.rule);
+        }));
       t_nbr.push_back(tn);
       t_graph.push_back(tg);
       t_values.push_back(tv);

@@ -304,6 +304,32 @@ def memory_section(rows, out):
     out.append("")
 
 
+def three_d_section(rows, out):
+    out.append("## 3D: the coupled block\n")
+    out.append("Command: `benchmarks/run_3d.sh` (inputs/beam3d_coupled.yaml: a 40 x 14 x 14 block on two line "
+               "supports under two forces, 8-node hexahedra with a PD box of bond-based PD, m = 3, at three "
+               "spacings, moment-matched weights against PA-HHB; GMRES + MueLu with the six rigid-body modes, "
+               "2 ranks; times per phase from summary.json, peak memory per rank).\n")
+    machine_lines(out, "three_d")
+    table(out, ["dx", "rule", "dofs", "nonzeros", "iterations", "e_r z", "assembly s", "solve s", "total s",
+                "peak RSS MB per rank"],
+          [[r["spacing"], r["rule"], r["dofs"], r["nnz"], r["iterations"], f(r["e_r_z"]), r["assembly_s"],
+            r["solve_s"], r["total_s"], r["peak_rss_mb"]] for r in rows])
+    by = {}
+    for r in rows:
+        by.setdefault(r["rule"], []).append(r)
+    for rule, rs in by.items():
+        ratios = ["%.2f" % (float(a["e_r_z"]) / float(b["e_r_z"])) for a, b in zip(rs, rs[1:])]
+        its = [int(r["iterations"]) for r in rs]
+        out.append("- %s: e_r falls by %s per halving of dx; iterations %s (%.2fx from %s to %s dofs)."
+                   % (rule, ", ".join(ratios), ", ".join(map(str, its)), max(its) / min(its), rs[0]["dofs"],
+                      rs[-1]["dofs"]))
+    out.append("- The assembly time of the first run at each size includes the memory the host hands back to a "
+               "process (benchmarks/notes.md, the peer study): run one after the other at dx = 0.25, moment and "
+               "PA-HHB each assembled in 0.28 s (the first run 1.41 s). The weights cost nothing per run.")
+    out.append("")
+
+
 def output_section(rows, out):
     out.append("## Output\n")
     out.append("Command: `benchmarks/run_output.sh` (the coupled Table 1 plate at dx = 0.08, about 1e6 dofs, on 2 "
@@ -603,7 +629,8 @@ def main():
                           ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
-                          ("preconditioners", preconditioners_section), ("lps", lps_section)]:
+                          ("preconditioners", preconditioners_section), ("lps", lps_section),
+                          ("three_d", three_d_section)]:
         rows = load(name)
         if rows:
             section(rows, out)

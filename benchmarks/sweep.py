@@ -385,10 +385,30 @@ def study_lps(args):
     write("lps" + args.suffix, rows)
 
 
+def study_three_d(args):
+    """The 3D block of inputs/beam3d_coupled.yaml (hexahedra, bond-based PD, GMRES + MueLu
+    with six rigid-body modes) refined twice, moment-matched weights against PA-HHB, on
+    2 ranks: e_r, iterations, time per phase and peak memory."""
+    rows = []
+    beam = os.path.join(ROOT, "inputs", "beam3d_coupled.yaml")
+    for dx in args.three_d_spacings:
+        for rule in ["moment", "hhb"]:
+            s, total, solve = run(beam, ["domain.spacing=%g" % dx, "peridynamics.partial_volume=" + rule], 2,
+                                  args.repeats)
+            if "error" in s:
+                raise SystemExit("3D study, dx = %g, %s: %s" % (dx, rule, s["error"]))
+            rows.append(dict(spacing=dx, rule=rule, dofs=s["model"]["dofs"], nnz=s["model"]["nnz"],
+                             iterations=s["solver"]["iterations"], e_r_z=s["equilibrium"]["e_r"][2],
+                             assembly_s=round(s["timing_s"]["assembly_median"], 3), solve_s=round(solve, 3),
+                             total_s=round(total, 3), peak_rss_mb=round(max(s["memory"]["peak_rss_mb"]), 1)))
+            print(rows[-1], flush=True)
+    write("three_d" + args.suffix, rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "balance", "output",
-                                     "crack", "lps", "smoke"])
+                                     "crack", "lps", "3d", "smoke"])
     p.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
     args.suffix = ""
@@ -408,6 +428,7 @@ def main():
     args.output_spacing = 0.08
     args.crack_spacings, args.crack_pd_levels = [0.1, 0.05, 0.025], 2
     args.lps_spacings, args.lps_pd_min_spacing = [1, 0.5, 0.25, 0.125, 0.0625], 0.25
+    args.three_d_spacings = [1, 0.5, 0.25]
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
         args.suffix, args.repeats = "_smoke", 1
@@ -419,13 +440,14 @@ def main():
         args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]
         args.crack_spacings, args.crack_pd_levels = [0.2], 1
         args.lps_spacings, args.lps_pd_min_spacing = [2], 2
+        args.three_d_spacings = [1]
         for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance,
-                      study_output, study_crack, study_lps):
+                      study_output, study_crack, study_lps, study_three_d):
             study(args)
         return 0
     {"solver": study_solver, "models": study_models, "scaling": study_scaling,
      "accuracy": study_accuracy, "memory": study_memory, "balance": study_balance,
-     "output": study_output, "crack": study_crack, "lps": study_lps}[args.study](args)
+     "output": study_output, "crack": study_crack, "lps": study_lps, "3d": study_three_d}[args.study](args)
     return 0
 
 

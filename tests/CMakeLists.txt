@@ -59,7 +59,11 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_adversarial.cpp
           app/test_cracks.cpp
           app/test_cutouts.cpp
-          app/test_cube3d.cpp)
+          app/test_cube3d.cpp
+          app/test_beam3d.cpp)
+# A 3D static solve refined once: seconds per solve, so not under the sanitizers.
+fempd_add_gtest(NAME test_beam3d_refinement RANKS 2 LABELS quick no_sanitize
+  SOURCES app/test_beam3d_refinement.cpp)
 # Crack growth, bond-based and state-based: load-stepped runs of seconds each, on their
 # own time budget (the rank-invariance check skips above 3 ranks).
 fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick

@@ -17,9 +17,10 @@ namespace {
 
 const char* kComp[3] = {"u", "v", "w"};
 
-// Rigid-body modes of the plane (two translations, one rotation) or the line (one
-// translation) must all be stopped by the constrained dofs: the matrix of the modes
-// restricted to those dofs must have full column rank.
+// Rigid-body modes of the line (one translation), the plane (two translations, one
+// rotation) or space (three translations, three rotations: rigid_body_modes.hpp)
+// must all be stopped by the constrained dofs: the matrix of the modes restricted to
+// those dofs must have full column rank.
 void check_rigid_body_modes(const GridDesc& grid, const std::map<GO, double>& fixed_dofs) {
   const int dim = grid.dim;
   if (dim == 1) {
@@ -28,29 +29,34 @@ void check_rigid_body_modes(const GridDesc& grid, const std::map<GO, double>& fi
                   "(a static job needs at least one 'u' constraint)");
     return;
   }
-  double G[3][3] = {};
+  constexpr int kMax = 6;
+  const int modes = rigid_body_mode_count(dim);
+  double G[kMax][kMax] = {};
   for (const auto& [dof, value] : fixed_dofs) {
     (void)value;
-    const GO n = dof / 2;
-    const int c = int(dof % 2);
-    const double row[3] = {rigid_body_mode(grid, n, c, 0), rigid_body_mode(grid, n, c, 1),
-                           rigid_body_mode(grid, n, c, 2)};
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) G[a][b] += row[a] * row[b];
+    const GO n = dof / dim;
+    const int c = int(dof % dim);
+    double row[kMax];
+    for (int a = 0; a < modes; ++a) row[a] = rigid_body_mode(grid, n, c, a);
+    for (int a = 0; a < modes; ++a)
+      for (int b = 0; b < modes; ++b) G[a][b] += row[a] * row[b];
   }
   // Cholesky of the Gram matrix with a relative pivot test.
-  const char* names[3] = {"translation along x", "translation along y", "rotation"};
+  const char* names2[3] = {"translation along x", "translation along y", "rotation"};
+  const char* names3[6] = {"translation along x", "translation along y", "translation along z",
+                           "rotation about z",    "rotation about x",    "rotation about y"};
+  const char* const* names = dim == 2 ? names2 : names3;
   double scale = 1.0;
-  for (int a = 0; a < 3; ++a) scale = std::max(scale, G[a][a]);
-  double Lm[3][3] = {};
-  for (int j = 0; j < 3; ++j) {
+  for (int a = 0; a < modes; ++a) scale = std::max(scale, G[a][a]);
+  double Lm[kMax][kMax] = {};
+  for (int j = 0; j < modes; ++j) {
     double d = G[j][j];
     for (int k = 0; k < j; ++k) d -= Lm[j][k] * Lm[j][k];
     if (d <= 1e-12 * scale)
       throw Error(std::string("not enough constraints: the rigid-body ") + names[j] +
                   " is free (constrain more dofs)");
     Lm[j][j] = std::sqrt(d);
-    for (int i = j + 1; i < 3; ++i) {
+    for (int i = j + 1; i < modes; ++i) {
       double s = G[i][j];
       for (int k = 0; k < j; ++k) s -= Lm[i][k] * Lm[j][k];
       Lm[i][j] = s / Lm[j][j];
@@ -82,7 +88,7 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
   std::map<GO, double> fixed;            // dof -> value
   std::map<GO, std::string> fixed_from;  // dof -> scene key
   for (const Constraint& con : scene.constraints) {
-    std::optional<Expression> expr[kMaxDim];  // a value that varies with x, y (scene.hpp)
+    std::optional<Expression> expr[kMaxDim];  // a value that varies with x, y, z (scene.hpp)
     for (int c = 0; c < dim; ++c)
       if (!con.expression[c].empty())
         expr[c].emplace(con.expression[c], scene.parameters, "scene key '" + con.where[c] + "'");
@@ -90,7 +96,7 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
       for (int c = 0; c < dim; ++c) {
         if (!con.value[c]) continue;
         // (Expression throws, naming the key, where the value is not finite.)
-        const double value = expr[c] ? (*expr[c])(grid.x(n), grid.y(n)) : *con.value[c];
+        const double value = expr[c] ? (*expr[c])(grid.x(n), grid.y(n), grid.z(n)) : *con.value[c];
         const GO dof = n * dim + c;
         const auto it = fixed.find(dof);
         if (it != fixed.end() && it->second != value) {

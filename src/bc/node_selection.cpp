@@ -9,11 +9,12 @@
 namespace fempd {
 
 namespace {
-std::string point_text(const GridDesc& g, double x, double y) {
+std::string point_text(const GridDesc& g, double x, double y, double z = 0.0) {
   std::ostringstream os;
   os.precision(10);
   os << "(" << x;
-  if (g.dim == 2) os << ", " << y;
+  if (g.dim >= 2) os << ", " << y;
+  if (g.dim == 3) os << ", " << z;
   os << ")";
   return os.str();
 }
@@ -32,22 +33,26 @@ std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
   const double tol = kCoordinateResolution * grid.dx;
   const double x1 = grid.x0 + grid.dx * double(grid.nx - 1);
   const double y1 = grid.y0 + grid.dx * double(grid.ny - 1);
+  const double z1 = grid.z0 + grid.dx * double(grid.nz - 1);
+  const bool three = grid.dim == 3;
   std::vector<GO> nodes;
   if (sel.kind == NodeSelector::Kind::Point) {
     const double fi = (sel.x - grid.x0) / grid.dx;
-    const double fj = grid.dim == 2 ? (sel.y - grid.y0) / grid.dx : 0.0;
-    const double ri = std::round(fi), rj = std::round(fj);
+    const double fj = grid.dim >= 2 ? (sel.y - grid.y0) / grid.dx : 0.0;
+    const double fk = three ? (sel.z - grid.z0) / grid.dx : 0.0;
+    const double ri = std::round(fi), rj = std::round(fj), rk = std::round(fk);
     if (sel.x < grid.x0 - tol || sel.x > x1 + tol ||
-        (grid.dim == 2 && (sel.y < grid.y0 - tol || sel.y > y1 + tol)))
-      throw Error("scene key '" + sel.where + "': the point " + point_text(grid, sel.x, sel.y) +
+        (grid.dim >= 2 && (sel.y < grid.y0 - tol || sel.y > y1 + tol)) ||
+        (three && (sel.z < grid.z0 - tol || sel.z > z1 + tol)))
+      throw Error("scene key '" + sel.where + "': the point " + point_text(grid, sel.x, sel.y, sel.z) +
                   " lies outside the domain");
-    const double dist = grid.dx * std::hypot(fi - ri, fj - rj);
+    const double dist = grid.dx * std::sqrt((fi - ri) * (fi - ri) + (fj - rj) * (fj - rj) + (fk - rk) * (fk - rk));
     if (dist > tol)
-      throw Error("scene key '" + sel.where + "': no node at " + point_text(grid, sel.x, sel.y) +
+      throw Error("scene key '" + sel.where + "': no node at " + point_text(grid, sel.x, sel.y, sel.z) +
                   " (the nearest is " +
-                  point_text(grid, grid.x0 + ri * grid.dx, grid.y0 + rj * grid.dx) + ", " +
+                  point_text(grid, grid.x0 + ri * grid.dx, grid.y0 + rj * grid.dx, grid.z0 + rk * grid.dx) + ", " +
                   std::to_string(dist) + " away; spacing " + std::to_string(grid.dx) + ")");
-    nodes.push_back(grid.node(GO(ri), GO(rj)));
+    nodes.push_back(grid.node(GO(ri), GO(rj), GO(rk)));
     return nodes;
   }
   if (sel.kind == NodeSelector::Kind::Segment) {
@@ -76,17 +81,23 @@ std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
   }
   const Box& b = sel.box;
   if (b.xmax < grid.x0 - tol || b.xmin > x1 + tol ||
-      (grid.dim == 2 && (b.ymax < grid.y0 - tol || b.ymin > y1 + tol)))
+      (grid.dim >= 2 && (b.ymax < grid.y0 - tol || b.ymin > y1 + tol)) ||
+      (three && (b.zmax < grid.z0 - tol || b.zmin > z1 + tol)))
     throw Error("scene key '" + sel.where + "': the box lies outside the domain");
   const GO i0 = first_index(b.xmin, grid.x0, grid.dx, tol, grid.nx);
   const GO i1 = last_index(b.xmax, grid.x0, grid.dx, tol, grid.nx);
-  GO j0 = 0, j1 = 0;
-  if (grid.dim == 2) {
+  GO j0 = 0, j1 = 0, k0 = 0, k1 = 0;
+  if (grid.dim >= 2) {
     j0 = first_index(b.ymin, grid.y0, grid.dx, tol, grid.ny);
     j1 = last_index(b.ymax, grid.y0, grid.dx, tol, grid.ny);
   }
-  for (GO j = j0; j <= j1; ++j)
-    for (GO i = i0; i <= i1; ++i) nodes.push_back(grid.node(i, j));
+  if (three) {
+    k0 = first_index(b.zmin, grid.z0, grid.dx, tol, grid.nz);
+    k1 = last_index(b.zmax, grid.z0, grid.dx, tol, grid.nz);
+  }
+  for (GO k = k0; k <= k1; ++k)
+    for (GO j = j0; j <= j1; ++j)
+      for (GO i = i0; i <= i1; ++i) nodes.push_back(grid.node(i, j, k));
   if (nodes.empty())
     throw Error("scene key '" + sel.where + "': the box contains no node of the grid");
   return nodes;

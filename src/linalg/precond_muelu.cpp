@@ -14,7 +14,9 @@ Teuchos::RCP<Operator> make_muelu(const Teuchos::RCP<const Matrix>& A,
   Teuchos::ParameterList pl;
   pl.set("verbosity", std::string("none"));
   pl.set("multigrid algorithm", std::string("sa"));
-  pl.set("number of equations", int(near_null_space->getNumVectors() == 1 ? 1 : 2));
+  // Equations per node from the rigid-body modes: 1 (1D), 3 (2D: two dofs), 6 (3D: three).
+  const size_t modes = near_null_space->getNumVectors();
+  pl.set("number of equations", modes == 1 ? 1 : modes == 3 ? 2 : 3);
   // Chebyshev of degree 2: on the coupled plate 2-13 % (4e5 dofs) and 11-34 % (1e6
   // dofs) faster than one symmetric Gauss-Seidel sweep in two runs of the study, for
   // one to three more iterations (docs/benchmarks.md, "MueLu choices";

@@ -64,6 +64,7 @@ struct NodeSelector {
   enum class Kind { Point, Segment, Box } kind = Kind::Point;
   double x = 0, y = 0;    // point, or the segment's first end
   double x2 = 0, y2 = 0;  // the segment's second end
+  double z = 0;           // a point's z (3D; segments are 2D)
   Box box{};
   std::string where;  // scene key path, for messages
 };
@@ -71,7 +72,7 @@ struct NodeSelector {
 struct Constraint {
   NodeSelector at;
   std::optional<double> value[kMaxDim];  // prescribed u, v
-  // Where the value is an expression of x and y (a grip that opens a wedge, a linear
+  // Where the value is an expression of x, y (and z) (a grip that opens a wedge, a linear
   // profile): its text, evaluated at each selected node; empty for a number.
   std::string expression[kMaxDim];
   std::string where[kMaxDim];           // its scene key, for messages

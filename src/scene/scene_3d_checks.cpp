@@ -1,5 +1,6 @@
 #include "scene/scene_3d_checks.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -11,10 +12,14 @@ namespace fempd {
 void check_3d_scene(const Scene& scene) {
   if (scene.domain.dim != 3) return;
   auto refuse = [](const std::string& key, const std::string& why) {
-    throw Error("scene key '" + key + "': " + why + " (3D scenes are imposed-displacement runs of one material "
-                "with bond-based PD so far: issue #12)");
+    throw Error("scene key '" + key + "': " + why + " (3D scenes are of one material, bond-based PD, without "
+                "cracks, so far: issue #12)");
   };
   if (!scene.material.zones.empty()) refuse("material.zones", "material zones are 1D and 2D only");
+  std::string prec = scene.solver.preconditioner;
+  for (char& c : prec) c = char(std::tolower((unsigned char)c));
+  if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative && prec == "geometric")
+    refuse("solver.preconditioner", "the geometric hierarchy coarsens 2D grids; use MueLu (the 3D default)");
   if (scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
     refuse("peridynamics.model", "state-based PD is 1D and 2D only");
   // Bond-based PD in 3D has nu = 1/4 whatever the scene says (docs/theory.md,

@@ -560,6 +560,9 @@ NodeSelector read_selector(const SceneNode& item, const DomainSpec& dom) {
   const int given = int(item.has("point")) + int(item.has("segment")) + int(item.has("box"));
   if (given != 1)
     throw Error("scene key '" + item.path() + "': give exactly one of 'point', 'segment' or 'box'");
+  if (item.has("segment") && dom.dim == 3)
+    throw Error("scene key '" + item.key_path("segment") + "': segments select nodes in 2D; in 3D give a box "
+                "(flat for a face or an edge: min = max)");
   if (item.has("segment")) {
     const SceneNode seg = item.child("segment");
     if (!seg.is_sequence() || seg.size() != 2)
@@ -572,15 +575,24 @@ NodeSelector read_selector(const SceneNode& item, const DomainSpec& dom) {
   }
   if (item.has("point")) {
     sel.kind = NodeSelector::Kind::Point;
-    std::tie(sel.x, sel.y) = read_point(item.child("point"), dom);
+    const SceneNode point = item.child("point");
+    if (dom.dim == 3) {
+      const std::vector<double> p = point.as_numbers();
+      if (p.size() != 3)
+        throw Error("scene key '" + point.path() + "': expected 3 coordinate(s), got " + std::to_string(p.size()));
+      sel.x = p[0], sel.y = p[1], sel.z = p[2];
+    } else {
+      std::tie(sel.x, sel.y) = read_point(point, dom);
+    }
     sel.where = item.key_path("point");
   } else {
     const SceneNode b = item.child("box");
     sel.kind = NodeSelector::Kind::Box;
-    // A selector box may be flat (a line of nodes): min = max is allowed.
+    // A selector box may be flat (a line of nodes, a face): min = max is allowed.
     std::tie(sel.box.xmin, sel.box.xmax) = read_range(b, "x", true);
-    if (dom.dim == 2) std::tie(sel.box.ymin, sel.box.ymax) = read_range(b, "y", true);
+    if (dom.dim >= 2) std::tie(sel.box.ymin, sel.box.ymax) = read_range(b, "y", true);
     else sel.box.ymin = -kUnbounded, sel.box.ymax = kUnbounded;
+    if (dom.dim == 3) std::tie(sel.box.zmin, sel.box.zmax) = read_range(b, "z", true);
     sel.where = b.path();
   }
   return sel;
@@ -591,7 +603,7 @@ void read_job(const SceneNode& root, Scene& scene) {
   const std::string type = lower(job.text("type"));
   const int dim = scene.domain.dim;
   const char* comp_names[3] = {"u", "v", "w"};
-  const char* force_names[2] = {"fx", "fy"};
+  const char* force_names[3] = {"fx", "fy", "fz"};
   if (type == "imposed_displacement" || type == "imposed") {
     scene.job = JobType::ImposedDisplacement;
     scene.matrix_free = job.flag_or("matrix_free", true);
@@ -602,9 +614,6 @@ void read_job(const SceneNode& root, Scene& scene) {
       scene.displacement.push_back(text);
     }
   } else if (type == "static") {
-    if (dim == 3)
-      throw Error("scene key 'job.type': 3D scenes are imposed_displacement runs so far (static 3D solves: "
-                  "issue #12)");
     scene.job = JobType::Static;
     if (const auto cons = job.optional_child("constraints")) {
       if (!cons->is_sequence()) throw Error("scene key 'job.constraints': expected a list");
@@ -629,7 +638,9 @@ void read_job(const SceneNode& root, Scene& scene) {
           }
         if (!any)
           throw Error("scene key '" + item.path() + "': a constraint needs " +
-                      (dim == 1 ? std::string("'u'") : std::string("'u' and/or 'v'")));
+                      (dim == 1   ? std::string("'u'")
+                       : dim == 2 ? std::string("'u' and/or 'v'")
+                                  : std::string("one or more of 'u', 'v', 'w'")));
         scene.constraints.push_back(con);
       }
     }
@@ -647,12 +658,17 @@ void read_job(const SceneNode& root, Scene& scene) {
           }
         if (!any)
           throw Error("scene key '" + item.path() + "': a load needs " +
-                      (dim == 1 ? std::string("'fx'") : std::string("'fx' and/or 'fy'")));
+                      (dim == 1   ? std::string("'fx'")
+                       : dim == 2 ? std::string("'fx' and/or 'fy'")
+                                  : std::string("one or more of 'fx', 'fy', 'fz'")));
         scene.loads.push_back(load);
       }
     }
     if (const auto tr = job.optional_child("tractions")) {
       if (dim == 1) throw Error("scene key 'job.tractions': tractions need a 2D domain (use loads in 1D)");
+      if (dim == 3)
+        throw Error("scene key 'job.tractions': tractions act on 2D edges; in 3D give the face's nodal forces as "
+                    "loads on boxes (issue #12)");
       if (!tr->is_sequence()) throw Error("scene key 'job.tractions': expected a list");
       const char* traction_names[2] = {"tx", "ty"};
       for (size_t i = 0; i < tr->size(); ++i) {
@@ -686,7 +702,9 @@ SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break) {
   // and at 3.2e5 dofs its re-solves after a breaking round took 1.2x MueLu's
   // (docs/fracture.md), so scenes with cracks or bond failure keep MueLu, whose
   // aggregates follow the broken bonds.
-  s.preconditioner = dim == 1 ? "RILUK" : bonds_break ? "MueLu" : "geometric";
+  // In 3D: MueLu with the six rigid-body modes (the geometric hierarchy coarsens
+  // planes: linalg/precond_geometric.cpp).
+  s.preconditioner = dim == 1 ? "RILUK" : bonds_break || dim == 3 ? "MueLu" : "geometric";
   const auto node = root.optional_child("solver");
   if (!node) {
     s.residual_check = 10.0 * s.tolerance;

@@ -53,6 +53,18 @@ peridynamics: {m: 2}
 job: {type: imposed_displacement, displacement: {u: "x * y", v: "z", w: "x * z"}}
 )";
 
+// The cube fixed on its bottom face and pulled at a top corner (static, 3D).
+const std::string kCubeStatic = R"(
+domain: {dimension: 3, x: [0, 1], y: [0, 1], z: [0, 1], spacing: 0.125}
+material: {E: 1, nu: 0.25}
+regions: {pd: [{x: [0.25, 0.75], y: [0.25, 0.75], z: [0.25, 0.75]}]}
+peridynamics: {m: 2}
+job:
+  type: static
+  constraints: [{box: {x: [0, 1], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]
+  loads: [{point: [1, 1, 1], fz: 1}]
+)";
+
 const std::string kCracked = R"(
 domain: {dimension: 2, x: [0, 6], y: [0, 6], spacing: 0.5}
 material: {E: 1, nu: 0.3333333333333333}
@@ -294,7 +306,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"cube_region_without_z", replace(kCube, ", z: [0.25, 0.75]", ""), {}, "'regions.pd[0].z' is missing"},
         BadScene{"cube_region_outside", kCube, {"regions.pd=[{x: [0.25, 0.75], y: [0.25, 0.75], z: [0.5, 1.5]}]"}, "'regions.pd[0]': the PD region x in [0.25, 0.75], y in [0.25, 0.75], z in [0.5, 1.5] lies outside the domain"},
         BadScene{"cube_nu", kCube, {"material.nu=0.3"}, "'material.nu': bond-based PD in 3D has nu = 1/4, got 0.3"},
-        BadScene{"cube_static", kCube, {"job.type=static"}, "'job.type': 3D scenes are imposed_displacement runs so far"},
+        BadScene{"cube_traction", kCubeStatic, {"job.tractions=[{segment: [[0, 0], [1, 0]], tx: 1}]"}, "'job.tractions': tractions act on 2D edges"},
+        BadScene{"cube_segment", kCubeStatic, {"job.loads=[{segment: [[0, 0, 0], [1, 0, 0]], fx: 1}]"}, "segments select nodes in 2D; in 3D give a box"},
+        BadScene{"cube_point_of_two", kCubeStatic, {"job.loads=[{point: [1, 1], fx: 1}]"}, "'job.loads[0].point': expected 3 coordinate(s), got 2"},
+        BadScene{"cube_point_off_grid", kCubeStatic, {"job.loads=[{point: [1, 1, 0.3], fx: 1}]"}, "no node at (1, 1, 0.3)"},
+        BadScene{"cube_geometric", kCubeStatic, {"solver.preconditioner=geometric"}, "'solver.preconditioner': the geometric hierarchy coarsens 2D grids"},
+        BadScene{"cube_free_rotation", kCubeStatic, {"job.constraints=[{box: {x: [0, 0], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]"}, "the rigid-body rotation about y is free"},
+        BadScene{"cube_load_without_force", kCubeStatic, {"job.loads=[{point: [1, 1, 1]}]"}, "a load needs one or more of 'fx', 'fy', 'fz'"},
         BadScene{"cube_lps", kCube, {"peridynamics.model=lps"}, "'peridynamics.model': state-based PD is 1D and 2D only"},
         BadScene{"cube_zones", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], z: [0, 1], E: 2}]"}, "'material.zones': material zones are 1D and 2D only"},
         BadScene{"cube_cutouts", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0, 0.5]}]"}, "'domain.cutouts': cut-outs are 2D only so far"},
