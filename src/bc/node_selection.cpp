@@ -46,7 +46,7 @@ std::vector<GO> select_nodes(const GridDesc& grid, const NodeSelector& sel) {
         (three && (sel.z < grid.z0 - tol || sel.z > z1 + tol)))
       throw Error("scene key '" + sel.where + "': the point " + point_text(grid, sel.x, sel.y, sel.z) +
                   " lies outside the domain");
-    const double dist = grid.dx * std::sqrt((fi - ri) * (fi - ri) + (fj - rj) * (fj - rj) + (fk - rk) * (fk - rk));
+    const double dist = grid.dx * (three ? std::hypot(fi - ri, fj - rj, fk - rk) : std::hypot(fi - ri, fj - rj));
     if (dist > tol)
       throw Error("scene key '" + sel.where + "': no node at " + point_text(grid, sel.x, sel.y, sel.z) +
                   " (the nearest is " +

@@ -16,6 +16,9 @@ void check_3d_scene(const Scene& scene) {
                 "cracks, so far: issue #12)");
   };
   if (!scene.material.zones.empty()) refuse("material.zones", "material zones are 1D and 2D only");
+  // s0 from G0 has no 3D formula here yet, and bond failure's load stepping and
+  // output are 1D and 2D (issue #13).
+  if (scene.fracture) refuse("fracture", "bond failure is 1D and 2D only");
   std::string prec = scene.solver.preconditioner;
   for (char& c : prec) c = char(std::tolower((unsigned char)c));
   if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative && prec == "geometric")

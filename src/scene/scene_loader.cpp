@@ -769,8 +769,9 @@ void coupling_warnings(const Scene& scene, std::vector<std::string>& warnings) {
   for (const Box& b : scene.pd_regions) pd_nodes += nodes_in_box(b, dom);
   const bool coupled = pd_nodes < dom.num_nodes();
   if (pd.micromodulus && coupled) {
-    const double from_E = dom.dim == 1 ? pd::micromodulus_1d(mat.E, mat.area, pd.delta)
-                                       : pd::micromodulus_2d(mat.E, mat.thickness, pd.delta, mat.plane);
+    const double from_E = dom.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, pd.delta)
+                          : dom.dim == 2 ? pd::micromodulus_2d(mat.E, mat.thickness, pd.delta, mat.plane)
+                                         : pd::micromodulus_3d(mat.E, pd.delta);
     constexpr double same_modulus = 1e-6;  // relative: a micromodulus typed with 7 digits matches
     if (std::fabs(*pd.micromodulus / from_E - 1.0) > same_modulus)
       warnings.push_back("peridynamics.micromodulus = " + format_number(*pd.micromodulus) + " is " +

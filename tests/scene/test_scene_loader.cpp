@@ -310,6 +310,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"cube_segment", kCubeStatic, {"job.loads=[{segment: [[0, 0, 0], [1, 0, 0]], fx: 1}]"}, "segments select nodes in 2D; in 3D give a box"},
         BadScene{"cube_point_of_two", kCubeStatic, {"job.loads=[{point: [1, 1], fx: 1}]"}, "'job.loads[0].point': expected 3 coordinate(s), got 2"},
         BadScene{"cube_point_off_grid", kCubeStatic, {"job.loads=[{point: [1, 1, 0.3], fx: 1}]"}, "no node at (1, 1, 0.3)"},
+        BadScene{"cube_fracture", kCubeStatic + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bond failure is 1D and 2D only"},
         BadScene{"cube_geometric", kCubeStatic, {"solver.preconditioner=geometric"}, "'solver.preconditioner': the geometric hierarchy coarsens 2D grids"},
         BadScene{"cube_free_rotation", kCubeStatic, {"job.constraints=[{box: {x: [0, 0], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]"}, "the rigid-body rotation about y is free"},
         BadScene{"cube_load_without_force", kCubeStatic, {"job.loads=[{point: [1, 1, 1]}]"}, "a load needs one or more of 'fx', 'fy', 'fz'"},
