@@ -11,7 +11,8 @@ bash scripts/apt_install.sh run_fuzz clang libclang-rt-14-dev
 inc="-Isrc -I. -isystem /usr/include/trilinos"
 mkdir -p build-fuzz/corpus
 clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $inc \
-  tests/fuzz/fuzz_scene.cpp src/scene/scene_loader.cpp src/scene/scene_node.cpp src/scene/expression.cpp src/scene/yaml_checks.cpp \
+  tests/fuzz/fuzz_scene.cpp src/scene/scene_loader.cpp src/scene/scene_3d_checks.cpp src/scene/scene_node.cpp \
+  src/scene/expression.cpp src/scene/yaml_checks.cpp \
   -lyaml-cpp -lmuparser -o build-fuzz/fuzz_scene
 cp inputs/*.yaml tests/fuzz/regressions/* build-fuzz/corpus/
 # -rss_limit_mb and -timeout turn memory blow-ups and hangs into failures too.
