@@ -1,11 +1,10 @@
 #include "scene/scene_3d_checks.hpp"
 
-#include <cctype>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "core/error.hpp"
+#include "scene/scene_text.hpp"
 
 namespace fempd {
 
@@ -19,9 +18,8 @@ void check_3d_scene(const Scene& scene) {
   // s0 from G0 has no 3D formula here yet, and bond failure's load stepping and
   // output are 1D and 2D (issue #13).
   if (scene.fracture) refuse("fracture", "bond failure is 1D and 2D only");
-  std::string prec = scene.solver.preconditioner;
-  for (char& c : prec) c = char(std::tolower((unsigned char)c));
-  if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative && prec == "geometric")
+  if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative &&
+      lower(scene.solver.preconditioner) == "geometric")
     refuse("solver.preconditioner", "the geometric hierarchy coarsens 2D grids; use MueLu (the 3D default)");
   if (scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
     refuse("peridynamics.model", "state-based PD is 1D and 2D only");
@@ -29,13 +27,9 @@ void check_3d_scene(const Scene& scene) {
   // "Peridynamics"): with another nu the FEM and PD regions would be two materials.
   const bool has_pd = !scene.pd_regions.empty() && scene.peridynamics;
   constexpr double same_nu = 1e-9;  // 0.25 typed in full
-  if (has_pd && std::fabs(scene.material.nu - 0.25) > same_nu) {
-    std::ostringstream nu;
-    nu.precision(10);
-    nu << scene.material.nu;
-    throw Error("scene key 'material.nu': bond-based PD in 3D has nu = 1/4, got " + nu.str() +
+  if (has_pd && std::fabs(scene.material.nu - 0.25) > same_nu)
+    throw Error("scene key 'material.nu': bond-based PD in 3D has nu = 1/4, got " + format_number(scene.material.nu) +
                 "; set material.nu: 0.25 (the finite elements take it too)");
-  }
 }
 
 }  // namespace fempd

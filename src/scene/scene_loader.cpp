@@ -12,6 +12,7 @@
 #include "kokkos_kernels/lps_law.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_3d_checks.hpp"
+#include "scene/scene_text.hpp"
 #include "scene/scene_node.hpp"
 #include "scene/yaml_checks.hpp"
 
@@ -27,18 +28,6 @@ bool mentions_coordinates(const std::string& text) {
     if ((k == 0 || !part_of_name(k - 1)) && (k + 1 == text.size() || !part_of_name(k + 1))) return true;
   }
   return false;
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
-std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
 }
 
 // A modulus or stiffness: positive and a normal double (a subnormal one has lost

@@ -30,3 +30,19 @@ def blocks(multiblock):
     while not it.IsDoneWithTraversal():
         yield it.GetCurrentMetaData().Get(vtk.vtkCompositeDataSet.NAME()), it.GetCurrentDataObject()
         it.GoToNextItem()
+
+
+def open_pvtu(out, ranks, fail):
+    """OUT/fempd.pvtu read whole with vtkXMLPUnstructuredGridReader: (data set, its
+    vtkGhostType array), after checking that it names RANKS pieces and carries the
+    ghost marks (fail(message) otherwise)."""
+    reader = vtk.vtkXMLPUnstructuredGridReader()
+    reader.SetFileName(os.path.join(out, "fempd.pvtu"))
+    reader.Update()
+    if reader.GetNumberOfPieces() != ranks:
+        fail(f"fempd.pvtu names {reader.GetNumberOfPieces()} pieces, expected {ranks}")
+    ds = reader.GetOutput()
+    ghost = ds.GetPointGhostArray()
+    if ghost is None:
+        fail("the VTU pieces carry no vtkGhostType")
+    return ds, ghost

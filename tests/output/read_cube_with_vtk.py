@@ -22,7 +22,7 @@ import sys
 
 import vtk
 
-from fempd_output import blocks, exodus_names, open_exodus
+from fempd_output import blocks, exodus_names, open_exodus, open_pvtu
 
 N, DX, A = 17, 0.125, 1e-3
 CELLS, PD_CELLS = 16 ** 3, 8 ** 3
@@ -108,15 +108,8 @@ def check_exodus(out, ranks, csv_rows):
 
 
 def check_vtu(out, ranks, csv_rows):
-    reader = vtk.vtkXMLPUnstructuredGridReader()
-    reader.SetFileName(os.path.join(out, "fempd.pvtu"))
-    reader.Update()
-    if reader.GetNumberOfPieces() != ranks:
-        fail(f"fempd.pvtu names {reader.GetNumberOfPieces()} pieces, expected {ranks}")
-    ds = reader.GetOutput()
-    pd, ghost = ds.GetPointData(), ds.GetPointGhostArray()
-    if ghost is None:
-        fail("the VTU pieces carry no vtkGhostType")
+    ds, ghost = open_pvtu(out, ranks, fail)
+    pd = ds.GetPointData()
     disp, region = pd.GetArray("displacement"), pd.GetArray("region")
     seen = set()
     for k in range(ds.GetNumberOfPoints()):

@@ -23,9 +23,7 @@ import math
 import os
 import sys
 
-import vtk
-
-from fempd_output import blocks, exodus_names, open_exodus
+from fempd_output import blocks, exodus_names, open_exodus, open_pvtu
 
 NX, NY, DX = 41, 21, 0.5
 A = 1e-3
@@ -107,17 +105,8 @@ def check_exodus(out, ranks, csv_rows):
 
 
 def check_vtu(out, ranks, csv_rows):
-    path = os.path.join(out, "fempd.pvtu")
-    reader = vtk.vtkXMLPUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    if reader.GetNumberOfPieces() != ranks:
-        fail(f"fempd.pvtu names {reader.GetNumberOfPieces()} pieces, expected {ranks}")
-    ds = reader.GetOutput()
+    ds, ghost = open_pvtu(out, ranks, fail)
     pd = ds.GetPointData()
-    ghost = ds.GetPointGhostArray()
-    if ghost is None:
-        fail("the VTU pieces carry no vtkGhostType")
     disp, region = pd.GetArray("displacement"), pd.GetArray("region")
     seen = set()
     for k in range(ds.GetNumberOfPoints()):
