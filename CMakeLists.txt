@@ -70,6 +70,7 @@ add_library(fempd_lib STATIC
   src/model/bond_window.cpp
   src/model/crack_checks.cpp
   src/model/region_growth.cpp
+  src/model/partition_counts.cpp
   src/model/finite_checks.cpp
   src/model/model.cpp
   src/model/resource_estimate.cpp

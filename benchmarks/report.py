@@ -182,6 +182,28 @@ def scaling_section(rows, out):
                 n, n, P, owned, band_ghosts, band_ghosts / owned, band_msgs, block_ghosts, block_ghosts / owned))
     out.append("\nBands stop paying off once n / P approaches R (1000 x 1000 on 1024 ranks: under one row per "
                "rank, more ghosts than owned nodes); a 2D block decomposition is the next step for that regime.\n")
+    # 3D: bands are slabs of planes, each importing R planes of n^2 nodes from either side.
+    out.append("In 3D a band is a slab of planes: an n x n x n grid's band rank owns n^3/P nodes and imports "
+               "2 R n^2 ghost nodes, from 2 ceil(R / (n/P)) ranks once a slab is thinner than R planes. A block "
+               "split into P boxes of side s = n / P^(1/3) would import at most 6 R s^2 + 12 R^2 s + 8 R^3 "
+               "(faces, edges, corners of the box grown by R) from 26 neighbours. summary.json's `partition` "
+               "reports the real counts of a run (`owned_nodes`, `ghost_nodes`, `neighbour_ranks` per rank; "
+               "tests/model/test_partition_counts.cpp checks them against a brute-force walk of the families).\n")
+    out.append("| grid | P | owned per rank | band ghosts | band ghosts / owned | band messages | block ghosts | block ghosts / owned |")
+    out.append("|---|---|---|---|---|---|---|---|")
+    for n in [100, 1000]:
+        for P in [64, 1024]:
+            owned = n ** 3 / P
+            planes_per_rank = n / P
+            band_ghosts = 2 * R * n * n
+            band_msgs = 2 * math.ceil(R / planes_per_rank) if planes_per_rank < R else 2
+            side = n / P ** (1.0 / 3.0)
+            block_ghosts = 6 * R * side * side + 12 * R * R * side + 8 * R ** 3
+            out.append("| %d^3 | %d | %.0f | %.0f | %.2f | %d | %.0f | %.3f |" % (
+                n, P, owned, band_ghosts, band_ghosts / owned, band_msgs, block_ghosts, block_ghosts / owned))
+    out.append("\nIn 3D bands fail much sooner: 100^3 on 64 ranks imports five times its owned nodes from 6 ranks "
+               "(the figure issue #12 gives; a block split: 1.3 times), and on 1024 ranks 82 times from 82 ranks. fempd still "
+               "splits by bands; the block partition (a Tpetra map over boxes of the grid) is open (issue #12).\n")
 
 
 def interpolate_time(curve, error):

@@ -34,7 +34,8 @@ fempd_add_gtest(NAME test_scene RANKS 1 2 LABELS quick
 fempd_add_gtest(NAME test_model RANKS 1 2 3 LABELS quick
   SOURCES model/test_finite_checks.cpp
           model/test_resource_estimate.cpp
-          model/test_region_growth.cpp)
+          model/test_region_growth.cpp
+          model/test_partition_counts.cpp)
 fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
   SOURCES core/test_collective.cpp
           bc/test_node_selection.cpp

@@ -18,6 +18,7 @@
 #include "core/mpi_utils.hpp"
 #include "diagnostics/out_of_balance_force.hpp"
 #include "model/finite_checks.hpp"
+#include "model/partition_counts.hpp"
 #include "model/model.hpp"
 #include "model/resource_estimate.hpp"
 #include "output/console_report.hpp"
@@ -187,6 +188,7 @@ class SceneRun {
     res_.nnz = -1;
     u_ = collectively(comm_, [&] { return imposed_displacement(scene_, model()); });
     u_columns_ = importer.to_columns(u_);
+    res_.partition = count_partition(matrix_free_->columns, model().num_nodes(), comm_);
     matrix_free_apply(*matrix_free_, u_columns_, f_);
     progress_("f = K u, matrix-free");
   }
@@ -212,6 +214,7 @@ class SceneRun {
   void record_matrix() {
     res_.nnz = system_->global_nnz();
     res_.matrix_bytes = stored_matrix_bytes(rows_, comm_);
+    res_.partition = count_partition(rows_.columns, model().num_nodes(), comm_);
   }
 
   void solve() {

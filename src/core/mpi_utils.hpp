@@ -62,4 +62,11 @@ inline BlockRange block_partition(long long n, int rank, int size) {
   return r;
 }
 
+// The rank whose block_partition range holds item g (0 <= g < n).
+inline int block_owner(long long n, long long g, int size) {
+  const long long base = n / size, extra = n % size;
+  const long long long_part = extra * (base + 1);  // the first `extra` ranks own base + 1
+  return int(g < long_part ? g / (base + 1) : extra + (g - long_part) / base);
+}
+
 }  // namespace fempd

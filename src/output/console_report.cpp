@@ -103,6 +103,13 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 res.matrix_bytes / 1e6, double(res.matrix_bytes) / res.nnz);
   else
     std::printf("memory: peak %.1f MB per rank (max), no matrix stored\n", peak);
+  const PartitionCounts& part = res.partition;
+  if (res.ranks > 1 && !part.owned.empty()) {
+    int neighbours = 0;
+    for (int n : part.neighbours) neighbours = n > neighbours ? n : neighbours;
+    std::printf("partition: %d ranks in bands of node ids, ghost nodes up to %.3g x the owned ones, imports from "
+                "up to %d rank(s)\n", res.ranks, part.largest_ghost_ratio(), neighbours);
+  }
   if (!out_dir.empty()) {
     std::string files = out_dir + "/summary.json";
     if (scene.output.exodus) files += ", " + out_dir + (res.ranks == 1 ? "/fempd.e" : "/fempd.e.*");

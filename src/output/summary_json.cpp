@@ -99,6 +99,12 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                  {"matrix_bytes", res.matrix_bytes},
                  {"matrix_free", res.nnz < 0},
                  {"bytes_per_nonzero", res.nnz > 0 ? json(double(res.matrix_bytes) / double(res.nnz)) : json(nullptr)}};
+  if (!res.partition.owned.empty())
+    j["partition"] = {{"scheme", "bands of node ids"},
+                      {"owned_nodes", res.partition.owned},
+                      {"ghost_nodes", res.partition.ghosts},
+                      {"neighbour_ranks", res.partition.neighbours},
+                      {"largest_ghosts_per_owned", res.partition.largest_ghost_ratio()}};
   j["timing_s"] = {{"neighbors", res.timing.neighbors},
                    {"assembly", res.timing.assembly},
                    {"solve", res.timing.solve},

@@ -10,6 +10,7 @@
 #include "diagnostics/equilibrium.hpp"
 #include "linalg/linear_system.hpp"
 #include "results/fracture_result.hpp"
+#include "results/partition_counts.hpp"
 
 namespace fempd {
 
@@ -47,6 +48,7 @@ struct RunResult {
   Timings timing;
   std::vector<double> peak_rss_mb;  // per rank, at the end of the run
   long long matrix_bytes = 0;       // global: row pointers + column indices + values
+  PartitionCounts partition;        // owned and ghost nodes per rank (every rank has it)
   NodeTable nodes_table;  // rank 0 only
 };
 
