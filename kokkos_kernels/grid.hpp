@@ -75,6 +75,14 @@ struct Box {
   double zmin = -kUnbounded, zmax = kUnbounded;
 };
 
+// The axis (0, 1, 2) in which a 3D box is flat (min = max: a face), or -1 unless
+// exactly one is.
+inline int flat_axis(const Box& b) {
+  const bool flat[3] = {b.xmin == b.xmax, b.ymin == b.ymax, b.zmin == b.zmax};
+  if (int(flat[0]) + int(flat[1]) + int(flat[2]) != 1) return -1;
+  return flat[0] ? 0 : flat[1] ? 1 : 2;
+}
+
 KOKKOS_INLINE_FUNCTION bool box_contains(const Box& B, int dim, double x, double y, double tol, double z = 0.0) {
   return x >= B.xmin - tol && x <= B.xmax + tol &&
          (dim == 1 || (y >= B.ymin - tol && y <= B.ymax + tol)) &&

@@ -1,9 +1,12 @@
 #include "bc/boundary_conditions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "bc/node_selection.hpp"
 #include "core/error.hpp"
@@ -78,6 +81,33 @@ std::vector<GO> select_body_nodes(const GridDesc& grid, const NodeSelector& at, 
   return nodes;
 }
 
+// A 3D traction's consistent nodal forces are t times each node's share of the face:
+// the nodes of a flat box, a rectangle of n1 x n2 nodes on a grid plane normal to
+// `axis`; each of its (n1 - 1)(n2 - 1) cell faces gives each of its four corners
+// dx^2 / 4 (the bilinear face of the hexahedron: exact for a uniform traction).
+std::vector<double> face_shares(const GridDesc& grid, const std::vector<GO>& nodes, int axis,
+                                const std::string& where) {
+  auto index = [&](GO n, int a) { return a == 0 ? grid.ix(n) : a == 1 ? grid.iy(n) : grid.iz(n); };
+  const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;  // the face's two in-plane axes
+  GO lo1 = 0, hi1 = -1, lo2 = 0, hi2 = -1;
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    const GO p = index(nodes[k], a1), q = index(nodes[k], a2);
+    if (k == 0) lo1 = hi1 = p, lo2 = hi2 = q;
+    lo1 = std::min(lo1, p), hi1 = std::max(hi1, p), lo2 = std::min(lo2, q), hi2 = std::max(hi2, q);
+  }
+  if (nodes.empty() || hi1 == lo1 || hi2 == lo2)
+    throw Error("scene key '" + where + "': a traction needs a face covering at least one grid cell (" +
+                std::to_string(nodes.size()) + " node(s) selected)");
+  std::vector<double> share(nodes.size());
+  const double quarter = 0.25 * grid.dx * grid.dx;
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    const GO p = index(nodes[k], a1), q = index(nodes[k], a2);
+    const int cells = (p > lo1 && p < hi1 ? 2 : 1) * (q > lo2 && q < hi2 ? 2 : 1);  // cell faces at the node
+    share[k] = quarter * cells;
+  }
+  return share;
+}
+
 }  // namespace
 
 BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& model) {
@@ -142,21 +172,29 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
         if (dof >= d0 && dof < d0 + n_dofs) h_loads(dof - d0) += load.force[c];
       }
   }
-  // Tractions: consistent nodal forces t * thickness * dx / 2 per edge end.
-  const double thickness = scene.material.thickness;
+  // Tractions: consistent nodal forces, t times each node's share of the loaded edge
+  // (2D: t * thickness * dx / 2 per edge end) or face (3D: face_shares).
+  auto add_force = [&](GO n, auto&& force_of_component) {
+    for (int c = 0; c < dim; ++c) {
+      const GO dof = n * dim + c;
+      if (dof >= d0 && dof < d0 + n_dofs) h_loads(dof - d0) += force_of_component(c);
+    }
+  };
   for (const Traction& tr : scene.tractions) {
     const std::vector<GO> nodes = select_body_nodes(grid, tr.at, cutouts);
+    if (dim == 3) {
+      const std::vector<double> share = face_shares(grid, nodes, flat_axis(tr.at.box), tr.at.where);
+      for (size_t k = 0; k < nodes.size(); ++k) add_force(nodes[k], [&](int c) { return tr.t[c] * share[k]; });
+      continue;
+    }
     if (nodes.size() < 2)
       throw Error("scene key '" + tr.at.where + "': a traction needs a segment covering at least one grid edge");
+    const double thickness = scene.material.thickness;
     for (size_t k = 0; k + 1 < nodes.size(); ++k) {
       const double len = std::hypot(grid.x(nodes[k + 1]) - grid.x(nodes[k]), grid.y(nodes[k + 1]) - grid.y(nodes[k]));
       if (std::fabs(len - grid.dx) > kCoordinateResolution * grid.dx)
         throw Error("scene key '" + tr.at.where + "': a traction segment must run along a grid line");
-      for (GO n : {nodes[k], nodes[k + 1]})
-        for (int c = 0; c < dim; ++c) {
-          const GO dof = n * dim + c;
-          if (dof >= d0 && dof < d0 + n_dofs) h_loads(dof - d0) += 0.5 * tr.t[c] * thickness * grid.dx;
-        }
+      for (GO n : {nodes[k], nodes[k + 1]}) add_force(n, [&](int c) { return 0.5 * tr.t[c] * thickness * grid.dx; });
     }
   }
   Kokkos::deep_copy(bc.fixed, h_fixed);

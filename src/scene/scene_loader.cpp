@@ -655,24 +655,28 @@ void read_job(const SceneNode& root, Scene& scene) {
     }
     if (const auto tr = job.optional_child("tractions")) {
       if (dim == 1) throw Error("scene key 'job.tractions': tractions need a 2D domain (use loads in 1D)");
-      if (dim == 3)
-        throw Error("scene key 'job.tractions': tractions act on 2D edges; in 3D give the face's nodal forces as "
-                    "loads on boxes (issue #12)");
       if (!tr->is_sequence()) throw Error("scene key 'job.tractions': expected a list");
-      const char* traction_names[2] = {"tx", "ty"};
+      const char* traction_names[3] = {"tx", "ty", "tz"};
       for (size_t i = 0; i < tr->size(); ++i) {
         const SceneNode item = tr->element(i);
         Traction t;
         t.at = read_selector(item, scene.domain);
-        if (t.at.kind != NodeSelector::Kind::Segment)
+        // 2D: along an edge segment; 3D: over a face, a box flat in one axis
+        // (src/bc/boundary_conditions.cpp turns either into consistent nodal forces).
+        if (dim == 2 && t.at.kind != NodeSelector::Kind::Segment)
           throw Error("scene key '" + item.path() + "': a traction acts on a 'segment' of the boundary");
+        if (dim == 3 && (t.at.kind != NodeSelector::Kind::Box || flat_axis(t.at.box) < 0))
+          throw Error("scene key '" + item.path() + "': in 3D a traction acts on a face: give a 'box' flat in "
+                      "exactly one axis (min = max), e.g. box: {x: [0, 1], y: [0, 1], z: [1, 1]}");
         bool any = false;
         for (int c = 0; c < dim; ++c)
           if (item.has(traction_names[c])) {
             t.t[c] = item.number(traction_names[c]);
             any = true;
           }
-        if (!any) throw Error("scene key '" + item.path() + "': a traction needs 'tx' and/or 'ty'");
+        if (!any)
+          throw Error("scene key '" + item.path() + "': a traction needs " +
+                      (dim == 2 ? std::string("'tx' and/or 'ty'") : std::string("one or more of 'tx', 'ty', 'tz'")));
         scene.tractions.push_back(t);
       }
     }

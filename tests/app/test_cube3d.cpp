@@ -139,3 +139,61 @@ TEST(Cube3D, ForcesDoNotDependOnTheRanks) {
     EXPECT_EQ(all.nodes_table.out_of_balance, one.nodes_table.out_of_balance);
   }
 }
+
+// Face tractions (job.tractions on a flat box, src/bc/boundary_conditions.cpp): a
+// cube on rollers at z = 0 pulled by a uniform tz on z = 2. The consistent nodal
+// forces are sigma dx^2 / 4 per cell face at each corner (corner, edge and inside
+// nodes of the face in 1 : 2 : 4), summing to sigma A; and the solution is uniaxial
+// stress, u = -nu sigma x / E, v = -nu sigma y / E, w = sigma z / E, which trilinear
+// hexahedra and PD rows with whole families hold exactly: FEM-only, and coupled with a
+// PD box inside.
+class CubeTraction : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CubeTraction, UniformTractionGivesUniaxialStress) {
+  const std::string pd = std::string(GetParam()) == "coupled" ? "[{x: [0.5, 1.5], y: [0.5, 1.5], z: [0.5, 1.5]}]" : "[]";
+  const double E = 2, nu = 0.25, sigma = 0.3, dx = 0.125;
+  const std::string yaml = R"(
+domain: {dimension: 3, x: [0, 2], y: [0, 2], z: [0, 2], spacing: 0.125}
+material: {E: 2, nu: 0.25}
+regions: {pd: )" + pd + R"(}
+peridynamics: {m: 2}
+output: {csv: true}
+job:
+  type: static
+  constraints:
+    - {box: {x: [0, 2], y: [0, 2], z: [0, 0]}, w: 0}
+    - {point: [0, 0, 0], u: 0, v: 0}
+    - {point: [2, 0, 0], v: 0}
+  tractions: [{box: {x: [0, 2], y: [0, 2], z: [2, 2]}, tz: 0.3}]
+)";
+  const RunResult r = testkit::run_quiet(yaml);
+  ASSERT_TRUE(r.solve && r.solve->converged);
+  EXPECT_EQ(r.pd_nodes > 0, std::string(GetParam()) == "coupled");
+  EXPECT_NEAR(r.equilibrium.sum_external[2], sigma * 4.0, 1e-14);
+  EXPECT_EQ(r.equilibrium.sum_external[0], 0.0);
+  EXPECT_NEAR(r.equilibrium.sum_reactions[2], -sigma * 4.0, 1e-9);
+  double worst = 0;
+  int top = 0;
+  if (mpi_rank(testkit::world()) == 0) {
+    const NodeTable& t = r.nodes_table;
+    ASSERT_EQ(t.z.size(), size_t(17 * 17 * 17));
+    for (size_t n = 0; n < t.x.size(); ++n) {
+      const double want[3] = {-nu * sigma * t.x[n] / E, -nu * sigma * t.y[n] / E, sigma * t.z[n] / E};
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(t.u[3 * n + c] - want[c]));
+      if (t.z[n] < 2 - 1e-9) {
+        EXPECT_EQ(t.external[3 * n + 2], 0.0) << "node " << n;
+        continue;
+      }
+      ++top;
+      const bool x_edge = t.x[n] < 1e-9 || t.x[n] > 2 - 1e-9, y_edge = t.y[n] < 1e-9 || t.y[n] > 2 - 1e-9;
+      const double cells = (x_edge ? 1 : 2) * (y_edge ? 1 : 2);
+      EXPECT_NEAR(t.external[3 * n + 2], sigma * dx * dx / 4 * cells, 1e-16) << "node " << n;
+    }
+  }
+  MPI_Bcast(&worst, 1, MPI_DOUBLE, 0, testkit::world());
+  MPI_Bcast(&top, 1, MPI_INT, 0, testkit::world());
+  EXPECT_EQ(top, 17 * 17);
+  EXPECT_LT(worst, 1e-8 * sigma * 2 / E) << "against the uniaxial-stress field (solver accuracy)";
+}
+INSTANTIATE_TEST_SUITE_P(Cube3D, CubeTraction, ::testing::Values("fem", "coupled"),
+                         [](const auto& info) { return std::string(info.param); });

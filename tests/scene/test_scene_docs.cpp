@@ -90,6 +90,14 @@ fracture: {critical_stretch: 0.01, load_steps: 2, grow_pd: {strain: 0.6, margin:
 job: {type: static, constraints: [{segment: [[0, 0], [0, 1]], u: 0, v: 0}, {segment: [[2, 0], [2, 1]], u: 0.02}]}
 )");
   scenes.push_back(R"(
+domain: {dimension: 3, x: [0, 1], y: [0, 1], z: [0, 1], spacing: 0.5}
+material: {E: 1, nu: 0.25}
+job:
+  type: static
+  constraints: [{box: {x: [0, 1], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]
+  tractions: [{box: {x: [0, 1], y: [0, 1], z: [1, 1]}, tx: 1, ty: 1, tz: 1}]
+)");
+  scenes.push_back(R"(
 domain: {dimension: 1, x: [0, 1], spacing: 0.5}
 material: {E: 1, area: 2}
 job: {type: imposed_displacement, displacement: {u: x}}
