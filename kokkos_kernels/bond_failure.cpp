@@ -21,7 +21,8 @@ KOKKOS_INLINE_FUNCTION void for_each_intact_bond(const StretchInput& in, GO n, d
     const double r = e.s * grid.dx;
     const LO lc = in.columns.local(col);
     double s = (double(e.di) * grid.dx / r) * (in.u_col(lc * dim) - in.u_col(own * dim));
-    if (dim == 2) s += (double(e.dj) * grid.dx / r) * (in.u_col(lc * dim + 1) - in.u_col(own * dim + 1));
+    if (dim >= 2) s += (double(e.dj) * grid.dx / r) * (in.u_col(lc * dim + 1) - in.u_col(own * dim + 1));
+    if (dim == 3) s += (double(e.dk) * grid.dx / r) * (in.u_col(lc * dim + 2) - in.u_col(own * dim + 2));
     f(q, s / r * inv_s0, in.regions.is_pd(col));
   }
 }
@@ -68,6 +69,14 @@ double cut_energy_2d(const DeviceView<StencilEntry*>& stencil, double c, double 
   for (size_t k = 0; k < h.extent(0); ++k)
     if (h(k).dj > 0) sum += double(h(k).dj) * h(k).s * h(k).beta;
   return 0.5 * c * s0 * s0 * thickness * dx * dx * dx * dx * sum;
+}
+
+double cut_energy_3d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double dx) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
+  double sum = 0;
+  for (size_t k = 0; k < h.extent(0); ++k)
+    if (h(k).dk > 0) sum += double(h(k).dk) * h(k).s * h(k).beta;
+  return 0.5 * c * s0 * s0 * dx * dx * dx * dx * dx * sum;
 }
 
 double lps_cut_energy(const DeviceView<StencilEntry*>& stencil, const LpsMaterial& mat, int dim, double s0,

@@ -40,6 +40,13 @@ long long break_stretched_bonds(const StretchInput& in, double s0, double ratio_
 // what G0 is in the continuum (docs/theory.md, "Critical stretch").
 double cut_energy_2d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double thickness, double dx);
 
+// The same in 3D, per unit area of a plane cut between two node planes (dk > 0 crosses
+// it; the stencil's symmetry makes every axis alike): dk / dx^2 pairs of each offset
+// per unit area, each storing 1/2 c s0^2 |xi| (dx^3)^2 beta, so
+// 1/2 c s0^2 dx^5 sum_{dk > 0} dk |xi|/dx beta; against G0 = 6 E s0^2 delta / 5 with
+// c = 12 E / (pi delta^4) (docs/theory.md, "Critical stretch").
+double cut_energy_3d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double dx);
+
 // The same for the state-based model (lps_law.hpp), per unit cut area: every bond
 // crossing the cut at stretch s0, every other bond unstretched, in the whole
 // horizons of an infinite grid: the pair energy of the crossing bonds and the

@@ -46,7 +46,7 @@ def plot_fracture(out_dir, summary, rows, prefix):
                         fontsize=8)
         ax.set_xlabel("load factor (prescribed values and loads x factor)")
         ax.set_ylabel("load (work-conjugate to the prescribed values)")
-        ax.set_title("load history: %s" % summary["scene"], fontsize=9)
+        ax.set_title("load history: %s" % summary.get("run", summary["scene"]), fontsize=9)
         ax.grid(alpha=0.3)
         fig.tight_layout()
         paths.append(prefix + "load.png")
@@ -151,6 +151,11 @@ def plot_plate(summary, rows, prefix, scale=None):
 def plot_run(out_dir, prefix=None):
     summary, rows = load(out_dir)
     prefix = prefix or os.path.join(out_dir, "")
+    if summary["model"]["dimension"] == 3 and rows:
+        # A 3D block drawn as its top face (the largest z): the plots are plan views.
+        top = max(float(r["z"]) for r in rows)
+        rows = [r for r in rows if float(r["z"]) == top]
+        summary = dict(summary, scene="%s, face z = %g" % (summary["scene"], top), run=summary["scene"])
     paths = plot_fracture(out_dir, summary, rows, prefix)
     if summary["model"]["dimension"] == 1:
         return plot_bar(summary, rows, prefix) + paths

@@ -18,6 +18,7 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_lps_rows.cpp
           kokkos_kernels/test_material_zones.cpp
           kokkos_kernels/test_bond_state.cpp
+          kokkos_kernels/test_bond_failure_3d.cpp
           kokkos_kernels/test_cutouts.cpp
           kokkos_kernels/test_rigid_body_modes.cpp
           kokkos_kernels/test_moment_weights.cpp
@@ -65,6 +66,9 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
 # A 3D static solve refined once: seconds per solve, so not under the sanitizers.
 fempd_add_gtest(NAME test_beam3d_refinement RANKS 2 LABELS quick no_sanitize
   SOURCES app/test_beam3d_refinement.cpp)
+# The 3D slab (about a minute on two ranks, so not under the sanitizers).
+fempd_add_gtest(NAME test_fracture_3d RANKS 2 LABELS no_sanitize
+  SOURCES app/test_fracture_3d.cpp)
 # Crack growth, bond-based and state-based: load-stepped runs of seconds each, on their
 # own time budget (the rank-invariance check skips above 3 ranks).
 fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick
@@ -81,13 +85,22 @@ if(NOT FEMPD_SANITIZE)
 endif()
 file(MAKE_DIRECTORY ${PROJECT_SOURCE_DIR}/build/stress)
 
-# Every shipped scene runs, alone and on two ranks.
+# Every shipped scene runs, alone and on two ranks; the 3D crack growth (a minute on
+# two ranks, and run whole by tests/app/test_fracture_3d.cpp) on two only, and not
+# under the sanitizers.
 file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
+set(heavy_scenes slab3d_fracture)
 foreach(scene ${scenes})
   get_filename_component(stem ${scene} NAME_WE)
-  fempd_add_cli_test(NAME scene.${stem} RANKS 1 2 LABELS quick
-    ARGS run inputs/${scene} --out ${CMAKE_BINARY_DIR}/scene_runs/${stem}-np@NP@
-    EXPECT_OUTPUT "e_r")
+  if(stem IN_LIST heavy_scenes)
+    fempd_add_cli_test(NAME scene.${stem} RANKS 2 LABELS no_sanitize
+      ARGS run inputs/${scene} --out ${CMAKE_BINARY_DIR}/scene_runs/${stem}-np@NP@
+      EXPECT_OUTPUT "e_r")
+  else()
+    fempd_add_cli_test(NAME scene.${stem} RANKS 1 2 LABELS quick
+      ARGS run inputs/${scene} --out ${CMAKE_BINARY_DIR}/scene_runs/${stem}-np@NP@
+      EXPECT_OUTPUT "e_r")
+  endif()
 endforeach()
 
 # The command line and bad input: a clear message and a non-zero exit on every rank.

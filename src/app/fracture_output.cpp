@@ -13,7 +13,7 @@ FractureOutput::FractureOutput(const Scene& scene, const Model& model, const Fam
     : scene_(scene), model_(model), families_(families), dir_(dir), comm_(comm) {
   if (dir_.empty() || mpi_rank(comm_) != 0) return;
   history_ = std::fopen((dir_ + "/history.csv").c_str(), "w");
-  if (history_) std::fprintf(history_, "%s\n", history_header().c_str()), std::fflush(history_);
+  if (history_) std::fprintf(history_, "%s\n", history_header(model_.dim()).c_str()), std::fflush(history_);
 }
 
 FractureOutput::~FractureOutput() {

@@ -48,20 +48,90 @@ Energies energies(const DeviceView<const double*>& u, const DeviceView<const dou
   return out;
 }
 
+// The fields a finished step's sums read (owned dofs).
+struct StepFields {
+  DeviceView<const double*> loads, value, f, f_prev, u, u_prev, f_first, u_first, grip;
+  DeviceView<const std::uint8_t*> fixed;
+};
+struct StepSums {
+  double load[3] = {0, 0, 0}, reaction[3] = {0, 0, 0};  // per component; reactions at dofs prescribed non-zero
+  double stored2 = 0, work2 = 0;  // 2 x stored energy, 2 x the step's work increment
+  double grip_work = 0;           // sum R g over the dofs prescribed non-zero
+};
+// The sums as one array reduction (Kokkos' value_type[] protocol): per dof d of
+// component c = d % dim.
+struct StepSumsFunctor {
+  using value_type = double[];
+  using size_type = size_t;
+  static constexpr size_type value_count = 9;  // load x y z, reaction x y z, stored2, work2, grip_work
+  StepFields v;
+  int dim;
+  KOKKOS_INLINE_FUNCTION void operator()(const GO d, double* s) const {
+    const int c = int(d % dim);
+    s[c] += v.loads(d);
+    if (v.fixed(d) && v.value(d) != 0.0) {
+      s[3 + c] += v.f(d) - v.loads(d);
+      s[8] += (v.f(d) - v.loads(d)) * v.grip(d);
+    }
+    s[6] += v.u(d) * v.f(d);
+    // The work of the step: the elastic increment to its first solve (linear, so the
+    // trapezoid is exact), then the breaking rounds at fixed load, where prescribed
+    // displacements stay put and the applied loads do loads . du.
+    s[7] += (v.f_first(d) + v.f_prev(d)) * (v.u_first(d) - v.u_prev(d)) + 2.0 * v.loads(d) * (v.u(d) - v.u_first(d));
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* a, const volatile double* b) const {
+    for (size_type k = 0; k < value_count; ++k) a[k] += b[k];
+  }
+  KOKKOS_INLINE_FUNCTION void init(double* a) const {
+    for (size_type k = 0; k < value_count; ++k) a[k] = 0.0;
+  }
+};
+
+StepSums step_sums(const StepFields& in, int dim, MPI_Comm comm) {
+  double local[StepSumsFunctor::value_count];
+  Kokkos::parallel_reduce("fempd::fracture::step_sums", RangePolicy(0, in.u.extent(0)), StepSumsFunctor{in, dim},
+                          local);
+  double all[StepSumsFunctor::value_count];
+  MPI_Allreduce(local, all, int(StepSumsFunctor::value_count), MPI_DOUBLE, MPI_SUM, comm);
+  StepSums out;
+  for (int c = 0; c < 3; ++c) out.load[c] = all[c], out.reaction[c] = all[3 + c];
+  out.stored2 = all[6], out.work2 = all[7], out.grip_work = all[8];
+  return out;
+}
+
 }  // namespace
 
-std::string history_header() {
-  return "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
-         "imbalance_x,imbalance_y,stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes";
+// One column per load, reaction and imbalance component: x, y in 1D and 2D (y zero in
+// 1D, so every 1D and 2D history reads alike), x, y, z in 3D.
+std::string history_header(int dim) {
+  auto components = [&](const std::string& name) {
+    return name + "_x," + name + "_y" + (dim == 3 ? "," + name + "_z" : std::string());
+  };
+  return "step,load_factor,rounds,broken_step,broken_total," + components("load") + "," + components("reaction") +
+         ",load_measure," + components("imbalance") +
+         ",stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes";
 }
 
 std::string history_row(const LoadStep& s, int dim) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%.17g,%d,%lld,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.17g,%.17g,%.3e,%d,%d,%.6g,%lld",
-                s.step, s.load_factor, s.rounds, s.broken_step, s.broken_total, s.load[0], dim == 2 ? s.load[1] : 0.0,
-                s.reaction[0], dim == 2 ? s.reaction[1] : 0.0, s.load_measure, s.imbalance[0],
-                dim == 2 ? s.imbalance[1] : 0.0, s.stored_energy, s.external_work, s.energy_rise, s.iterations, s.setups, s.seconds, s.pd_nodes);
-  return buf;
+  const int n = dim == 3 ? 3 : 2;
+  auto components = [&](const double* v, const char* format) {
+    std::string out;
+    char buf[32];
+    for (int c = 0; c < n; ++c) {
+      std::snprintf(buf, sizeof buf, format, c < dim ? v[c] : 0.0);
+      out += (c > 0 ? "," : "") + std::string(buf);
+    }
+    return out;
+  };
+  char head[96], tail[192];
+  std::snprintf(head, sizeof head, "%d,%.17g,%d,%lld,%lld", s.step, s.load_factor, s.rounds, s.broken_step,
+                s.broken_total);
+  std::snprintf(tail, sizeof tail, "%.17g,%.17g,%.3e,%d,%d,%.6g,%lld", s.stored_energy, s.external_work,
+                s.energy_rise, s.iterations, s.setups, s.seconds, s.pd_nodes);
+  char measure[32];
+  std::snprintf(measure, sizeof measure, "%.17g", s.load_measure);
+  return std::string(head) + "," + components(s.load, "%.17g") + "," + components(s.reaction, "%.17g") + "," +
+         measure + "," + components(s.imbalance, "%.6e") + "," + tail;
 }
 
 FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, const BoundaryConditions& bc,
@@ -218,32 +288,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     if (solve_failed) break;
     // The state at the end of the step: forces, reactions, energies.
     ordered_apply(rows, dim, state.system->to_columns(u), f);
-    double sums[7] = {0, 0, 0, 0, 0, 0, 0};  // load x, y, reaction x, y, 2 x stored, 2 x work increment, sum R g
-    {
-      const auto loads_v = loads;
-      const auto value_v = value;
-      const auto fv = f, fp = f_prev, uv = u, up = u_prev, f1 = f_first, u1 = u_first;
-      const auto grip = bc.value;
-      double lx = 0, ly = 0, rx = 0, ry = 0, e2 = 0, w2 = 0, rg = 0;
-      Kokkos::parallel_reduce(
-          "fempd::fracture::step_sums", RangePolicy(0, n_dofs),
-          KOKKOS_LAMBDA(const GO d, double& a, double& b, double& c, double& e, double& g, double& h, double& p) {
-            const bool x = d % dim == 0;
-            (x ? a : b) += loads_v(d);
-            if (fixed(d) && value_v(d) != 0.0) {
-              (x ? c : e) += fv(d) - loads_v(d);
-              p += (fv(d) - loads_v(d)) * grip(d);
-            }
-            g += uv(d) * fv(d);
-            // The work of the step: the elastic increment to its first solve (linear,
-            // so the trapezoid is exact), then the breaking rounds at fixed load, where
-            // prescribed displacements stay put and the applied loads do loads . du.
-            h += (f1(d) + fp(d)) * (u1(d) - up(d)) + 2.0 * loads_v(d) * (uv(d) - u1(d));
-          },
-          lx, ly, rx, ry, e2, w2, rg);
-      const double mine[7] = {lx, ly, rx, ry, e2, w2, rg};
-      MPI_Allreduce(mine, sums, 7, MPI_DOUBLE, MPI_SUM, comm);
-    }
+    const StepSums sums = step_sums(StepFields{loads, value, f, f_prev, u, u_prev, f_first, u_first, bc.value, fixed}, dim, comm);
     {
       BoundaryConditions step_bc = bc;  // this step's loads; reactions come out of f
       step_bc.value = value;
@@ -251,10 +296,9 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
       const EquilibriumReport eq = static_equilibrium(f, step_bc, model, comm, reactions);
       for (int c = 0; c < dim; ++c) step.imbalance[c] = eq.imbalance[size_t(c)];
     }
-    work += 0.5 * sums[5];
-    step.load[0] = sums[0], step.load[1] = sums[1];
-    step.reaction[0] = sums[2], step.reaction[1] = sums[3];
-    step.stored_energy = 0.5 * sums[4];
+    work += 0.5 * sums.work2;
+    for (int c = 0; c < 3; ++c) step.load[c] = sums.load[c], step.reaction[c] = sums.reaction[c];
+    step.stored_energy = 0.5 * sums.stored2;
     if (step.rounds == 0) rise = 0;
     step.energy_rise = first_stored > 0 ? rise / first_stored : rise;
     step.external_work = work;
@@ -263,7 +307,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     step.seconds = max_over_ranks(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), comm);
     Kokkos::deep_copy(f_prev, f);
     Kokkos::deep_copy(u_prev, u);
-    step.load_measure = grip_max > 0 ? sums[6] / grip_max : std::hypot(step.load[0], step.load[1]);
+    step.load_measure = grip_max > 0 ? sums.grip_work / grip_max : std::hypot(step.load[0], step.load[1], step.load[2]);
     const double measure = step.load_measure;
     if (measure > out.peak_load) out.peak_load = measure, out.peak_step = step.step;
     if (double(step.broken_step) > spec.step_warning_fraction * double(all_bonds)) out.large_steps.push_back(step.step);

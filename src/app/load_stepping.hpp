@@ -53,7 +53,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
 DeviceView<double*> scaled_copy(const DeviceView<const double*>& v, double s);
 
 // The header and a row of history.csv.
-std::string history_header();
+std::string history_header(int dim);
 std::string history_row(const LoadStep& s, int dim);
 
 }  // namespace fempd

@@ -13,23 +13,34 @@ namespace fempd {
 
 namespace {
 
-std::string point_text(double x, double y) {
+std::string point_text(const GridDesc& grid, GO g) {
   std::ostringstream os;
   os.precision(6);
-  os << "(" << x << ", " << y << ")";
+  os << "(" << grid.x(g) << ", " << grid.y(g);
+  if (grid.dim == 3) os << ", " << grid.z(g);
+  os << ")";
   return os.str();
 }
 
 // The first finite element (a cell with a FEM node) whose interior the crack
-// passes through, by its lower-left node; -1 if none. Every rank tests the same
-// cells (the regions are known everywhere), so every rank answers alike.
+// passes through, by its lower-left node; -1 if none. In 3D the crack runs through
+// the thickness, so every layer of cells over the segment is tested. Every rank tests
+// the same cells (the regions are known everywhere), so every rank answers alike.
 GO element_on_crack(const GridDesc& grid, const std::vector<Box>& boxes, const CrackSpec& c) {
   const double tol = region_tolerance(grid);
-  auto is_pd = [&](GO i, GO j) {
-    const double x = grid.x0 + grid.dx * double(i), y = grid.y0 + grid.dx * double(j);
+  auto is_pd = [&](GO i, GO j, GO k) {
+    const double x = grid.x0 + grid.dx * double(i), y = grid.y0 + grid.dx * double(j),
+                 z = grid.z0 + grid.dx * double(k);
     for (const Box& b : boxes)
-      if (box_contains(b, grid.dim, x, y, tol)) return true;
+      if (box_contains(b, grid.dim, x, y, tol, z)) return true;
     return false;
+  };
+  auto cell_is_pd = [&](GO i, GO j, GO k) {
+    for (GO dk = 0; dk <= (grid.dim == 3 ? 1 : 0); ++dk)
+      for (GO dj = 0; dj <= 1; ++dj)
+        for (GO di = 0; di <= 1; ++di)
+          if (!is_pd(i + di, j + dj, k + dk)) return false;
+    return true;
   };
   // Cells of the segment's bounding box, clamped to the grid.
   auto cell_range = [&](double a, double b, double origin, GO cells) {
@@ -40,14 +51,16 @@ GO element_on_crack(const GridDesc& grid, const std::vector<Box>& boxes, const C
   const auto [i0, i1] = cell_range(c.x0, c.x1, grid.x0, grid.nx - 1);
   const auto [j0, j1] = cell_range(c.y0, c.y1, grid.y0, grid.ny - 1);
   const double shrink = kOnGridTolerance * grid.dx;  // a crack along a cell's edge or through its corner misses it
-  for (GO j = j0; j < j1; ++j)
-    for (GO i = i0; i < i1; ++i) {
-      if (is_pd(i, j) && is_pd(i + 1, j) && is_pd(i, j + 1) && is_pd(i + 1, j + 1)) continue;
-      const double x = grid.x0 + grid.dx * double(i), y = grid.y0 + grid.dx * double(j);
-      const Box cell{x + shrink, x + grid.dx - shrink, y + shrink, y + grid.dx - shrink};
-      if (segment_fraction_in_box(cell, 2, c.x0, c.y0, c.x1 - c.x0, c.y1 - c.y0) > 0.0)
-        return grid.node(i, j);
-    }
+  const GO layers = grid.dim == 3 ? grid.nz - 1 : 1;
+  for (GO k = 0; k < layers; ++k)
+    for (GO j = j0; j < j1; ++j)
+      for (GO i = i0; i < i1; ++i) {
+        if (cell_is_pd(i, j, k)) continue;
+        const double x = grid.x0 + grid.dx * double(i), y = grid.y0 + grid.dx * double(j);
+        const Box cell{x + shrink, x + grid.dx - shrink, y + shrink, y + grid.dx - shrink};
+        if (segment_fraction_in_box(cell, 2, c.x0, c.y0, c.x1 - c.x0, c.y1 - c.y0) > 0.0)
+          return grid.dim == 3 ? grid.node(i, j, k) : grid.node(i, j);
+      }
   return -1;
 }
 
@@ -68,7 +81,7 @@ std::vector<long long> check_cracks(const Model& model, const pd::NeighborList& 
     const CrackSpec& spec = model.cracks[k];
     if (const GO e = element_on_crack(grid, model.pd_boxes, spec); e >= 0)
       throw Error("scene key '" + spec.where + "': the crack runs through the finite element with lower-left node " +
-                  point_text(grid.x(e), grid.y(e)) + keep_inside);
+                  point_text(grid, e) + keep_inside);
     const pd::CrackSegment seg{spec.x0, spec.y0, spec.x1, spec.y1};
     long long mine = 0, fem_end = 0;
     Kokkos::parallel_reduce(
@@ -108,7 +121,7 @@ std::vector<long long> check_cracks(const Model& model, const pd::NeighborList& 
   MPI_Allreduce(&lonely, &global, 1, MPI_LONG_LONG, MPI_MIN, comm);
   if (global != std::numeric_limits<GO>::max())
     throw Error("scene key 'cracks': the cracks break every bond of the PD node at " +
-                point_text(grid.x(global), grid.y(global)) +
+                point_text(grid, global) +
                 ", which then has no stiffness; move the cracks apart or refine the grid");
   return cut;
 }

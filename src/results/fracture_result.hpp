@@ -14,8 +14,8 @@ struct LoadStep {
   double load_factor = 0;
   int rounds = 0;                  // solves at this load factor after the first
   long long broken_step = 0, broken_total = 0;  // (node, member) pairs, global
-  double load[2] = {0, 0};         // sum of the applied forces, lambda F
-  double reaction[2] = {0, 0};     // sum of the reactions at dofs prescribed non-zero
+  double load[3] = {0, 0, 0};      // sum of the applied forces, lambda F (x, y, z)
+  double reaction[3] = {0, 0, 0};  // sum of the reactions at dofs prescribed non-zero
   // The load conjugate to the load factor: sum_d R_d g_d / max |g| over the dofs
   // prescribed g_d != 0 (at load factor 1): the grip force of a test pulled by one
   // grip (the other fixed); without prescribed displacements, |lambda sum F|.
@@ -23,7 +23,7 @@ struct LoadStep {
   // Overall equilibrium at the end of the step, per component: (sum F + sum R) over the
   // force scale (static_equilibrium, diagnostics/equilibrium.hpp). Round-off for a
   // balanced model; the coupling's out-of-balance force otherwise.
-  double imbalance[2] = {0, 0};
+  double imbalance[3] = {0, 0, 0};
   double stored_energy = 0;        // 1/2 u . K u
   // The work of the loads and grips, summed over the steps: each step's elastic increment
   // to its first solve, 1/2 (f_first + f_k-1) . (u_first - u_k-1) (linear: exact), plus

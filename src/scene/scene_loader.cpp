@@ -405,16 +405,18 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
 
 std::pair<double, double> read_point(const SceneNode& node, const DomainSpec& dom);
 
-// cracks: a list of `segment: [[x1, y1], [x2, y2]]`. Where a crack meets the FEM
-// region and whether it cuts any bond depend on the grid: model/crack_checks.hpp.
+// cracks: a list of `segment: [[x1, y1], [x2, y2]]`; in 3D the segment is drawn in
+// x-y and the crack runs through the whole thickness (the plane over the segment, all
+// z). Where a crack meets the FEM region and whether it cuts any bond depend on the
+// grid: model/crack_checks.hpp.
 std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
   std::vector<CrackSpec> cracks;
   const auto list = root.optional_child("cracks");
   if (!list) return cracks;
   if (!list->is_sequence())
     throw Error("scene key 'cracks': expected a list of cracks, each '- segment: [[x1, y1], [x2, y2]]'");
-  if (scene.domain.dim == 3) throw Error("scene key 'cracks': pre-cracks are 2D segments, not yet 3D surfaces (issue #12)");
-  if (scene.domain.dim != 2)
+  const bool through = scene.domain.dim == 3;  // a segment in x-y, through the whole thickness
+  if (scene.domain.dim == 1)
     throw Error("scene key 'cracks': pre-cracks need a 2D domain (domain.y); in 1D a crack would split the bar");
   if (scene.pd_regions.empty())
     throw Error("scene key 'cracks': the scene has no PD region (regions.pd); a crack breaks PD bonds, "
@@ -426,9 +428,17 @@ std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
     const SceneNode seg = item.child("segment");
     if (!seg.is_sequence() || seg.size() != 2)
       throw Error("scene key '" + seg.path() + "': expected two end points [[x1, y1], [x2, y2]]");
+    auto end_point = [&](const SceneNode& p) -> std::pair<double, double> {
+      if (!through) return read_point(p, scene.domain);
+      const std::vector<double> xy = p.as_numbers();
+      if (xy.size() != 2)
+        throw Error("scene key '" + p.path() + "': in 3D a crack's segment is drawn in x-y ([x, y]; the crack runs "
+                    "through the whole thickness), got " + std::to_string(xy.size()) + " coordinate(s)");
+      return {xy[0], xy[1]};
+    };
     CrackSpec c;
-    std::tie(c.x0, c.y0) = read_point(seg.element(0), scene.domain);
-    std::tie(c.x1, c.y1) = read_point(seg.element(1), scene.domain);
+    std::tie(c.x0, c.y0) = end_point(seg.element(0));
+    std::tie(c.x1, c.y1) = end_point(seg.element(1));
     c.where = seg.path();
     const double len = std::hypot(c.x1 - c.x0, c.y1 - c.y0);
     if (!(len > kCoordinateResolution * scene.domain.spacing))
@@ -465,11 +475,14 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     spec.fracture_energy = G0;
     const double pi = 3.14159265358979323846;
     // Bond-based: G0 = E s0^2 delta / 3 (1D), 9 E s0^2 delta / (4 pi) (plane
-    // stress), 12 E s0^2 delta / (5 pi) (plane strain), with fempd's micromoduli.
-    // State-based: lps_fracture_energy_factor (kokkos_kernels/lps_law.hpp).
+    // stress), 12 E s0^2 delta / (5 pi) (plane strain), 6 E s0^2 delta / 5 (3D),
+    // with fempd's micromoduli. State-based: lps_fracture_energy_factor
+    // (kokkos_kernels/lps_law.hpp).
     const MaterialSpec& mat = scene.material;
     const int dim = scene.domain.dim;
-    double k = dim == 1 ? E / 3.0 : mat.plane == pd::PlaneModel::Stress ? 9.0 * E / (4.0 * pi) : 12.0 * E / (5.0 * pi);
+    double k = dim == 1   ? E / 3.0
+               : dim == 3 ? 6.0 * E / 5.0
+               : mat.plane == pd::PlaneModel::Stress ? 9.0 * E / (4.0 * pi) : 12.0 * E / (5.0 * pi);
     if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
       k = pd::lps_fracture_energy_factor(dim == 1 ? pd::lps_material_1d(E) : pd::lps_material_2d(E, mat.nu, mat.plane),
                                          dim);

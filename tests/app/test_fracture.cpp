@@ -10,6 +10,7 @@
 #include "kokkos_kernels/bond_failure.hpp"
 #include "kokkos_kernels/lps_law.hpp"
 #include "core/mpi_utils.hpp"
+#include "fracture_support.hpp"
 #include "kokkos_kernels/neighbor_list.hpp"
 #include "test_support.hpp"
 
@@ -63,13 +64,8 @@ TEST(Fracture, PdOnlyPlateStaysInOverallEquilibriumAtEveryStep) {
   }
 }
 
-// Fracture mechanics (Feddersen) for the centre-cracked plate: the grip force at
-// sigma_c = sqrt(E G0 / (pi a sec(pi a / W))), a = 2, W = 10, E = 1, G0 = 1e-3, is
-// sigma_c W t (plane stress: independent of nu).
-double lefm_peak() {
-  const double pi = 3.14159265358979323846, a = 2, W = 10;
-  return std::sqrt(1e-3 / (pi * a / std::cos(pi * a / W))) * W;
-}
+// Fracture mechanics (Feddersen) for the centre-cracked plate (fracture_support.hpp).
+double lefm_peak() { return testkit::centre_crack_grip_force(); }
 
 // The state-based model at nu = 0.2 (the scene's pd_model = lps): breaking bonds
 // drops them from both ends' dilatations (tests/kokkos_kernels/test_lps_rows.cpp);
@@ -103,8 +99,7 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
   EXPECT_LT(fr.peak_load / lefm, 1.15);
   // Before the first bond breaks the plate is linear elastic: the external work
   // (trapezoid rule, exact on a straight load path) equals the stored energy.
-  size_t first_break = 0;
-  while (first_break < fr.history.size() && fr.history[first_break].broken_step == 0) ++first_break;
+  const size_t first_break = testkit::first_breaking_step(fr.history);
   ASSERT_GT(first_break, 5u);
   ASSERT_LT(first_break, fr.history.size());
   for (size_t k = 0; k < first_break; ++k) {
@@ -292,8 +287,7 @@ TEST_P(TaperedStrip, GrowsItsCrackStablyAndStraight) {
   // g = 0.1 lambda 0.8 at the pre-crack's tip) is G0 to within 15 % (bond-based
   // 0.99 G0, state-based 0.92 G0 at their first breaking step).
   EXPECT_TRUE(fr.large_steps.empty());
-  size_t first = 0;
-  while (first < fr.history.size() && fr.history[first].broken_step == 0) ++first;
+  const size_t first = testkit::first_breaking_step(fr.history);
   ASSERT_LT(first, fr.history.size());
   const double g = 0.08 * fr.history[first].load_factor, G = 2 * g * g / (2.1 * (1 - c.nu * c.nu));
   EXPECT_GT(G / 1e-3, 0.85);
@@ -387,6 +381,26 @@ TEST(Fracture, CriticalStretchReleasesTheFractureEnergyAcrossACut) {
       const double released = pd::cut_energy_2d(pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, moment), c, s0, t, dx);
       std::printf("cut energy / G0, m = %g %s: %.6f\n", m, moment ? "moment" : "hhb", released / G0);
       EXPECT_NEAR(released / G0, 1.0, moment ? 0.03 : 0.05) << "m = " << m << (moment ? " moment" : " hhb");
+    }
+  }
+}
+
+TEST(Fracture, CriticalStretchReleasesTheFractureEnergyAcrossAPlaneIn3D) {
+  // G0 = 6 E s0^2 delta / 5 in 3D (docs/theory.md, "Critical stretch"): the energy of
+  // the bonds crossing a plane between two node planes, per unit area, with fempd's
+  // partial volumes and c = 12 E / (pi delta^4), against G0 (what scene_loader.cpp
+  // inverts for s0).
+  const double E = 1;
+  for (double m : {3.0, 4.0}) {
+    const double dx = 0.1, delta = m * dx, G0 = 1e-3;
+    const double s0 = std::sqrt(5 * G0 / (6 * E * delta));
+    const double c = pd::micromodulus_3d(E, delta);
+    for (bool moment : {true, false}) {
+      const double released = pd::cut_energy_3d(pd::make_stencil(3, m, pd::PartialVolumeRule::HHB, moment), c, s0, dx);
+      std::printf("3D cut energy / G0, m = %g %s: %.6f\n", m, moment ? "moment" : "hhb", released / G0);
+      // Measured 1.0116 / 1.0712 at m = 3 and 1.0035 / 1.0300 at m = 4 (moment / HHB).
+      const double tol = moment ? (m == 3.0 ? 0.02 : 0.01) : (m == 3.0 ? 0.08 : 0.04);
+      EXPECT_NEAR(released / G0, 1.0, tol) << "m = " << m << (moment ? " moment" : " hhb");
     }
   }
 }

@@ -44,7 +44,7 @@ std::string alias_bomb() {
 
 // A plate with a valid pre-crack: PD box [1, 5]^2, delta = 1 (m = 2), the crack
 // 1.5 from the FEM region on every side.
-// A coupled cube (issue #12's 3D scenes: imposed fields only so far).
+// A coupled cube (issue #12's 3D scenes), its PD box inside.
 const std::string kCube = R"(
 domain: {dimension: 3, x: [0, 1], y: [0, 1], z: [0, 1], spacing: 0.125}
 material: {E: 1, nu: 0.25}
@@ -315,14 +315,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"cube_segment", kCubeStatic, {"job.loads=[{segment: [[0, 0, 0], [1, 0, 0]], fx: 1}]"}, "segments select nodes in 2D; in 3D give a box"},
         BadScene{"cube_point_of_two", kCubeStatic, {"job.loads=[{point: [1, 1], fx: 1}]"}, "'job.loads[0].point': expected 3 coordinate(s), got 2"},
         BadScene{"cube_point_off_grid", kCubeStatic, {"job.loads=[{point: [1, 1, 0.3], fx: 1}]"}, "no node at (1, 1, 0.3)"},
-        BadScene{"cube_fracture", kCubeStatic + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bond failure is 1D and 2D only"},
+        BadScene{"cube_grow_pd", kCubeStatic + "fracture: {critical_stretch: 0.01, load_steps: 2, grow_pd: {strain: 0.5}}\n", {}, "'fracture.grow_pd': only in 2D scenes"},
         BadScene{"cube_geometric", kCubeStatic, {"solver.preconditioner=geometric"}, "'solver.preconditioner': the geometric hierarchy coarsens 2D grids"},
         BadScene{"cube_free_rotation", kCubeStatic, {"job.constraints=[{box: {x: [0, 0], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]"}, "the rigid-body rotation about y is free"},
         BadScene{"cube_load_without_force", kCubeStatic, {"job.loads=[{point: [1, 1, 1]}]"}, "a load needs one or more of 'fx', 'fy', 'fz'"},
         BadScene{"cube_lps", kCube, {"peridynamics.model=lps"}, "'peridynamics.model': state-based PD is 1D and 2D only"},
         BadScene{"cube_zones", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], z: [0, 1], E: 2}]"}, "'material.zones': material zones are 1D and 2D only"},
         BadScene{"cube_cutouts", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0, 0.5]}]"}, "'domain.cutouts': cut-outs are 2D only so far"},
-        BadScene{"cube_crack", kCube, {"cracks=[{segment: [[0.3, 0.5], [0.6, 0.5]]}]"}, "'cracks': pre-cracks are 2D segments, not yet 3D surfaces"},
+        // A 3D crack is a segment in x-y through the whole thickness: through the FEM
+        // cells above and below the PD box here.
+        BadScene{"cube_crack_of_three", kCube, {"cracks=[{segment: [[0.3, 0.5, 0.5], [0.6, 0.5, 0.5]]}]"}, "'cracks[0].segment[0]': in 3D a crack's segment is drawn in x-y"},
+        BadScene{"cube_crack_through_fem", kCube, {"cracks=[{segment: [[0.4, 0.5625], [0.6, 0.5625]]}]"}, "the crack runs through the finite element with lower-left node (0.375, 0.5, 0)"},
         BadScene{"cube_thickness", kCube, {"material.thickness=2"}, "unknown scene key 'material.thickness'"},
         BadScene{"cube_nodes_of_two", replace(kCube, "spacing: 0.125", "nodes: [9, 9]"), {}, "'domain.nodes': expected [nx, ny, nz]"},
         BadScene{"cube_not_cubic", replace(kCube, "spacing: 0.125", "nodes: [9, 9, 5]"), {}, "the grid must be square (dx = dy = dz)"},

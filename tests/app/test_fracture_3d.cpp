@@ -1,0 +1,191 @@
+// Crack growth in 3D (src/app/load_stepping.hpp) on inputs/slab3d_fracture.yaml: a
+// through-thickness centre crack in a slab of hexahedra with a PD band. The peak
+// against fracture mechanics, Clapeyron's theorem and a proportional load before the
+// first bond breaks, the coupling's imbalance unchanged while elastic, no negative
+// dissipation, complete failure with the crack through the whole width and thickness
+// (damage against a brute-force count of the bonds that cross the crack plane), and
+// the same path on one rank and on two.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/load_stepping.hpp"
+#include "core/mpi_utils.hpp"
+#include "fracture_support.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
+#include "test_support.hpp"
+
+using namespace fempd;
+
+namespace {
+
+constexpr const char* kScene = "inputs/slab3d_fracture.yaml";
+constexpr double kDx = 0.2, kM = 3.0;
+constexpr GO kNz = 6;  // z in [0, 1]
+
+// The damage of a node half a spacing above the crack plane, in node plane k, once
+// every bond of its family that crosses the plane is broken and no other: sum of beta
+// over the offsets reaching below y = 0 over the sum over its whole family, the
+// family cut by the slab's faces z = 0 and z = 1 (nodes away from the x edges).
+double face_damage(GO k) {
+  const auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                      pd::make_stencil(3, kM, pd::PartialVolumeRule::HHB, true));
+  double all = 0, across = 0;
+  for (size_t s = 0; s < st.extent(0); ++s) {
+    if (k + st(s).dk < 0 || k + st(s).dk >= kNz) continue;
+    all += st(s).beta;
+    if (st(s).dj <= -1) across += st(s).beta;  // from y = dx / 2 to y < 0
+  }
+  return across / all;
+}
+
+// Only through the peak and the first steps past it (the crack runs away at step 30).
+SceneOptions through_the_peak() {
+  SceneOptions o;
+  std::string list = "fracture.load_factors=[";
+  for (int k = 1; k <= 29; ++k) list += (k > 1 ? ", " : "") + std::to_string(k / 60.0);
+  o.overrides = {"fracture.load_steps=null", list + "]"};
+  return o;
+}
+
+}  // namespace
+
+// history.csv in 3D: the z components follow the y ones, one value per column; 1D
+// and 2D rows keep x and y (y zero in 1D), as before.
+TEST(Fracture3D, HistoryRowsHoldEveryComponent) {
+  LoadStep s;
+  s.step = 7;
+  s.load[0] = 1.5, s.load[1] = -2.5, s.load[2] = 3.25;
+  s.reaction[0] = 0.125, s.reaction[1] = 0.5, s.reaction[2] = -0.75;
+  s.imbalance[0] = 1e-3, s.imbalance[1] = 2e-3, s.imbalance[2] = -4e-3;
+  s.load_measure = 9.5;
+  auto split = [](const std::string& line) {
+    std::vector<std::string> out(1);
+    for (char c : line) {
+      if (c == ',') out.emplace_back();
+      else out.back().push_back(c);
+    }
+    return out;
+  };
+  for (int dim : {1, 2, 3}) {
+    const std::vector<std::string> names = split(history_header(dim)), values = split(history_row(s, dim));
+    ASSERT_EQ(names.size(), values.size()) << "dim " << dim;
+    std::map<std::string, double> row;
+    for (size_t k = 0; k < names.size(); ++k) row[names[k]] = std::stod(values[k]);
+    EXPECT_EQ(row.count("load_z"), dim == 3 ? 1u : 0u);
+    EXPECT_EQ(row.at("step"), 7.0);
+    EXPECT_EQ(row.at("load_x"), 1.5);
+    EXPECT_EQ(row.at("load_y"), dim >= 2 ? -2.5 : 0.0);
+    EXPECT_EQ(row.at("reaction_x"), 0.125);
+    EXPECT_EQ(row.at("load_measure"), 9.5);
+    EXPECT_EQ(row.at("imbalance_x"), 1e-3);
+    if (dim == 3) {
+      EXPECT_EQ(row.at("load_z"), 3.25);
+      EXPECT_EQ(row.at("reaction_z"), -0.75);
+      EXPECT_EQ(row.at("imbalance_z"), -4e-3);
+      EXPECT_EQ(names[7], "load_z");
+    }
+  }
+  // The 2D header as it always was (scripts/fempd_plot.py and tests/output/check_history.py read it).
+  EXPECT_EQ(history_header(2),
+            "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
+            "imbalance_x,imbalance_y,stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes");
+}
+
+TEST(Fracture3D, CentreCrackGrowsThroughTheSlab) {
+  const RunResult r = testkit::run_file_quiet(kScene);
+  ASSERT_TRUE(r.fracture.has_value());
+  const FractureResult& fr = *r.fracture;
+  ASSERT_GE(fr.history.size(), 20u);
+  // The peak 0.908 of fracture mechanics at this spacing (docs/fracture.md, "In 3D"):
+  // bounds around it, not a target.
+  const double lefm = testkit::centre_crack_grip_force();  // the slab's a, W, t, E, G0
+  EXPECT_GT(fr.peak_load / lefm, 0.85);
+  EXPECT_LT(fr.peak_load / lefm, 1.0);
+  const size_t first_break = testkit::first_breaking_step(fr.history);
+  ASSERT_GT(first_break, 10u);
+  ASSERT_LT(first_break, fr.history.size());
+  // The first bonds break at about 0.76 of fracture mechanics: the critical stretch
+  // criterion, not the released energy, decides the first bond (docs/fracture.md).
+  const double before = fr.history[first_break - 1].load_measure / lefm;
+  EXPECT_GT(before, 0.65);
+  EXPECT_LT(before, 0.85);
+  // Linear elastic before that: external work (trapezoid rule, exact on a straight
+  // path) = stored energy, and the grip force in proportion to the load factor (to
+  // the solver's accuracy, a relative residual of 1e-10).
+  const LoadStep& s1 = fr.history[0];
+  const double elastic = std::max({std::fabs(s1.imbalance[0]), std::fabs(s1.imbalance[1]), std::fabs(s1.imbalance[2])});
+  EXPECT_GT(elastic, 0.0);
+  for (size_t k = 0; k < first_break; ++k) {
+    const LoadStep& s = fr.history[k];
+    EXPECT_NEAR(s.external_work / s.stored_energy, 1.0, 1e-9) << "step " << s.step;
+    EXPECT_NEAR((s.load_measure / s1.load_measure) / (s.load_factor / s1.load_factor), 1.0, 1e-8) << "step " << s.step;
+    // The coupling's own imbalance, each component the same at every elastic step
+    // (the load scales out).
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(s.imbalance[c], s1.imbalance[c], 1e-4 * elastic + 1e-12) << "step " << s.step << " component " << c;
+    // The grips pull in y only: the reactions' x and z sums vanish (to the solver's
+    // accuracy), and no load is applied.
+    EXPECT_LT(std::fabs(s.reaction[0]) + std::fabs(s.reaction[2]), 1e-8 * std::fabs(s.reaction[1])) << "step " << s.step;
+    EXPECT_EQ(s.load[0] + s.load[1] + s.load[2], 0.0);
+  }
+  for (const LoadStep& s : fr.history) EXPECT_GE(s.external_work, s.stored_energy * (1 - 1e-9)) << s.step;
+  // Complete failure, said so, with energy dissipated.
+  EXPECT_TRUE(fr.failed);
+  EXPECT_LT(std::fabs(fr.history.back().load_measure), 0.05 * fr.peak_load);
+  EXPECT_NE(fr.stop.find("complete failure"), std::string::npos) << fr.stop;
+  EXPECT_GT(fr.dissipated, 0.0);
+  EXPECT_FALSE(fr.reached_fem);
+  // Through the whole width and thickness, along y = 0: at every (x, z) column away
+  // from the x edges a node within 1.5 dx of the plane has lost at least the bonds
+  // that cross it; no damage beyond a family's reach of those planes.
+  std::map<std::pair<long long, long long>, double> best;
+  double farthest = 0;
+  if (mpi_rank(testkit::world()) == 0) {
+    const NodeTable& t = r.nodes_table;
+    ASSERT_EQ(t.z.size(), t.x.size());
+    for (size_t n = 0; n < t.x.size(); ++n) {
+      if (std::fabs(t.x[n]) > 5 - (kM + 1) * kDx + 1e-9) continue;
+      const auto key = std::make_pair(std::llround(t.x[n] / kDx), std::llround(t.z[n] / kDx));
+      if (std::fabs(t.y[n]) < 1.5 * kDx + 1e-9) best[key] = std::max(best[key], t.damage[n]);
+      if (t.damage[n] > 0) farthest = std::max(farthest, std::fabs(t.y[n]));
+    }
+    EXPECT_EQ(best.size(), size_t(43 * kNz));  // x = -4.2 .. 4.2, every plane
+  }
+  int short_columns = 0;
+  for (const auto& [key, phi] : best)
+    if (phi < face_damage(key.second) - 1e-12) ++short_columns;
+  MPI_Bcast(&short_columns, 1, MPI_INT, 0, testkit::world());
+  MPI_Bcast(&farthest, 1, MPI_DOUBLE, 0, testkit::world());
+  EXPECT_EQ(short_columns, 0);
+  EXPECT_GT(face_damage(0), 0.3);  // a face node loses a good part of its family
+  EXPECT_LE(farthest, 1.5 * kDx + (kM + 0.5) * kDx + 1e-9) << "damage stays within a family's reach of the crack";
+}
+
+// The crack path does not depend on the partition: through the peak, the run on both
+// ranks and on each rank alone (MPI_COMM_SELF) break the same bonds in the same rounds.
+TEST(Fracture3D, CrackPathIsTheSameOnOneRankAndOnTwo) {
+  if (mpi_size(testkit::world()) == 1) GTEST_SKIP() << "one rank: the two runs are the same";
+  const Scene scene = load_scene(kScene, through_the_peak());
+  RunOptions quiet;
+  quiet.quiet = true;
+  const RunResult all = run_scene(scene, MPI_COMM_WORLD, quiet);
+  const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
+  ASSERT_TRUE(all.fracture && one.fracture);
+  const FractureResult &a = *all.fracture, &b = *one.fracture;
+  ASSERT_EQ(a.history.size(), b.history.size());
+  EXPECT_GT(a.broken, 500);
+  EXPECT_EQ(a.broken, b.broken);
+  EXPECT_EQ(a.peak_step, b.peak_step);
+  EXPECT_NEAR(a.peak_load, b.peak_load, 1e-8 * a.peak_load);
+  for (size_t k = 0; k < a.history.size(); ++k) {
+    const LoadStep &x = a.history[k], &y = b.history[k];
+    EXPECT_EQ(x.rounds, y.rounds) << "step " << x.step;
+    EXPECT_EQ(x.broken_step, y.broken_step) << "step " << x.step;
+    EXPECT_NEAR(x.load_measure, y.load_measure, 1e-8 * a.peak_load) << "step " << x.step;
+  }
+  EXPECT_EQ(all.max_damage, one.max_damage);
+}
