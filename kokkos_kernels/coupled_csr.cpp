@@ -88,7 +88,7 @@ void check_3d_rows(const CoupledRowsInput& in) {
     throw std::logic_error("fempd: 3D rows are bond-based PD rows and hexahedra so far (issue #12): " + why);
   };
   if (in.state_based) refuse("state-based rows are 1D and 2D");
-  if (!in.zones.empty()) refuse("material zones and cut-outs are 2D");
+  if (!in.zones.cutouts.empty()) refuse("cut-outs are 2D");
   if (in.hex8.is_allocated()) return;
   if (in.rule.complement()) refuse("the complement's PD rows hold hexahedra: in.hex8 is not set (fem::hex8_table)");
   const auto is_pd = in.owned_is_pd;

@@ -98,9 +98,11 @@ KOKKOS_FORCEINLINE_FUNCTION void fem_row_blocks(const GridDesc& grid, const fem:
 // The 3D element row of node (i, j, k): the summed hexahedron blocks of every cell
 // around it, per box node p (for_each_box_node's numbering). Cells as in
 // fem_row_blocks: around a PD node (check_cells) a cell of eight PD nodes is no
-// element. One material: check_3d_rows refuses zones in 3D.
-KOKKOS_INLINE_FUNCTION void hex8_row_blocks(const GridDesc& grid, const fem::Hex8Table& Ke, GO i, GO j, GO k,
-                                            bool check_cells, const RegionMap& regions, double acc[27][3][3]) {
+// element; a cell in a material zone is scaled by its modulus ratio (Zoned).
+template <bool Zoned>
+KOKKOS_INLINE_FUNCTION void hex8_row_blocks(const GridDesc& grid, const fem::Hex8Table& Ke, const MaterialZones& zones,
+                                            GO i, GO j, GO k, bool check_cells, const RegionMap& regions,
+                                            double acc[27][3][3]) {
   for (int p = 0; p < 27; ++p)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) acc[p][a][b] = 0.0;
@@ -115,10 +117,12 @@ KOKKOS_INLINE_FUNCTION void hex8_row_blocks(const GridDesc& grid, const fem::Hex
           if (all_pd) continue;
         }
         const int a = -cx + 2 * -cy + 4 * -cz;  // this node inside the cell
+        double s = 1.0;
+        if constexpr (Zoned) s = zones.element_scale_3d(grid, ci, cj, ck);
         for (int b = 0; b < 8; ++b) {
           const int p = (cx + b % 2 + 1) + 3 * (cy + (b / 2) % 2 + 1) + 9 * (cz + b / 4 + 1);
           for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) acc[p][r][c] += Ke(3 * a + r, 3 * b + c);
+            for (int c = 0; c < 3; ++c) acc[p][r][c] += s * Ke(3 * a + r, 3 * b + c);
         }
       }
 }
@@ -195,11 +199,12 @@ KOKKOS_INLINE_FUNCTION void for_each_element_row_entry(const GridDesc& grid, con
 
 // The 3D element row of node g in global column order: visit(q, col, block) with the
 // summed hexahedron blocks of hex8_row_blocks.
-template <class Visit>
-KOKKOS_INLINE_FUNCTION void for_each_hex8_row_entry(const GridDesc& grid, const fem::Hex8Table& Ke, GO g,
-                                                    bool check_cells, const RegionMap& regions, Visit&& visit) {
+template <bool Zoned, class Visit>
+KOKKOS_INLINE_FUNCTION void for_each_hex8_row_entry(const GridDesc& grid, const fem::Hex8Table& Ke,
+                                                    const MaterialZones& zones, GO g, bool check_cells,
+                                                    const RegionMap& regions, Visit&& visit) {
   double acc[27][3][3];
-  hex8_row_blocks(grid, Ke, grid.ix(g), grid.iy(g), grid.iz(g), check_cells, regions, acc);
+  hex8_row_blocks<Zoned>(grid, Ke, zones, grid.ix(g), grid.iy(g), grid.iz(g), check_cells, regions, acc);
   int q = 0;
   for_each_box_node(grid, g, [&](int p, GO col) {
     Block<3> b;
@@ -347,7 +352,8 @@ KOKKOS_INLINE_FUNCTION void for_each_row_entry(const RowRules& rules, const Bond
     for_each_element_row_entry<Scaled>(grid, Ke, rules.zones, g, rules.rule.element_cells_tested(), rules.regions,
                                        visit);
   else
-    for_each_hex8_row_entry(grid, rules.hex8, g, rules.rule.element_cells_tested(), rules.regions, visit);
+    for_each_hex8_row_entry<Scaled>(grid, rules.hex8, rules.zones, g, rules.rule.element_cells_tested(), rules.regions,
+                                    visit);
 }
 
 // Rows need per-bond and per-element scales when bonds carry factors or elements

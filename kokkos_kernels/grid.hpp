@@ -91,7 +91,7 @@ KOKKOS_INLINE_FUNCTION bool box_contains(const Box& B, int dim, double x, double
 
 // Length of {t in [0, 1] : (xa, ya) + t (ex, ey) inside the box} (Liang-Barsky).
 KOKKOS_INLINE_FUNCTION double segment_fraction_in_box(const Box& B, int dim, double xa, double ya, double ex,
-                                                    double ey) {
+                                                    double ey, double za = 0.0, double ez = 0.0) {
   double t0 = 0.0, t1 = 1.0;
   auto clip = [&](double start, double step, double lo, double hi) {
     if (step == 0.0) {
@@ -108,7 +108,8 @@ KOKKOS_INLINE_FUNCTION double segment_fraction_in_box(const Box& B, int dim, dou
     if (tb < t1) t1 = tb;
   };
   clip(xa, ex, B.xmin, B.xmax);
-  if (dim == 2) clip(ya, ey, B.ymin, B.ymax);
+  if (dim >= 2) clip(ya, ey, B.ymin, B.ymax);
+  if (dim == 3) clip(za, ez, B.zmin, B.zmax);
   // Snap round-off slivers: a zone's series mean (material_zones.hpp) is as
   // sensitive to a soft fraction of 1e-16 as the contrast is large.
   const double f = t1 > t0 ? t1 - t0 : 0.0;

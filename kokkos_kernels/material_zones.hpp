@@ -27,6 +27,17 @@ struct MaterialZones {
 
   bool empty() const { return boxes.extent(0) == 0 && cutouts.empty(); }
 
+  // 3D: the hexahedron with lowest corner (ci, cj, ck), by its centre (no cut-outs in
+  // 3D: check_3d_rows).
+  KOKKOS_INLINE_FUNCTION double element_scale_3d(const GridDesc& grid, GO ci, GO cj, GO ck) const {
+    const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
+    const double yc = grid.y0 + grid.dx * (double(cj) + 0.5);
+    const double zc = grid.z0 + grid.dx * (double(ck) + 0.5);
+    for (size_t z = 0; z < boxes.extent(0); ++z)
+      if (box_contains(boxes(z), 3, xc, yc, 0.0, zc)) return scale(z);
+    return 1.0;
+  }
+
   KOKKOS_INLINE_FUNCTION double element_scale(const GridDesc& grid, GO ci, GO cj) const {
     if (cutouts.count() > 0 && cutouts.cell_cut(grid, ci, cj)) return 0.0;
     const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
@@ -41,6 +52,7 @@ struct MaterialZones {
   // all; -1 when some bond may cross or touch a zone edge. One test per row
   // spares the bulk rows any per-bond work.
   KOKKOS_INLINE_FUNCTION double row_scale(const GridDesc& grid, GO g, double reach) const {
+    if (grid.dim == 3) return row_scale_3d(grid, g, reach);
     const double x = grid.x(g), y = grid.y(g);
     for (size_t z = 0; z < boxes.extent(0); ++z) {
       const Box& B = boxes(z);
@@ -54,11 +66,28 @@ struct MaterialZones {
     return 1.0;
   }
 
+  KOKKOS_INLINE_FUNCTION double row_scale_3d(const GridDesc& grid, GO g, double reach) const {
+    const double p[3] = {grid.x(g), grid.y(g), grid.z(g)};
+    for (size_t z = 0; z < boxes.extent(0); ++z) {
+      const Box& B = boxes(z);
+      const double lo[3] = {B.xmin, B.ymin, B.zmin}, hi[3] = {B.xmax, B.ymax, B.zmax};
+      bool inside = true, apart = false;
+      for (int a = 0; a < 3; ++a) {
+        inside = inside && p[a] - reach > lo[a] && p[a] + reach < hi[a];
+        apart = apart || p[a] + reach < lo[a] || p[a] - reach > hi[a];
+      }
+      if (inside) return scale(z);
+      if (!apart) return -1.0;
+    }
+    return 1.0;
+  }
+
   // Series mean along the segment between nodes a and b. In 2D a bond may run
   // along a zone's edge (an interface on a grid line): the mean is taken on both
   // sides of the bond, a hair (kCoordinateResolution dx) off its line, and averaged - the two
   // materials then act side by side, as the elements on both sides of that line do.
   KOKKOS_INLINE_FUNCTION double bond_scale(const GridDesc& grid, GO a, GO b) const {
+    if (grid.dim == 3) return bond_scale_3d(grid, a, b);
     if (cutouts.count() > 0 && cutouts.bond_cut(grid, a, b)) return 0.0;
     if (boxes.extent(0) == 0) return 1.0;
     const double xa = grid.x(a), ya = grid.y(a), ex = grid.x(b) - xa, ey = grid.y(b) - ya;
@@ -82,6 +111,51 @@ struct MaterialZones {
     const double len = Kokkos::Experimental::sqrt(ex * ex + ey * ey), h = kCoordinateResolution * grid.dx;
     const double nx = -ey / len * h, ny = ex / len * h;
     return 0.5 * (series_mean(2, xa + nx, ya + ny, ex, ey) + series_mean(2, xa - nx, ya - ny, ex, ey));
+  }
+
+  // 3D (no cut-outs: check_3d_rows). A bond may lie in a zone's face plane or along
+  // its edge line only where a component of the bond is zero: the mean is taken a
+  // hair off the bond on both sides of each such axis (2 or 4 samples) and averaged,
+  // so that the materials around it act side by side as the elements there do.
+  KOKKOS_INLINE_FUNCTION double bond_scale_3d(const GridDesc& grid, GO a, GO b) const {
+    if (boxes.extent(0) == 0) return 1.0;
+    const double p[3] = {grid.x(a), grid.y(a), grid.z(a)};
+    const double e[3] = {grid.x(b) - p[0], grid.y(b) - p[1], grid.z(b) - p[2]};
+    bool near_an_edge = false;
+    for (size_t z = 0; z < boxes.extent(0); ++z) {
+      const Box& B = boxes(z);
+      const double lo[3] = {B.xmin, B.ymin, B.zmin}, hi[3] = {B.xmax, B.ymax, B.zmax};
+      bool inside = true, apart = false;
+      for (int k = 0; k < 3; ++k) {
+        const double s0 = e[k] < 0 ? p[k] + e[k] : p[k], s1 = e[k] < 0 ? p[k] : p[k] + e[k];
+        inside = inside && s0 > lo[k] && s1 < hi[k];
+        apart = apart || s1 < lo[k] || s0 > hi[k];
+      }
+      if (inside) return scale(z);
+      near_an_edge = near_an_edge || !apart;
+    }
+    if (!near_an_edge) return 1.0;
+    const double h = kCoordinateResolution * grid.dx;
+    int axes[3], n_flat = 0;  // the axes the bond has no component along
+    for (int k = 0; k < 3; ++k)
+      if (e[k] == 0.0) axes[n_flat++] = k;
+    const int samples = n_flat >= 2 ? 4 : n_flat == 1 ? 2 : 1;  // n_flat = 3 is no bond
+    double sum = 0.0;
+    for (int m = 0; m < samples; ++m) {
+      double q[3] = {p[0], p[1], p[2]};
+      for (int f = 0; f < n_flat && f < 2; ++f) q[axes[f]] += ((m >> f) & 1) ? h : -h;
+      sum += series_mean_3d(q, e);
+    }
+    return sum / double(samples);
+  }
+
+  KOKKOS_INLINE_FUNCTION double series_mean_3d(const double q[3], const double e[3]) const {
+    double compliance = 1.0;
+    for (size_t z = 0; z < boxes.extent(0); ++z) {
+      const double f = segment_fraction_in_box(boxes(z), 3, q[0], q[1], e[0], e[1], q[2], e[2]);
+      compliance += f * (1.0 / scale(z) - 1.0);
+    }
+    return 1.0 / compliance;
   }
 
   KOKKOS_INLINE_FUNCTION double series_mean(int dim, double xa, double ya, double ex, double ey) const {

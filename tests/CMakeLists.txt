@@ -58,6 +58,7 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_balanced_coupling.cpp
           app/test_stability.cpp
           app/test_material_zones.cpp
+          app/test_material_zones_3d.cpp
           app/test_adversarial.cpp
           app/test_cracks.cpp
           app/test_cutouts.cpp

@@ -11,10 +11,8 @@ namespace fempd {
 void check_3d_scene(const Scene& scene) {
   if (scene.domain.dim != 3) return;
   auto refuse = [](const std::string& key, const std::string& why) {
-    throw Error("scene key '" + key + "': " + why + " (3D scenes are of one material and bond-based PD, so far: "
-                "issue #12)");
+    throw Error("scene key '" + key + "': " + why + " (3D scenes are bond-based PD, so far: issue #12)");
   };
-  if (!scene.material.zones.empty()) refuse("material.zones", "material zones are 1D and 2D only");
   if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative &&
       lower(scene.solver.preconditioner) == "geometric")
     refuse("solver.preconditioner", "the geometric hierarchy coarsens 2D grids; use MueLu (the 3D default)");

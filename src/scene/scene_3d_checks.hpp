@@ -1,4 +1,4 @@
-// What 3D scenes do not do yet (issue #12: zones, state-based PD, the geometric
+// What 3D scenes do not do yet (issue #12: state-based PD, the geometric
 // preconditioner), refused by the key that asks for it, and 3D bond-based PD's fixed
 // Poisson ratio. Called by the scene loader once the
 // scene is read; a no-op below 3D.

@@ -228,7 +228,8 @@ Box read_box_inside(const SceneNode& node, const DomainSpec& dom, const std::str
 
 bool boxes_overlap(const Box& a, const Box& b, int dim, double tol) {
   const bool x = a.xmin < b.xmax - tol && b.xmin < a.xmax - tol;
-  return x && (dim == 1 || (a.ymin < b.ymax - tol && b.ymin < a.ymax - tol));
+  return x && (dim == 1 || (a.ymin < b.ymax - tol && b.ymin < a.ymax - tol)) &&
+         (dim < 3 || (a.zmin < b.zmax - tol && b.zmin < a.zmax - tol));
 }
 
 // domain.cutouts: boxes taken out of the rectangle (kokkos_kernels/cutouts.hpp).
@@ -283,7 +284,8 @@ std::vector<MaterialZone> read_material_zones(const SceneNode& m, const DomainSp
                     "]; zones must not overlap");
     auto off_grid = [&](double v, double origin) { return !whole_spacings(origin, v, dom.spacing, kOnGridTolerance); };
     bool off = off_grid(zone.box.xmin, dom.xmin) || off_grid(zone.box.xmax, dom.xmin);
-    if (dom.dim == 2) off = off || off_grid(zone.box.ymin, dom.ymin) || off_grid(zone.box.ymax, dom.ymin);
+    if (dom.dim >= 2) off = off || off_grid(zone.box.ymin, dom.ymin) || off_grid(zone.box.ymax, dom.ymin);
+    if (dom.dim == 3) off = off || off_grid(zone.box.zmin, dom.zmin) || off_grid(zone.box.zmax, dom.zmin);
     if (off)
       warnings.push_back(z.path() + ": an edge lies between grid lines; elements take the modulus at their centre");
     zones.push_back(zone);

@@ -7,6 +7,7 @@
 // the same path on one rank and on two.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -108,8 +109,8 @@ TEST(Fracture3D, CentreCrackGrowsThroughTheSlab) {
   const size_t first_break = testkit::first_breaking_step(fr.history);
   ASSERT_GT(first_break, 10u);
   ASSERT_LT(first_break, fr.history.size());
-  // The first bonds break at about 0.76 of fracture mechanics: the critical stretch
-  // criterion, not the released energy, decides the first bond (docs/fracture.md).
+  // The first bonds break at about 0.76 of fracture mechanics at this spacing and at
+  // half of it (docs/fracture.md, "In 3D", with the reading we give it).
   const double before = fr.history[first_break - 1].load_measure / lefm;
   EXPECT_GT(before, 0.65);
   EXPECT_LT(before, 0.85);
@@ -127,8 +128,8 @@ TEST(Fracture3D, CentreCrackGrowsThroughTheSlab) {
     // (the load scales out).
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(s.imbalance[c], s1.imbalance[c], 1e-4 * elastic + 1e-12) << "step " << s.step << " component " << c;
-    // The grips pull in y only: the reactions' x and z sums vanish (to the solver's
-    // accuracy), and no load is applied.
+    // The grips prescribe v only: the reactions sum into y and none into x or z (the
+    // per-component bookkeeping of the 3D step sums), and no force is applied.
     EXPECT_LT(std::fabs(s.reaction[0]) + std::fabs(s.reaction[2]), 1e-8 * std::fabs(s.reaction[1])) << "step " << s.step;
     EXPECT_EQ(s.load[0] + s.load[1] + s.load[2], 0.0);
   }

@@ -91,7 +91,7 @@ job: {type: static, constraints: [{segment: [[0, 0], [0, 1]], u: 0, v: 0}, {segm
 )");
   scenes.push_back(R"(
 domain: {dimension: 3, x: [0, 1], y: [0, 1], z: [0, 1], spacing: 0.5}
-material: {E: 1, nu: 0.25}
+material: {E: 1, nu: 0.25, zones: [{x: [0, 1], y: [0, 1], z: [0, 0.5], E: 2}]}
 job:
   type: static
   constraints: [{box: {x: [0, 1], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]
