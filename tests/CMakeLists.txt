@@ -86,17 +86,18 @@ if(NOT FEMPD_SANITIZE)
 endif()
 file(MAKE_DIRECTORY ${PROJECT_SOURCE_DIR}/build/stress)
 
-# Every shipped scene runs, alone and on two ranks; the 3D crack growth (a minute on
-# two ranks, and run whole by tests/app/test_fracture_3d.cpp) on two only, and not
-# under the sanitizers.
+# Every shipped scene runs, alone and on two ranks. The 3D crack growth takes a minute
+# on two ranks and tests/app/test_fracture_3d.cpp runs it whole: here its first two
+# load steps, through the command line and every writer.
 file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
 set(heavy_scenes slab3d_fracture)
 foreach(scene ${scenes})
   get_filename_component(stem ${scene} NAME_WE)
   if(stem IN_LIST heavy_scenes)
-    fempd_add_cli_test(NAME scene.${stem} RANKS 2 LABELS no_sanitize
+    fempd_add_cli_test(NAME scene.${stem} RANKS 1 2 LABELS quick
       ARGS run inputs/${scene} --out ${CMAKE_BINARY_DIR}/scene_runs/${stem}-np@NP@
-      EXPECT_OUTPUT "e_r")
+           --set fracture.load_steps=null --set "fracture.load_factors=[0.1, 0.2]"
+      EXPECT_OUTPUT "fracture: 2 load step.*e_r")
   else()
     fempd_add_cli_test(NAME scene.${stem} RANKS 1 2 LABELS quick
       ARGS run inputs/${scene} --out ${CMAKE_BINARY_DIR}/scene_runs/${stem}-np@NP@
