@@ -1,12 +1,14 @@
 // What the crack-growth tests (test_fracture.cpp, test_fracture_3d.cpp) both read
-// off a run: fracture mechanics' grip force for their centre crack, and where the
-// first bond broke.
+// off a run: fracture mechanics' grip force for their centre crack, where the first
+// bond broke, and whether two partitions grew the same crack.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "results/fracture_result.hpp"
+#include "results/run_result.hpp"
 
 namespace fempd::testkit {
 
@@ -24,6 +26,30 @@ inline size_t first_breaking_step(const std::vector<LoadStep>& history) {
   size_t k = 0;
   while (k < history.size() && history[k].broken_step == 0) ++k;
   return k;
+}
+
+// The same crack on two partitions (the run on every rank and on each rank alone): the
+// same bonds broken in the same rounds of the same steps, the same PD region, and the
+// loads to the solvers' accuracy (each solve stops at a relative residual of 1e-10).
+inline void expect_same_crack_path(const RunResult& all, const RunResult& one, long long at_least_broken) {
+  ASSERT_TRUE(all.fracture && one.fracture);
+  const FractureResult &a = *all.fracture, &b = *one.fracture;
+  ASSERT_EQ(a.history.size(), b.history.size());
+  EXPECT_GT(a.broken, at_least_broken);
+  EXPECT_EQ(a.broken, b.broken);
+  EXPECT_EQ(a.growths, b.growths);
+  EXPECT_EQ(a.peak_step, b.peak_step);
+  EXPECT_NEAR(a.peak_load, b.peak_load, 1e-8 * a.peak_load);
+  EXPECT_NEAR(a.dissipated, b.dissipated, 1e-6 * std::fabs(a.dissipated));
+  for (size_t k = 0; k < a.history.size(); ++k) {
+    const LoadStep &x = a.history[k], &y = b.history[k];
+    EXPECT_EQ(x.rounds, y.rounds) << "step " << x.step;
+    EXPECT_EQ(x.broken_step, y.broken_step) << "step " << x.step;
+    EXPECT_EQ(x.pd_nodes, y.pd_nodes) << "step " << x.step;
+    EXPECT_NEAR(x.load_measure, y.load_measure, 1e-8 * a.peak_load) << "step " << x.step;
+  }
+  EXPECT_EQ(all.broken_bonds, one.broken_bonds);
+  EXPECT_EQ(all.max_damage, one.max_damage);
 }
 
 }  // namespace fempd::testkit

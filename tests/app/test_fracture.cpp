@@ -237,24 +237,7 @@ TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
   quiet.quiet = true;
   const RunResult all = run_scene(scene, MPI_COMM_WORLD, quiet);
   const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
-  ASSERT_TRUE(all.fracture && one.fracture);
-  const FractureResult &a = *all.fracture, &b = *one.fracture;
-  ASSERT_EQ(a.history.size(), b.history.size());
-  EXPECT_GT(a.broken, 1000);
-  EXPECT_EQ(a.broken, b.broken);
-  EXPECT_EQ(a.growths, b.growths);
-  EXPECT_EQ(a.peak_step, b.peak_step);
-  EXPECT_NEAR(a.peak_load, b.peak_load, 1e-8 * a.peak_load);
-  EXPECT_NEAR(a.dissipated, b.dissipated, 1e-6 * a.dissipated);
-  for (size_t k = 0; k < a.history.size(); ++k) {
-    const LoadStep &x = a.history[k], &y = b.history[k];
-    EXPECT_EQ(x.rounds, y.rounds) << "step " << x.step;
-    EXPECT_EQ(x.broken_step, y.broken_step) << "step " << x.step;
-    EXPECT_EQ(x.pd_nodes, y.pd_nodes) << "step " << x.step;
-    EXPECT_NEAR(x.load_measure, y.load_measure, 1e-8 * a.peak_load) << "step " << x.step;
-  }
-  EXPECT_EQ(all.broken_bonds, one.broken_bonds);
-  EXPECT_EQ(all.max_damage, one.max_damage);
+  testkit::expect_same_crack_path(all, one, 1000);
 }
 INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps", "grow"),
                          [](const auto& info) { return std::string(info.param); });

@@ -175,18 +175,5 @@ TEST(Fracture3D, CrackPathIsTheSameOnOneRankAndOnTwo) {
   quiet.quiet = true;
   const RunResult all = run_scene(scene, MPI_COMM_WORLD, quiet);
   const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
-  ASSERT_TRUE(all.fracture && one.fracture);
-  const FractureResult &a = *all.fracture, &b = *one.fracture;
-  ASSERT_EQ(a.history.size(), b.history.size());
-  EXPECT_GT(a.broken, 500);
-  EXPECT_EQ(a.broken, b.broken);
-  EXPECT_EQ(a.peak_step, b.peak_step);
-  EXPECT_NEAR(a.peak_load, b.peak_load, 1e-8 * a.peak_load);
-  for (size_t k = 0; k < a.history.size(); ++k) {
-    const LoadStep &x = a.history[k], &y = b.history[k];
-    EXPECT_EQ(x.rounds, y.rounds) << "step " << x.step;
-    EXPECT_EQ(x.broken_step, y.broken_step) << "step " << x.step;
-    EXPECT_NEAR(x.load_measure, y.load_measure, 1e-8 * a.peak_load) << "step " << x.step;
-  }
-  EXPECT_EQ(all.max_damage, one.max_damage);
+  testkit::expect_same_crack_path(all, one, 500);
 }
