@@ -176,8 +176,8 @@ job:
   int top = 0;
   if (mpi_rank(testkit::world()) == 0) {
     const NodeTable& t = r.nodes_table;
-    ASSERT_EQ(t.z.size(), size_t(17 * 17 * 17));
-    for (size_t n = 0; n < t.x.size(); ++n) {
+    EXPECT_EQ(t.z.size(), size_t(17 * 17 * 17));  // no ASSERT here: the other ranks wait in the broadcasts below
+    for (size_t n = 0; n < t.x.size() && n < t.z.size(); ++n) {
       const double want[3] = {-nu * sigma * t.x[n] / E, -nu * sigma * t.y[n] / E, sigma * t.z[n] / E};
       for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(t.u[3 * n + c] - want[c]));
       if (t.z[n] < 2 - 1e-9) {

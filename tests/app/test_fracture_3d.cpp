@@ -147,8 +147,8 @@ TEST(Fracture3D, CentreCrackGrowsThroughTheSlab) {
   double farthest = 0;
   if (mpi_rank(testkit::world()) == 0) {
     const NodeTable& t = r.nodes_table;
-    ASSERT_EQ(t.z.size(), t.x.size());
-    for (size_t n = 0; n < t.x.size(); ++n) {
+    EXPECT_EQ(t.z.size(), t.x.size());  // no ASSERT here: the other ranks wait in the broadcasts below
+    for (size_t n = 0; n < t.x.size() && n < t.z.size(); ++n) {
       if (std::fabs(t.x[n]) > 5 - (kM + 1) * kDx + 1e-9) continue;
       const auto key = std::make_pair(std::llround(t.x[n] / kDx), std::llround(t.z[n] / kDx));
       if (std::fabs(t.y[n]) < 1.5 * kDx + 1e-9) best[key] = std::max(best[key], t.damage[n]);
