@@ -66,18 +66,27 @@ struct MaterialZones {
     return 1.0;
   }
 
+  // Where the extent [lo, hi] (per axis) lies against zone box B in 3D: strictly
+  // inside it, strictly apart from it, or touching or crossing its faces (row_scale_3d
+  // and bond_scale_3d).
+  enum class Placement { Inside, Apart, Touching };
+  KOKKOS_INLINE_FUNCTION static Placement place_3d(const Box& B, const double lo[3], const double hi[3]) {
+    const double blo[3] = {B.xmin, B.ymin, B.zmin}, bhi[3] = {B.xmax, B.ymax, B.zmax};
+    bool inside = true, apart = false;
+    for (int k = 0; k < 3; ++k) {
+      inside = inside && lo[k] > blo[k] && hi[k] < bhi[k];
+      apart = apart || hi[k] < blo[k] || lo[k] > bhi[k];
+    }
+    return inside ? Placement::Inside : apart ? Placement::Apart : Placement::Touching;
+  }
+
   KOKKOS_INLINE_FUNCTION double row_scale_3d(const GridDesc& grid, GO g, double reach) const {
     const double p[3] = {grid.x(g), grid.y(g), grid.z(g)};
+    const double lo[3] = {p[0] - reach, p[1] - reach, p[2] - reach}, hi[3] = {p[0] + reach, p[1] + reach, p[2] + reach};
     for (size_t z = 0; z < boxes.extent(0); ++z) {
-      const Box& B = boxes(z);
-      const double lo[3] = {B.xmin, B.ymin, B.zmin}, hi[3] = {B.xmax, B.ymax, B.zmax};
-      bool inside = true, apart = false;
-      for (int a = 0; a < 3; ++a) {
-        inside = inside && p[a] - reach > lo[a] && p[a] + reach < hi[a];
-        apart = apart || p[a] + reach < lo[a] || p[a] - reach > hi[a];
-      }
-      if (inside) return scale(z);
-      if (!apart) return -1.0;
+      const Placement where = place_3d(boxes(z), lo, hi);
+      if (where == Placement::Inside) return scale(z);
+      if (where == Placement::Touching) return -1.0;
     }
     return 1.0;
   }
@@ -121,18 +130,13 @@ struct MaterialZones {
     if (boxes.extent(0) == 0) return 1.0;
     const double p[3] = {grid.x(a), grid.y(a), grid.z(a)};
     const double e[3] = {grid.x(b) - p[0], grid.y(b) - p[1], grid.z(b) - p[2]};
+    double lo[3], hi[3];  // the bond's bounding box
+    for (int k = 0; k < 3; ++k) lo[k] = e[k] < 0 ? p[k] + e[k] : p[k], hi[k] = e[k] < 0 ? p[k] : p[k] + e[k];
     bool near_an_edge = false;
     for (size_t z = 0; z < boxes.extent(0); ++z) {
-      const Box& B = boxes(z);
-      const double lo[3] = {B.xmin, B.ymin, B.zmin}, hi[3] = {B.xmax, B.ymax, B.zmax};
-      bool inside = true, apart = false;
-      for (int k = 0; k < 3; ++k) {
-        const double s0 = e[k] < 0 ? p[k] + e[k] : p[k], s1 = e[k] < 0 ? p[k] : p[k] + e[k];
-        inside = inside && s0 > lo[k] && s1 < hi[k];
-        apart = apart || s1 < lo[k] || s0 > hi[k];
-      }
-      if (inside) return scale(z);
-      near_an_edge = near_an_edge || !apart;
+      const Placement where = place_3d(boxes(z), lo, hi);
+      if (where == Placement::Inside) return scale(z);
+      near_an_edge = near_an_edge || where == Placement::Touching;
     }
     if (!near_an_edge) return 1.0;
     const double h = kCoordinateResolution * grid.dx;
