@@ -85,9 +85,8 @@ BondBlockTable bond_block_table(const CoupledRowsInput& in) {
 void check_3d_rows(const CoupledRowsInput& in) {
   if (in.grid.dim != 3) return;
   auto refuse = [](const std::string& why) {
-    throw std::logic_error("fempd: 3D rows are bond-based PD rows and hexahedra so far (issue #12): " + why);
+    throw std::logic_error("fempd: 3D rows are PD rows and hexahedra (issue #12): " + why);
   };
-  if (in.state_based) refuse("state-based rows are 1D and 2D");
   if (!in.zones.cutouts.empty()) refuse("cut-outs are 2D");
   if (in.hex8.is_allocated()) return;
   if (in.rule.complement()) refuse("the complement's PD rows hold hexahedra: in.hex8 is not set (fem::hex8_table)");

@@ -214,18 +214,37 @@ KOKKOS_INLINE_FUNCTION void for_each_hex8_row_entry(const GridDesc& grid, const 
   });
 }
 
+// How many of FEM node g's box columns lie left of the owned range [n0, n1) and
+// inside it: what sorted_slot needs.
+KOKKOS_INLINE_FUNCTION void count_box_sides(const GridDesc& grid, GO g, GO n0, GO n1, int& n_left, int& n_mine) {
+  n_left = n_mine = 0;
+  for_each_box_node(grid, g, [&](int, GO col) {
+    if (col < n0) ++n_left;
+    else if (col < n1) ++n_mine;
+  });
+}
+
 // The element row of node g written through `write(slot, col, block)` in local
 // column order (sorted_slot), for the state-based rows' element nodes (lps_rows.cpp).
 template <bool Zoned, class Write>
 KOKKOS_INLINE_FUNCTION void write_fem_row(const GridDesc& grid, const fem::ElementMatrix& Ke,
                                           const MaterialZones& zones, GO g, bool check_cells,
                                           const RegionMap& regions, GO n0, GO n1, const Write& write) {
-  int n_left = 0, n_mine = 0;
-  for_each_box_node(grid, g, [&](int, GO col) {
-    if (col < n0) ++n_left;
-    else if (col < n1) ++n_mine;
-  });
+  int n_left, n_mine;
+  count_box_sides(grid, g, n0, n1, n_left, n_mine);
   for_each_element_row_entry<Zoned>(grid, Ke, zones, g, check_cells, regions, [&](int q, GO col, const Block<2>& b) {
+    write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, b);
+  });
+}
+
+// The same for a 3D element row (hexahedra, one material).
+template <class Write>
+KOKKOS_INLINE_FUNCTION void write_hex8_row(const GridDesc& grid, const fem::Hex8Table& Ke, const MaterialZones& zones,
+                                           GO g, bool check_cells, const RegionMap& regions, GO n0, GO n1,
+                                           const Write& write) {
+  int n_left, n_mine;
+  count_box_sides(grid, g, n0, n1, n_left, n_mine);
+  for_each_hex8_row_entry<false>(grid, Ke, zones, g, check_cells, regions, [&](int q, GO col, const Block<3>& b) {
     write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, b);
   });
 }
@@ -364,8 +383,8 @@ bool scaled_rows(const CoupledRowsInput& in);
 // Bond blocks k e (x) e per stencil offset (BondBlockTable), k = c beta V^2 / r.
 BondBlockTable bond_block_table(const CoupledRowsInput& in);
 
-// What 3D rows can be so far (issue #12): bond-based PD and hexahedra (whose
-// matrix, in.hex8, element rows need), one material, no cut-outs. Throws
+// What 3D rows can be so far (issue #12): PD rows (bond-based or state-based) and
+// hexahedra (whose matrix, in.hex8, element rows need), no cut-outs. Throws
 // std::logic_error otherwise; a no-op below 3D.
 void check_3d_rows(const CoupledRowsInput& in);
 

@@ -8,11 +8,13 @@
 //   dilatation       theta_i = (d / m_i) sum_j w beta V r e_ij,  e_ij = n_ij . (u_j - u_i)
 //   scalar force     t_ij    = (A / m_i) w r theta_i + (B / m_i) w e_ij
 //   force density    F_i     = sum_j beta V (t_ij + t_ji) n_ij
-// with d = 2, A = 2 kappa - 4 mu, B = 8 mu in 2D (kappa the in-plane bulk modulus:
+// with d = 3, A = 3 K - 5 mu, B = 15 mu in 3D (K the bulk modulus), d = 2,
+// A = 2 kappa - 4 mu, B = 8 mu in 2D (kappa the in-plane bulk modulus:
 // E / (2 (1 - nu)) in plane stress, lambda + mu in plane strain), and d = 1, A = E,
 // B = 0 in 1D. theta is exact on linear fields wherever the horizon is whole.
-// At nu = 1/3 (plane stress) or 1/4 (plane strain) A = 0 and the rows are the
-// bond-based ones times m_continuum / m_i (tests/kokkos_kernels/test_lps_rows.cpp).
+// At nu = 1/3 (plane stress) or 1/4 (plane strain, 3D) A = 0 and the rows are the
+// bond-based ones times m_continuum / m_i (tests/kokkos_kernels/test_lps_rows.cpp,
+// test_lps_rows_3d.cpp).
 #pragma once
 
 #include "bond_law.hpp"
@@ -33,6 +35,13 @@ inline LpsMaterial lps_material_2d(double E, double nu, PlaneModel plane) {
 }
 
 inline LpsMaterial lps_material_1d(double E) { return {E, 0.0, 1}; }
+
+// A 3D material: t = (3 K / m) theta w r + (15 mu / m) w (e - theta r / 3), the
+// LPS force state of Silling et al. (2007), collected into A and B (docs/theory.md).
+inline LpsMaterial lps_material_3d(double E, double nu) {
+  const double mu = E / (2.0 * (1.0 + nu)), K = E / (3.0 * (1.0 - 2.0 * nu));
+  return {3.0 * K - 5.0 * mu, 15.0 * mu, 3};
+}
 
 // w(r) = 1 / r: with it the deviatoric bond stiffness falls as 1 / r, as the
 // bond-based micromodulus does, so the moment-matched weights (moment_weights.hpp)

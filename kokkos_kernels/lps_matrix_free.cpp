@@ -38,73 +38,83 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
   // The factor of bond (g, s); the window holds every node whose theta a row reads.
   auto mu = [=] KOKKOS_FUNCTION(GO g, int s) { return has_state ? bonds(g, s) : 1.0; };
   const Cutouts cutouts = in.zones.cutouts;
-  const bool has_cutouts = !cutouts.empty();
+  const bool has_cutouts = Dim < 3 && !cutouts.empty();  // cut-outs are 2D
   const double reach = double(pd::stencil_radius(in.horizon_ratio)) * grid.dx;
+  // e = n . (u_k - u_c) of the bond from column c to column lk.
+  auto extension = [=] KOKKOS_FUNCTION(const LpsOffset& o, LO lk, LO c) {
+    double e = o.n[0] * (u(lk * Dim) - u(c * Dim));
+    for (int a = 1; a < Dim; ++a) e += o.n[a] * (u(lk * Dim + a) - u(c * Dim + a));
+    return e;
+  };
   Kokkos::parallel_for(
       "fempd::lps::dilatation", RangePolicy(0, n_cols), KOKKOS_LAMBDA(const LO c) {
         const GO g = c < n_owned ? n0 + c : cols.ghosts(c - n_owned);
-        const GO i = grid.ix(g), j = grid.iy(g);
+        const GO i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
         double m = 0.0, sum = 0.0;
         bool whole = !has_state || bonds.holds(g);  // every partner is a column, every bond known
         const bool near_cutout = has_cutouts && cutouts.near(grid, g, reach);
         for (int s = 0; s < int(offsets.extent(0)); ++s) {
           const LpsOffset& o = offsets(s);
-          if (!grid.inside(i + o.di, j + o.dj)) continue;
+          if (!inside_grid<Dim>(grid, i + o.di, j + o.dj, k + o.dk)) continue;
+          const GO pk = grid_node<Dim>(grid, i + o.di, j + o.dj, k + o.dk);
           // The body's horizon, as lps_weighted_volumes takes it (lps_rows.cpp).
-          if (near_cutout && cutouts.bond_cut(grid, g, grid.node(i + o.di, j + o.dj))) continue;
-          const LO lk = column_of(cols, grid.node(i + o.di, j + o.dj));
+          if (near_cutout && cutouts.bond_cut(grid, g, pk)) continue;
+          const LO lk = column_of(cols, pk);
           m += o.volume_moment;
           if (lk < 0 || !whole) {
             whole = false;
             continue;
           }
-          double e = o.n0 * (u(lk * Dim) - u(c * Dim));
-          if constexpr (Dim == 2) e += o.n1 * (u(lk * Dim + 1) - u(c * Dim + 1));
-          sum += mu(g, s) * o.gradient * e;
+          sum += mu(g, s) * o.gradient * extension(o, lk, c);
         }
         if (m == 0.0) m = 1.0;  // a removed node: see lps_weighted_volumes
         m_col(c) = m;
         theta(c) = whole ? sum / m : nan;  // a NaN here would show in f: never read
       });
   const fem::ElementMatrix Ke = in.element;
+  const fem::Hex8Table He = in.hex8;
   const MaterialZones zones = in.zones;
   const RegionMap regions = in.regions;
   const CouplingRule rule = in.rule;
   const pd::LpsMaterial mat = in.lps;
+  constexpr int kBoxNodes = Dim == 3 ? 27 : 9;
+  constexpr int kAccDim = Dim == 3 ? 3 : fem::kMaxElementDim;
   Kokkos::parallel_for(
       "fempd::lps::matrix_free_apply", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
-        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
-        double f0 = 0.0, f1 = 0.0;
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
+        double fn[Dim] = {};
         if (rules.bond_row(n)) {
           const double m_i = m_col(n), a_i = mat.A / m_i, b_i = mat.B / m_i, th_i = theta(n);
           for (int s = 0; s < int(offsets.extent(0)); ++s) {
             const LpsOffset& o = offsets(s);
-            if (!grid.inside(i + o.di, j + o.dj)) continue;
-            const GO pj = grid.node(i + o.di, j + o.dj);
+            if (!inside_grid<Dim>(grid, i + o.di, j + o.dj, k + o.dk)) continue;
+            const GO pj = grid_node<Dim>(grid, i + o.di, j + o.dj, k + o.dk);
             if (rule.partners_must_be_pd() && !regions.is_pd(pj)) continue;
             const LO lj = column_of(cols, pj);
-            double e = o.n0 * (u(lj * Dim) - u(n * Dim));
-            if constexpr (Dim == 2) e += o.n1 * (u(lj * Dim + 1) - u(n * Dim + 1));
+            const double e = extension(o, lj, LO(n));
             const double m_j = m_col(lj);
             // K u = -V F: -(pair (b_i + b_j) e + dilatation (a_i theta_i + a_j theta_j)) n.
             const double t = mu(g, s) * (o.pair * (b_i + mat.B / m_j) * e +
                                          o.dilatation * (a_i * th_i + mat.A / m_j * theta(lj)));
-            f0 -= t * o.n0;
-            f1 -= t * o.n1;
+            for (int a = 0; a < Dim; ++a) fn[a] -= t * o.n[a];
           }
         } else {
-          double acc[9][fem::kMaxElementDim][fem::kMaxElementDim];
-          if (has_cutouts) fem_row_blocks<true>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
+          double acc[kBoxNodes][kAccDim][kAccDim];
+          if constexpr (Dim == 3) hex8_row_blocks<false>(grid, He, zones, i, j, k, rule.element_cells_tested(), regions, acc);
+          else if (has_cutouts) fem_row_blocks<true>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
           else fem_row_blocks<false>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
           for_each_box_node(grid, g, [&](int p, GO col) {
             const LO lc = column_of(cols, col);
-            const double d0 = u(lc * Dim) - u(n * Dim), d1 = Dim == 2 ? u(lc * Dim + 1) - u(n * Dim + 1) : 0.0;
-            f0 += acc[p][0][0] * d0 + (Dim == 2 ? acc[p][0][1] * d1 : 0.0);
-            if constexpr (Dim == 2) f1 += acc[p][1][0] * d0 + acc[p][1][1] * d1;
+            double d[Dim];
+            for (int b = 0; b < Dim; ++b) d[b] = u(lc * Dim + b) - u(n * Dim + b);
+            for (int a = 0; a < Dim; ++a) {
+              double row = acc[p][a][0] * d[0];
+              for (int b = 1; b < Dim; ++b) row += acc[p][a][b] * d[b];
+              fn[a] += row;
+            }
           });
         }
-        f(n * Dim) = f0;
-        if constexpr (Dim == 2) f(n * Dim + 1) = f1;
+        for (int a = 0; a < Dim; ++a) f(n * Dim + a) = fn[a];
       });
 }
 
@@ -112,9 +122,11 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
 // row's blocks, computed as the assembly does, for the rows near the cut.
 template <int Dim>
 struct LpsCrossing : DoubleDoubleReduceBase {
+  static constexpr int BD = LpsRowKernel<Dim>::BD;
   LpsRowKernel<Dim> k;
   ColumnLayout cols;
   fem::ElementMatrix Ke;
+  fem::Hex8Table He;
   MaterialZones zones;
   RegionMap regions;
   RowRules rules;
@@ -129,7 +141,7 @@ struct LpsCrossing : DoubleDoubleReduceBase {
     const GO g = k.n0 + n;
     const bool right = grid.x(g) > cut;
     const double side = right ? 1.0 : -1.0;
-    auto add = [&](GO col, const double b[2][2]) {
+    auto add = [&](GO col, const double b[BD][BD]) {
       if ((grid.x(col) > cut) == right) return;
       const LO lc = column_of(cols, col);
       double t = 0;
@@ -139,26 +151,32 @@ struct LpsCrossing : DoubleDoubleReduceBase {
     if (rules.bond_row(n)) {
       constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
       bool touched[kBox];
-      double blk[kBox][2][2];
+      double blk[kBox][BD][BD];
       k.general_row(g, touched, blk);
       k.for_each_touched(g, touched, [&](int p, GO col) { add(col, blk[p]); });
       return;
     }
-    double box[9][fem::kMaxElementDim][fem::kMaxElementDim];
-    if (zones.cutouts.count() > 0) fem_row_blocks<true>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
-    else fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
-    for_each_box_node(grid, g, [&](int p, GO col) {
-      const double b[2][2] = {{box[p][0][0], Dim == 2 ? box[p][0][1] : 0.0},
-                              {Dim == 2 ? box[p][1][0] : 0.0, Dim == 2 ? box[p][1][1] : 0.0}};
-      add(col, b);
-    });
+    if constexpr (Dim == 3) {
+      double box[27][3][3];
+      hex8_row_blocks<false>(grid, He, zones, grid.ix(g), grid.iy(g), grid.iz(g), k.rule.element_cells_tested(), regions, box);
+      for_each_box_node(grid, g, [&](int p, GO col) { add(col, box[p]); });
+    } else {
+      double box[9][fem::kMaxElementDim][fem::kMaxElementDim];
+      if (zones.cutouts.count() > 0) fem_row_blocks<true>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
+      else fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
+      for_each_box_node(grid, g, [&](int p, GO col) {
+        const double b[2][2] = {{box[p][0][0], Dim == 2 ? box[p][0][1] : 0.0},
+                                {Dim == 2 ? box[p][1][0] : 0.0, Dim == 2 ? box[p][1][1] : 0.0}};
+        add(col, b);
+      });
+    }
   }
 };
 
 template <int Dim>
 DoubleDouble crossing(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
                       const DeviceView<const double*>& u, double cut, double reach, int comp) {
-  const LpsCrossing<Dim> functor{{}, make_lps_kernel<Dim>(in), cols, in.element, in.zones, in.regions,
+  const LpsCrossing<Dim> functor{{}, make_lps_kernel<Dim>(in), cols, in.element, in.hex8, in.zones, in.regions,
                                  RowRules(in), u, pd_rows, cut, comp};
   DoubleDouble out;
   const RowWindow w = rows_near_cut(in.grid, in.n0, in.n_owned, cut, reach);
@@ -170,6 +188,7 @@ DoubleDouble crossing(const CoupledRowsInput& in, const ColumnLayout& cols, bool
 
 ColumnLayout lps_column_layout(const CoupledRowsInput& in) {
   const DeviceView<size_t*> no_counts;
+  if (in.grid.dim == 3) return lps_mark_columns(make_lps_kernel<3>(in), in, no_counts);
   return in.grid.dim == 1 ? lps_mark_columns(make_lps_kernel<1>(in), in, no_counts)
                           : lps_mark_columns(make_lps_kernel<2>(in), in, no_counts);
 }
@@ -177,11 +196,13 @@ ColumnLayout lps_column_layout(const CoupledRowsInput& in) {
 void lps_matrix_free_apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u_col,
                            const DeviceView<double*>& f) {
   if (in.grid.dim == 1) apply<1>(in, cols, u_col, f);
-  else apply<2>(in, cols, u_col, f);
+  else if (in.grid.dim == 2) apply<2>(in, cols, u_col, f);
+  else apply<3>(in, cols, u_col, f);
 }
 
 DoubleDouble lps_crossing_force(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
                                 const DeviceView<const double*>& u_col, double cut, double reach, int comp) {
+  if (in.grid.dim == 3) return crossing<3>(in, cols, pd_rows, u_col, cut, reach, comp);
   return in.grid.dim == 1 ? crossing<1>(in, cols, pd_rows, u_col, cut, reach, comp)
                           : crossing<2>(in, cols, pd_rows, u_col, cut, reach, comp);
 }

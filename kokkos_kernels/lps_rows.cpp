@@ -17,6 +17,7 @@ namespace {
 // pass sized): a refill writes the same columns again.
 template <int Dim>
 void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& out) {
+  constexpr int BD = LpsRowKernel<Dim>::BD;
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const RowRules rules(in);
@@ -28,6 +29,7 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
   const auto colv = out.csr.col;
   const auto valv = out.csr.val;
   const fem::ElementMatrix Ke = in.element;
+  const fem::Hex8Table He = in.hex8;
   const MaterialZones zones = in.zones;
   const bool cut_cells = !zones.cutouts.empty();
   const RegionMap regions = in.regions;
@@ -37,10 +39,11 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
         const GO g = n0 + n;
         const size_t begin = node_ptr(n);
         const int ncols = int(node_ptr(n + 1) - begin);
-        auto write = [&](int slot, GO col, const Block<2>& b) { writer(begin, ncols, slot, col, b); };
+        auto write = [&](int slot, GO col, const Block<BD>& b) { writer(begin, ncols, slot, col, b); };
         if (!rules.bond_row(n)) {
-          // Scaled only for cut-outs' cells: material zones are bond-based only.
-          if (cut_cells) write_fem_row<true>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
+          // Scaled only for cut-outs' cells (2D): material zones are bond-based only.
+          if constexpr (Dim == 3) write_hex8_row(grid, He, zones, g, cells_tested, regions, n0, n1, write);
+          else if (cut_cells) write_fem_row<true>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
           else write_fem_row<false>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
           return;
         }
@@ -59,14 +62,15 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
           int q = 0;
           k.for_each_bulk_entry(g, [&](int, GO col) {
             const int slot = sorted_slot(q, col, n0, n1, n_left, n_mine);
-            const Block<2> b{{{k.bulk_values(q, 0), k.bulk_values(q, 1)}, {k.bulk_values(q, 2), k.bulk_values(q, 3)}}};
+            Block<BD> b;
+            for (int c = 0; c < BD * BD; ++c) b.v[c / BD][c % BD] = k.bulk_values(q, c);
             write(slot, col, b);
             ++q;
           });
           return;
         }
         bool touched[kBox];
-        double blk[kBox][2][2];
+        double blk[kBox][BD][BD];
         k.general_row(g, touched, blk);
         int n_left = 0, n_mine = 0;
         k.for_each_touched(g, touched, [&](int, GO col) {
@@ -75,7 +79,9 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
         });
         int q = 0;
         k.for_each_touched(g, touched, [&](int p, GO col) {
-          const Block<2> b{{{blk[p][0][0], blk[p][0][1]}, {blk[p][1][0], blk[p][1][1]}}};
+          Block<BD> b;
+          for (int r = 0; r < BD; ++r)
+            for (int c = 0; c < BD; ++c) b.v[r][c] = blk[p][r][c];
           write(sorted_slot(q++, col, n0, n1, n_left, n_mine), col, b);
         });
       });
@@ -95,6 +101,7 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
 
 void check_input(const CoupledRowsInput& in) {
   if (!in.state_based) throw std::logic_error("fempd: the state-based rows need in.state_based");
+  if (in.grid.dim == 3 && !in.zones.cutouts.empty()) throw std::logic_error("fempd: cut-outs are 2D");
   if (in.zones.boxes.extent(0) > 0) throw std::logic_error("fempd: state-based rows take one material only");
   if (!in.zones.cutouts.empty() && in.bond_window.empty())
     throw std::logic_error("fempd: state-based rows with cut-outs need their bonds' state in in.bond_window");
@@ -104,25 +111,32 @@ void check_input(const CoupledRowsInput& in) {
 
 }  // namespace
 
-DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi) {
+namespace {
+
+template <int Dim>
+DeviceView<double*> weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi) {
   const GridDesc grid = in.grid;
   const auto stencil = in.stencil;
   const double V = in.node_volume;
   const Cutouts cutouts = in.zones.cutouts;
-  const bool has_cutouts = !cutouts.empty();
+  const bool has_cutouts = Dim < 3 && !cutouts.empty();  // cut-outs are 2D (check_input)
   const double reach = double(pd::stencil_radius(in.horizon_ratio)) * grid.dx;
   DeviceView<double*> m("fempd::lps::weighted_volume", hi - lo);
   Kokkos::parallel_for(
       "fempd::lps::weighted_volume", RangePolicy(0, hi - lo), KOKKOS_LAMBDA(const GO q) {
-        const GO g = lo + q, i = grid.ix(g), j = grid.iy(g);
+        const GO g = lo + q, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
         // The body's horizon: a cut-out's bonds are no part of it (cutouts.hpp); only
         // nodes near one test their bonds.
         const bool near_cutout = has_cutouts && cutouts.near(grid, g, reach);
         double sum = 0.0;
         for (int s = 0; s < int(stencil.extent(0)); ++s) {
           const pd::StencilEntry& e = stencil(s);
-          if (!grid.inside(i + e.di, j + e.dj)) continue;
-          if (near_cutout && cutouts.bond_cut(grid, g, grid.node(i + e.di, j + e.dj))) continue;
+          if constexpr (Dim == 3) {
+            if (!grid.inside(i + e.di, j + e.dj, k + e.dk)) continue;
+          } else {
+            if (!grid.inside(i + e.di, j + e.dj)) continue;
+            if (near_cutout && cutouts.bond_cut(grid, g, grid.node(i + e.di, j + e.dj))) continue;
+          }
           const double r = e.s * grid.dx;
           sum += pd::lps_influence(r) * e.beta * V * r * r;
         }
@@ -131,6 +145,12 @@ DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO h
         m(q) = sum > 0.0 ? sum : 1.0;
       });
   return m;
+}
+
+}  // namespace
+
+DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi) {
+  return in.grid.dim == 3 ? weighted_volumes<3>(in, lo, hi) : weighted_volumes<2>(in, lo, hi);
 }
 
 NodeRange lps_partner_range(const GridDesc& grid, double horizon_ratio, GO n0, GO n_owned) {
@@ -144,13 +164,15 @@ NodeRange lps_partner_range(const GridDesc& grid, double horizon_ratio, GO n0, G
 
 CoupledRows assemble_lps_rows(const CoupledRowsInput& in, const CoupledRows* recycle) {
   check_input(in);
+  if (in.grid.dim == 3) return assemble<3>(in, recycle);
   return in.grid.dim == 1 ? assemble<1>(in, recycle) : assemble<2>(in, recycle);
 }
 
 void refill_lps_rows(const CoupledRowsInput& in, CoupledRows& rows) {
   check_input(in);
   if (in.grid.dim == 1) fill(make_lps_kernel<1>(in), in, rows);
-  else fill(make_lps_kernel<2>(in), in, rows);
+  else if (in.grid.dim == 2) fill(make_lps_kernel<2>(in), in, rows);
+  else fill(make_lps_kernel<3>(in), in, rows);
 }
 
 }  // namespace fempd

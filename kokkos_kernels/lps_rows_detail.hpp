@@ -16,31 +16,48 @@
 namespace fempd::detail {
 
 // A row's blocks are summed in a box of the offsets within two stencil radii of its
-// node, on the stack: 29 x 29 blocks at most (stencil radius 7, m <= 6; the scene
-// loader refuses more with LPS), 27 KB in 2D.
+// node, on the stack: in 2D 29 x 29 blocks at most (stencil radius 7, m <= 6; the
+// scene loader refuses more with LPS), 27 KB; in 3D 17^3 blocks of 3 x 3 (radius 4,
+// m <= 3), 354 KB.
 constexpr int kMaxRadius = 7;
 constexpr int kMaxSide = 4 * kMaxRadius + 1;
+constexpr int kMaxRadius3D = 4;
+constexpr int kMaxSide3D = 4 * kMaxRadius3D + 1;
+
+// Grid queries at integer coordinates for a grid of dimension Dim; the third
+// coordinate is 0 below 3D.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION bool inside_grid(const GridDesc& grid, GO i, GO j, GO k) {
+  if constexpr (Dim == 3) return grid.inside(i, j, k);
+  else return grid.inside(i, j);
+}
+template <int Dim>
+KOKKOS_INLINE_FUNCTION GO grid_node(const GridDesc& grid, GO i, GO j, GO k) {
+  if constexpr (Dim == 3) return grid.node(i, j, k);
+  else return grid.node(i, j);
+}
 
 // One stencil offset with what every row needs of it, computed once (lps_law.hpp):
 // the unit vector n, the pair factor w beta V^2, the dilatation factor w beta V^2 r
 // (times n: the vector d of a held bond) and the gradient factor d w beta V r (times
 // n / m_j: d theta_j / d u_k).
 struct LpsOffset {
-  int di, dj;
-  int box_step;  // di + side dj: the offset's step in a row's box
-  double n0, n1;
+  int di, dj, dk;
+  int box_step;  // di + side (dj + side dk): the offset's step in a row's box
+  double n[3];   // components beyond the grid's dimension are 0
   double pair, dilatation, gradient;
   double volume_moment;  // w beta V r^2: the offset's share of a weighted volume
 };
 
 template <int Dim>
 struct LpsRowKernel {
+  static constexpr int BD = kBlockDim<Dim>;  // a block's side: 2 in 1D and 2D (1D uses [0][0])
   GridDesc grid;
   GO n0, n1;
   DeviceView<LpsOffset*> offsets;
   DeviceView<int*> bulk_pattern;  // box entries of a row far from the grid's edges, ascending
   DeviceView<GO*> bulk_delta;     // their global-id offsets from the row node
-  DeviceView<double* [4]> bulk_values;  // that row's blocks, per pattern entry (the same for all)
+  DeviceView<double* [BD * BD]> bulk_values;  // that row's blocks, per pattern entry (the same for all)
   double m_bulk = 0.0;            // the weighted volume of a whole horizon
   DeviceView<double*> m_window;   // weighted volumes of nodes [m_lo, ...)
   GO m_lo;
@@ -54,12 +71,17 @@ struct LpsRowKernel {
   CouplingRule rule;
   int R2, side;  // two stencil radii; the box's side
 
-  static constexpr int kBoxSize = Dim == 1 ? kMaxSide : kMaxSide * kMaxSide;
+  static constexpr int kBoxSize =
+      Dim == 1 ? kMaxSide : Dim == 2 ? kMaxSide * kMaxSide : kMaxSide3D * kMaxSide3D * kMaxSide3D;
 
   // Entries of the box in use (the arrays are sized for the largest radius).
-  KOKKOS_INLINE_FUNCTION int box_entries() const { return Dim == 1 ? side : side * side; }
-  KOKKOS_INLINE_FUNCTION int box(int oi, int oj) const { return (oi + R2) + (Dim == 1 ? 0 : side * (oj + R2)); }
+  KOKKOS_INLINE_FUNCTION int box_entries() const { return Dim == 1 ? side : Dim == 2 ? side * side : side * side * side; }
+  KOKKOS_INLINE_FUNCTION int box(int oi, int oj, int ok) const {
+    return (oi + R2) + (Dim == 1 ? 0 : side * ((oj + R2) + (Dim == 3 ? side * (ok + R2) : 0)));
+  }
   KOKKOS_INLINE_FUNCTION double m_of(GO g) const { return m_window(g - m_lo); }
+  KOKKOS_INLINE_FUNCTION bool inside(GO i, GO j, GO k) const { return inside_grid<Dim>(grid, i, j, k); }
+  KOKKOS_INLINE_FUNCTION GO node(GO i, GO j, GO k) const { return grid_node<Dim>(grid, i, j, k); }
 
   // A coupled row whose partners' horizons all lie inside the grid, with every bond
   // in them intact: every partner is held, every weighted volume is m_bulk, theta_i's
@@ -70,78 +92,100 @@ struct LpsRowKernel {
   KOKKOS_INLINE_FUNCTION bool bulk(GO g) const {
     if (rule.complement() || (has_state && !whole_rows(g - n0))) return false;
     const GO i = grid.ix(g), j = grid.iy(g);
-    return i >= R2 && i + R2 < grid.nx && (Dim == 1 || (j >= R2 && j + R2 < grid.ny));
+    if (i < R2 || i + R2 >= grid.nx) return false;
+    if (Dim >= 2 && (j < R2 || j + R2 >= grid.ny)) return false;
+    if constexpr (Dim == 3) {
+      const GO k = grid.iz(g);
+      if (k < R2 || k + R2 >= grid.nz) return false;
+    }
+    return true;
   }
 
   // The row of node g: flags of the box entries it touches (unless Bulk) and, when
   // Values, their blocks K_g,k (K u = -V_g F_g). Broken bonds touch their entries
   // too (with nothing), so that the graph is the intact one.
   template <bool Values, bool Bulk>
-  KOKKOS_INLINE_FUNCTION void row(GO g, bool touched[], double blk[][2][2]) const {
-    const GO i = grid.ix(g), j = grid.iy(g);
-    const int self = box(0, 0), n_off = int(offsets.extent(0));
+  KOKKOS_INLINE_FUNCTION void row(GO g, bool touched[], double blk[][BD][BD]) const {
+    const GO i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
+    const int self = box(0, 0, 0), n_off = int(offsets.extent(0));
     // The factor of bond (node, offset s): 1 unless bonds have a state.
     auto mu = [&](GO node, int s) { return Bulk || !Values || !has_state ? 1.0 : bonds(node, s); };
-    auto add = [&](int p, double b00, double b01, double b10, double b11) {
+    auto touch = [&](int p) {
       if constexpr (!Bulk) touched[p] = true;
-      if constexpr (Values) blk[p][0][0] += b00, blk[p][0][1] += b01, blk[p][1][0] += b10, blk[p][1][1] += b11;
     };
-    auto inside = [&](GO ii, GO jj) { return Bulk || grid.inside(ii, jj); };
-    if constexpr (!Bulk) touched[self] = true;
+    // blk[p] += sign x (outer) y, each entry sign (x_a y_b).
+    auto add_outer = [&](int p, double sign, const double x[BD], const double y[BD]) {
+      touch(p);
+      if constexpr (Values)
+        for (int a = 0; a < BD; ++a)
+          for (int b = 0; b < BD; ++b) blk[p][a][b] += sign * (x[a] * y[b]);
+    };
+    auto at = [&](GO ii, GO jj, GO kk) { return Bulk || inside(ii, jj, kk); };
+    touch(self);
     const double m_i = Bulk ? m_bulk : m_of(g), a_i = mat.A / m_i, b_i = mat.B / m_i;
-    double D[2] = {0.0, 0.0};  // sum over held bonds of a_i d_ij: the theta_i term's direction
+    double D[BD] = {};  // sum over held bonds of a_i d_ij: the theta_i term's direction
     bool any = false;
     for (int s = 0; s < n_off; ++s) {
       const LpsOffset& e = offsets(s);
-      if (!inside(i + e.di, j + e.dj)) continue;
-      const GO pj = Bulk ? 0 : grid.node(i + e.di, j + e.dj);
+      if (!at(i + e.di, j + e.dj, k + e.dk)) continue;
+      const GO pj = Bulk ? 0 : node(i + e.di, j + e.dj, k + e.dk);
       if (!Bulk && rule.partners_must_be_pd() && !regions.is_pd(pj)) continue;
       any = true;
       const int pb = self + e.box_step;
       const double m_j = Bulk ? m_bulk : m_of(pj), a_j = mat.A / m_j, mu_ij = mu(g, s);
-      // Pair term (b_i + b_j) w beta V^2 n n^T (u_j - u_i).
+      // Pair term (b_i + b_j) w beta V^2 n n^T (u_j - u_i), symmetric: the upper
+      // triangle computed, the lower mirrored.
+      touch(pb);
       if constexpr (Values) {
         const double kp = mu_ij * (b_i + mat.B / m_j) * e.pair;
-        const double p00 = kp * e.n0 * e.n0, p01 = kp * e.n0 * e.n1, p11 = kp * e.n1 * e.n1;
-        add(pb, -p00, -p01, -p01, -p11);
-        add(self, p00, p01, p01, p11);
-      } else {
-        add(pb, 0, 0, 0, 0);
+        for (int a = 0; a < BD; ++a)
+          for (int b = a; b < BD; ++b) {
+            const double pab = kp * e.n[a] * e.n[b];
+            blk[pb][a][b] += -pab, blk[self][a][b] += pab;
+            if (b != a) blk[pb][b][a] += -pab, blk[self][b][a] += pab;
+          }
       }
       // Dilatation terms: d = w beta V^2 r n times a_i theta_i and a_j theta_j; the
       // latter's gradient is sum_k mu_jk (grad_k / m_j) n_jk (u_k - u_j).
-      const double d0 = mu_ij * e.dilatation * e.n0, d1 = mu_ij * e.dilatation * e.n1;
-      D[0] += a_i * d0, D[1] += a_i * d1;
-      const double g0 = a_j / m_j * d0, g1 = a_j / m_j * d1;
-      double sum_c0 = 0.0, sum_c1 = 0.0;
+      double gv[BD], sum_c[BD] = {};
+      for (int a = 0; a < BD; ++a) {
+        const double d = mu_ij * e.dilatation * e.n[a];
+        D[a] += a_i * d;
+        gv[a] = a_j / m_j * d;
+      }
       for (int s2 = 0; s2 < n_off; ++s2) {
         const LpsOffset& f = offsets(s2);
-        if (!inside(i + e.di + f.di, j + e.dj + f.dj)) continue;
-        const double mu_jk = mu(pj, s2), c0 = mu_jk * f.gradient * f.n0, c1 = mu_jk * f.gradient * f.n1;
-        if constexpr (!Bulk) sum_c0 += c0, sum_c1 += c1;
-        add(pb + f.box_step, -g0 * c0, -g0 * c1, -g1 * c0, -g1 * c1);
+        if (!at(i + e.di + f.di, j + e.dj + f.dj, k + e.dk + f.dk)) continue;
+        const double mu_jk = mu(pj, s2);
+        double c[BD];
+        for (int b = 0; b < BD; ++b) c[b] = mu_jk * f.gradient * f.n[b];
+        if constexpr (!Bulk)
+          for (int b = 0; b < BD; ++b) sum_c[b] += c[b];
+        add_outer(pb + f.box_step, -1.0, gv, c);
       }
-      if constexpr (!Bulk) add(pb, g0 * sum_c0, g0 * sum_c1, g1 * sum_c0, g1 * sum_c1);
+      if constexpr (!Bulk) add_outer(pb, 1.0, gv, sum_c);
     }
     if (Bulk || !any) return;
-    double sum_c0 = 0.0, sum_c1 = 0.0;
-    const double h0 = D[0] / m_i, h1 = D[1] / m_i;
+    double sum_c[BD] = {}, h[BD];
+    for (int a = 0; a < BD; ++a) h[a] = D[a] / m_i;
     for (int s2 = 0; s2 < n_off; ++s2) {
       const LpsOffset& f = offsets(s2);
-      if (!inside(i + f.di, j + f.dj)) continue;
-      const double mu_ik = mu(g, s2), c0 = mu_ik * f.gradient * f.n0, c1 = mu_ik * f.gradient * f.n1;
-      sum_c0 += c0, sum_c1 += c1;
-      add(self + f.box_step, -h0 * c0, -h0 * c1, -h1 * c0, -h1 * c1);
+      if (!inside(i + f.di, j + f.dj, k + f.dk)) continue;
+      const double mu_ik = mu(g, s2);
+      double c[BD];
+      for (int b = 0; b < BD; ++b) c[b] = mu_ik * f.gradient * f.n[b], sum_c[b] += c[b];
+      add_outer(self + f.box_step, -1.0, h, c);
     }
-    add(self, h0 * sum_c0, h0 * sum_c1, h1 * sum_c0, h1 * sum_c1);
+    add_outer(self, 1.0, h, sum_c);
   }
 
   // Any row's flags and blocks (the general path: edge rows, complement rows), into
   // the caller's arrays, cleared here.
-  KOKKOS_INLINE_FUNCTION void general_row(GO g, bool touched[], double blk[][2][2]) const {
+  KOKKOS_INLINE_FUNCTION void general_row(GO g, bool touched[], double blk[][BD][BD]) const {
     for (int p = 0; p < box_entries(); ++p) {
       touched[p] = false;
-      blk[p][0][0] = blk[p][0][1] = blk[p][1][0] = blk[p][1][1] = 0.0;
+      for (int a = 0; a < BD; ++a)
+        for (int b = 0; b < BD; ++b) blk[p][a][b] = 0.0;
     }
     row<true, false>(g, touched, blk);
   }
@@ -149,13 +193,14 @@ struct LpsRowKernel {
   // The touched entries in increasing global id, as (box index, node).
   template <class F>
   KOKKOS_INLINE_FUNCTION void for_each_touched(GO g, const bool touched[], F&& f) const {
-    const GO i = grid.ix(g), j = grid.iy(g);
-    const int oj_hi = Dim == 1 ? 0 : R2;
-    for (int oj = -oj_hi; oj <= oj_hi; ++oj)
-      for (int oi = -R2; oi <= R2; ++oi) {
-        const int p = box(oi, oj);
-        if (touched[p]) f(p, grid.node(i + oi, j + oj));
-      }
+    const GO i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
+    const int oj_hi = Dim == 1 ? 0 : R2, ok_hi = Dim == 3 ? R2 : 0;
+    for (int ok = -ok_hi; ok <= ok_hi; ++ok)
+      for (int oj = -oj_hi; oj <= oj_hi; ++oj)
+        for (int oi = -R2; oi <= R2; ++oi) {
+          const int p = box(oi, oj, ok);
+          if (touched[p]) f(p, node(i + oi, j + oj, k + ok));
+        }
   }
   template <class F>
   KOKKOS_INLINE_FUNCTION void for_each_bulk_entry(GO g, F&& f) const {
@@ -163,8 +208,8 @@ struct LpsRowKernel {
   }
 };
 
-// The offsets' table and the bulk pattern, on the host (a few hundred entries).
-// The offsets' table on the host; `side` is the row box's (box_step).
+// The offsets' table on the host (a few hundred entries); `side` is the row box's
+// (box_step).
 template <int Dim>
 std::vector<LpsOffset> lps_offset_table(const CoupledRowsInput& in, int side) {
   const auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), in.stencil);
@@ -175,10 +220,12 @@ std::vector<LpsOffset> lps_offset_table(const CoupledRowsInput& in, int side) {
     const double r = e.s * dx, w = pd::lps_influence(r);
     LpsOffset o;
     o.di = e.di;
-    o.dj = e.dj;
-    o.box_step = e.di + (Dim == 1 ? 0 : side * e.dj);
-    o.n0 = e.di * dx / r;
-    o.n1 = Dim == 2 ? e.dj * dx / r : 0.0;
+    o.dj = Dim >= 2 ? e.dj : 0;
+    o.dk = Dim == 3 ? e.dk : 0;
+    o.box_step = o.di + (Dim == 1 ? 0 : side * (o.dj + (Dim == 3 ? side * o.dk : 0)));
+    o.n[0] = e.di * dx / r;
+    o.n[1] = Dim >= 2 ? e.dj * dx / r : 0.0;
+    o.n[2] = Dim == 3 ? e.dk * dx / r : 0.0;
     o.pair = w * e.beta * V * V;
     o.dilatation = o.pair * r;
     o.gradient = double(in.lps.theta_factor) * w * e.beta * V * r;
@@ -190,9 +237,10 @@ std::vector<LpsOffset> lps_offset_table(const CoupledRowsInput& in, int side) {
 
 template <int Dim>
 void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
+  constexpr int BD = LpsRowKernel<Dim>::BD;
   const std::vector<LpsOffset> table = lps_offset_table<Dim>(in, k.side);
   std::vector<char> in_pattern(size_t(k.box_entries()), 0);
-  const int self = k.box(0, 0);
+  const int self = k.box(0, 0, 0);
   in_pattern[size_t(self)] = 1;
   for (const LpsOffset& a : table) {
     in_pattern[size_t(self + a.box_step)] = 1;
@@ -203,7 +251,8 @@ void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
   for (int p = 0; p < k.box_entries(); ++p)
     if (in_pattern[size_t(p)]) {
       pattern.push_back(p);
-      delta.push_back(GO(p % k.side - k.R2) + (Dim == 1 ? 0 : GO(p / k.side - k.R2) * in.grid.nx));
+      const GO oi = GO(p % k.side - k.R2), oj = GO((p / k.side) % k.side - k.R2), ok = GO(p / (k.side * k.side) - k.R2);
+      delta.push_back(Dim == 1 ? oi : Dim == 2 ? oi + GO(p / k.side - k.R2) * in.grid.nx : in.grid.offset(oi, oj, ok));
     }
   k.offsets = to_device("fempd::lps::offsets", table);
   k.bulk_pattern = to_device("fempd::lps::bulk_pattern", pattern);
@@ -212,16 +261,18 @@ void set_offsets(LpsRowKernel<Dim>& k, const CoupledRowsInput& in) {
   k.m_bulk = 0.0;
   for (const LpsOffset& o : table) k.m_bulk += o.volume_moment;
   // The bulk row, once (a single-iteration kernel: the row function is device code).
-  k.bulk_values = DeviceView<double* [4]>("fempd::lps::bulk_values", pattern.size());
+  k.bulk_values = DeviceView<double* [BD * BD]>("fempd::lps::bulk_values", pattern.size());
   const LpsRowKernel<Dim> kernel = k;
   Kokkos::parallel_for(
       "fempd::lps::bulk_row", RangePolicy(0, 1), KOKKOS_LAMBDA(const GO) {
         constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
-        double blk[kBox][2][2];
-        for (int p = 0; p < kernel.box_entries(); ++p) blk[p][0][0] = blk[p][0][1] = blk[p][1][0] = blk[p][1][1] = 0.0;
+        double blk[kBox][BD][BD];
+        for (int p = 0; p < kernel.box_entries(); ++p)
+          for (int a = 0; a < BD; ++a)
+            for (int b = 0; b < BD; ++b) blk[p][a][b] = 0.0;
         kernel.template row<true, true>(0, nullptr, blk);
         for (size_t q = 0; q < kernel.bulk_pattern.extent(0); ++q)
-          for (int c = 0; c < 4; ++c) kernel.bulk_values(q, c) = blk[kernel.bulk_pattern(q)][c / 2][c % 2];
+          for (int c = 0; c < BD * BD; ++c) kernel.bulk_values(q, c) = blk[kernel.bulk_pattern(q)][c / BD][c % BD];
       });
 }
 
@@ -243,11 +294,11 @@ DeviceView<std::uint8_t*> intact_neighbourhoods(const LpsRowKernel<Dim>& k) {
   DeviceView<std::uint8_t*> whole("fempd::lps::whole_rows", size_t(n_owned));
   Kokkos::parallel_for(
       "fempd::lps::whole_rows", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
-        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), kz = grid.iz(g);
         bool all = intact(g - w.lo) != 0;
         for (int s = 0; s < n_off && all; ++s) {
           const LpsOffset& e = offsets(s);
-          if (grid.inside(i + e.di, j + e.dj)) all = intact(grid.node(i + e.di, j + e.dj) - w.lo) != 0;
+          if (k.inside(i + e.di, j + e.dj, kz + e.dk)) all = intact(k.node(i + e.di, j + e.dj, kz + e.dk) - w.lo) != 0;
         }
         whole(n) = all ? 1 : 0;
       });
@@ -260,10 +311,10 @@ template <int Dim>
 LpsRowKernel<Dim> make_lps_kernel(const CoupledRowsInput& in) {
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
-  const int R = pd::stencil_radius(in.horizon_ratio);
-  if (R > kMaxRadius)
-    throw KernelError("state-based rows support m <= 6 (stencil radius " + std::to_string(kMaxRadius) +
-                                "), got m = " + std::to_string(in.horizon_ratio));
+  const int R = pd::stencil_radius(in.horizon_ratio), R_max = Dim == 3 ? kMaxRadius3D : kMaxRadius;
+  if (R > R_max)
+    throw KernelError(std::string("state-based rows support m <= ") + (Dim == 3 ? "3 in 3D" : "6") +
+                      " (stencil radius " + std::to_string(R_max) + "), got m = " + std::to_string(in.horizon_ratio));
   LpsRowKernel<Dim> k;
   k.grid = grid;
   k.n0 = n0;

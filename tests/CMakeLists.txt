@@ -16,6 +16,7 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_element_rows_3d.cpp
           kokkos_kernels/test_coupled_csr.cpp
           kokkos_kernels/test_lps_rows.cpp
+          kokkos_kernels/test_lps_rows_3d.cpp
           kokkos_kernels/test_material_zones.cpp
           kokkos_kernels/test_bond_state.cpp
           kokkos_kernels/test_bond_failure_3d.cpp

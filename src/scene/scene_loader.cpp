@@ -394,6 +394,11 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
   if (spec.model == PeridynamicsSpec::Model::Lps && spec.m > 6.0 + 1e-12)
     throw Error("scene key 'peridynamics': model: lps supports horizon ratios m <= 6, got m = " +
                 format_number(spec.m));
+  // In 3D the box is 17^3 blocks at m = 3 (354 KB), and a row reaches 2 m + 1 nodes
+  // each way: about 1800 columns, 15 times a bond-based row's.
+  if (spec.model == PeridynamicsSpec::Model::Lps && dom.dim == 3 && spec.m > 3.0 + 1e-12)
+    throw Error("scene key 'peridynamics': model: lps in 3D supports horizon ratios m <= 3, got m = " +
+                format_number(spec.m));
   if (p.has("partial_volume")) {
     const std::string rule = lower(p.text("partial_volume"));
     spec.moment = rule == "moment";
@@ -460,6 +465,9 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     throw Error("scene key 'fracture': bonds break under load: it needs job.type: static");
   if (scene.pd_regions.empty() || !scene.peridynamics)
     throw Error("scene key 'fracture': the scene has no PD region (regions.pd); only PD bonds break");
+  if (scene.domain.dim == 3 && scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
+    throw Error("scene key 'fracture': with peridynamics.model: lps, bonds break in 1D and 2D so far (in 3D with "
+                "model: bond; the 3D state-based critical stretch is not derived yet: issue #13)");
   FractureSpec spec;
   const bool has_s0 = f->has("critical_stretch"), has_g0 = f->has("fracture_energy");
   if (has_s0 == has_g0)
@@ -763,6 +771,11 @@ void state_based_checks(Scene& scene) {
     scene.warnings.push_back("material.nu = " + format_number(mat.nu) +
                              " in plane strain with peridynamics.model: lps: the in-plane bulk modulus is " +
                              format_number(1 / (2 * (1 + mat.nu) * (1 - 2 * mat.nu))) +
+                             " times E, and the system is ill-conditioned as nu nears 1/2");
+  if (scene.domain.dim == 3 && mat.nu > 0.45)
+    scene.warnings.push_back("material.nu = " + format_number(mat.nu) +
+                             " in 3D with peridynamics.model: lps: the bulk modulus is " +
+                             format_number(1 / (3 * (1 - 2 * mat.nu))) +
                              " times E, and the system is ill-conditioned as nu nears 1/2");
 }
 

@@ -146,17 +146,22 @@ TEST(Cube3D, ForcesDoNotDependOnTheRanks) {
 // nodes of the face in 1 : 2 : 4), summing to sigma A; and the solution is uniaxial
 // stress, u = -nu sigma x / E, v = -nu sigma y / E, w = sigma z / E, which trilinear
 // hexahedra and PD rows with whole families hold exactly: FEM-only, and coupled with a
-// PD box inside.
+// PD box inside - bond-based at nu = 1/4, and state-based (LPS) at nu = 0.3, where a
+// PD row holds the field only if its partners' horizons are whole too: the box lies
+// twice the stencil's reach along an axis (2 x 2 dx = 0.5) inside the cube. One cell
+// closer, the surface cuts them and the field misses by 4e-3 of w (measured).
 class CubeTraction : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CubeTraction, UniformTractionGivesUniaxialStress) {
-  const std::string pd = std::string(GetParam()) == "coupled" ? "[{x: [0.5, 1.5], y: [0.5, 1.5], z: [0.5, 1.5]}]" : "[]";
-  const double E = 2, nu = 0.25, sigma = 0.3, dx = 0.125;
+  const std::string variant = GetParam();
+  const bool lps = variant == "coupled_lps";
+  const std::string pd = variant == "fem" ? "[]" : "[{x: [0.5, 1.5], y: [0.5, 1.5], z: [0.5, 1.5]}]";
+  const double E = 2, nu = lps ? 0.3 : 0.25, sigma = 0.3, dx = 0.125;
   const std::string yaml = R"(
 domain: {dimension: 3, x: [0, 2], y: [0, 2], z: [0, 2], spacing: 0.125}
-material: {E: 2, nu: 0.25}
+material: {E: 2, nu: )" + std::string(lps ? "0.3" : "0.25") + R"(}
 regions: {pd: )" + pd + R"(}
-peridynamics: {m: 2}
+peridynamics: {m: 2, model: )" + (lps ? "lps" : "bond") + R"(}
 output: {csv: true}
 job:
   type: static
@@ -168,7 +173,7 @@ job:
 )";
   const RunResult r = testkit::run_quiet(yaml);
   ASSERT_TRUE(r.solve && r.solve->converged);
-  EXPECT_EQ(r.pd_nodes > 0, std::string(GetParam()) == "coupled");
+  EXPECT_EQ(r.pd_nodes, variant == "fem" ? 0 : 9 * 9 * 9);
   EXPECT_NEAR(r.equilibrium.sum_external[2], sigma * 4.0, 1e-14);
   EXPECT_EQ(r.equilibrium.sum_external[0], 0.0);
   EXPECT_NEAR(r.equilibrium.sum_reactions[2], -sigma * 4.0, 1e-9);
@@ -195,5 +200,5 @@ job:
   EXPECT_EQ(top, 17 * 17);
   EXPECT_LT(worst, 1e-8 * sigma * 2 / E) << "against the uniaxial-stress field (solver accuracy)";
 }
-INSTANTIATE_TEST_SUITE_P(Cube3D, CubeTraction, ::testing::Values("fem", "coupled"),
+INSTANTIATE_TEST_SUITE_P(Cube3D, CubeTraction, ::testing::Values("fem", "coupled", "coupled_lps"),
                          [](const auto& info) { return std::string(info.param); });

@@ -112,8 +112,8 @@ TEST(Rows3D, RefillReproducesTheValues) {
   for (size_t q = 0; q < before.size(); ++q) ASSERT_EQ(before[q], after[q]) << "entry " << q;
 }
 
-// What 3D rows are not yet (state-based rows, zones) or lack (element rows without
-// the hexahedron's matrix) is refused by every rank, each for its own rows.
+// What 3D rows lack (element rows without the hexahedron's matrix) is refused by
+// every rank, each for its own rows (state-based rows: test_lps_rows_3d.cpp).
 TEST(Rows3D, WhatIsNotBuiltYetIsRefused) {
   Problem3D fem = make_problem(5, 5, 5, 2.0, false, [](GO i, GO, GO) { return i > 0; });
   fem.in.hex8 = {};
@@ -122,7 +122,4 @@ TEST(Rows3D, WhatIsNotBuiltYetIsRefused) {
   }
   fem.in.rule = kComplementRule;
   EXPECT_THROW(assemble_coupled_rows(fem.in), std::logic_error);
-  Problem3D p = make_problem(5, 5, 5, 2.0, false);
-  p.in.state_based = true;
-  EXPECT_THROW(assemble_coupled_rows(p.in), std::logic_error);
 }

@@ -228,6 +228,10 @@ job: {type: imposed_displacement, displacement: {u: x}}
   EXPECT_TRUE(has(warnings_of(plate, {"peridynamics.model=lps", "material.plane=strain", "material.nu=0.49"}),
                   "the in-plane bulk modulus is 16.7"));  // 1 / (2 (1 + nu) (1 - 2 nu)) = 16.78
   EXPECT_TRUE(warnings_of(plate, {"peridynamics.model=lps", "material.plane=strain", "material.nu=0.45"}).empty());
+  // In 3D, state-based PD takes any nu (bond-based PD's 1/4 is refused otherwise); near 1/2 it warns.
+  EXPECT_FALSE(has(warnings_of(kCube, {"peridynamics.model=lps", "material.nu=0.3"}), "bulk modulus"));
+  EXPECT_TRUE(has(warnings_of(kCube, {"peridynamics.model=lps", "material.nu=0.49"}),
+                  "in 3D with peridynamics.model: lps: the bulk modulus is 16.6"));  // 1 / (3 (1 - 2 nu)) = 16.67
   // A tolerance no double-precision residual reaches.
   EXPECT_TRUE(has(warnings_of(kStatic, {"solver.tolerance=1e-300"}), "below what double-precision residuals reach"));
 }
@@ -319,7 +323,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"cube_geometric", kCubeStatic, {"solver.preconditioner=geometric"}, "'solver.preconditioner': the geometric hierarchy coarsens 2D grids"},
         BadScene{"cube_free_rotation", kCubeStatic, {"job.constraints=[{box: {x: [0, 0], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]"}, "the rigid-body rotation about y is free"},
         BadScene{"cube_load_without_force", kCubeStatic, {"job.loads=[{point: [1, 1, 1]}]"}, "a load needs one or more of 'fx', 'fy', 'fz'"},
-        BadScene{"cube_lps", kCube, {"peridynamics.model=lps"}, "'peridynamics.model': state-based PD is 1D and 2D only"},
+        BadScene{"cube_lps_large_m", kCube, {"peridynamics.model=lps", "peridynamics.m=3.5"}, "model: lps in 3D supports horizon ratios m <= 3, got m = 3.5"},
+        BadScene{"cube_lps_fracture", kCubeStatic + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {"peridynamics.model=lps"}, "'fracture': with peridynamics.model: lps, bonds break in 1D and 2D so far"},
         BadScene{"cube_zone_without_z", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], E: 2}]"}, "'material.zones[0].z' is missing"},
         BadScene{"cube_zones_overlap", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], z: [0, 0.5], E: 2}, {x: [0.25, 1], y: [0, 1], z: [0.25, 1], E: 3}]"}, "'material.zones[1]': overlaps material.zones[0]"},
         BadScene{"cube_cutouts", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0, 0.5]}]"}, "'domain.cutouts': cut-outs are 2D only so far"},
