@@ -18,13 +18,24 @@
 # Refined (--set domain.spacing=0.5, 200 000 dofs; tests/app/test_beam3d_refinement.cpp):
 # moment -2.55e-4 (5.2x smaller), hhb -2.53e-3 (1.7x: its lattice error stays); GMRES
 # took 26-30 iterations at dx = 1 (1-3 ranks) and 32 at dx = 0.5 (2 ranks).
+# pd_model = lps: state-based PD (LPS) at nu = 0.3, which the hexahedra take too
+# (tests/app/test_beam3d_lps.cpp, at 1 and 3 ranks): coupled e_r[z] -9.065e-4 (GMRES
+# 32-38 iterations, 8.3e6 nonzeros, 4 s on one rank); the midspan's bottom (20, 7, 0)
+# deflects w = -0.179675, 0.18 % from FEM's -0.179999 at nu = 0.3, where nu = 1/4 gives
+# -0.181991. A state-based PD row reaches two horizons, so this box (4 from the
+# surface, 2 delta = 6) feels the surface through its partners' horizons.
+#   fempd run inputs/beam3d_coupled.yaml --set parameters.pd_model=lps
 parameters:
   model: coupled   # fem | pd | coupled
+  pd_model: bond   # bond (nu = 1/4) | lps (nu = 0.3)
 variants:
   model:
     fem: {regions.pd: []}
     pd: {regions.pd: all}
     coupled: {}
+  pd_model:
+    bond: {}
+    lps: {peridynamics.model: lps, material.nu: 0.3}
 domain:
   dimension: 3
   x: [0, 40]

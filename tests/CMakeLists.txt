@@ -68,6 +68,9 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
 # A 3D static solve refined once: seconds per solve, so not under the sanitizers.
 fempd_add_gtest(NAME test_beam3d_refinement RANKS 2 LABELS quick no_sanitize
   SOURCES app/test_beam3d_refinement.cpp)
+# The 3D block with state-based PD (seconds per solve: its rows reach two horizons).
+fempd_add_gtest(NAME test_beam3d_lps RANKS 1 3 LABELS quick no_sanitize
+  SOURCES app/test_beam3d_lps.cpp)
 # The 3D slab (about a minute on two ranks, so not under the sanitizers).
 fempd_add_gtest(NAME test_fracture_3d RANKS 2 LABELS no_sanitize
   SOURCES app/test_fracture_3d.cpp)
