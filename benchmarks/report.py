@@ -637,6 +637,39 @@ def lps_section(rows, out):
                                          for k, v in standard.items()))
 
 
+def lps_3d_section(rows, out):
+    out.append("## 3D: the coupled block with state-based PD\n")
+    out.append("Command: `benchmarks/run_lps3d.sh` (inputs/beam3d_coupled.yaml with `parameters.pd_model: lps`: the "
+               "block of the section above at nu = 0.3, its PD box state-based (LPS, m = 3), at two spacings, "
+               "moment-matched weights against PA-HHB, beside FEM at the same nu; GMRES + MueLu, 2 ranks, one run "
+               "each; w: the deflection of the midspan's bottom (20, 7, 0), and its difference from FEM's at the "
+               "same dx).\n")
+    machine_lines(out, "lps_3d")
+    table(out, ["dx", "model", "rule", "dofs", "nonzeros", "iterations", "e_r z", "w", "w - w FEM (rel.)",
+                "assembly s", "solve s", "total s", "peak RSS MB per rank"],
+          [[r["spacing"], r["model"], r["rule"], r["dofs"], r["nnz"], r["iterations"], f(r["e_r_z"]),
+            "%.6f" % float(r["w"]), f(r["w_vs_fem"]), r["assembly_s"], r["solve_s"], r["total_s"], r["peak_rss_mb"]]
+           for r in rows])
+    coupled = {}
+    for r in rows:
+        if r["model"] == "coupled":
+            coupled.setdefault(r["rule"], []).append(r)
+    for rule, rs in coupled.items():
+        ratios = ["%.2f" % (float(a["e_r_z"]) / float(b["e_r_z"])) for a, b in zip(rs, rs[1:])]
+        out.append("- %s: e_r %s, falling by %s per halving of dx." % (rule, ", ".join(f(r["e_r_z"]) for r in rs),
+                                                                    ", ".join(ratios)))
+    out.append("- At dx = 1 the PD box, 4 from the surface, lies within two horizons (2 delta = 6) of it: its "
+               "partners' horizons are cut (a state-based row reaches two horizons), a surface effect that bond-based "
+               "rows do not feel there. At dx = 0.5 (2 delta = 3) they are whole.")
+    out.append("- A state-based PD row holds about 1800 columns at m = 3: a PD box of 6 % of the nodes gives the "
+               "coupled block 3.8x the nonzeros of FEM alone at dx = 0.5, and 7.6x its solve time (MueLu's setup "
+               "and GMRES on the larger matrix).")
+    out.append("- FEM alone at nu = 0.3 takes 56 GMRES iterations at dx = 0.5, against 26, 31, 40 and 43 at nu = 0.2, "
+               "0.28, 0.35 and 0.4 (the same run with material.nu, 2026-12-23): MueLu's aggregation on this block, "
+               "not the state-based rows.")
+    out.append("")
+
+
 def main():
     os.makedirs(FIG, exist_ok=True)
     out = ["# Benchmarks", "",
@@ -652,7 +685,7 @@ def main():
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
                           ("preconditioners", preconditioners_section), ("lps", lps_section),
-                          ("three_d", three_d_section)]:
+                          ("three_d", three_d_section), ("lps_3d", lps_3d_section)]:
         rows = load(name)
         if rows:
             section(rows, out)

@@ -405,10 +405,49 @@ def study_three_d(args):
     write("three_d" + args.suffix, rows)
 
 
+def beam_run(sets, ranks=2):
+    """One run of inputs/beam3d_coupled.yaml with nodes.csv; returns (summary, w at the
+    bottom of the midspan, (20, 7, 0))."""
+    beam = os.path.join(ROOT, "inputs", "beam3d_coupled.yaml")
+    with tempfile.TemporaryDirectory() as out:
+        cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", beam, "--quiet", "--out", out]
+        for s in sets + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
+            cmd += ["--set", s]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            raise SystemExit("3D state-based study, %s: %s" % (" ".join(sets), error_line(p)))
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        with open(os.path.join(out, "nodes.csv")) as f:
+            for r in csv.DictReader(f):
+                if (float(r["x"]), float(r["y"]), float(r["z"])) == (20.0, 7.0, 0.0):
+                    return summary, float(r["w"])
+    raise RuntimeError("the block has no node at (20, 7, 0)")
+
+
+def study_lps_3d(args):
+    """The 3D block with state-based PD (parameters.pd_model: lps, nu = 0.3) at two
+    spacings, moment-matched weights against PA-HHB, beside FEM at the same nu, on 2
+    ranks: e_r, the midspan deflection against FEM's, iterations, time and memory."""
+    rows = []
+    for dx in args.lps_3d_spacings:
+        base = ["domain.spacing=%g" % dx, "parameters.pd_model=lps"]
+        fem, w_fem = beam_run(base + ["parameters.model=fem"])
+        for model, rule in [("fem", "-"), ("coupled", "moment"), ("coupled", "hhb")]:
+            s, w = (fem, w_fem) if model == "fem" else beam_run(base + ["peridynamics.partial_volume=" + rule])
+            rows.append(dict(spacing=dx, model=model, rule=rule, dofs=s["model"]["dofs"], nnz=s["model"]["nnz"],
+                             iterations=s["solver"]["iterations"], e_r_z=s["equilibrium"]["e_r"][2], w=w,
+                             w_vs_fem=(w - w_fem) / abs(w_fem), assembly_s=round(s["timing_s"]["assembly"], 3),
+                             solve_s=round(s["timing_s"]["solve"], 3), total_s=round(s["timing_s"]["total"], 3),
+                             peak_rss_mb=round(max(s["memory"]["peak_rss_mb"]), 1)))
+            print(rows[-1], flush=True)
+    write("lps_3d" + args.suffix, rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", choices=["solver", "models", "scaling", "accuracy", "memory", "balance", "output",
-                                     "crack", "lps", "3d", "smoke"])
+                                     "crack", "lps", "3d", "lps3d", "smoke"])
     p.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
     args.suffix = ""
@@ -429,6 +468,7 @@ def main():
     args.crack_spacings, args.crack_pd_levels = [0.1, 0.05, 0.025], 2
     args.lps_spacings, args.lps_pd_min_spacing = [1, 0.5, 0.25, 0.125, 0.0625], 0.25
     args.three_d_spacings = [1, 0.5, 0.25]
+    args.lps_3d_spacings = [1, 0.5]
     os.makedirs(RESULTS, exist_ok=True)
     if args.study == "smoke":
         args.suffix, args.repeats = "_smoke", 1
@@ -440,14 +480,15 @@ def main():
         args.balance_m, args.balance_spacings, args.fixed_delta = [3], [2], [(2, 2)]
         args.crack_spacings, args.crack_pd_levels = [0.2], 1
         args.lps_spacings, args.lps_pd_min_spacing = [2], 2
-        args.three_d_spacings = [1]
+        args.three_d_spacings = args.lps_3d_spacings = [1]
         for study in (study_solver, study_models, study_scaling, study_accuracy, study_memory, study_balance,
-                      study_output, study_crack, study_lps, study_three_d):
+                      study_output, study_crack, study_lps, study_three_d, study_lps_3d):
             study(args)
         return 0
     {"solver": study_solver, "models": study_models, "scaling": study_scaling,
      "accuracy": study_accuracy, "memory": study_memory, "balance": study_balance,
-     "output": study_output, "crack": study_crack, "lps": study_lps, "3d": study_three_d}[args.study](args)
+     "output": study_output, "crack": study_crack, "lps": study_lps, "3d": study_three_d,
+     "lps3d": study_lps_3d}[args.study](args)
     return 0
 
 
