@@ -661,9 +661,14 @@ def lps_3d_section(rows, out):
     out.append("- At dx = 1 the PD box, 4 from the surface, lies within two horizons (2 delta = 6) of it: its "
                "partners' horizons are cut (a state-based row reaches two horizons), a surface effect that bond-based "
                "rows do not feel there. At dx = 0.5 (2 delta = 3) they are whole.")
-    out.append("- A state-based PD row holds about 1800 columns at m = 3: a PD box of 6 % of the nodes gives the "
-               "coupled block 3.8x the nonzeros of FEM alone at dx = 0.5, and 7.6x its solve time (MueLu's setup "
-               "and GMRES on the larger matrix).")
+    finest = min(float(r["spacing"]) for r in rows)
+    fine = {r["model"] + r["rule"]: r for r in rows if float(r["spacing"]) == finest}
+    if "fem-" in fine and "coupledmoment" in fine:
+        fem, cpl = fine["fem-"], fine["coupledmoment"]
+        out.append("- A state-based PD row holds about 1800 columns at m = 3: a PD box of 6 %% of the nodes gives the "
+                   "coupled block %.1fx the nonzeros of FEM alone at dx = %g, and %.1fx its solve time (MueLu's "
+                   "setup and GMRES on the larger matrix)."
+                   % (float(cpl["nnz"]) / float(fem["nnz"]), finest, float(cpl["solve_s"]) / float(fem["solve_s"])))
     out.append("- FEM alone at nu = 0.3 takes 56 GMRES iterations at dx = 0.5, against 26, 31, 40 and 43 at nu = 0.2, "
                "0.28, 0.35 and 0.4 (the same run with material.nu, 2026-12-23): MueLu's aggregation on this block, "
                "not the state-based rows.")
