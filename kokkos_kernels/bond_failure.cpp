@@ -83,8 +83,9 @@ double lps_cut_energy(const DeviceView<StencilEntry*>& stencil, const LpsMateria
                       double node_volume, double cut_area, double dx) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
   const double V = node_volume;
-  // across(e): how many node rows the offset spans across the cut (dj in 2D, di in 1D).
-  auto across = [&](const StencilEntry& e) { return dim == 1 ? e.di : e.dj; };
+  // across(e): how many node rows (planes) the offset spans across the cut: di in 1D,
+  // dj in 2D, dk in 3D.
+  auto across = [&](const StencilEntry& e) { return dim == 1 ? e.di : dim == 2 ? e.dj : e.dk; };
   double m = 0;
   int rows = 0;
   for (size_t k = 0; k < h.extent(0); ++k) {
@@ -94,7 +95,9 @@ double lps_cut_energy(const DeviceView<StencilEntry*>& stencil, const LpsMateria
   }
   // Pair energy: each crossing bond stores (B / m) w (s0 r)^2 beta V^2 (half at each
   // end), a bond-based bond's with c = 2 B / m (none in 1D, where B = 0).
-  double energy = dim == 2 ? cut_energy_2d(stencil, 2.0 * mat.B / m, s0, cut_area / dx, dx) * cut_area : 0.0;
+  double energy = dim == 2   ? cut_energy_2d(stencil, 2.0 * mat.B / m, s0, cut_area / dx, dx) * cut_area
+                  : dim == 3 ? cut_energy_3d(stencil, 2.0 * mat.B / m, s0, dx) * cut_area
+                             : 0.0;
   // Dilatation energy of the nodes k rows from the cut, on both sides:
   // theta_k = (d / m) sum_{across > k} w beta V r (s0 r).
   for (int k = 0; k < rows; ++k) {

@@ -54,9 +54,13 @@ KOKKOS_INLINE_FUNCTION double lps_influence(double r) { return 1.0 / r; }
 // the state-based model"): the pair term gives 3 B / (4 pi) (9 E / (4 pi) at
 // nu = 1/3, the bond-based value), the dilatation term 9 A J / (2 pi^2) with
 // J = int_0^1 I(z)^2 dz and I(z) = int_z^1 2 r^2 acos(z / r) dr. In 1D, 2 A / 15.
+// In 3D, B / 5 (6 E / 5 at nu = 1/4, the bond-based value) + 26 A / 135: a node at
+// distance t delta from the plane has theta = (3 s0 / m) 2 pi delta^4 c(t) with
+// c(t) = 1/4 - t / 3 + t^4 / 12, and int_0^1 c^2 dt = 13 / 810.
 inline double lps_fracture_energy_factor(const LpsMaterial& mat, int dim) {
   constexpr double pi = 3.14159265358979323846, J = 0.35377020854741;
   if (dim == 1) return 2.0 * mat.A / 15.0;
+  if (dim == 3) return mat.B / 5.0 + 26.0 * mat.A / 135.0;
   return 3.0 * mat.B / (4.0 * pi) + 9.0 * mat.A * J / (2.0 * pi * pi);
 }
 

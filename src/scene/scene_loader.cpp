@@ -465,9 +465,6 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     throw Error("scene key 'fracture': bonds break under load: it needs job.type: static");
   if (scene.pd_regions.empty() || !scene.peridynamics)
     throw Error("scene key 'fracture': the scene has no PD region (regions.pd); only PD bonds break");
-  if (scene.domain.dim == 3 && scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
-    throw Error("scene key 'fracture': with peridynamics.model: lps, bonds break in 1D and 2D so far (in 3D with "
-                "model: bond; the 3D state-based critical stretch is not derived yet: issue #13)");
   FractureSpec spec;
   const bool has_s0 = f->has("critical_stretch"), has_g0 = f->has("fracture_energy");
   if (has_s0 == has_g0)
@@ -494,7 +491,9 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
                : dim == 3 ? 6.0 * E / 5.0
                : mat.plane == pd::PlaneModel::Stress ? 9.0 * E / (4.0 * pi) : 12.0 * E / (5.0 * pi);
     if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
-      k = pd::lps_fracture_energy_factor(dim == 1 ? pd::lps_material_1d(E) : pd::lps_material_2d(E, mat.nu, mat.plane),
+      k = pd::lps_fracture_energy_factor(dim == 1   ? pd::lps_material_1d(E)
+                                         : dim == 2 ? pd::lps_material_2d(E, mat.nu, mat.plane)
+                                                    : pd::lps_material_3d(E, mat.nu),
                                          dim);
     spec.critical_stretch = std::sqrt(G0 / (k * delta));
   }

@@ -417,6 +417,27 @@ TEST(Fracture, StateBasedCriticalStretchReleasesTheFractureEnergyAcrossACut) {
         previous = std::fabs(ratio - 1);
       }
     }
+  // 3D: G0 = (B / 5 + 26 A / 135) s0^2 delta; at nu = 1/4 (A = 0) the bond-based
+  // 6 E / 5; at nu = 0.2 and 0.3 (A < 0 and > 0) the lattice sum of lps_cut_energy
+  // with moment-matched weights approaches it: measured 1.0132, 1.0015, 1.0008 (nu =
+  // 0.2) and 1.0096, 1.0004, 1.0005 (nu = 0.3) at m = 3, 6, 12.
+  EXPECT_NEAR(pd::lps_fracture_energy_factor(pd::lps_material_3d(E, 0.25), 3), 6 * E / 5, 1e-12);
+  for (double nu : {0.2, 0.3}) {
+    const pd::LpsMaterial mat = pd::lps_material_3d(E, nu);
+    EXPECT_GT(std::fabs(26 * mat.A / 135), 0.01 * mat.B / 5) << "the dilatation term must count";
+    double at_m3 = 1;
+    for (double m : {3.0, 6.0, 12.0}) {
+      const double delta = m * dx, s0 = 0.01;
+      const double G0 = pd::lps_fracture_energy_factor(mat, 3) * s0 * s0 * delta;
+      const double ratio =
+          pd::lps_cut_energy(pd::make_stencil(3, m, pd::PartialVolumeRule::HHB, true), mat, 3, s0, dx * dx * dx,
+                             dx * dx, dx) / G0;
+      std::printf("lps cut energy / G0, 3D nu = %.1f, m = %g: %.6f\n", nu, m, ratio);
+      EXPECT_NEAR(ratio, 1.0, m == 3.0 ? 0.02 : 0.002) << "3D nu " << nu << " m " << m;
+      if (m == 3.0) at_m3 = std::fabs(ratio - 1);
+      else EXPECT_LT(std::fabs(ratio - 1), 0.25 * at_m3) << "the lattice sum approaches the continuum";
+    }
+  }
   // 1D: G0 = 2 E s0^2 delta / 15 (no pair term); the lattice error falls as 1 / m^2.
   for (double m : {3.0, 6.0, 12.0}) {
     const double delta = m * dx, s0 = 0.01, area = 0.3;

@@ -324,7 +324,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"cube_free_rotation", kCubeStatic, {"job.constraints=[{box: {x: [0, 0], y: [0, 1], z: [0, 0]}, u: 0, v: 0, w: 0}]"}, "the rigid-body rotation about y is free"},
         BadScene{"cube_load_without_force", kCubeStatic, {"job.loads=[{point: [1, 1, 1]}]"}, "a load needs one or more of 'fx', 'fy', 'fz'"},
         BadScene{"cube_lps_large_m", kCube, {"peridynamics.model=lps", "peridynamics.m=3.5"}, "model: lps in 3D supports horizon ratios m <= 3, got m = 3.5"},
-        BadScene{"cube_lps_fracture", kCubeStatic + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {"peridynamics.model=lps"}, "'fracture': with peridynamics.model: lps, bonds break in 1D and 2D so far"},
         BadScene{"cube_zone_without_z", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], E: 2}]"}, "'material.zones[0].z' is missing"},
         BadScene{"cube_zones_overlap", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], z: [0, 0.5], E: 2}, {x: [0.25, 1], y: [0, 1], z: [0.25, 1], E: 3}]"}, "'material.zones[1]': overlaps material.zones[0]"},
         BadScene{"cube_cutouts", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0, 0.5]}]"}, "'domain.cutouts': cut-outs are 2D only so far"},
