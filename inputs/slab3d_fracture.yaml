@@ -21,6 +21,12 @@
 # peak is below the all-PD one because the slab is thinner than two horizons (the PD
 # surface effect through the thickness; 0.963 of it at twice the thickness): both in
 # docs/fracture.md, "In 3D".
+# State-based PD (--set peridynamics.model=lps, s0 from the 3D LPS formula): at
+# nu = 1/4 (A = 0) the slab breaks as the bond-based one, first bonds at step 23, peak
+# 0.103006 at step 28, within 3e-4 (tests/app/test_fracture_3d.cpp), in 320 s on 2
+# ranks (the bond-based run took 80 s that day); with --set material.nu=0.3 as well,
+# first bonds at step 22, peak 0.098883 at step 27 (0.871 of LEFM), complete failure
+# at step 29, 396 s (docs/fracture.md, "State-based PD in the slab").
 parameters:
   model: coupled   # coupled | pd
 variants:
