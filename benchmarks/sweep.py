@@ -96,10 +96,11 @@ def plate_deflection(out_dir):
     return v[40] - 0.5 * (v[20] + v[60])
 
 
-def plate_run(sets, ranks):
-    """One run of the Table 1 plate with nodes.csv; returns (summary, w)."""
+def run_reading_nodes(scene, sets, ranks, read):
+    """One run of a scene with nodes.csv; returns (summary, read(output folder)), or
+    ({"error": message}, None) when the run fails."""
     with tempfile.TemporaryDirectory() as out:
-        cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", PLATE, "--quiet", "--out", out]
+        cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", scene, "--quiet", "--out", out]
         for s in sets + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
             cmd += ["--set", s]
         p = subprocess.run(cmd, capture_output=True, text=True)
@@ -107,7 +108,12 @@ def plate_run(sets, ranks):
             return {"error": error_line(p)}, None
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
-        return summary, plate_deflection(out)
+        return summary, read(out)
+
+
+def plate_run(sets, ranks):
+    """One run of the Table 1 plate with nodes.csv; returns (summary, w)."""
+    return run_reading_nodes(PLATE, sets, ranks, plate_deflection)
 
 
 def plate_reference(spacings, extra=()):
@@ -405,24 +411,21 @@ def study_three_d(args):
     write("three_d" + args.suffix, rows)
 
 
-def beam_run(sets, ranks=2):
-    """One run of inputs/beam3d_coupled.yaml with nodes.csv; returns (summary, w at the
-    bottom of the midspan, (20, 7, 0))."""
-    beam = os.path.join(ROOT, "inputs", "beam3d_coupled.yaml")
-    with tempfile.TemporaryDirectory() as out:
-        cmd = ["mpirun", "-np", str(ranks), FEMPD, "run", beam, "--quiet", "--out", out]
-        for s in sets + ["output.vtu=false", "output.exodus=false", "output.csv=true"]:
-            cmd += ["--set", s]
-        p = subprocess.run(cmd, capture_output=True, text=True)
-        if p.returncode != 0:
-            raise SystemExit("3D state-based study, %s: %s" % (" ".join(sets), error_line(p)))
-        with open(os.path.join(out, "summary.json")) as f:
-            summary = json.load(f)
-        with open(os.path.join(out, "nodes.csv")) as f:
-            for r in csv.DictReader(f):
-                if (float(r["x"]), float(r["y"]), float(r["z"])) == (20.0, 7.0, 0.0):
-                    return summary, float(r["w"])
+def beam_midspan(out_dir):
+    """w at the bottom of the 3D block's midspan, (20, 7, 0), from nodes.csv."""
+    with open(os.path.join(out_dir, "nodes.csv")) as f:
+        for r in csv.DictReader(f):
+            if (float(r["x"]), float(r["y"]), float(r["z"])) == (20.0, 7.0, 0.0):
+                return float(r["w"])
     raise RuntimeError("the block has no node at (20, 7, 0)")
+
+
+def beam_run(sets, ranks=2):
+    """One run of inputs/beam3d_coupled.yaml; returns (summary, w at (20, 7, 0))."""
+    s, w = run_reading_nodes(os.path.join(ROOT, "inputs", "beam3d_coupled.yaml"), sets, ranks, beam_midspan)
+    if "error" in s:
+        raise SystemExit("3D state-based study, %s: %s" % (" ".join(sets), s["error"]))
+    return s, w
 
 
 def study_lps_3d(args):

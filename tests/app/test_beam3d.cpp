@@ -8,22 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "beam3d_support.hpp"
 #include "core/mpi_utils.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;
 
-namespace {
-
-RunResult run_beam(const std::vector<std::string>& sets) {
-  SceneOptions o;
-  o.overrides = sets;
-  o.overrides.push_back("output.exodus=false");
-  o.overrides.push_back("output.vtu=false");
-  return testkit::run_file_quiet("inputs/beam3d_coupled.yaml", o);
-}
-
-}  // namespace
+using testkit::run_beam;
 
 // Sum of loads and reactions: zero to the solver's accuracy where the model is one
 // method; the coupled block out of balance by its interface (moment weights 3.3x

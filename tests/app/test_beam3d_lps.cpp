@@ -8,21 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "beam3d_support.hpp"
 #include "core/mpi_utils.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;
 
 namespace {
-
-RunResult run_beam(const std::vector<std::string>& sets) {
-  SceneOptions o;
-  o.overrides = sets;
-  o.overrides.push_back("output.exodus=false");
-  o.overrides.push_back("output.vtu=false");
-  o.overrides.push_back("output.csv=true");
-  return testkit::run_file_quiet("inputs/beam3d_coupled.yaml", o);
-}
 
 // w at the bottom of the midspan, (20, 7, 0), from rank 0's node table, broadcast.
 double midspan_deflection(const RunResult& r) {
@@ -39,9 +31,10 @@ double midspan_deflection(const RunResult& r) {
 }  // namespace
 
 TEST(Beam3DStateBased, CoupledBlockFollowsTheFiniteElementsOfItsPoissonRatio) {
-  const RunResult fem = run_beam({"parameters.model=fem", "material.nu=0.3"});
-  const RunResult fem_quarter = run_beam({"parameters.model=fem"});
-  const RunResult coupled = run_beam({"parameters.model=coupled", "parameters.pd_model=lps"});
+  using testkit::run_beam;
+  const RunResult fem = run_beam({"parameters.model=fem", "material.nu=0.3"}, true);
+  const RunResult fem_quarter = run_beam({"parameters.model=fem"}, true);
+  const RunResult coupled = run_beam({"parameters.model=coupled", "parameters.pd_model=lps"}, true);
   ASSERT_TRUE(fem.solve && fem.solve->converged);
   ASSERT_TRUE(coupled.solve && coupled.solve->converged);
   EXPECT_EQ(coupled.pd_nodes, 13 * 7 * 7);

@@ -2,6 +2,7 @@
 // them, and the rows from their definitions (dense_rows), for the 3D row tests (test_rows_3d.cpp, test_element_rows_3d.cpp).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -164,6 +165,30 @@ inline std::map<std::pair<GO, GO>, double> dense_rows(const Problem3D& p, double
   }
   return want;
 }
+
+// The quadratic field u_a = H_abc x_b x_c / 2 of the 3D patch tests, with a full,
+// symmetric H, and Navier's operator on it, mu lap u + (lambda + mu) grad div u.
+struct QuadraticField {
+  double H[3][3][3];
+  QuadraticField() {
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int d = b; d < 3; ++d) H[a][b][d] = H[a][d][b] = 0.5 - 0.3 * a + 0.9 * b * d - 0.4 * d;
+  }
+  double operator()(const GridDesc& g, GO node, int a) const {
+    const double x[3] = {g.x(node), g.y(node), g.z(node)};
+    double s = 0;
+    for (int b = 0; b < 3; ++b)
+      for (int d = 0; d < 3; ++d) s += 0.5 * H[a][b][d] * x[b] * x[d];
+    return s;
+  }
+  std::array<double, 3> navier(double mu, double lambda) const {
+    std::array<double, 3> out{};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) out[size_t(a)] += mu * H[a][b][b] + (lambda + mu) * H[b][b][a];
+    return out;
+  }
+};
 
 inline double largest_difference(const std::map<std::pair<GO, GO>, double>& got,
                           const std::map<std::pair<GO, GO>, double>& want) {

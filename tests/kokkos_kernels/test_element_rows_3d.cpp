@@ -52,31 +52,6 @@ double largest_of(const std::array<double, 3>& e) {
   return std::max({std::fabs(e[0]), std::fabs(e[1]), std::fabs(e[2])});
 }
 
-// u_a = H_abc x_b x_c / 2 and the force density it gives, mu lap u + (lambda + mu)
-// grad div u, with lambda = mu = 2 E / 5 (nu = 1/4: the hexahedron's and 3D PD's).
-struct QuadraticField {
-  double H[3][3][3];
-  QuadraticField() {
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        for (int d = b; d < 3; ++d) H[a][b][d] = H[a][d][b] = 0.5 - 0.3 * a + 0.9 * b * d - 0.4 * d;
-  }
-  double operator()(const GridDesc& g, GO n, int a) const {
-    const double x[3] = {g.x(n), g.y(n), g.z(n)};
-    double s = 0;
-    for (int b = 0; b < 3; ++b)
-      for (int d = 0; d < 3; ++d) s += 0.5 * H[a][b][d] * x[b] * x[d];
-    return s;
-  }
-  std::array<double, 3> navier(double E) const {
-    const double mu = 0.4 * E, lambda = 0.4 * E;
-    std::array<double, 3> out{};
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) out[size_t(a)] += mu * H[a][b][b] + (lambda + mu) * H[b][b][a];
-    return out;
-  }
-};
-
 bool farther_than(const GridDesc& g, GO n, GO R) {
   return g.ix(n) >= R && g.ix(n) < g.nx - R && g.iy(n) >= R && g.iy(n) < g.ny - R && g.iz(n) >= R &&
          g.iz(n) < g.nz - R;
@@ -136,11 +111,11 @@ TEST(ElementRows3D, LinearFieldsLeaveNoForceInsideTheGrid) {
 // quadratics; so are the weights, tests/kokkos_kernels/test_families_3d.cpp), and the
 // coupled block is in balance. PA-HHB's PD rows miss it, and so does its balance.
 TEST(ElementRows3D, QuadraticFieldsBalanceWithMomentWeights) {
-  const QuadraticField u;
+  const test3d::QuadraticField u;  // rows_3d_support.hpp
   for (const bool moment : {true, false}) {
     const Problem3D p = make_problem(11, 11, 11, 2.0, moment, pd_box(3, 7));
     const GridDesc& g = p.grid;
-    const auto navier = u.navier(p.E);
+    const auto navier = u.navier(0.4 * p.E, 0.4 * p.E);  // nu = 1/4: lambda = mu = 2 E / 5
     const double V = p.in.node_volume;
     const double scale = V * std::sqrt(navier[0] * navier[0] + navier[1] * navier[1] + navier[2] * navier[2]);
     const auto f = test3d::apply_rows(p, assemble_coupled_rows(p.in), [&](GO n, int a) { return u(g, n, a); });

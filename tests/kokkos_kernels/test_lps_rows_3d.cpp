@@ -203,27 +203,16 @@ TEST(LpsRows3D, AtTheBondBasedPoissonRatioBulkRowsAreTheBondRowsTimesTheMomentRa
 // (hexahedra, exact on quadratics away from the region) and PD rows alike. PA-HHB
 // misses it visibly.
 TEST(LpsRows3D, RowsWithWholeNeighbourhoodsAreNaviersOnQuadraticFields) {
-  double H[3][3][3];
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      for (int d = b; d < 3; ++d) H[a][b][d] = H[a][d][b] = 0.5 - 0.3 * a + 0.9 * b * d - 0.4 * d;
+  const test3d::QuadraticField field;
   for (const bool moment : {true, false}) {
     SCOPED_TRACE(moment ? "moment" : "hhb");
     const double nu = 0.3;
     const Problem3D p = lps_problem(13, 13, 13, 1.4, moment, nu, [](GO i, GO, GO) { return i <= 6; });
     const GridDesc& g = p.grid;
     const double mu = p.E / (2 * (1 + nu)), lambda = p.E * nu / ((1 + nu) * (1 - 2 * nu)), V = p.in.node_volume;
-    std::array<double, 3> navier{};
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) navier[size_t(a)] += mu * H[a][b][b] + (lambda + mu) * H[b][b][a];
+    const std::array<double, 3> navier = field.navier(mu, lambda);
     const double scale = V * std::sqrt(navier[0] * navier[0] + navier[1] * navier[1] + navier[2] * navier[2]);
-    const auto u = [&](GO node, int a) {
-      const double x[3] = {g.x(node), g.y(node), g.z(node)};
-      double s = 0;
-      for (int b = 0; b < 3; ++b)
-        for (int d = 0; d < 3; ++d) s += 0.5 * H[a][b][d] * x[b] * x[d];
-      return s;
-    };
+    const auto u = [&](GO node, int a) { return field(g, node, a); };
     const std::vector<double> Ku = test3d::apply_rows(p, assemble_coupled_rows(p.in), u);
     const int R2 = 2 * pd::stencil_radius(p.m);
     double worst_pd = 0, worst_fem = 0;

@@ -58,25 +58,14 @@ TEST(Rows3D, RowsAnnihilateTheSixRigidBodyModes) {
 // is -V times the PD force density, which the moment-matched weights make Navier's
 // (docs/theory.md, "Balanced coupling"). PA-HHB alone misses it visibly.
 TEST(Rows3D, BulkRowsAreNaviersOnQuadraticFieldsWithMomentWeights) {
-  double H[3][3][3];
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      for (int d = b; d < 3; ++d) H[a][b][d] = H[a][d][b] = 0.5 - 0.3 * a + 0.9 * b * d - 0.4 * d;
+  const test3d::QuadraticField field;
   for (const bool moment : {true, false}) {
     const Problem3D p = make_problem(9, 9, 9, 2.0, moment);
     const GridDesc& g = p.grid;
     const double mu = 0.4 * p.E, lambda = 0.4 * p.E, V = p.in.node_volume;
-    std::array<double, 3> navier{};
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) navier[size_t(a)] += mu * H[a][b][b] + (lambda + mu) * H[b][b][a];
+    const std::array<double, 3> navier = field.navier(mu, lambda);
     const double scale = V * std::sqrt(navier[0] * navier[0] + navier[1] * navier[1] + navier[2] * navier[2]);
-    auto u = [&](GO node, int a) {
-      const double x[3] = {g.x(node), g.y(node), g.z(node)};
-      double s = 0;
-      for (int b = 0; b < 3; ++b)
-        for (int d = 0; d < 3; ++d) s += 0.5 * H[a][b][d] * x[b] * x[d];
-      return s;
-    };
+    auto u = [&](GO node, int a) { return field(g, node, a); };
     std::map<GO, double> Ku;
     for (const auto& [key, v] : rows_by_global_dof(p, assemble_coupled_rows(p.in)))
       Ku[key.first] += v * u(key.second / 3, int(key.second % 3));
