@@ -27,12 +27,17 @@
 # ranks (the bond-based run took 80 s that day); with --set material.nu=0.3 as well,
 # first bonds at step 22, peak 0.098883 at step 27 (0.871 of LEFM), complete failure
 # at step 29, 396 s (docs/fracture.md, "State-based PD in the slab").
+# model = grow: PD x in [-3.2, 3.2] at first, two horizons past the tips, growing where
+# the hexahedra strain past 0.5 s0 (fracture.grow_pd): peak 0.103457 at step 28, PD
+# nodes 2376 -> 5712 in five growths as the crack runs out (docs/fracture.md, "A PD
+# region that grows").
 parameters:
-  model: coupled   # coupled | pd
+  model: coupled   # coupled | pd | grow
 variants:
   model:
     pd: {regions.pd: all}
     coupled: {}
+    grow: {regions.pd: [{x: [-3.2, 3.2], y: [-1.1, 1.1], z: [0, 1]}], fracture.grow_pd: {strain: 0.5, margin: 2}}
 domain:
   dimension: 3
   x: [-5, 5]

@@ -128,6 +128,18 @@ KOKKOS_INLINE_FUNCTION void for_each_cell_at_node(const GridDesc& grid, GO i, GO
     }
 }
 
+// The same in 3D: f(ci, cj, ck) for the up to eight hexahedra node (i, j, k) is a
+// corner of, by their lowest corner.
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_cell_at_node_3d(const GridDesc& grid, GO i, GO j, GO k, F&& f) {
+  for (GO ck = k - 1; ck <= k; ++ck)
+    for (GO cj = j - 1; cj <= j; ++cj)
+      for (GO ci = i - 1; ci <= i; ++ci) {
+        if (ci < 0 || cj < 0 || ck < 0 || ci + 1 >= grid.nx || cj + 1 >= grid.ny || ck + 1 >= grid.nz) continue;
+        f(ci, cj, ck);
+      }
+}
+
 // Which nodes are peridynamic: one flag per node over a window of global ids
 // [lo, lo + flags.extent(0)) that holds every node a rank's kernels ask about (its
 // owned nodes and those within the reach of its rows' columns: region_window).

@@ -21,6 +21,12 @@ std::vector<long long> strained_fem_nodes(const Model& model, const ColumnLayout
       "fempd::region_growth::strained", RangePolicy(0, model.owned.count), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
         if (is_pd(n) || (has_cutouts && cutouts.node_removed(grid, g))) return;
+        if (grid.dim == 3) {  // no cut-outs in 3D (scene_loader.cpp)
+          for_each_cell_at_node_3d(grid, i, j, grid.iz(g), [&](GO ci, GO cj, GO ck) {
+            if (cell_principal_strain_3d(grid, cols, u_col, ci, cj, ck) >= limit) hit(n) = 1;
+          });
+          return;
+        }
         for_each_cell_at_node(grid, i, j, [&](GO ci, GO cj) {
           if (has_cutouts && cutouts.cell_cut(grid, ci, cj)) return;
           if (cell_principal_strain(grid, cols, u_col, ci, cj) >= limit) hit(n) = 1;
@@ -51,14 +57,15 @@ long long grow_pd_region(Model& model, const std::vector<long long>& seeds, doub
   const GO R = GO(std::floor(r_cells + kOnGridTolerance));
   const double r2 = (r_cells + kOnGridTolerance) * (r_cells + kOnGridTolerance);
   for (long long s : all) {
-    const GO i = grid.ix(s), j = grid.iy(s);
-    const GO dj_max = grid.dim == 2 ? R : 0;
-    for (GO dj = -dj_max; dj <= dj_max; ++dj)
-      for (GO di = -R; di <= R; ++di) {
-        if (double(di * di + dj * dj) > r2 || !grid.inside(i + di, j + dj)) continue;
-        const GO g = grid.node(i + di, j + dj);
-        if (g >= lo && g < hi) flags(size_t(g - lo)) = 1;
-      }
+    const GO i = grid.ix(s), j = grid.iy(s), k = grid.iz(s);
+    const GO dj_max = grid.dim >= 2 ? R : 0, dk_max = grid.dim == 3 ? R : 0;
+    for (GO dk = -dk_max; dk <= dk_max; ++dk)
+      for (GO dj = -dj_max; dj <= dj_max; ++dj)
+        for (GO di = -R; di <= R; ++di) {
+          if (double(di * di + dj * dj + dk * dk) > r2 || !grid.inside(i + di, j + dj, k + dk)) continue;
+          const GO g = grid.node(i + di, j + dj, k + dk);
+          if (g >= lo && g < hi) flags(size_t(g - lo)) = 1;
+        }
   }
   Kokkos::deep_copy(model.regions.flags, flags);
   const long long before = model.pd_nodes;

@@ -535,7 +535,7 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     if (!g->is_map()) throw Error("scene key 'fracture.grow_pd': must be a map, e.g. {strain: 0.5, margin: 2}");
     // 1D: a bar's crack has no path to follow, and its transition forces are taken at
     // the scene's box edges (diagnostics/equilibrium.cpp), which a growing region leaves.
-    if (scene.domain.dim != 2) throw Error("scene key 'fracture.grow_pd': only in 2D scenes");
+    if (scene.domain.dim == 1) throw Error("scene key 'fracture.grow_pd': only in 2D and 3D scenes");
     FractureSpec::Growth grow;
     grow.strain = g->number_or("strain", grow.strain);
     if (!(grow.strain > 0 && grow.strain <= 1))

@@ -209,3 +209,35 @@ TEST(Fracture3D, StateBasedSlabAtTheBondBasedPoissonRatioBreaksAsTheBondBasedOne
   for (size_t k = 0; k < first; ++k)
     EXPECT_NEAR(l.history[k].external_work / l.history[k].stored_energy, 1.0, 1e-9) << "step " << k + 1;
 }
+
+// fracture.grow_pd in 3D (src/model/region_growth.cpp: hexahedra's principal strains,
+// spheres of new PD nodes): PD only to one horizon past the crack's tips at first (x
+// in [-2.6, 2.6]); the hexahedra ahead of the tips strain past 0.5 s0 and turn PD
+// before the crack reaches them (no bond with a FEM end passes s0), and through the
+// peak the grown slab breaks as the band does, its peak within 1 % (measured 0.35 %:
+// less PD at first makes the slab a little stiffer), on one rank as on two.
+TEST(Fracture3D, PdRegionGrowsAheadOfTheCrack) {
+  const SceneOptions band = through_step(29);
+  SceneOptions grow = band;
+  grow.overrides.push_back("parameters.model=grow");
+  grow.overrides.push_back("regions.pd=[{x: [-2.6, 2.6], y: [-1.1, 1.1], z: [0, 1]}]");
+  const RunResult b = testkit::run_file_quiet(kScene, band);
+  const Scene scene = load_scene(kScene, grow);
+  RunOptions quiet;
+  quiet.quiet = true;
+  const RunResult g = run_scene(scene, MPI_COMM_WORLD, quiet);
+  ASSERT_TRUE(b.fracture && g.fracture);
+  const FractureResult& fr = *g.fracture;
+  EXPECT_GE(fr.growths, 1);
+  EXPECT_GT(fr.pd_added, 1000);
+  EXPECT_GT(fr.history.back().pd_nodes, fr.history.front().pd_nodes);
+  EXPECT_EQ(fr.history.front().pd_nodes, 27 * 12 * kNz);  // x = -2.6 .. 2.6, y = -1.1 .. 1.1
+  EXPECT_FALSE(fr.reached_fem);
+  EXPECT_EQ(fr.peak_step, b.fracture->peak_step);
+  EXPECT_NEAR(fr.peak_load / b.fracture->peak_load, 1.0, 0.01);
+  EXPECT_GT(fr.broken, 2000);
+  if (mpi_size(testkit::world()) > 1) {
+    const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
+    testkit::expect_same_crack_path(g, one, 2000);
+  }
+}

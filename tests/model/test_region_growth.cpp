@@ -4,6 +4,8 @@
 // (build_families' `previous`, pd::carry_bond_factors), against the old families.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -167,4 +169,136 @@ TEST(RegionGrowth, NewFamiliesKeepTheOldBondsState) {
   }
   EXPECT_EQ(sum_over_ranks(carried, testkit::world()), 25);  // the box's 5 x 5 nodes
   EXPECT_GT(sum_over_ranks(fresh, testkit::world()), 20);
+}
+
+namespace {
+
+// A 3D block 2 x 1 x 1, dx = 0.25, hexahedra with a PD box in its middle (x in [0.75,
+// 1.25], y and z in [0.25, 0.75]), for the 3D growth (element_strain.hpp's
+// cell_principal_strain_3d and the sphere of grow_pd_region).
+const char* kBlock = R"(
+domain: {dimension: 3, x: [0, 2], y: [0, 1], z: [0, 1], spacing: 0.25}
+material: {E: 1, nu: 0.25}
+regions: {pd: [{x: [0.75, 1.25], y: [0.25, 0.75], z: [0.25, 0.75]}]}
+peridynamics: {m: 1.5}
+job: {type: imposed_displacement, displacement: {u: x, v: 0, w: 0}}
+)";
+
+bool in_block_box(double x, double y, double z) {
+  const double t = 1e-9;
+  return x >= 0.75 - t && x <= 1.25 + t && y >= 0.25 - t && y <= 0.75 + t && z >= 0.25 - t && z <= 0.75 + t;
+}
+
+struct Block {
+  Model model;
+  Families families;
+  CoupledRows rows;
+  Block() {
+    model = build_model(testkit::scene_from(kBlock), testkit::world());
+    families = build_families(model, testkit::world());
+    rows = assemble_coupled_rows(rows_input(model, families));
+  }
+  // u(x) = field(x, y, z) at the owned nodes, on the rows' columns.
+  template <class Field>
+  DeviceView<double*> columns_of(Field field) const {
+    std::vector<double> u(size_t(model.owned_dofs()));
+    for (GO n = 0; n < model.owned.count; ++n) {
+      const GO g = model.owned.first + n;
+      const std::array<double, 3> v = field(model.grid.x(g), model.grid.y(g), model.grid.z(g));
+      for (int c = 0; c < 3; ++c) u[size_t(3 * n + c)] = v[size_t(c)];
+    }
+    const ColumnImporter importer(testkit::world(), 3, model.num_nodes(), rows.columns);
+    return importer.to_columns(to_device("test::u", u));
+  }
+};
+
+// u = (R diag(lambda) R^T + W) x with W antisymmetric (a rotation, no strain) and R a
+// rotation about (1, 2, 2) / 3 by 0.7: every hexahedron's strain is R diag(lambda) R^T,
+// whose largest principal value is max(lambda).
+std::array<std::array<double, 3>, 3> strained_gradient(const std::array<double, 3>& lambda, double spin) {
+  const double n[3] = {1.0 / 3, 2.0 / 3, 2.0 / 3}, t = 0.7, c = std::cos(t), s = std::sin(t);
+  double R[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const double cross = a == b ? 0.0 : (((b - a + 3) % 3 == 1) ? -1.0 : 1.0) * n[3 - a - b];
+      R[a][b] = c * (a == b) + (1 - c) * n[a] * n[b] + s * cross;
+    }
+  std::array<std::array<double, 3>, 3> A{};
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      for (int k = 0; k < 3; ++k) A[size_t(a)][size_t(b)] += R[a][k] * lambda[size_t(k)] * R[b][k];
+      A[size_t(a)][size_t(b)] += spin * (a == b ? 0.0 : (a < b ? 1.0 : -1.0) * (a + b == 1 ? 1.0 : a + b == 2 ? 0.5 : -0.3));
+    }
+  return A;
+}
+
+long long owned_fem(const Model& m) {
+  long long n = 0;
+  for (std::uint8_t p : to_host_vector<std::uint8_t>(m.owned_is_pd)) n += p == 0;
+  return n;
+}
+
+}  // namespace
+
+TEST(RegionGrowth3D, MarksEveryFemNodeOfAUniformStrainAndNoneOfARigidMotion) {
+  const Block b;
+  for (const std::array<double, 3>& lambda : {std::array<double, 3>{1e-3, -2e-3, 4e-4},
+                                              std::array<double, 3>{-5e-4, 7e-4, 7e-4}}) {
+    const double top = std::max({lambda[0], lambda[1], lambda[2]});
+    const auto A = strained_gradient(lambda, 3e-3);
+    const auto u = b.columns_of([&](double x, double y, double z) {
+      std::array<double, 3> v{};
+      for (int a = 0; a < 3; ++a) v[size_t(a)] = A[size_t(a)][0] * x + A[size_t(a)][1] * y + A[size_t(a)][2] * z;
+      return v;
+    });
+    const std::vector<long long> all = strained_fem_nodes(b.model, b.rows.columns, u, (1 - 1e-6) * top);
+    EXPECT_EQ((long long)all.size(), owned_fem(b.model));
+    EXPECT_EQ(global_count(all), b.model.fem_nodes);
+    EXPECT_EQ(global_count(strained_fem_nodes(b.model, b.rows.columns, u, (1 + 1e-6) * top)), 0);
+  }
+  const auto W = strained_gradient({0, 0, 0}, 1e-2);
+  const auto rigid = b.columns_of([&](double x, double y, double z) {
+    std::array<double, 3> v{0.3, -0.2, 0.1};
+    for (int a = 0; a < 3; ++a) v[size_t(a)] += W[size_t(a)][0] * x + W[size_t(a)][1] * y + W[size_t(a)][2] * z;
+    return v;
+  });
+  EXPECT_EQ(global_count(strained_fem_nodes(b.model, b.rows.columns, rigid, 1e-12)), 0);
+}
+
+// u = (0, 0, k z^2 / 2): a hexahedron's strain at its centre is k z_c exactly, so with
+// the limit 0.6 k the cells above z = 0.6 (centres 0.625, 0.875) qualify, and their FEM
+// corners are the FEM nodes at z >= 0.5.
+TEST(RegionGrowth3D, MarksTheCornersOfTheCellsPastTheLimit) {
+  const Block b;
+  const double k = 1e-3;
+  const auto u = b.columns_of([&](double, double, double z) { return std::array<double, 3>{0, 0, 0.5 * k * z * z}; });
+  const std::vector<long long> marked = strained_fem_nodes(b.model, b.rows.columns, u, 0.6 * k);
+  const GridDesc& g = b.model.grid;
+  long long expected = 0;
+  for (GO g0 = 0; g0 < g.num_nodes(); ++g0)
+    expected += g.z(g0) >= 0.5 - 1e-9 && !in_block_box(g.x(g0), g.y(g0), g.z(g0));
+  EXPECT_EQ(global_count(marked), expected);
+  EXPECT_EQ(expected, 9 * 5 * 3 - 3 * 3 * 2);  // three planes of 9 x 5, less the box's nodes at z = 0.5, 0.75
+  for (long long n : marked) EXPECT_GE(g.z(n), 0.5 - 1e-9) << "node " << n;
+}
+
+// A seed at (1.75, 0.5, 0.5) with radius 0.4: the nodes within 0.4 of it, a sphere,
+// turn PD on every rank's window, and the counts follow.
+TEST(RegionGrowth3D, TurnsTheNodesWithinTheSphereOfTheRadiusPd) {
+  Block b;
+  const GridDesc& g = b.model.grid;
+  std::vector<long long> seeds;
+  if (mpi_rank(testkit::world()) == 0) seeds.push_back(g.node(7, 2, 2));
+  auto near_seed = [&](GO n) { return std::hypot(g.x(n) - 1.75, g.y(n) - 0.5, g.z(n) - 0.5) <= 0.4 + 1e-9; };
+  long long expected_added = 0;
+  for (GO n = 0; n < g.num_nodes(); ++n) expected_added += near_seed(n) && !in_block_box(g.x(n), g.y(n), g.z(n));
+  EXPECT_EQ(expected_added, 19);  // offsets with |d| <= 1.6 cells: 1 + 6 + 12, all FEM
+  const long long pd_before = b.model.pd_nodes;
+  EXPECT_EQ(grow_pd_region(b.model, seeds, 0.4, testkit::world()), expected_added);
+  EXPECT_EQ(b.model.pd_nodes, pd_before + expected_added);
+  const std::vector<std::uint8_t> flags = to_host_vector<std::uint8_t>(b.model.regions.flags);
+  for (size_t q = 0; q < flags.size(); ++q) {
+    const GO n = b.model.regions.lo + GO(q);
+    EXPECT_EQ(flags[q] != 0, in_block_box(g.x(n), g.y(n), g.z(n)) || near_seed(n)) << "window node " << n;
+  }
 }
