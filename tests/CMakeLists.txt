@@ -74,6 +74,9 @@ fempd_add_gtest(NAME test_beam3d_lps RANKS 1 3 LABELS quick no_sanitize
 # The 3D slab (about a minute on two ranks, so not under the sanitizers).
 fempd_add_gtest(NAME test_fracture_3d RANKS 2 LABELS no_sanitize
   SOURCES app/test_fracture_3d.cpp)
+# State-based PD and a growing PD region in the same slab (about two minutes).
+fempd_add_gtest(NAME test_fracture_3d_models RANKS 2 LABELS no_sanitize
+  SOURCES app/test_fracture_3d_models.cpp)
 # Crack growth, bond-based and state-based: load-stepped runs of seconds each, on their
 # own time budget (the rank-invariance check skips above 3 ranks).
 fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "results/run_result.hpp"
+#include "scene/scene.hpp"
 
 namespace fempd::testkit {
 
@@ -19,6 +21,16 @@ namespace fempd::testkit {
 inline double centre_crack_grip_force(double a = 2, double W = 10, double t = 1, double E = 1, double G0 = 1e-3) {
   const double pi = 3.14159265358979323846;
   return std::sqrt(E * G0 / (pi * a / std::cos(pi * a / W))) * W * t;
+}
+
+// Scene options that apply load steps 1 .. last of a scene's `steps` equal steps
+// (its load factors k / steps), as a list: a run through part of the load.
+inline SceneOptions first_load_steps(int last, int steps) {
+  SceneOptions o;
+  std::string list = "fracture.load_factors=[";
+  for (int k = 1; k <= last; ++k) list += (k > 1 ? ", " : "") + std::to_string(double(k) / double(steps));
+  o.overrides = {"fracture.load_steps=null", list + "]"};
+  return o;
 }
 
 // The index of the first load step that broke a bond; history.size() if none did.
