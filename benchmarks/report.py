@@ -665,7 +665,7 @@ def lps_3d_section(rows, out):
     fine = {r["model"] + r["rule"]: r for r in rows if float(r["spacing"]) == finest}
     if "fem-" in fine and "coupledmoment" in fine:
         fem, cpl = fine["fem-"], fine["coupledmoment"]
-        out.append("- A state-based PD row holds about 1800 columns at m = 3: a PD box of 6 %% of the nodes gives the "
+        out.append("- A state-based PD row holds about 1200 node columns at m = 3 (6.6 times a bond-based row's 179): a PD box of 6 %% of the nodes gives the "
                    "coupled block %.1fx the nonzeros of FEM alone at dx = %g, and %.1fx its solve time (MueLu's "
                    "setup and GMRES on the larger matrix)."
                    % (float(cpl["nnz"]) / float(fem["nnz"]), finest, float(cpl["solve_s"]) / float(fem["solve_s"])))

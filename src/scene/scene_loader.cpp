@@ -394,8 +394,9 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
   if (spec.model == PeridynamicsSpec::Model::Lps && spec.m > 6.0 + 1e-12)
     throw Error("scene key 'peridynamics': model: lps supports horizon ratios m <= 6, got m = " +
                 format_number(spec.m));
-  // In 3D the box is 17^3 blocks at m = 3 (354 KB), and a row reaches 2 m + 1 nodes
-  // each way: about 1800 columns, 15 times a bond-based row's.
+  // In 3D the box is 17^3 blocks at m = 3 (354 KB), and a row reaches its partners'
+  // partners, 6 nodes each way along an axis: 1173 node columns, 6.6 times a
+  // bond-based row's 179.
   if (spec.model == PeridynamicsSpec::Model::Lps && dom.dim == 3 && spec.m > 3.0 + 1e-12)
     throw Error("scene key 'peridynamics': model: lps in 3D supports horizon ratios m <= 3, got m = " +
                 format_number(spec.m));
