@@ -43,6 +43,11 @@ inline LpsMaterial lps_material_3d(double E, double nu) {
   return {3.0 * K - 5.0 * mu, 15.0 * mu, 3};
 }
 
+// The material of a dim-dimensional grid (plane: 2D only).
+inline LpsMaterial lps_material(int dim, double E, double nu, PlaneModel plane) {
+  return dim == 1 ? lps_material_1d(E) : dim == 2 ? lps_material_2d(E, nu, plane) : lps_material_3d(E, nu);
+}
+
 // w(r) = 1 / r: with it the deviatoric bond stiffness falls as 1 / r, as the
 // bond-based micromodulus does, so the moment-matched weights (moment_weights.hpp)
 // that make the bond-based lattice sums continuum-exact do the same here.

@@ -131,12 +131,8 @@ DeviceView<double*> weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi) {
         double sum = 0.0;
         for (int s = 0; s < int(stencil.extent(0)); ++s) {
           const pd::StencilEntry& e = stencil(s);
-          if constexpr (Dim == 3) {
-            if (!grid.inside(i + e.di, j + e.dj, k + e.dk)) continue;
-          } else {
-            if (!grid.inside(i + e.di, j + e.dj)) continue;
-            if (near_cutout && cutouts.bond_cut(grid, g, grid.node(i + e.di, j + e.dj))) continue;
-          }
+          if (!inside_grid<Dim>(grid, i + e.di, j + e.dj, k + e.dk)) continue;
+          if (near_cutout && cutouts.bond_cut(grid, g, grid_node<Dim>(grid, i + e.di, j + e.dj, k + e.dk))) continue;
           const double r = e.s * grid.dx;
           sum += pd::lps_influence(r) * e.beta * V * r * r;
         }

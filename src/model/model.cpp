@@ -116,9 +116,7 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
     model.bonds_break = scene.fracture.has_value();
     model.state_based = p.model == PeridynamicsSpec::Model::Lps;
     if (model.state_based)
-      model.lps = d.dim == 1   ? pd::lps_material_1d(mat.E)
-                  : d.dim == 2 ? pd::lps_material_2d(mat.E, mat.nu, mat.plane)
-                               : pd::lps_material_3d(mat.E, mat.nu);
+      model.lps = pd::lps_material(d.dim, mat.E, mat.nu, mat.plane);
     model.micromodulus = p.micromodulus ? *p.micromodulus
                          : d.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, p.delta)
                          : d.dim == 2   ? pd::micromodulus_2d(mat.E, mat.thickness, p.delta, mat.plane)

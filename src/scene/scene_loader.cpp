@@ -492,10 +492,7 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
                : dim == 3 ? 6.0 * E / 5.0
                : mat.plane == pd::PlaneModel::Stress ? 9.0 * E / (4.0 * pi) : 12.0 * E / (5.0 * pi);
     if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
-      k = pd::lps_fracture_energy_factor(dim == 1   ? pd::lps_material_1d(E)
-                                         : dim == 2 ? pd::lps_material_2d(E, mat.nu, mat.plane)
-                                                    : pd::lps_material_3d(E, mat.nu),
-                                         dim);
+      k = pd::lps_fracture_energy_factor(pd::lps_material(dim, E, mat.nu, mat.plane), dim);
     spec.critical_stretch = std::sqrt(G0 / (k * delta));
   }
   const bool has_steps = f->has("load_steps"), has_factors = f->has("load_factors");

@@ -32,25 +32,28 @@ job: {type: imposed_displacement, displacement: {u: x, v: 0}}
 
 bool in_box(double x, double y) { return x >= 1.5 - 1e-9 && x <= 2.5 + 1e-9 && y >= 0.5 - 1e-9 && y <= 1.5 + 1e-9; }
 
-struct Plate {
+// A scene's coupled model, families and rows, and a displacement field on the rows'
+// columns, for the growth tests in 2D (kPlate) and 3D (kBlock).
+struct Coupled {
   Model model;
   Families families;
   CoupledRows rows;
-  Plate() {
-    model = build_model(testkit::scene_from(kPlate), testkit::world());
+  explicit Coupled(const char* yaml) {
+    model = build_model(testkit::scene_from(yaml), testkit::world());
     families = build_families(model, testkit::world());
     rows = assemble_coupled_rows(rows_input(model, families));
   }
-  // u(x, y) at the owned nodes, on the rows' columns.
+  // u = field(x, y, z) at the owned nodes (its first dim components), on the rows' columns.
   template <class Field>
   DeviceView<double*> columns_of(Field field) const {
+    const int dim = model.dim();
     std::vector<double> u(size_t(model.owned_dofs()));
     for (GO n = 0; n < model.owned.count; ++n) {
       const GO g = model.owned.first + n;
-      const auto [ux, uy] = field(model.grid.x(g), model.grid.y(g));
-      u[size_t(2 * n)] = ux, u[size_t(2 * n + 1)] = uy;
+      const std::array<double, 3> v = field(model.grid.x(g), model.grid.y(g), model.grid.z(g));
+      for (int c = 0; c < dim; ++c) u[size_t(dim * n + c)] = v[size_t(c)];
     }
-    const ColumnImporter importer(testkit::world(), 2, model.num_nodes(), rows.columns);
+    const ColumnImporter importer(testkit::world(), dim, model.num_nodes(), rows.columns);
     return importer.to_columns(to_device("test::u", u));
   }
   long long owned_fem_nodes() const {
@@ -69,18 +72,18 @@ long long global_count(const std::vector<long long>& v) { return sum_over_ranks(
 // principal strain is eps0, so a limit just below it marks every FEM node (each is a
 // corner of a cell) and one just above marks none. A rigid motion marks none.
 TEST(RegionGrowth, MarksEveryFemNodeOfAUniformStrainAndNoneOfARigidMotion) {
-  const Plate p;
+  const Coupled p(kPlate);
   const double eps0 = 1e-3, c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
-  const auto uniaxial = p.columns_of([&](double x, double y) {
+  const auto uniaxial = p.columns_of([&](double x, double y, double) {
     const double t = eps0 * (c * x + s * y);
-    return std::pair<double, double>(t * c, t * s);
+    return std::array<double, 3>{t * c, t * s, 0};
   });
   const std::vector<long long> all = strained_fem_nodes(p.model, p.rows.columns, uniaxial, 0.999 * eps0);
   EXPECT_EQ((long long)all.size(), p.owned_fem_nodes());
   EXPECT_EQ(global_count(all), p.model.fem_nodes);
   EXPECT_EQ(global_count(strained_fem_nodes(p.model, p.rows.columns, uniaxial, 1.001 * eps0)), 0);
 
-  const auto rigid = p.columns_of([](double x, double y) { return std::pair<double, double>(0.3 - 0.01 * y, -0.2 + 0.01 * x); });
+  const auto rigid = p.columns_of([](double x, double y, double) { return std::array<double, 3>{0.3 - 0.01 * y, -0.2 + 0.01 * x, 0}; });
   EXPECT_EQ(global_count(strained_fem_nodes(p.model, p.rows.columns, rigid, 1e-12)), 0);
 }
 
@@ -88,9 +91,9 @@ TEST(RegionGrowth, MarksEveryFemNodeOfAUniformStrainAndNoneOfARigidMotion) {
 // limit 3 k the cells right of x = 3 qualify, and their corners are the nodes at
 // x >= 3 (all FEM: the box ends at x = 2.5).
 TEST(RegionGrowth, MarksTheCornersOfTheCellsPastTheLimit) {
-  const Plate p;
+  const Coupled p(kPlate);
   const double k = 1e-3;
-  const auto u = p.columns_of([&](double x, double) { return std::pair<double, double>(0.5 * k * x * x, 0.0); });
+  const auto u = p.columns_of([&](double x, double, double) { return std::array<double, 3>{0.5 * k * x * x, 0, 0}; });
   const std::vector<long long> marked = strained_fem_nodes(p.model, p.rows.columns, u, 3.0 * k);
   long long expected = 0;
   for (GO n = 0; n < p.model.owned.count; ++n) expected += p.model.grid.x(p.model.owned.first + n) >= 3.0 - 1e-9;
@@ -102,7 +105,7 @@ TEST(RegionGrowth, MarksTheCornersOfTheCellsPastTheLimit) {
 // A seed at (3.5, 1) with radius 0.6: the nodes within 0.6 of it turn PD on every
 // rank's window (flags of its neighbours' nodes included), and the counts follow.
 TEST(RegionGrowth, TurnsTheNodesWithinTheRadiusPdOnEveryWindow) {
-  Plate p;
+  Coupled p(kPlate);
   const GridDesc& grid = p.model.grid;
   const GO seed = grid.node(14, 4);  // (3.5, 1.0)
   std::vector<long long> seeds;
@@ -135,7 +138,7 @@ TEST(RegionGrowth, TurnsTheNodesWithinTheRadiusPdOnEveryWindow) {
 // Broken bonds stay broken when the region grows: the old PD nodes' new families
 // carry their factors bond for bond, the new PD nodes' bonds are intact.
 TEST(RegionGrowth, NewFamiliesKeepTheOldBondsState) {
-  Plate p;
+  Coupled p(kPlate);
   p.model.bonds_break = true;  // as a fracture scene: every bond keeps a factor
   const Families old = build_families(p.model, testkit::world());
   {
@@ -189,29 +192,6 @@ bool in_block_box(double x, double y, double z) {
   return x >= 0.75 - t && x <= 1.25 + t && y >= 0.25 - t && y <= 0.75 + t && z >= 0.25 - t && z <= 0.75 + t;
 }
 
-struct Block {
-  Model model;
-  Families families;
-  CoupledRows rows;
-  Block() {
-    model = build_model(testkit::scene_from(kBlock), testkit::world());
-    families = build_families(model, testkit::world());
-    rows = assemble_coupled_rows(rows_input(model, families));
-  }
-  // u(x) = field(x, y, z) at the owned nodes, on the rows' columns.
-  template <class Field>
-  DeviceView<double*> columns_of(Field field) const {
-    std::vector<double> u(size_t(model.owned_dofs()));
-    for (GO n = 0; n < model.owned.count; ++n) {
-      const GO g = model.owned.first + n;
-      const std::array<double, 3> v = field(model.grid.x(g), model.grid.y(g), model.grid.z(g));
-      for (int c = 0; c < 3; ++c) u[size_t(3 * n + c)] = v[size_t(c)];
-    }
-    const ColumnImporter importer(testkit::world(), 3, model.num_nodes(), rows.columns);
-    return importer.to_columns(to_device("test::u", u));
-  }
-};
-
 // u = (R diag(lambda) R^T + W) x with W antisymmetric (a rotation, no strain) and R a
 // rotation about (1, 2, 2) / 3 by 0.7: every hexahedron's strain is R diag(lambda) R^T,
 // whose largest principal value is max(lambda).
@@ -232,16 +212,10 @@ std::array<std::array<double, 3>, 3> strained_gradient(const std::array<double, 
   return A;
 }
 
-long long owned_fem(const Model& m) {
-  long long n = 0;
-  for (std::uint8_t p : to_host_vector<std::uint8_t>(m.owned_is_pd)) n += p == 0;
-  return n;
-}
-
 }  // namespace
 
 TEST(RegionGrowth3D, MarksEveryFemNodeOfAUniformStrainAndNoneOfARigidMotion) {
-  const Block b;
+  const Coupled b(kBlock);
   for (const std::array<double, 3>& lambda : {std::array<double, 3>{1e-3, -2e-3, 4e-4},
                                               std::array<double, 3>{-5e-4, 7e-4, 7e-4}}) {
     const double top = std::max({lambda[0], lambda[1], lambda[2]});
@@ -252,7 +226,7 @@ TEST(RegionGrowth3D, MarksEveryFemNodeOfAUniformStrainAndNoneOfARigidMotion) {
       return v;
     });
     const std::vector<long long> all = strained_fem_nodes(b.model, b.rows.columns, u, (1 - 1e-6) * top);
-    EXPECT_EQ((long long)all.size(), owned_fem(b.model));
+    EXPECT_EQ((long long)all.size(), b.owned_fem_nodes());
     EXPECT_EQ(global_count(all), b.model.fem_nodes);
     EXPECT_EQ(global_count(strained_fem_nodes(b.model, b.rows.columns, u, (1 + 1e-6) * top)), 0);
   }
@@ -269,7 +243,7 @@ TEST(RegionGrowth3D, MarksEveryFemNodeOfAUniformStrainAndNoneOfARigidMotion) {
 // the limit 0.6 k the cells above z = 0.6 (centres 0.625, 0.875) qualify, and their FEM
 // corners are the FEM nodes at z >= 0.5.
 TEST(RegionGrowth3D, MarksTheCornersOfTheCellsPastTheLimit) {
-  const Block b;
+  const Coupled b(kBlock);
   const double k = 1e-3;
   const auto u = b.columns_of([&](double, double, double z) { return std::array<double, 3>{0, 0, 0.5 * k * z * z}; });
   const std::vector<long long> marked = strained_fem_nodes(b.model, b.rows.columns, u, 0.6 * k);
@@ -285,7 +259,7 @@ TEST(RegionGrowth3D, MarksTheCornersOfTheCellsPastTheLimit) {
 // A seed at (1.75, 0.5, 0.5) with radius 0.4: the nodes within 0.4 of it, a sphere,
 // turn PD on every rank's window, and the counts follow.
 TEST(RegionGrowth3D, TurnsTheNodesWithinTheSphereOfTheRadiusPd) {
-  Block b;
+  Coupled b(kBlock);
   const GridDesc& g = b.model.grid;
   std::vector<long long> seeds;
   if (mpi_rank(testkit::world()) == 0) seeds.push_back(g.node(7, 2, 2));

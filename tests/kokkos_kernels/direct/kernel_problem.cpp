@@ -30,7 +30,7 @@ double PlateSpec::micromodulus() const {
 }
 
 pd::LpsMaterial PlateSpec::lps() const {
-  return dim == 1 ? pd::lps_material_1d(E) : pd::lps_material_2d(E, nu, pd::PlaneModel::Stress);
+  return pd::lps_material(dim, E, nu, pd::PlaneModel::Stress);
 }
 
 double PlateSpec::node_volume() const { return dim == 1 ? thickness * dx : thickness * dx * dx; }
