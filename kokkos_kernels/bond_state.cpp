@@ -94,11 +94,11 @@ void cut_bonds_in_window(const BondWindow& window, const GridDesc& grid, const D
   const int n_off = int(stencil.extent(0));
   Kokkos::parallel_for(
       "fempd::pd::cut_bonds_in_window", RangePolicy(0, w.hi - w.lo), KOKKOS_LAMBDA(const GO q) {
-        const GO g = w.lo + q, i = grid.ix(g), j = grid.iy(g);
+        const GO g = w.lo + q, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
         if (!cutouts.near(grid, g, reach)) return;
         for (int s = 0; s < n_off; ++s) {
-          const GO ii = i + stencil(s).di, jj = j + stencil(s).dj;
-          if (grid.inside(ii, jj) && cutouts.bond_cut(grid, g, grid.node(ii, jj))) w.factor(q * w.width + s) = 0.0;
+          const GO ii = i + stencil(s).di, jj = j + stencil(s).dj, kk = k + stencil(s).dk;
+          if (grid.inside(ii, jj, kk) && cutouts.bond_cut(grid, g, grid.node(ii, jj, kk))) w.factor(q * w.width + s) = 0.0;
         }
       });
 }

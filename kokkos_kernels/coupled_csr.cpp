@@ -87,7 +87,6 @@ void check_3d_rows(const CoupledRowsInput& in) {
   auto refuse = [](const std::string& why) {
     throw std::logic_error("fempd: 3D rows are PD rows and hexahedra (issue #12): " + why);
   };
-  if (!in.zones.cutouts.empty()) refuse("cut-outs are 2D");
   if (in.hex8.is_allocated()) return;
   if (in.rule.complement()) refuse("the complement's PD rows hold hexahedra: in.hex8 is not set (fem::hex8_table)");
   const auto is_pd = in.owned_is_pd;

@@ -237,14 +237,14 @@ KOKKOS_INLINE_FUNCTION void write_fem_row(const GridDesc& grid, const fem::Eleme
   });
 }
 
-// The same for a 3D element row (hexahedra, one material).
-template <class Write>
+// The same for a 3D element row (hexahedra).
+template <bool Zoned, class Write>
 KOKKOS_INLINE_FUNCTION void write_hex8_row(const GridDesc& grid, const fem::Hex8Table& Ke, const MaterialZones& zones,
                                            GO g, bool check_cells, const RegionMap& regions, GO n0, GO n1,
                                            const Write& write) {
   int n_left, n_mine;
   count_box_sides(grid, g, n0, n1, n_left, n_mine);
-  for_each_hex8_row_entry<false>(grid, Ke, zones, g, check_cells, regions, [&](int q, GO col, const Block<3>& b) {
+  for_each_hex8_row_entry<Zoned>(grid, Ke, zones, g, check_cells, regions, [&](int q, GO col, const Block<3>& b) {
     write(sorted_slot(q, col, n0, n1, n_left, n_mine), col, b);
   });
 }
@@ -383,9 +383,8 @@ bool scaled_rows(const CoupledRowsInput& in);
 // Bond blocks k e (x) e per stencil offset (BondBlockTable), k = c beta V^2 / r.
 BondBlockTable bond_block_table(const CoupledRowsInput& in);
 
-// What 3D rows can be so far (issue #12): PD rows (bond-based or state-based) and
-// hexahedra (whose matrix, in.hex8, element rows need), no cut-outs. Throws
-// std::logic_error otherwise; a no-op below 3D.
+// What 3D rows need: hexahedra (whose matrix, in.hex8, element rows take) wherever a
+// row holds elements. Throws std::logic_error otherwise; a no-op below 3D.
 void check_3d_rows(const CoupledRowsInput& in);
 
 // The farthest column any row of `in` can have, in global-id distance.

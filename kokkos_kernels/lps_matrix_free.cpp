@@ -38,7 +38,7 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
   // The factor of bond (g, s); the window holds every node whose theta a row reads.
   auto mu = [=] KOKKOS_FUNCTION(GO g, int s) { return has_state ? bonds(g, s) : 1.0; };
   const Cutouts cutouts = in.zones.cutouts;
-  const bool has_cutouts = Dim < 3 && !cutouts.empty();  // cut-outs are 2D
+  const bool has_cutouts = !cutouts.empty();
   const double reach = double(pd::stencil_radius(in.horizon_ratio)) * grid.dx;
   // e = n . (u_k - u_c) of the bond from column c to column lk.
   auto extension = [=] KOKKOS_FUNCTION(const LpsOffset& o, LO lk, LO c) {
@@ -77,8 +77,6 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
   const RegionMap regions = in.regions;
   const CouplingRule rule = in.rule;
   const pd::LpsMaterial mat = in.lps;
-  constexpr int kBoxNodes = Dim == 3 ? 27 : 9;
-  constexpr int kAccDim = Dim == 3 ? 3 : fem::kMaxElementDim;
   Kokkos::parallel_for(
       "fempd::lps::matrix_free_apply", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
@@ -99,10 +97,9 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
             for (int a = 0; a < Dim; ++a) fn[a] -= t * o.n[a];
           }
         } else {
-          double acc[kBoxNodes][kAccDim][kAccDim];
-          if constexpr (Dim == 3) hex8_row_blocks<false>(grid, He, zones, i, j, k, rule.element_cells_tested(), regions, acc);
-          else if (has_cutouts) fem_row_blocks<true>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
-          else fem_row_blocks<false>(grid, Ke, zones, i, j, rule.element_cells_tested(), regions, acc);
+          ElementBox<Dim> box;
+          lps_element_blocks<Dim>(grid, Ke, He, zones, has_cutouts, g, rule.element_cells_tested(), regions, box);
+          const auto& acc = box.v;
           for_each_box_node(grid, g, [&](int p, GO col) {
             const LO lc = column_of(cols, col);
             double d[Dim];
@@ -156,20 +153,17 @@ struct LpsCrossing : DoubleDoubleReduceBase {
       k.for_each_touched(g, touched, [&](int p, GO col) { add(col, blk[p]); });
       return;
     }
-    if constexpr (Dim == 3) {
-      double box[27][3][3];
-      hex8_row_blocks<false>(grid, He, zones, grid.ix(g), grid.iy(g), grid.iz(g), k.rule.element_cells_tested(), regions, box);
-      for_each_box_node(grid, g, [&](int p, GO col) { add(col, box[p]); });
-    } else {
-      double box[9][fem::kMaxElementDim][fem::kMaxElementDim];
-      if (zones.cutouts.count() > 0) fem_row_blocks<true>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
-      else fem_row_blocks<false>(grid, Ke, zones, grid.ix(g), grid.iy(g), k.rule.element_cells_tested(), regions, box);
-      for_each_box_node(grid, g, [&](int p, GO col) {
-        const double b[2][2] = {{box[p][0][0], Dim == 2 ? box[p][0][1] : 0.0},
-                                {Dim == 2 ? box[p][1][0] : 0.0, Dim == 2 ? box[p][1][1] : 0.0}};
+    ElementBox<Dim> box;
+    lps_element_blocks<Dim>(grid, Ke, He, zones, zones.cutouts.count() > 0, g, k.rule.element_cells_tested(), regions, box);
+    for_each_box_node(grid, g, [&](int p, GO col) {
+      if constexpr (Dim == 3) {
+        add(col, box.v[p]);
+      } else {
+        const double b[2][2] = {{box.v[p][0][0], Dim == 2 ? box.v[p][0][1] : 0.0},
+                                {Dim == 2 ? box.v[p][1][0] : 0.0, Dim == 2 ? box.v[p][1][1] : 0.0}};
         add(col, b);
-      });
-    }
+      }
+    });
   }
 };
 

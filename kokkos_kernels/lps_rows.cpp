@@ -41,10 +41,15 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
         const int ncols = int(node_ptr(n + 1) - begin);
         auto write = [&](int slot, GO col, const Block<BD>& b) { writer(begin, ncols, slot, col, b); };
         if (!rules.bond_row(n)) {
-          // Scaled only for cut-outs' cells (2D): material zones are bond-based only.
-          if constexpr (Dim == 3) write_hex8_row(grid, He, zones, g, cells_tested, regions, n0, n1, write);
-          else if (cut_cells) write_fem_row<true>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
-          else write_fem_row<false>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
+          // Scaled only for cut-outs' cells: material zones are bond-based only.
+          if constexpr (Dim == 3) {
+            if (cut_cells) write_hex8_row<true>(grid, He, zones, g, cells_tested, regions, n0, n1, write);
+            else write_hex8_row<false>(grid, He, zones, g, cells_tested, regions, n0, n1, write);
+          } else if (cut_cells) {
+            write_fem_row<true>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
+          } else {
+            write_fem_row<false>(grid, Ke, zones, g, cells_tested, regions, n0, n1, write);
+          }
           return;
         }
         if (k.bulk(g)) {
@@ -101,7 +106,6 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
 
 void check_input(const CoupledRowsInput& in) {
   if (!in.state_based) throw std::logic_error("fempd: the state-based rows need in.state_based");
-  if (in.grid.dim == 3 && !in.zones.cutouts.empty()) throw std::logic_error("fempd: cut-outs are 2D");
   if (in.zones.boxes.extent(0) > 0) throw std::logic_error("fempd: state-based rows take one material only");
   if (!in.zones.cutouts.empty() && in.bond_window.empty())
     throw std::logic_error("fempd: state-based rows with cut-outs need their bonds' state in in.bond_window");
@@ -119,7 +123,7 @@ DeviceView<double*> weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi) {
   const auto stencil = in.stencil;
   const double V = in.node_volume;
   const Cutouts cutouts = in.zones.cutouts;
-  const bool has_cutouts = Dim < 3 && !cutouts.empty();  // cut-outs are 2D (check_input)
+  const bool has_cutouts = !cutouts.empty();
   const double reach = double(pd::stencil_radius(in.horizon_ratio)) * grid.dx;
   DeviceView<double*> m("fempd::lps::weighted_volume", hi - lo);
   Kokkos::parallel_for(

@@ -208,6 +208,31 @@ struct LpsRowKernel {
   }
 };
 
+// The summed element blocks of a state-based model's element row at node g, per box
+// node (for_each_box_node's numbering): bars and Q4s below 3D, hexahedra in 3D. The
+// rows take one material (lps_rows.cpp, check_input), so only cut-outs scale cells
+// (cut_cells), and the scaled walk runs only where there are some.
+template <int Dim>
+struct ElementBox {
+  static constexpr int kNodes = Dim == 3 ? 27 : 9, kSide = Dim == 3 ? 3 : fem::kMaxElementDim;
+  double v[kNodes][kSide][kSide];
+};
+
+template <int Dim>
+KOKKOS_INLINE_FUNCTION void lps_element_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
+                                               const fem::Hex8Table& He, const MaterialZones& zones, bool cut_cells,
+                                               GO g, bool check_cells, const RegionMap& regions, ElementBox<Dim>& box) {
+  const GO i = grid.ix(g), j = grid.iy(g);
+  if constexpr (Dim == 3) {
+    if (cut_cells) hex8_row_blocks<true>(grid, He, zones, i, j, grid.iz(g), check_cells, regions, box.v);
+    else hex8_row_blocks<false>(grid, He, zones, i, j, grid.iz(g), check_cells, regions, box.v);
+  } else if (cut_cells) {
+    fem_row_blocks<true>(grid, Ke, zones, i, j, check_cells, regions, box.v);
+  } else {
+    fem_row_blocks<false>(grid, Ke, zones, i, j, check_cells, regions, box.v);
+  }
+}
+
 // The offsets' table on the host (a few hundred entries); `side` is the row box's
 // (box_step).
 template <int Dim>

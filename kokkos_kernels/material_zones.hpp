@@ -27,9 +27,9 @@ struct MaterialZones {
 
   bool empty() const { return boxes.extent(0) == 0 && cutouts.empty(); }
 
-  // 3D: the hexahedron with lowest corner (ci, cj, ck), by its centre (no cut-outs in
-  // 3D: check_3d_rows).
+  // 3D: the hexahedron with lowest corner (ci, cj, ck), by its centre.
   KOKKOS_INLINE_FUNCTION double element_scale_3d(const GridDesc& grid, GO ci, GO cj, GO ck) const {
+    if (cutouts.count() > 0 && cutouts.cell_cut(grid, ci, cj, ck)) return 0.0;
     const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
     const double yc = grid.y0 + grid.dx * (double(cj) + 0.5);
     const double zc = grid.z0 + grid.dx * (double(ck) + 0.5);
@@ -122,11 +122,12 @@ struct MaterialZones {
     return 0.5 * (series_mean(2, xa + nx, ya + ny, ex, ey) + series_mean(2, xa - nx, ya - ny, ex, ey));
   }
 
-  // 3D (no cut-outs: check_3d_rows). A bond may lie in a zone's face plane or along
-  // its edge line only where a component of the bond is zero: the mean is taken a
-  // hair off the bond on both sides of each such axis (2 or 4 samples) and averaged,
-  // so that the materials around it act side by side as the elements there do.
+  // 3D. A bond may lie in a zone's face plane or along its edge line only where a
+  // component of the bond is zero: the mean is taken a hair off the bond on both
+  // sides of each such axis (2 or 4 samples) and averaged, so that the materials
+  // around it act side by side as the elements there do.
   KOKKOS_INLINE_FUNCTION double bond_scale_3d(const GridDesc& grid, GO a, GO b) const {
+    if (cutouts.count() > 0 && cutouts.bond_cut(grid, a, b)) return 0.0;
     if (boxes.extent(0) == 0) return 1.0;
     const double p[3] = {grid.x(a), grid.y(a), grid.z(a)};
     const double e[3] = {grid.x(b) - p[0], grid.y(b) - p[1], grid.z(b) - p[2]};

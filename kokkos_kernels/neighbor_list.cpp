@@ -50,8 +50,6 @@ NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
                                  const DeviceView<std::uint8_t*>& owned_is_pd,
                                  const DeviceView<StencilEntry*>& stencil, const NeighborList* recycle,
                                  const Cutouts& cutouts) {
-  if (grid.dim == 3 && !cutouts.empty())
-    throw std::logic_error("fempd: cut-outs are 2D boxes; a 3D grid takes none");
   NeighborList list;
   list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);
   auto offsets = list.offsets;
@@ -81,12 +79,15 @@ NeighborList build_neighbor_list(const GridDesc& grid, GO n0, GO n_owned,
   // cut off by a cut-out.
   auto member = KOKKOS_LAMBDA(GO g, int s) {
     const GO ii = grid.ix(g) + stencil(s).di, jj = grid.iy(g) + stencil(s).dj;
+    GO col = -1;
     if (three) {
       const GO kk = grid.iz(g) + stencil(s).dk;
-      return grid.inside(ii, jj, kk) ? grid.node(ii, jj, kk) : GO(-1);
+      if (!grid.inside(ii, jj, kk)) return GO(-1);
+      col = grid.node(ii, jj, kk);
+    } else {
+      if (!grid.inside(ii, jj)) return GO(-1);
+      col = grid.node(ii, jj);
     }
-    if (!grid.inside(ii, jj)) return GO(-1);
-    const GO col = grid.node(ii, jj);
     return has_cutouts && cutouts.bond_cut(grid, g, col) ? GO(-1) : col;
   };
   // Count: stencil offsets that land inside the grid.

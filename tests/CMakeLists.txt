@@ -21,6 +21,7 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_bond_state.cpp
           kokkos_kernels/test_bond_failure_3d.cpp
           kokkos_kernels/test_cutouts.cpp
+          kokkos_kernels/test_cutouts_3d.cpp
           kokkos_kernels/test_rigid_body_modes.cpp
           kokkos_kernels/test_moment_weights.cpp
           kokkos_kernels/test_column_layout.cpp
@@ -63,6 +64,7 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_adversarial.cpp
           app/test_cracks.cpp
           app/test_cutouts.cpp
+          app/test_cutouts_3d.cpp
           app/test_cube3d.cpp
           app/test_beam3d.cpp)
 # A 3D static solve refined once: seconds per solve, so not under the sanitizers.
@@ -274,6 +276,10 @@ fempd_add_shell_test(NAME output.read_with_vtk RANKS 1 2 3
 # A 3D run: hexahedra in both writers (inputs/cube3d_patch.yaml).
 fempd_add_shell_test(NAME output.read_cube_with_vtk RANKS 1 2 3
   SCRIPT "d=@BUILD@/cli_runs/vtk_cube-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/cube3d_patch.yaml --quiet --out $d && /usr/bin/python3 tests/output/read_cube_with_vtk.py $d @NP@"
+  EXPECT_OUTPUT "vtk-cube-ok")
+# The 3D patch with a cut-out: its hexahedra are in neither file, its nodes in both.
+fempd_add_shell_test(NAME output.read_cube_with_vtk_cutout RANKS 1 2
+  SCRIPT "d=@BUILD@/cli_runs/vtk_cube_cutout-np@NP@ && @MPIRUN@ @FEMPD@ run inputs/cube3d_patch.yaml --quiet --out $d --set 'domain.cutouts=[{x: [1.5, 2], y: [0, 2], z: [0, 0.5]}]' && /usr/bin/python3 tests/output/read_cube_with_vtk.py $d @NP@ cutout"
   EXPECT_OUTPUT "vtk-cube-ok")
 # The 2D patch with a cut-out: its cells are in neither file, its nodes in both.
 fempd_add_shell_test(NAME output.read_with_vtk_cutout RANKS 1 2

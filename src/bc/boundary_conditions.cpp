@@ -74,8 +74,9 @@ std::vector<GO> select_body_nodes(const GridDesc& grid, const NodeSelector& at, 
   for (GO n : nodes)
     if (node_is_removed(cutouts.data(), cutouts.size(), grid, n)) {
       std::ostringstream os;
-      os << "scene key '" << at.where << "': selects the node at (" << grid.x(n) << ", " << grid.y(n)
-         << "), inside domain.cutouts, where there is no material";
+      os << "scene key '" << at.where << "': selects the node at (" << grid.x(n) << ", " << grid.y(n);
+      if (grid.dim == 3) os << ", " << grid.z(n);
+      os << "), inside domain.cutouts, where there is no material";
       throw Error(os.str());
     }
   return nodes;

@@ -49,7 +49,7 @@ void classify_nodes(Model& model, MPI_Comm comm) {
       KOKKOS_LAMBDA(const GO n, long long& count) {
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
         if (i + 1 >= grid.nx || (grid.dim >= 2 && j + 1 >= grid.ny) || (grid.dim == 3 && k + 1 >= grid.nz)) return;
-        if (has_cutouts && cutouts.cell_cut(grid, i, j)) return;
+        if (has_cutouts && cutouts.cell_cut(grid, i, j, k)) return;
         bool any_fem = false;
         if (grid.dim == 3) {
           for (int b = 0; b < 8; ++b) any_fem = any_fem || !regions.is_pd(grid.node(i + b % 2, j + (b / 2) % 2, k + b / 4));
@@ -102,8 +102,10 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   model.node_volume = d.dim == 1 ? mat.area * grid.dx
                       : d.dim == 2 ? mat.thickness * grid.dx * grid.dx
                                    : grid.dx * grid.dx * grid.dx;
-  if (model.fem_nodes > 0 && d.dim == 3) model.hex8 = fem::hex8_table(fem::hex8_element(mat.E, mat.nu, grid.dx));
-  else if (model.fem_nodes > 0)
+  // Element rows: FEM nodes', and removed nodes' (empty: every cell around them is cut).
+  const bool element_rows = model.fem_nodes + model.removed_nodes > 0;
+  if (element_rows && d.dim == 3) model.hex8 = fem::hex8_table(fem::hex8_element(mat.E, mat.nu, grid.dx));
+  else if (element_rows)
     model.element = d.dim == 1 ? fem::bar_element(mat.E, mat.area, grid.dx)
                                : fem::quad4_element(mat.E, mat.nu, mat.thickness, grid.dx, mat.plane);
   if (scene.peridynamics) {

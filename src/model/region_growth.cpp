@@ -21,8 +21,9 @@ std::vector<long long> strained_fem_nodes(const Model& model, const ColumnLayout
       "fempd::region_growth::strained", RangePolicy(0, model.owned.count), KOKKOS_LAMBDA(const GO n) {
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g);
         if (is_pd(n) || (has_cutouts && cutouts.node_removed(grid, g))) return;
-        if (grid.dim == 3) {  // no cut-outs in 3D (scene_loader.cpp)
+        if (grid.dim == 3) {
           for_each_cell_at_node_3d(grid, i, j, grid.iz(g), [&](GO ci, GO cj, GO ck) {
+            if (has_cutouts && cutouts.cell_cut(grid, ci, cj, ck)) return;
             if (cell_principal_strain_3d(grid, cols, u_col, ci, cj, ck) >= limit) hit(n) = 1;
           });
           return;

@@ -120,7 +120,7 @@ NodePiece make_node_piece(const Model& model, const NodeFields& in, MPI_Comm com
   for (GO g = p.first; g < p.owned_end; ++g) {
     const GO i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
     if (i + 1 < grid.nx && (dim == 1 || j + 1 < grid.ny) && (dim < 3 || k + 1 < grid.nz) &&
-        !cell_is_cut(cutouts.data(), cutouts.extent(0), grid, i, j))
+        !cell_is_cut(cutouts.data(), cutouts.extent(0), grid, i, j, k))
       p.cells.push_back(g);
   }
   return p;

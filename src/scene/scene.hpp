@@ -24,7 +24,7 @@ struct DomainSpec {
   double spacing = 0;  // dx = dy = dz
   long long nx = 0, ny = 1, nz = 1;  // ny = 1 in 1D, nz = 1 below 3D
   long long num_nodes() const { return nx * ny * nz; }
-  // Boxes taken out of the rectangle (2D, edges on grid lines): kokkos_kernels/cutouts.hpp.
+  // Boxes taken out of the rectangle or block (2D or 3D, faces on grid planes): kokkos_kernels/cutouts.hpp.
   std::vector<Box> cutouts;
 };
 

@@ -232,33 +232,39 @@ bool boxes_overlap(const Box& a, const Box& b, int dim, double tol) {
          (dim < 3 || (a.zmin < b.zmax - tol && b.zmin < a.zmax - tol));
 }
 
-// domain.cutouts: boxes taken out of the rectangle (kokkos_kernels/cutouts.hpp).
-// Edges on grid lines, so that every cell is in the body or out of it whole.
+// domain.cutouts: boxes taken out of the rectangle or block (kokkos_kernels/cutouts.hpp).
+// Faces on grid planes, so that every cell is in the body or out of it whole.
 std::vector<Box> read_cutouts(const SceneNode& root, const DomainSpec& dom) {
   std::vector<Box> boxes;
   const SceneNode d = root.child("domain");
   const auto list = d.optional_child("cutouts");
   if (!list) return boxes;
-  if (dom.dim == 3) throw Error("scene key 'domain.cutouts': cut-outs are 2D only so far (issue #12)");
-  if (dom.dim != 2)
-    throw Error("scene key 'domain.cutouts': cut-outs need a 2D domain (domain.y); in 1D one would split the bar");
-  if (!list->is_sequence()) throw Error("scene key 'domain.cutouts': expected a list of boxes {x: [a, b], y: [c, d]}");
+  if (dom.dim == 1)
+    throw Error("scene key 'domain.cutouts': cut-outs need a 2D or 3D domain (domain.y); in 1D one would split the bar");
+  const bool three = dom.dim == 3;
+  if (!list->is_sequence())
+    throw Error(std::string("scene key 'domain.cutouts': expected a list of boxes {x: [a, b], y: [c, d]") +
+                (three ? ", z: [e, f]}" : "}"));
   for (size_t i = 0; i < list->size(); ++i) {
     const SceneNode c = list->element(i);
     const Box box = read_box_inside(c, dom, "cut-out");
     auto on_grid = [&](double v, double origin) { return whole_spacings(origin, v, dom.spacing, kOnGridTolerance); };
+    const bool z_on_grid = !three || (on_grid(box.zmin, dom.zmin) && on_grid(box.zmax, dom.zmin));
     if (!on_grid(box.xmin, dom.xmin) || !on_grid(box.xmax, dom.xmin) || !on_grid(box.ymin, dom.ymin) ||
-        !on_grid(box.ymax, dom.ymin))
-      throw Error("scene key '" + c.path() + "': a cut-out's edges must lie on grid lines (spacing " +
-                  format_number(dom.spacing) + " from x = " + format_number(dom.xmin) + ", y = " +
-                  format_number(dom.ymin) + "), so that every element is in the body or out of it");
+        !on_grid(box.ymax, dom.ymin) || !z_on_grid)
+      throw Error("scene key '" + c.path() + "': a cut-out's " + (three ? "faces must lie on grid planes" : "edges must lie on grid lines") +
+                  " (spacing " + format_number(dom.spacing) + " from x = " + format_number(dom.xmin) + ", y = " +
+                  format_number(dom.ymin) + (three ? ", z = " + format_number(dom.zmin) : "") +
+                  "), so that every element is in the body or out of it");
     boxes.push_back(box);
   }
   // Something must be left: a cell whose centre no cut-out holds.
   const GridDesc grid = grid_of(dom);
   bool any_cell = false;
-  for (GO cj = 0; cj + 1 < grid.ny && !any_cell; ++cj)
-    for (GO ci = 0; ci + 1 < grid.nx && !any_cell; ++ci) any_cell = !cell_is_cut(boxes.data(), boxes.size(), grid, ci, cj);
+  for (GO ck = 0; ck + 1 < (three ? grid.nz : 2) && !any_cell; ++ck)
+    for (GO cj = 0; cj + 1 < grid.ny && !any_cell; ++cj)
+      for (GO ci = 0; ci + 1 < grid.nx && !any_cell; ++ci)
+        any_cell = !cell_is_cut(boxes.data(), boxes.size(), grid, ci, cj, ck);
   if (!any_cell) throw Error("scene key 'domain.cutouts': the cut-outs take out the whole domain");
   return boxes;
 }
@@ -861,7 +867,8 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   scene.material = read_material(top, scene.domain, scene.warnings);
   for (size_t z = 0; z < scene.material.zones.size(); ++z)
     for (size_t c = 0; c < scene.domain.cutouts.size(); ++c)
-      if (boxes_overlap(scene.material.zones[z].box, scene.domain.cutouts[c], 2, kOnGridTolerance * scene.domain.spacing))
+      if (boxes_overlap(scene.material.zones[z].box, scene.domain.cutouts[c], scene.domain.dim,
+                        kOnGridTolerance * scene.domain.spacing))
         throw Error("scene key 'material.zones[" + std::to_string(z) + "]': overlaps domain.cutouts[" +
                     std::to_string(c) + "], where there is no material");
   scene.pd_regions = read_regions(top, scene.domain);

@@ -21,10 +21,7 @@ bool root() { return mpi_rank(MPI_COMM_WORLD) == 0; }
 std::string strip_plate(const std::string& domain_x, const std::string& model, const std::string& extra) {
   // State-based (lps) at nu = 0.2, which bond-based PD cannot have.
   const bool lps = model.find("lps") != std::string::npos;
-  const std::string law = lps ? ", model: lps" : "";
-  std::string pd;
-  if (model.rfind("pd", 0) == 0) pd = "regions: {pd: all}\nperidynamics: {m: 3" + law + "}\n";
-  if (model.rfind("coupled", 0) == 0) pd = "regions: {pd: [{x: [2, 4.5], y: [0, 4]}]}\nperidynamics: {m: 3" + law + "}\n";
+  const std::string pd = testkit::pd_blocks(model, 3, "[{x: [2, 4.5], y: [0, 4]}]");
   return "domain: {dimension: 2, x: " + domain_x + ", y: [0, 4], spacing: 0.5" + extra + "}\n" +
          "material: {E: 1, nu: " + (lps ? "0.2" : "0.3333333333333333") + "}\n" + pd +
          "job:\n  type: static\n  constraints:\n    - {segment: [[0, 0], [0, 4]], u: 0, v: 0}\n"
@@ -156,12 +153,8 @@ output: {csv: true, vtu: false}
     csr_o.overrides = {"job.matrix_free=false"};
     const RunResult free = testkit::run_quiet(scene, free_o), csr = testkit::run_quiet(scene, csr_o);
     if (!root()) continue;
-    double scale = 0, diff = 0;
-    for (size_t k = 0; k < csr.nodes_table.f.size(); ++k) {
-      scale = std::max(scale, std::fabs(csr.nodes_table.f[k]));
-      diff = std::max(diff, std::fabs(free.nodes_table.f[k] - csr.nodes_table.f[k]));
-    }
-    EXPECT_GT(scale, 0.0) << law;
-    EXPECT_LT(diff, 1e-12 * scale) << law;
+    const testkit::ForceDifference d = testkit::force_difference(csr.nodes_table, free.nodes_table);
+    EXPECT_GT(d.scale, 0.0) << law;
+    EXPECT_LT(d.diff, 1e-12 * d.scale) << law;
   }
 }

@@ -63,6 +63,25 @@ TEST(Cutouts, BondsOfAnLShapeByHand) {
   EXPECT_FALSE(L.cut(2, 2, 4, 4));  // far from it
 }
 
+// A notch one cell wide, [3, 4] x [0, 3] in the bottom edge of [0, 10]^2, removes no
+// node; the bonds across its mouth, along the domain's edge, have no material on
+// either side and are cut. The body is the closed union of the uncut cells.
+TEST(Cutouts, BondsAcrossANotchsMouthAreCut) {
+  const GridDesc grid{2, 11, 11, 0.0, 0.0, 1.0};
+  const std::vector<Box> notch{{3.0, 4.0, 0.0, 3.0}};
+  auto cut = [&](int i0, int j0, int i1, int j1) {
+    return bond_is_cut(notch.data(), 1, grid, grid.node(i0, j0), grid.node(i1, j1));
+  };
+  for (GO g = 0; g < grid.num_nodes(); ++g) EXPECT_FALSE(node_is_removed(notch.data(), 1, grid, g));
+  EXPECT_TRUE(cut(2, 0, 5, 0));   // along the bottom edge, across the mouth
+  EXPECT_TRUE(cut(3, 0, 4, 0));   // the mouth itself
+  EXPECT_TRUE(cut(2, 1, 5, 1));   // through the notch
+  EXPECT_FALSE(cut(2, 3, 5, 3));  // along its top edge, material above
+  EXPECT_FALSE(cut(3, 0, 3, 3));  // along its left edge, material on the left
+  EXPECT_TRUE(cut(3, 1, 4, 2));   // across it
+  EXPECT_FALSE(cut(2, 0, 3, 2));  // beside it
+}
+
 // Every bond of every node within a horizon of 3 against a sampled test: a bond is
 // cut exactly when an end is removed or some point of its segment lies inside the
 // open cut-out (by more than the sampling's resolution).

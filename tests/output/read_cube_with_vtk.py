@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Opens a 3D run's output with VTK's own readers (python3-vtk9, Debian) and checks it.
 
-Usage: read_cube_with_vtk.py OUT_DIR RANKS
+Usage: read_cube_with_vtk.py OUT_DIR RANKS [cutout]
 
 OUT_DIR holds a run of inputs/cube3d_patch.yaml (the linear field, coupled), so every
 node's displacement is known without fempd. Checked, for the Exodus files
@@ -12,6 +12,10 @@ on fempd.pvtu):
   - the cells are hexahedra covering the 16^3 grid cells once, 8^3 of them all-PD, each
     of volume dx^3 (vtkMeshQuality: a node order other than VTK's would give a
     negative or different volume) and together the cube's 8;
+  - with `cutout` (the run had domain.cutouts=[{x: [1.5, 2], y: [0, 2], z: [0, 0.5]}])
+    the 4 x 16 x 4 cells of the cut-out are left out; its 4 x 17 x 4 removed nodes stay
+    in the VTU pieces (the numbering is the grid's) and, in no cell, out of what VTK
+    reads from Exodus;
   - displacement and region agree with the analytic field and the PD box
     [0.5, 1.5]^3 at every node, and with nodes.csv bit for bit.
 Exit 0 and 'vtk-cube-ok' on success.
@@ -26,6 +30,7 @@ from fempd_output import blocks, exodus_names, open_exodus, open_pvtu
 
 N, DX, A = 17, 0.125, 1e-3
 CELLS, PD_CELLS = 16 ** 3, 8 ** 3
+REMOVED = 0  # nodes no cell holds, with `cutout`: VTK's Exodus reader leaves those out
 
 
 def analytic(x, y, z):
@@ -101,8 +106,8 @@ def check_exodus(out, ranks, csv_rows):
                 if dup.GetTuple1(k) == 0 and seen.setdefault(gid, name) != name:
                     fail(f"node {gid} is owned by {seen[gid]} and {name}")
                 check_node(gid, p, disp.GetTuple3(k), region.GetTuple1(k), csv_rows, name)
-    if len(seen) != N ** 3:
-        fail(f"Exodus: {len(seen)} owned nodes, expected {N ** 3}")
+    if len(seen) != N ** 3 - REMOVED:
+        fail(f"Exodus: {len(seen)} owned nodes, expected {N ** 3 - REMOVED}")
     if cells != {"fem_elements": CELLS - PD_CELLS, "pd_cells": PD_CELLS}:
         fail(f"Exodus cells {cells}")
 
@@ -129,7 +134,11 @@ def check_vtu(out, ranks, csv_rows):
 
 
 def main():
+    global CELLS, REMOVED
     out, ranks = sys.argv[1], int(sys.argv[2])
+    if len(sys.argv) > 3 and sys.argv[3] == "cutout":
+        CELLS -= 4 * 16 * 4  # x in 1.5..2, z in 0..0.5: no PD cell among them
+        REMOVED = 4 * 17 * 4  # x in 1.625..2, z in 0..0.375
     csv_rows = read_csv(os.path.join(out, "nodes.csv"))
     check_exodus(out, ranks, csv_rows)
     check_vtu(out, ranks, csv_rows)

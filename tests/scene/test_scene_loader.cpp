@@ -325,7 +325,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"cube_lps_large_m", kCube, {"peridynamics.model=lps", "peridynamics.m=3.5"}, "model: lps in 3D supports horizon ratios m <= 3, got m = 3.5"},
         BadScene{"cube_zone_without_z", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], E: 2}]"}, "'material.zones[0].z' is missing"},
         BadScene{"cube_zones_overlap", kCube, {"material.zones=[{x: [0, 0.5], y: [0, 1], z: [0, 0.5], E: 2}, {x: [0.25, 1], y: [0, 1], z: [0.25, 1], E: 3}]"}, "'material.zones[1]': overlaps material.zones[0]"},
-        BadScene{"cube_cutouts", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0, 0.5]}]"}, "'domain.cutouts': cut-outs are 2D only so far"},
+        BadScene{"cube_cutout_without_z", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5]}]"}, "'domain.cutouts[0].z' is missing"},
+        BadScene{"cube_cutout_off_grid", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0, 0.3]}]"}, "'domain.cutouts[0]': a cut-out's faces must lie on grid planes (spacing 0.125 from x = 0, y = 0, z = 0)"},
+        BadScene{"cube_cutout_outside", kCube, {"domain.cutouts=[{x: [0, 0.5], y: [0, 0.5], z: [0.5, 1.5]}]"}, "'domain.cutouts[0]': the cut-out x in [0, 0.5], y in [0, 0.5], z in [0.5, 1.5] lies outside the domain"},
+        BadScene{"cube_cutout_everything", kCube, {"domain.cutouts=[{x: [0, 1], y: [0, 1], z: [0, 0.5]}, {x: [0, 1], y: [0, 1], z: [0.5, 1]}]"}, "'domain.cutouts': the cut-outs take out the whole domain"},
+        BadScene{"cube_cutout_zone", kCube, {"domain.cutouts=[{x: [0, 0.25], y: [0, 1], z: [0, 0.25]}]", "material.zones=[{x: [0, 0.5], y: [0, 1], z: [0.125, 0.5], E: 2}]"}, "'material.zones[0]': overlaps domain.cutouts[0]"},
         // A 3D crack is a segment in x-y through the whole thickness: through the FEM
         // cells above and below the PD box here.
         BadScene{"cube_crack_of_three", kCube, {"cracks=[{segment: [[0.3, 0.5, 0.5], [0.6, 0.5, 0.5]]}]"}, "'cracks[0].segment[0]': in 3D a crack's segment is drawn in x-y"},

@@ -1,6 +1,9 @@
 #include "test_support.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 #include "core/mpi_utils.hpp"
 
@@ -56,6 +59,25 @@ bool same_printed_digits(double value, double printed, int significant_digits) {
   const double exponent = std::floor(std::log10(std::fabs(printed)));
   const double half_unit = 0.5 * std::pow(10.0, exponent - (significant_digits - 1));
   return std::fabs(value - printed) <= half_unit * (1 + 1e-9);
+}
+
+std::string pd_blocks(const std::string& model, double m, const std::string& coupled_region) {
+  const std::string law = model.find("lps") != std::string::npos ? ", model: lps" : "";
+  std::ostringstream pd;
+  pd << "peridynamics: {m: " << m << law << "}\n";
+  if (model.rfind("pd", 0) == 0) return "regions: {pd: all}\n" + pd.str();
+  if (model.rfind("coupled", 0) == 0) return "regions: {pd: " + coupled_region + "}\n" + pd.str();
+  return "";
+}
+
+ForceDifference force_difference(const NodeTable& a, const NodeTable& b) {
+  ForceDifference d;
+  for (size_t k = 0; k < a.f.size() && k < b.f.size(); ++k) {
+    d.scale = std::max(d.scale, std::fabs(a.f[k]));
+    d.diff = std::max(d.diff, std::fabs(a.f[k] - b.f[k]));
+  }
+  if (a.f.size() != b.f.size()) d.diff = std::numeric_limits<double>::infinity();
+  return d;
 }
 
 }  // namespace fempd::testkit

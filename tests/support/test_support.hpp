@@ -38,4 +38,15 @@ std::string error_of(F&& f) {
 // Significant-digit comparison: |a - b| <= half a unit in the last printed place.
 bool same_printed_digits(double value, double printed, int significant_digits);
 
+// The `regions` and `peridynamics` lines of a test scene for a model named "fem" (none),
+// "pd..." (PD everywhere) or "coupled..." (PD in coupled_region, a YAML list); "lps"
+// in the name makes the PD state-based.
+std::string pd_blocks(const std::string& model, double m, const std::string& coupled_region);
+
+// The largest |f| of a's nodal forces, and the largest |f_a - f_b| (rank 0's tables).
+struct ForceDifference {
+  double scale = 0, diff = 0;
+};
+ForceDifference force_difference(const NodeTable& a, const NodeTable& b);
+
 }  // namespace fempd::testkit
