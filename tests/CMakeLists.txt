@@ -79,6 +79,9 @@ fempd_add_gtest(NAME test_fracture_3d RANKS 2 LABELS no_sanitize
 # State-based PD and a growing PD region in the same slab (about two minutes).
 fempd_add_gtest(NAME test_fracture_3d_models RANKS 2 LABELS no_sanitize
   SOURCES app/test_fracture_3d_models.cpp)
+# Winkler's L-shaped panel in 3D, coarsened (about 20 s on two ranks).
+fempd_add_gtest(NAME test_lpanel_3d RANKS 2 LABELS no_sanitize
+  SOURCES app/test_lpanel_3d.cpp)
 # Crack growth, bond-based and state-based: load-stepped runs of seconds each, on their
 # own time budget (the rank-invariance check skips above 3 ranks).
 fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick
@@ -95,11 +98,12 @@ if(NOT FEMPD_SANITIZE)
 endif()
 file(MAKE_DIRECTORY ${PROJECT_SOURCE_DIR}/build/stress)
 
-# Every shipped scene runs, alone and on two ranks. The 3D crack growth takes a minute
-# on two ranks and tests/app/test_fracture_3d.cpp runs it whole: here its first two
-# load steps, through the command line and every writer.
+# Every shipped scene runs, alone and on two ranks. The 3D crack growths take one and
+# ten or more minutes on two ranks (tests/app/test_fracture_3d.cpp runs the slab whole,
+# test_lpanel_3d.cpp the panel coarsened): here their first two load steps, through
+# the command line and every writer.
 file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
-set(heavy_scenes slab3d_fracture)
+set(heavy_scenes slab3d_fracture lpanel3d_winkler)
 foreach(scene ${scenes})
   get_filename_component(stem ${scene} NAME_WE)
   if(stem IN_LIST heavy_scenes)

@@ -1,9 +1,11 @@
-// What the crack-growth tests (test_fracture.cpp, test_fracture_3d.cpp) both read
-// off a run: fracture mechanics' grip force for their centre crack, where the first
-// bond broke, and whether two partitions grew the same crack.
+// What the crack-growth tests (test_fracture.cpp, test_fracture_3d.cpp, the L-panels'
+// test_lpanel.cpp and test_lpanel_3d.cpp) read off a run: fracture mechanics' grip
+// force for their centre crack, where the first bond broke, the stiffness before it,
+// a reaction, and whether two partitions grew the same crack.
 #pragma once
 
 #include <gtest/gtest.h>
+#include <mpi.h>
 
 #include <cmath>
 #include <string>
@@ -38,6 +40,33 @@ inline size_t first_breaking_step(const std::vector<LoadStep>& history) {
   size_t k = 0;
   while (k < history.size() && history[k].broken_step == 0) ++k;
   return k;
+}
+
+// The load per load factor of a run's steps before its first bond broke, which must
+// all give the same (the model is linear there); 0 if the first step broke bonds.
+inline double stiffness_before_breaking(const FractureResult& fr) {
+  if (fr.history.empty() || fr.history.front().broken_total > 0) {
+    ADD_FAILURE() << "bonds broke in the first load step";
+    return 0.0;
+  }
+  const LoadStep& first = fr.history.front();
+  const double stiffness = first.load_measure / first.load_factor;
+  for (const LoadStep& s : fr.history) {
+    if (s.broken_total > 0) break;
+    EXPECT_NEAR(s.load_measure / s.load_factor, stiffness, 1e-8 * stiffness) << "step " << s.step;
+  }
+  return stiffness;
+}
+
+// Component c of the reactions summed over the nodes at (x, y) (every z in 3D), on
+// every rank (the node table is rank 0's).
+inline double reaction_at(const RunResult& r, double x, double y, int c) {
+  const NodeTable& t = r.nodes_table;
+  double sum = 0;
+  for (size_t n = 0; n < t.x.size(); ++n)
+    if (t.x[n] == x && t.y[n] == y) sum += t.reaction[size_t(r.dim) * n + size_t(c)];
+  MPI_Bcast(&sum, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return sum;
 }
 
 // The same crack on two partitions (the run on every rank and on each rank alone): the

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/mpi_utils.hpp"
+#include "fracture_support.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;
@@ -43,20 +44,9 @@ TEST(LPanel, CrackRunsFromTheReentrantCornerAcrossTheVerticalArm) {
   const RunResult fem = testkit::run_file_quiet(
       "inputs/lpanel2d_winkler.yaml", coarse({"regions.pd=[]", "fracture=~", "solver.type=direct"}));
   ASSERT_TRUE(fem.solve && fem.solve->converged);
-  double fem_force = 0;  // the reaction at the pushed node, v = 0.8
-  if (root())
-    for (size_t n = 0; n < fem.nodes_table.x.size(); ++n)
-      if (fem.nodes_table.x[n] == 470 && fem.nodes_table.y[n] == 250) fem_force = fem.nodes_table.reaction[2 * n + 1];
-  MPI_Bcast(&fem_force, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  const double fem_force = testkit::reaction_at(fem, 470, 250, 1);  // at the pushed node, v = 0.8
   ASSERT_GT(fem_force, 0);
-  const LoadStep& first = fr.history.front();
-  ASSERT_EQ(first.broken_total, 0);
-  const double stiffness = first.load_measure / first.load_factor, fem_stiffness = fem_force;
-  EXPECT_NEAR(stiffness / fem_stiffness, 1.0, 0.05);
-  for (const LoadStep& s : fr.history) {
-    if (s.broken_total > 0) break;
-    EXPECT_NEAR(s.load_measure / s.load_factor, stiffness, 1e-8 * stiffness) << "step " << s.step;
-  }
+  EXPECT_NEAR(testkit::stiffness_before_breaking(fr) / fem_force, 1.0, 0.05);
 
   // The crack: nodes with damage above 0.35 (a node beside a straight crack loses
   // about half its family) lie where the PD box is, start within a horizon of the

@@ -256,6 +256,29 @@ TEST(RegionGrowth3D, MarksTheCornersOfTheCellsPastTheLimit) {
   for (long long n : marked) EXPECT_GE(g.z(n), 0.5 - 1e-9) << "node " << n;
 }
 
+// The same field on the block less a cut-out over x in [1.5, 2], z in [0.5, 1]: its
+// cells strain past the limit too (the field is imposed on every node), but they are
+// no part of the body, so only the corners of the uncut cells above z = 0.6 are
+// marked - none at x > 1.5, where the nodes at z = 0.5 have no qualifying uncut cell.
+TEST(RegionGrowth3D, CellsOfACutOutMarkNothing) {
+  const Coupled b(R"(
+domain: {dimension: 3, x: [0, 2], y: [0, 1], z: [0, 1], spacing: 0.25, cutouts: [{x: [1.5, 2], y: [0, 1], z: [0.5, 1]}]}
+material: {E: 1, nu: 0.25}
+regions: {pd: [{x: [0.75, 1.25], y: [0.25, 0.75], z: [0.25, 0.75]}]}
+peridynamics: {m: 1.5}
+job: {type: imposed_displacement, displacement: {u: x, v: 0, w: 0}}
+)");
+  const double k = 1e-3;
+  const auto u = b.columns_of([&](double, double, double z) { return std::array<double, 3>{0, 0, 0.5 * k * z * z}; });
+  const std::vector<long long> marked = strained_fem_nodes(b.model, b.rows.columns, u, 0.6 * k);
+  const GridDesc& g = b.model.grid;
+  EXPECT_EQ(global_count(marked), 7 * 5 * 3 - 3 * 3 * 2);  // x in 0..1.5, three planes, less the box's nodes
+  for (long long n : marked) {
+    EXPECT_GE(g.z(n), 0.5 - 1e-9) << "node " << n;
+    EXPECT_LE(g.x(n), 1.5 + 1e-9) << "node " << n;
+  }
+}
+
 // A seed at (1.75, 0.5, 0.5) with radius 0.4: the nodes within 0.4 of it, a sphere,
 // turn PD on every rank's window, and the counts follow.
 TEST(RegionGrowth3D, TurnsTheNodesWithinTheSphereOfTheRadiusPd) {
