@@ -46,13 +46,15 @@ struct Block {
 };
 
 // Whether some point of segment a -> b lies outside the closed body (the union of the
-// uncut cells), by sampling 2000 points, each tested against every cell whose closure
-// holds it: the reference for bond_is_cut.
+// uncut cells), by sampling 400 points, each tested against every cell whose closure
+// holds it: the reference for bond_is_cut. A bond of at most 3 cells per axis crosses
+// grid planes at multiples of 1/3 and 1/2 of its length, so its pieces are at least
+// 1/6 of it long, and every piece holds dozens of samples.
 bool sampled_outside(const Block& B, GO a, GO b) {
   const GridDesc& g = B.grid;
   const double h = 1e-7;  // in cells
-  for (int s = 0; s <= 2000; ++s) {
-    const double t = s / 2000.0, p[3] = {double(g.ix(a)) + t * double(g.ix(b) - g.ix(a)),
+  for (int s = 0; s <= 400; ++s) {
+    const double t = s / 400.0, p[3] = {double(g.ix(a)) + t * double(g.ix(b) - g.ix(a)),
                                          double(g.iy(a)) + t * double(g.iy(b) - g.iy(a)),
                                          double(g.iz(a)) + t * double(g.iz(b) - g.iz(a))};
     bool in_body = false;
@@ -110,7 +112,7 @@ TEST(Cutouts3D, BondsOfABlockByHand) {
   EXPECT_FALSE(B.cut(3, 3, 0, 6, 3, 0));  // along the face z = 0 past the notch's end
 }
 
-// Every bond within a horizon of 3 spacings against the sampled reference: cut
+// Every bond within 3 spacings against the sampled reference: cut
 // exactly when some point of it lies outside the body.
 TEST(Cutouts3D, EveryBondAgreesWithSamplingItsSegment) {
   const Block B;
