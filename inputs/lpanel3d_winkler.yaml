@@ -14,7 +14,7 @@
 # 3D"): a linear rise at 63.5 kN/mm (the hexahedra alone: 61.0; the 2D plane-stress
 # panel: 62.7), the first bonds break at step 16 (0.16 mm, 10.2 kN), the peak 13.16 kN
 # at step 22 (0.22 mm; the 2D bond-based panel 14.39 kN at 0.23 mm, the experiment
-# 7.22 kN at 0.21 mm), then the load falls (1.47 kN at 0.55 mm) as the crack runs from
+# 7.22 kN at 0.21 mm), then the load falls (0.80 kN at 0.55 mm) as the crack runs from
 # the corner across the vertical arm, through all 11 node planes, to complete failure
 # at step 57 (0.57 mm), 49 398 bonds broken, 2 352 N mm dissipated.
 # tests/app/test_lpanel_3d.cpp runs it at dx = 25 (the load line at x = 475, a wider PD
