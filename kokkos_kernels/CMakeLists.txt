@@ -13,7 +13,8 @@ add_library(fempd_kernels STATIC
   matrix_free.cpp
   moment_weights.cpp
   neighbor_list.cpp
-  ordered_apply.cpp)
+  ordered_apply.cpp
+  surface_correction.cpp)
 # Code outside this folder names a kernel header with its folder
 # ("kokkos_kernels/grid.hpp"); the headers here name each other by file.
 target_include_directories(fempd_kernels PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>

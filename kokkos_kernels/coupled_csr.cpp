@@ -54,9 +54,10 @@ bool scaled_rows(const CoupledRowsInput& in) {
   if (factors != 0 && factors != bonds)
     throw std::logic_error("fempd: the families carry " + std::to_string(factors) + " bond factors for " +
                            std::to_string(bonds) + " bonds");
-  if (!in.zones.empty() && bonds > 0 && factors == 0)
-    throw std::logic_error("fempd: material zones need the bonds' factors (pd::bond_factors, bond_state.hpp)");
-  return factors > 0 || !in.zones.empty();
+  if ((!in.zones.empty() || !in.surface.empty()) && bonds > 0 && factors == 0)
+    throw std::logic_error("fempd: material zones and the surface correction need the bonds' factors "
+                           "(pd::bond_factors, bond_state.hpp)");
+  return factors > 0 || !in.zones.empty() || !in.surface.empty();
 }
 
 BondBlockTable bond_block_table(const CoupledRowsInput& in) {

@@ -22,6 +22,7 @@
 #include "lps_law.hpp"
 #include "material_zones.hpp"
 #include "neighbor_list.hpp"
+#include "surface_correction.hpp"
 
 namespace fempd {
 
@@ -50,6 +51,9 @@ struct CoupledRowsInput {
   bool state_based = false;
   pd::LpsMaterial lps;
   pd::BondWindow bond_window;
+  // The bond-based surface correction (surface_correction.hpp; empty: none). The
+  // families' factors hold it already; the complement rows read it here.
+  pd::SurfaceFactors surface;
   // Finite elements (used by element rows only): the bar or Q4 (1D, 2D), or the
   // hexahedron (3D: fem::hex8_table; needed when a 3D row holds elements).
   fem::ElementMatrix element;

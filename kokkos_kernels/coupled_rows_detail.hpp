@@ -232,13 +232,14 @@ struct RowRules {
   CouplingRule rule;
   RegionMap regions;
   MaterialZones zones;
+  pd::SurfaceFactors surface;  // empty: no surface correction
   fem::Hex8Table hex8;  // 3D element rows
 
   explicit RowRules(const CoupledRowsInput& in)
       : grid(in.grid), n0(in.n0), n1(in.n0 + in.n_owned), is_pd(in.owned_is_pd),
         fam_off(in.families.offsets), fam_nbr(in.families.neighbor), fam_st(in.families.stencil),
         fam_factor(in.families.factor), stencil(in.stencil), rule(in.rule), regions(in.regions),
-        zones(in.zones), hex8(in.hex8) {}
+        zones(in.zones), surface(in.surface), hex8(in.hex8) {}
 
   // Rows with bonds: PD rows (coupled) or FEM rows (complement).
   KOKKOS_INLINE_FUNCTION bool bond_row(GO n) const { return rule.bond_row(is_pd(n) != 0); }
@@ -247,7 +248,8 @@ struct RowRules {
   // entry, factor): the PD family (coupled), or the PD nodes whose horizon holds n
   // (complement). The factor is the bond's state (bond_state.hpp) where Scaled,
   // else 1. Complement bonds end at a FEM node, which no crack reaches (the model
-  // refuses it: model/crack_checks.hpp), so their factor is the zones' scale alone.
+  // refuses it: model/crack_checks.hpp), so their factor is the zones' scale times
+  // the surface correction's, as the PD end's family has it.
   template <bool Scaled, class F>
   KOKKOS_INLINE_FUNCTION void for_each_bond(GO n, F&& f) const {
     if (rule.partners_are_family()) {
@@ -263,8 +265,12 @@ struct RowRules {
       if (!grid.inside(ii, jj, kk)) continue;
       const GO col = grid.node(ii, jj, kk);
       if (!regions.is_pd(col)) continue;
-      if constexpr (Scaled) f(col, s, zones.bond_scale(grid, g, col));
-      else f(col, s, 1.0);
+      if constexpr (Scaled) {
+        const double c = surface.empty() ? 1.0 : surface.bond(grid, g, col, stencil(s));
+        f(col, s, zones.bond_scale(grid, g, col) * c);
+      } else {
+        f(col, s, 1.0);
+      }
     }
   }
 };

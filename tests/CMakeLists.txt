@@ -25,7 +25,8 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_rigid_body_modes.cpp
           kokkos_kernels/test_moment_weights.cpp
           kokkos_kernels/test_column_layout.cpp
-          kokkos_kernels/test_region_map.cpp)
+          kokkos_kernels/test_region_map.cpp
+          kokkos_kernels/test_surface_correction.cpp)
 # The kernels alone, on Kokkos without MPI (the same tests run on threads:
 # scripts/kokkos_threads.sh).
 add_subdirectory(kokkos_kernels/direct)
@@ -66,7 +67,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_cutouts.cpp
           app/test_cutouts_3d.cpp
           app/test_cube3d.cpp
-          app/test_beam3d.cpp)
+          app/test_beam3d.cpp
+          app/test_surface_correction.cpp)
 # A 3D static solve refined once: seconds per solve, so not under the sanitizers.
 fempd_add_gtest(NAME test_beam3d_refinement RANKS 2 LABELS quick no_sanitize
   SOURCES app/test_beam3d_refinement.cpp)

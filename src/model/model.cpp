@@ -108,6 +108,7 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
     model.moment = p.moment;
     model.cracks = scene.cracks;
     model.bonds_break = scene.fracture.has_value();
+    model.surface_correction = p.surface_correction;
     model.state_based = p.model == PeridynamicsSpec::Model::Lps;
     if (model.state_based)
       model.lps = pd::lps_material(d.dim, mat.E, mat.nu, mat.plane);
@@ -149,6 +150,7 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, Coupli
   in.state_based = model.state_based;
   in.lps = model.lps;
   in.bond_window = families.window;
+  in.surface = families.surface;
   return in;
 }
 
@@ -174,7 +176,17 @@ Families build_families(const Model& model, MPI_Comm comm, const Families* previ
     // The farthest bond component, as the zones' row test takes it.
     const double reach = double(pd::stencil_radius(model.m)) * model.grid.dx;
     fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, model.zones, reach,
-                                       to_device("fempd::cracks", segments), model.bonds_break);
+                                       to_device("fempd::cracks", segments),
+                                       model.bonds_break || model.surface_correction);
+    if (model.surface_correction) {
+      // Every node a bond-based row's columns reach: its partners, and a FEM row's
+      // complement partners (the same horizon).
+      const GO n0 = model.owned.first, n1 = n0 + n_owned;
+      const GO gid_reach = column_reach(model.grid, model.m, true, false);
+      const GO lo = std::max<GO>(0, n0 - gid_reach), hi = std::min<GO>(model.grid.num_nodes(), n1 + gid_reach);
+      fam.surface = pd::surface_factors(model.grid, fam.stencil, model.zones.cutouts, lo, hi);
+      pd::apply_surface_factors(model.grid, n0, fam.list, fam.stencil, fam.surface);
+    }
     fam.bonds_cut = check_cracks(model, fam.list, comm);
     if (!model.cracks.empty()) {  // the pre-cracks' broken bonds (the rest break under load)
       const auto factor = fam.list.factor;

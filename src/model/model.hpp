@@ -37,6 +37,7 @@ struct Model {
   MaterialZones zones;                      // other moduli, and cut-outs, as scales of elements and bonds
   std::vector<CrackSpec> cracks;            // pre-cracks (host), checked by build_families
   bool bonds_break = false;                 // fracture: bonds need a state even when all are intact
+  bool surface_correction = false;          // bond-based: kokkos_kernels/surface_correction.hpp
 
   int dim() const { return grid.dim; }
   // How far a row's columns reach, in grid spacings: the longest bond (half a cell
@@ -65,6 +66,9 @@ struct Families {
   // State-based rows with bond state: the factors their rows read, ghosts' included
   // (model/bond_window.hpp); refreshed by refill_after_breaking.
   pd::BondWindow window;
+  // The surface correction's node factors over the nodes the owned rows reach
+  // (empty: none); folded into list.factor, read by the complement rows.
+  pd::SurfaceFactors surface;
   double seconds = 0;
 };
 // previous: the families of the same owned nodes before the PD region grew; their

@@ -149,16 +149,22 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   const double bonds_r = double(e.bonds) * share, nnz_r = double(e.nnz) * share;
   const bool stored = !(scene.job == JobType::ImposedDisplacement && scene.matrix_free);
   const double csr = stored ? 8.0 * dofs_r + 12.0 * nnz_r : 0.0;
-  // A factor per bond where zones, cracks or fracture give bonds a state (bond_state.hpp).
-  const double bond_state = scene.material.zones.empty() && scene.cracks.empty() && !scene.fracture ? 0.0 : 8.0;
+  // A factor per bond where zones, cracks, fracture or the surface correction give bonds a
+  // state (bond_state.hpp).
+  const bool corrected = scene.peridynamics && scene.peridynamics->surface_correction;
+  const double bond_state =
+      scene.material.zones.empty() && scene.cracks.empty() && !scene.fracture && !corrected ? 0.0 : 8.0;
   // State-based rows with bond state read a dense table of factors, one per stencil
   // offset, over the owned nodes and a horizon of ghosts on each side (model/bond_window.hpp).
   const double ghost_row = dim == 1 ? 1.0 : dim == 2 ? double(d.nx) : double(d.nx * d.ny);
   const double window =
       lps && bond_state > 0 ? 8.0 * double(stencil) * (nodes_r + 2.0 * ghost_row * (scene.peridynamics->m + 1)) : 0.0;
+  // The surface correction's cell fraction and three energy factors per node, over the
+  // same nodes and ghosts (kokkos_kernels/surface_correction.hpp).
+  const double surface = corrected ? 32.0 * (nodes_r + 2.0 * ghost_row * (scene.peridynamics->m + 1)) : 0.0;
   double bytes = kProcessBytes                 // libraries, MPI and Kokkos before any array
                  + nodes_r                       // region flags
-                 + 8.0 * nodes_r + (12.0 + bond_state) * bonds_r + window  // families
+                 + 8.0 * nodes_r + (12.0 + bond_state) * bonds_r + window + surface  // families
                  + csr + 8.0 * dofs_r           // matrix and its column map
                  + 160.0 * dofs_r;              // ~20 vectors of dofs (u, f, loads, ghosts, Tpetra copies)
   double rank0_extra = 0;

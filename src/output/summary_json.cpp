@@ -37,7 +37,8 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                                   {"horizon", res.horizon},
                                   {"m", res.m},
                                   {"micromodulus", lps ? json(nullptr) : json(res.micromodulus)},
-                                  {"partial_volume", (scene.peridynamics->moment ? "moment:" : "") + to_string(scene.peridynamics->rule)}};
+                                  {"partial_volume", (scene.peridynamics->moment ? "moment:" : "") + to_string(scene.peridynamics->rule)},
+                                  {"surface_correction", scene.peridynamics->surface_correction ? "energy" : "none"}};
   if (!scene.cracks.empty())
     j["model"]["cracks"] = {{"bonds_cut", res.bonds_cut},
                             {"broken_bonds", res.broken_bonds},

@@ -57,6 +57,10 @@ struct PeridynamicsSpec {
   // names no rule, because it balances the 2D coupling (docs/balance.md) at no cost,
   // and in 1D at integer m equals PA-HHB (README, "Balanced coupling in 2D").
   bool moment = true;
+  // `surface_correction: energy`: bond-based PD near free faces corrected by the cells'
+  // fractions inside the body and the energy method's factors
+  // (kokkos_kernels/surface_correction.hpp).
+  bool surface_correction = false;
 };
 
 // Nodes picked by coordinate: the node at a point (within kCoordinateResolution dx), the nodes on

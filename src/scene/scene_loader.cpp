@@ -414,6 +414,18 @@ PeridynamicsSpec read_peridynamics(const SceneNode& root, const DomainSpec& dom)
   if (spec.moment) spec.rule = parse_rule(p.text_or("moment_base", "hhb"), "peridynamics.moment_base");
   if (!spec.moment && p.has("moment_base"))
     throw Error("scene key 'peridynamics.moment_base': only with partial_volume: moment");
+  if (p.has("surface_correction")) {
+    const std::string method = lower(p.text("surface_correction"));
+    if (method != "energy" && method != "none")
+      throw Error("scene key 'peridynamics.surface_correction': unknown method '" + brief(method) +
+                  "' (expected energy or none)");
+    spec.surface_correction = method == "energy";
+    // The state-based rows normalise by each node's weighted volume over the family
+    // it has; scaling their bonds as well is a correction of another model.
+    if (spec.surface_correction && spec.model == PeridynamicsSpec::Model::Lps)
+      throw Error("scene key 'peridynamics.surface_correction': the energy method corrects bond-based PD "
+                  "(model: bond); model: lps takes none");
+  }
   return spec;
 }
 

@@ -1,11 +1,14 @@
 // Bond state and bond failure straight from the kernels: crack factors and node
 // damage against a hand count, breaking under a uniform strain whose bond stretches
-// are known in closed form.
+// are known in closed form; the surface correction's factors on a 3D block.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "kokkos_kernels/bond_failure.hpp"
+#include "kokkos_kernels/surface_correction.hpp"
 #include "digest.hpp"
 #include "kernel_problem.hpp"
 
@@ -109,6 +112,64 @@ TEST(DirectBonds, UniformStrainBreaksExactlyTheBondsPastTheCriticalStretch) {
   }
   EXPECT_EQ(total, expected);
   EXPECT_GT(total, 0);
+}
+
+// The surface correction on an all-PD block (14 x 12 x 10 nodes, m = 2, a cut-out along
+// one edge) in three parts: each part's factors are those of the whole block's list
+// for its nodes, bit for bit; every factor is symmetric, and exactly 1 on bonds between
+// nodes farther than the stencil's reach plus a spacing from every face.
+TEST(DirectBonds, SurfaceFactorsOfABlockAreSymmetricAndOneInside) {
+  GridDesc grid;
+  grid.dim = 3, grid.nx = 14, grid.ny = 12, grid.nz = 10, grid.dx = 0.5;
+  Cutouts cutouts;
+  cutouts.boxes = to_device("direct::cutouts", std::vector<Box>{Box{0.0, 1.0, 0.0, 1.0, 0.0, 4.5}});
+  const auto stencil = pd::make_stencil(3, 2.0, pd::PartialVolumeRule::HHB, true);
+  const GO N = grid.num_nodes(), R = pd::stencil_radius(2.0);
+  MaterialZones zones;
+  zones.cutouts = cutouts;
+  auto corrected = [&](GO n0, GO count) {
+    DeviceView<std::uint8_t*> is_pd("direct::is_pd", size_t(count));
+    Kokkos::deep_copy(is_pd, 1);
+    pd::NeighborList list = pd::build_neighbor_list(grid, n0, count, is_pd, stencil, nullptr, cutouts);
+    list.factor = pd::bond_factors(grid, n0, list, zones, double(R) * grid.dx, {}, true);
+    pd::apply_surface_factors(grid, n0, list, stencil, pd::surface_factors(grid, stencil, cutouts, 0, N));
+    return list;
+  };
+  const pd::NeighborList all = corrected(0, N);
+  const auto off = to_host_vector(all.offsets);
+  const auto nbr = to_host_vector(all.neighbor);
+  const auto factor = to_host_vector(all.factor);
+  std::map<std::pair<GO, GO>, double> by_pair;
+  for (GO g = 0; g < N; ++g)
+    for (size_t q = off[size_t(g)]; q < off[size_t(g + 1)]; ++q) by_pair[{g, nbr[q]}] = factor[q];
+  auto inside = [&](GO g) {
+    const GO at[3] = {grid.ix(g), grid.iy(g), grid.iz(g)}, n[3] = {grid.nx, grid.ny, grid.nz};
+    bool in = true;
+    for (int x = 0; x < 3; ++x) in = in && at[x] > R && at[x] + R + 1 < n[x];
+    return in;
+  };
+  int ones = 0, corrected_bonds = 0;
+  for (const auto& [ab, f] : by_pair) {
+    ASSERT_EQ(f, by_pair.at({ab.second, ab.first})) << ab.first << " -> " << ab.second;
+    if (f != 1.0) ++corrected_bonds;
+    if (inside(ab.first) && inside(ab.second) && !cutouts.near(grid, ab.first, double(R) * grid.dx)) {
+      ASSERT_EQ(f, 1.0) << ab.first << " -> " << ab.second;
+      ++ones;
+    }
+  }
+  EXPECT_GT(corrected_bonds, 0);
+  EXPECT_GT(ones, 0);
+  const GO cuts[4] = {0, 600, 1111, N};
+  for (int p = 0; p < 3; ++p) {
+    const pd::NeighborList part = corrected(cuts[p], cuts[p + 1] - cuts[p]);
+    const auto poff = to_host_vector(part.offsets);
+    const auto pnbr = to_host_vector(part.neighbor);
+    const auto pfactor = to_host_vector(part.factor);
+    for (GO n = 0; n < cuts[p + 1] - cuts[p]; ++n)
+      for (size_t q = poff[size_t(n)]; q < poff[size_t(n + 1)]; ++q)
+        ASSERT_EQ(pfactor[q], by_pair.at({cuts[p] + n, pnbr[q]}));
+  }
+  record_exact("surface.factor", all.factor);
 }
 
 }  // namespace
