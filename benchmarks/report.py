@@ -274,6 +274,17 @@ def accuracy_section(rows, out):
                        per_halving("plate2d_fem", 0.07) or float("nan"), f(finest["displacement_error"]),
                        f(finest["spacing"]),
                        f(min(float(r["displacement_error"]) for r in hhb)) if hhb else "n/a"))
+        corrected = sorted((r for r in rows if r["case"] == "plate2d_pd_moment_corrected"),
+                           key=lambda r: float(r["spacing"]), reverse=True)
+        if corrected:
+            plain = {float(r["spacing"]): float(r["displacement_error"]) for r in pd}
+            ratios = ", ".join("%s at dx = %s" % (f(plain[float(r["spacing"])] / float(r["displacement_error"]), "%.2f"),
+                                                  f(r["spacing"]))
+                               for r in corrected if float(r["spacing"]) in plain)
+            out.append("With `peridynamics.surface_correction: energy` (plate2d_pd_moment_corrected; docs/theory.md, "
+                       "\"The surface correction\") PD everywhere's error is smaller by a factor of %s, and falls by %.2fx per "
+                       "halving: still first order, as the boundary layer at the point loads and supports stays.\n"
+                       % (ratios, per_halving("plate2d_pd_moment_corrected") or float("nan")))
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     bar = [r for r in rows if r["case"] == "bar1d_c"]
     if bar:
@@ -285,7 +296,8 @@ def accuracy_section(rows, out):
         axes[0].set_title("1D case (c): delta refinement at m = 3")
         axes[0].grid(True, which="both", alpha=0.3)
     for case, style in [("plate2d_coupled_moment", "o-"), ("plate2d_coupled_hhb", "^:"),
-                        ("plate2d_pd_moment", "d-."), ("plate2d_fem", "s--")]:
+                        ("plate2d_pd_moment", "d-."), ("plate2d_pd_moment_corrected", "v-."),
+                        ("plate2d_fem", "s--")]:
         sel = [r for r in rows if r["case"] == case]
         if sel:
             axes[1].loglog([float(r["total_s"]) for r in sel], [float(r["displacement_error"]) for r in sel], style,

@@ -201,6 +201,8 @@ def study_accuracy(args):
     models = [("plate2d_coupled_moment", ["parameters.model=coupled", "peridynamics.partial_volume=moment"]),
               ("plate2d_coupled_hhb", ["parameters.model=coupled", "peridynamics.partial_volume=hhb"]),
               ("plate2d_pd_moment", ["parameters.model=pd", "peridynamics.partial_volume=moment"]),
+              ("plate2d_pd_moment_corrected", ["parameters.model=pd", "peridynamics.partial_volume=moment",
+                                               "peridynamics.surface_correction=energy"]),
               ("plate2d_fem", ["parameters.model=fem"])]
     for case, sets in models:
         for dx in args.plate_spacings:
