@@ -16,6 +16,10 @@
 # coupled e_r[1] = -1.1e-4 (falling as dx^2 under
 # refinement at fixed m: docs/benchmarks.md, "State-based PD"); bond-based PD coupled to
 # this FEM gives 4.6e-2 (two materials).
+# model = pd with --set peridynamics.surface_correction=energy: the PD plate's free edges
+# corrected (docs/theory.md, "The surface correction"); with partial_volume: moment its
+# deflection measure is 1.03 % from converged at dx = 1 instead of 1.96 %
+# (tests/app/test_surface_correction.cpp, docs/benchmarks.md "Run time against error").
 parameters:
   model: coupled   # fem | pd | coupled
   material: paper  # paper | nu03

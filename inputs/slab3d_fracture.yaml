@@ -21,6 +21,10 @@
 # peak is below the all-PD one because the slab is thinner than two horizons (the PD
 # surface effect through the thickness; 0.963 of it at twice the thickness): both in
 # docs/fracture.md, "In 3D".
+# --set peridynamics.surface_correction=energy (docs/theory.md, "The surface correction"):
+# coupled and all-PD elastic slopes 0.22549 and 0.22502 per unit load factor (0.22505 and
+# 0.23284 without), first bonds at step 23 in both, peaks 0.10332 (step 28) and 0.10964
+# (step 30): coupled / PD 0.942 (0.901 without).
 # State-based PD (--set peridynamics.model=lps, s0 from the 3D LPS formula): at
 # nu = 1/4 (A = 0) the slab breaks as the bond-based one, first bonds at step 23, peak
 # 0.103006 at step 28, within 3e-4 (tests/app/test_fracture_3d.cpp), in 320 s on 2
