@@ -35,8 +35,9 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
       std::printf("peridynamics: state-based (LPS, nu = %.6g), delta = %.6g (m = %.6g), partial volume %s\n",
                   scene.material.nu, res.horizon, res.m, rule.c_str());
     else
-      std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s\n", res.horizon, res.m,
-                  res.micromodulus, rule.c_str());
+      std::printf("peridynamics: delta = %.6g (m = %.6g), c = %.6g, partial volume %s%s\n", res.horizon, res.m,
+                  res.micromodulus, rule.c_str(),
+                  scene.peridynamics->surface_correction ? ", surface correction (energy)" : "");
   }
   if (!scene.cracks.empty())
     std::printf("cracks: %zu, %lld bonds broken, largest node damage %.3f\n", res.bonds_cut.size(),

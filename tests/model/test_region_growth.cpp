@@ -174,6 +174,29 @@ TEST(RegionGrowth, NewFamiliesKeepTheOldBondsState) {
   EXPECT_GT(sum_over_ranks(fresh, testkit::world()), 20);
 }
 
+// With the surface correction (kokkos_kernels/surface_correction.hpp) the factors come
+// from the geometry alone, so a grown region's bonds - carried for the old PD nodes,
+// new for the others - are those of a model built with the grown region from the start,
+// bit for bit; on this small plate almost every node is within a horizon of an edge.
+TEST(RegionGrowth, CorrectedFactorsOfAGrownRegionAreThoseOfItsFinalShape) {
+  Coupled p(kPlate);
+  p.model.surface_correction = true;
+  const Families old = build_families(p.model, testkit::world());
+  std::vector<long long> seeds;
+  if (mpi_rank(testkit::world()) == 0) seeds.push_back(p.model.grid.node(14, 4));
+  ASSERT_GT(grow_pd_region(p.model, seeds, 0.6, testkit::world()), 0);
+  const Families grown = build_families(p.model, testkit::world(), &old);
+  const Families fresh = build_families(p.model, testkit::world());
+  const auto fg = to_host_vector<double>(grown.list.factor), ff = to_host_vector<double>(fresh.list.factor);
+  ASSERT_EQ(fg.size(), ff.size());
+  long long corrected = 0;
+  for (size_t q = 0; q < fg.size(); ++q) {
+    EXPECT_EQ(fg[q], ff[q]) << "bond " << q;
+    corrected += ff[q] != 1.0;
+  }
+  EXPECT_GT(sum_over_ranks(corrected, testkit::world()), 100);
+}
+
 namespace {
 
 // A 3D block 2 x 1 x 1, dx = 0.25, hexahedra with a PD box in its middle (x in [0.75,
