@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 
+#include "beam3d_support.hpp"
 #include "core/mpi_utils.hpp"
 #include "test_support.hpp"
 
@@ -184,6 +185,32 @@ TEST(SurfaceCorrection, APdPlateInBendingComesCloserToTheFiniteElements) {
   EXPECT_GT(std::fabs(before / fem - 1.0), 0.015);
   EXPECT_LT(std::fabs(after / fem - 1.0), 0.012);
   EXPECT_LT(std::fabs(after / fem - 1.0), 0.6 * std::fabs(before / fem - 1.0));
+}
+
+// The same in 3D: inputs/beam3d_coupled.yaml's block (40 x 14 x 14, dx = 1, m = 3, so
+// a horizon is 3 of its 14) with PD everywhere, in four-point bending. The measure is
+// the axis' deflection at mid-span less the mean at x = 12 and 28, between the loads:
+// the curvature, which the indentation under the point loads and supports leaves out.
+// Measured against the hexahedra on the same nodes: -8.0 % uncorrected, -1.0 %
+// corrected (the nodal w at the bottom of mid-span, indentation included, moves from
+// +19 % to +31 %: docs/theory.md).
+TEST(SurfaceCorrection, APdBlockInBendingComesCloserToTheFiniteElements) {
+  auto curvature = [](const RunResult& r) {
+    std::map<long, double> w;
+    const NodeTable& t = r.nodes_table;
+    for (size_t n = 0; n < t.x.size(); ++n)
+      if (t.y[n] == 7.0 && t.z[n] == 7.0 && (t.x[n] == 12.0 || t.x[n] == 20.0 || t.x[n] == 28.0))
+        w[long(t.x[n])] = t.u[3 * n + 2];
+    return w.size() == 3 ? w[20] - 0.5 * (w[12] + w[28]) : std::nan("");
+  };
+  const double fem = curvature(testkit::run_beam({"parameters.model=fem"}));
+  const double before = curvature(testkit::run_beam({"parameters.model=pd", "peridynamics.surface_correction=none"}));
+  const double after = curvature(testkit::run_beam({"parameters.model=pd", "peridynamics.surface_correction=energy"}));
+  if (!root()) return;
+  ASSERT_LT(fem, -0.02);
+  EXPECT_GT(std::fabs(before / fem - 1.0), 0.06);
+  EXPECT_LT(std::fabs(after / fem - 1.0), 0.02);
+  EXPECT_LT(std::fabs(after / fem - 1.0), 0.25 * std::fabs(before / fem - 1.0));
 }
 
 // A PD box inside the body has no face within its reach: the correction changes
