@@ -45,15 +45,30 @@ double plane_shear() { return 1.0 / (2.0 * (1.0 + 1.0 / 3.0)); }
 double solid_c11() { return 0.25 / (1.25 * 0.5) + 2.0 / 2.5; }
 double solid_shear() { return 1.0 / 2.5; }
 
-// v of the Table 1 plate at (x, 20): the deflection measure of benchmarks/sweep.py,
-// w = v(40, 20) - (v(20, 20) + v(60, 20)) / 2, which the point loads' indentation
-// leaves out.
-double table1_deflection(const RunResult& r) {
-  std::map<long, double> v;
+// The deflection of the line of nodes with the given y (and z) at x_mid, less the mean
+// at x_left and x_right: component c of u (dim per node), from rank 0's table (NaN
+// elsewhere). A bending measure that the point loads' and supports' indentation, a
+// rigid shift of the line, leaves out.
+double mid_less_ends(const RunResult& r, int dim, int c, double y, double z, double x_left, double x_mid,
+                     double x_right) {
+  std::map<double, double> u;
   const NodeTable& t = r.nodes_table;
   for (size_t n = 0; n < t.x.size(); ++n)
-    if (t.y[n] == 20.0 && (t.x[n] == 20.0 || t.x[n] == 40.0 || t.x[n] == 60.0)) v[long(t.x[n])] = t.u[2 * n + 1];
-  return v.size() == 3 ? v[40] - 0.5 * (v[20] + v[60]) : std::nan("");
+    if (t.y[n] == y && (dim < 3 || t.z[n] == z) && (t.x[n] == x_left || t.x[n] == x_mid || t.x[n] == x_right))
+      u[t.x[n]] = t.u[size_t(dim) * n + size_t(c)];
+  return u.size() == 3 ? u[x_mid] - 0.5 * (u[x_left] + u[x_right]) : std::nan("");
+}
+
+// The Table 1 plate's measure, benchmarks/sweep.py's: w = v(40, 20) - (v(20, 20) + v(60, 20)) / 2.
+double table1_deflection(const RunResult& r) { return mid_less_ends(r, 2, 1, 20.0, 0.0, 20.0, 40.0, 60.0); }
+
+// A corrected PD body against the finite elements on the same nodes: uncorrected off
+// by more than `was`, corrected within `now` and below `ratio` times the uncorrected.
+void expect_closer(double fem, double before, double after, double was, double now, double ratio) {
+  const double e_before = std::fabs(before / fem - 1.0), e_after = std::fabs(after / fem - 1.0);
+  EXPECT_GT(e_before, was);
+  EXPECT_LT(e_after, now);
+  EXPECT_LT(e_after, ratio * e_before);
 }
 
 RunResult table1(const std::string& model, bool corrected) {
@@ -182,9 +197,7 @@ TEST(SurfaceCorrection, APdPlateInBendingComesCloserToTheFiniteElements) {
   const double after = table1_deflection(table1("pd", true));
   if (!root()) return;
   ASSERT_LT(fem, -0.5);
-  EXPECT_GT(std::fabs(before / fem - 1.0), 0.015);
-  EXPECT_LT(std::fabs(after / fem - 1.0), 0.012);
-  EXPECT_LT(std::fabs(after / fem - 1.0), 0.6 * std::fabs(before / fem - 1.0));
+  expect_closer(fem, before, after, 0.015, 0.012, 0.6);
 }
 
 // The same in 3D: inputs/beam3d_coupled.yaml's block (40 x 14 x 14, dx = 1, m = 3, so
@@ -195,22 +208,13 @@ TEST(SurfaceCorrection, APdPlateInBendingComesCloserToTheFiniteElements) {
 // corrected (the nodal w at the bottom of mid-span, indentation included, moves from
 // +19 % to +31 %: docs/theory.md).
 TEST(SurfaceCorrection, APdBlockInBendingComesCloserToTheFiniteElements) {
-  auto curvature = [](const RunResult& r) {
-    std::map<long, double> w;
-    const NodeTable& t = r.nodes_table;
-    for (size_t n = 0; n < t.x.size(); ++n)
-      if (t.y[n] == 7.0 && t.z[n] == 7.0 && (t.x[n] == 12.0 || t.x[n] == 20.0 || t.x[n] == 28.0))
-        w[long(t.x[n])] = t.u[3 * n + 2];
-    return w.size() == 3 ? w[20] - 0.5 * (w[12] + w[28]) : std::nan("");
-  };
+  auto curvature = [](const RunResult& r) { return mid_less_ends(r, 3, 2, 7.0, 7.0, 12.0, 20.0, 28.0); };
   const double fem = curvature(testkit::run_beam({"parameters.model=fem"}));
   const double before = curvature(testkit::run_beam({"parameters.model=pd", "peridynamics.surface_correction=none"}));
   const double after = curvature(testkit::run_beam({"parameters.model=pd", "peridynamics.surface_correction=energy"}));
   if (!root()) return;
   ASSERT_LT(fem, -0.02);
-  EXPECT_GT(std::fabs(before / fem - 1.0), 0.06);
-  EXPECT_LT(std::fabs(after / fem - 1.0), 0.02);
-  EXPECT_LT(std::fabs(after / fem - 1.0), 0.25 * std::fabs(before / fem - 1.0));
+  expect_closer(fem, before, after, 0.06, 0.02, 0.25);
 }
 
 // A PD box inside the body has no face within its reach: the correction changes
