@@ -35,13 +35,8 @@ KOKKOS_INLINE_FUNCTION bool cell_is_cut(const Box* boxes, size_t n, const GridDe
 KOKKOS_INLINE_FUNCTION bool node_is_removed(const Box* boxes, size_t n, const GridDesc& grid, GO g) {
   if (n == 0) return false;
   bool all_cut = true;
-  if (grid.dim == 3)
-    for_each_cell_at_node_3d(grid, grid.ix(g), grid.iy(g), grid.iz(g), [&](GO ci, GO cj, GO ck) {
-      all_cut = all_cut && cell_is_cut(boxes, n, grid, ci, cj, ck);
-    });
-  else
-    for_each_cell_at_node(grid, grid.ix(g), grid.iy(g),
-                          [&](GO ci, GO cj) { all_cut = all_cut && cell_is_cut(boxes, n, grid, ci, cj); });
+  for_each_cell_around(grid, g,
+                       [&](GO ci, GO cj, GO ck) { all_cut = all_cut && cell_is_cut(boxes, n, grid, ci, cj, ck); });
   return all_cut;
 }
 

@@ -140,6 +140,16 @@ KOKKOS_INLINE_FUNCTION void for_each_cell_at_node_3d(const GridDesc& grid, GO i,
       }
 }
 
+// Either of the two by the grid's dimension: f(ci, cj, ck), with ck = 0 below 3D (and
+// cj = 0 in 1D).
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_cell_around(const GridDesc& grid, GO g, F&& f) {
+  if (grid.dim == 3)
+    for_each_cell_at_node_3d(grid, grid.ix(g), grid.iy(g), grid.iz(g), f);
+  else
+    for_each_cell_at_node(grid, grid.ix(g), grid.iy(g), [&](GO ci, GO cj) { f(ci, cj, GO(0)); });
+}
+
 // Which nodes are peridynamic: one flag per node over a window of global ids
 // [lo, lo + flags.extent(0)) that holds every node a rank's kernels ask about (its
 // owned nodes and those within the reach of its rows' columns: region_window).

@@ -5,18 +5,13 @@ namespace fempd::pd {
 namespace {
 
 // The fraction of the 2^dim cells around node g that are in the body: on the grid
-// and not cut.
+// and not cut (the walk node_is_removed makes, cutouts.hpp).
 KOKKOS_INLINE_FUNCTION double cell_fraction(const GridDesc& grid, const Cutouts& cutouts, GO g) {
   int in = 0;
-  if (grid.dim == 3) {
-    for_each_cell_at_node_3d(grid, grid.ix(g), grid.iy(g), grid.iz(g), [&](GO ci, GO cj, GO ck) {
-      in += cutouts.count() == 0 || !cutouts.cell_cut(grid, ci, cj, ck);
-    });
-    return double(in) / 8.0;
-  }
-  for_each_cell_at_node(grid, grid.ix(g), grid.iy(g),
-                        [&](GO ci, GO cj) { in += cutouts.count() == 0 || !cutouts.cell_cut(grid, ci, cj); });
-  return double(in) / (grid.dim == 2 ? 4.0 : 2.0);
+  for_each_cell_around(grid, g, [&](GO ci, GO cj, GO ck) {
+    in += cutouts.count() == 0 || !cutouts.cell_cut(grid, ci, cj, ck);
+  });
+  return double(in) / double(1 << grid.dim);
 }
 
 // sum_j w_j beta (n_a)^4 |xi| / dx over the offsets `weight` gives a w_j > 0, per axis

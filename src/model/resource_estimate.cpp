@@ -157,11 +157,11 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
   // State-based rows with bond state read a dense table of factors, one per stencil
   // offset, over the owned nodes and a horizon of ghosts on each side (model/bond_window.hpp).
   const double ghost_row = dim == 1 ? 1.0 : dim == 2 ? double(d.nx) : double(d.nx * d.ny);
-  const double window =
-      lps && bond_state > 0 ? 8.0 * double(stencil) * (nodes_r + 2.0 * ghost_row * (scene.peridynamics->m + 1)) : 0.0;
+  const double window_nodes = scene.peridynamics ? nodes_r + 2.0 * ghost_row * (scene.peridynamics->m + 1) : 0.0;
+  const double window = lps && bond_state > 0 ? 8.0 * double(stencil) * window_nodes : 0.0;
   // The surface correction's cell fraction and three energy factors per node, over the
   // same nodes and ghosts (kokkos_kernels/surface_correction.hpp).
-  const double surface = corrected ? 32.0 * (nodes_r + 2.0 * ghost_row * (scene.peridynamics->m + 1)) : 0.0;
+  const double surface = corrected ? 32.0 * window_nodes : 0.0;
   double bytes = kProcessBytes                 // libraries, MPI and Kokkos before any array
                  + nodes_r                       // region flags
                  + 8.0 * nodes_r + (12.0 + bond_state) * bonds_r + window + surface  // families
