@@ -32,7 +32,19 @@ BAND = {0.1: 0.55, 0.05: 0.525, 0.2: 0.8, 0.025: 0.5125}
 LEFM = math.sqrt(1e-3 / (math.pi * 2 / math.cos(math.pi * 2 / 10))) * 10
 
 
-def one_run(fempd, dx, model):
+def growth_bracket(hist):
+    """Growth starts between the last load step with no broken bond and the elastic
+    load of the first step with one (the last load scaled by the load factors)."""
+    for i, r in enumerate(hist):
+        if int(r["broken_step"]) > 0 and i > 0:
+            last = hist[i - 1]
+            lo = float(last["load_measure"])
+            return [lo, lo * float(r["load_factor"]) / float(last["load_factor"])]
+    return None
+
+
+def one_run(fempd, dx, model, extra=()):
+    """One whole run on 2 ranks; `extra`: further --set overrides."""
     h = 5 + dx / 2
     w = BAND.get(dx, 0.55)
     sets = ["domain.spacing=%g" % dx, "domain.y=[-%g, %g]" % (h, h),
@@ -41,6 +53,7 @@ def one_run(fempd, dx, model):
             "parameters.model=%s" % model, "output.vtu=false", "output.exodus=false", "output.csv=false"]
     if model == "coupled":  # the pd variant sets regions.pd: all
         sets.append("regions.pd=[{x: [-5, 5], y: [-%g, %g]}]" % (w, w))
+    sets += list(extra)
     with tempfile.TemporaryDirectory() as out:
         cmd = ["mpirun", "-np", "2", fempd, "run", SCENE, "--out", out, "--quiet"]
         for s in sets:
@@ -58,7 +71,8 @@ def one_run(fempd, dx, model):
             "peak_over_lefm": fr["peak_load"] / LEFM, "peak_step": fr["peak_step"], "steps": fr["steps"],
             "broken_bonds": fr["broken_bonds"], "rounds": sum(int(r["rounds"]) for r in hist),
             "iterations": sum(int(r["iterations"]) for r in hist), "setups": sum(int(r["setups"]) for r in hist),
-            "stop": fr["stop"]}
+            "stop": fr["stop"], "growth_bracket": growth_bracket(hist),
+            "dissipation_ratio": fr.get("dissipation_ratio", 1.0), "dissipated": fr["dissipated_energy"]}
 
 
 def main():

@@ -2,6 +2,7 @@
 """Turns benchmarks/results/*.csv into docs/benchmarks.md and docs/figures/*.png.
 Each section appears when its CSV exists; the commands that make them are named."""
 import csv
+import json
 import math
 import os
 
@@ -445,6 +446,34 @@ def fracture_cost_section(rows, out):
     out.append("")
 
 
+def growth_calibration_section(rows, out):
+    out.append("## Crack growth: calibrating s0 for growth\n")
+    out.append("Command: `benchmarks/run_growth_calibration.sh`. First the stable strip "
+               "(inputs/strip2d_stable_crack.yaml, benchmarks/growth_dissipation.py, coupled, m = 3, moment-matched "
+               "weights, 2 ranks): the dissipated energy (external work - stored energy, history.csv) over G0 times "
+               "the new crack area, at the end (total R) and as the slope against the tip over the steps past two "
+               "horizons from the pre-crack (steady R). Then the centre-cracked plate (inputs/plate2d_fracture.yaml, "
+               "benchmarks/centre_crack_convergence.py, coupled, 120 load steps, 2 ranks) with the classical s0 and "
+               "with `fracture.dissipation_ratio` = R: the peak grip force and the growth bracket (the last load "
+               "with no broken bond, the elastic load of the first step with one) against LEFM's 0.11347. "
+               "docs/fracture.md (\"Calibrating s0 for growth\") discusses it.\n")
+    machine_lines(out, "growth_calibration")
+    table(out, ["strip", "dx", "s0", "tip at lambda = 1", "dissipated", "total R", "steady R", "wall s"],
+          [[r["label"], r["dx"], f(r["s0"], "%.4f"), f(r["tip_end"], "%.3f"), f(r["dissipated_end"], "%.5f"),
+            f(r["total_R"], "%.3f"), f(r["steady_R"], "%.3f"), f(r["wall_s"])] for r in rows])
+    plate = load("centre_crack_convergence")
+    if plate:
+        cells = []
+        for r in plate:
+            lo, hi = json.loads(r["growth_bracket"]) if r["growth_bracket"] not in ("", "None") else (float("nan"),) * 2
+            lefm = float(r["peak_load"]) / float(r["peak_over_lefm"])
+            cells.append([r["dx"], r["calibration"], r["dissipation_ratio"], "(%.3f, %.3f]" % (lo / lefm, hi / lefm),
+                          f(r["peak_over_lefm"], "%.4f"), "%+.1f %%" % (100 * (float(r["peak_over_lefm"]) - 1)),
+                          r["peak_step"], r["broken_bonds"], r["rounds"], f(r["wall_s"]), f(r["peak_rss_mb"])])
+        table(out, ["dx", "s0", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "peak step",
+                    "broken bonds", "rounds", "wall s", "peak MB"], cells)
+
+
 def threads_section(rows, out):
     out.append("## Threads against ranks (assembly kernels)\n")
     out.append("Command: `benchmarks/run_threads.sh` (2D all-PD grid of 1e6 nodes, m = 3, moment-matched weights; "
@@ -737,7 +766,8 @@ def main():
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section), ("estimate", estimate_section),
-                          ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("fracture_cost", fracture_cost_section), ("threads", threads_section),
+                          ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("fracture_cost", fracture_cost_section),
+                          ("growth_dissipation", growth_calibration_section), ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
                           ("preconditioners", preconditioners_section), ("lps", lps_section),

@@ -42,6 +42,16 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
   if (!scene.cracks.empty())
     std::printf("cracks: %zu, %lld bonds broken, largest node damage %.3f\n", res.bonds_cut.size(),
                 res.broken_bonds, res.max_damage);
+  if (res.fracture && scene.fracture->fracture_energy) {
+    const FractureSpec& spec = *scene.fracture;
+    if (spec.dissipation_ratio != 1)
+      std::printf("fracture: critical stretch s0 = %.6g from G0 = %.6g, divided by sqrt(%.6g) for growth "
+                  "(fracture.dissipation_ratio)\n", spec.critical_stretch, *spec.fracture_energy,
+                  spec.dissipation_ratio);
+    else
+      std::printf("fracture: critical stretch s0 = %.6g from G0 = %.6g\n", spec.critical_stretch,
+                  *spec.fracture_energy);
+  }
   if (res.fracture)
     std::printf("fracture: %zu load step(s), %s; peak load %.6g at step %d, %lld bonds broken, dissipated %.6g%s\n",
                 res.fracture->history.size(), res.fracture->stop.c_str(), res.fracture->peak_load,

@@ -48,6 +48,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
     const FractureSpec& spec = *scene.fracture;
     j["fracture"] = {{"critical_stretch", spec.critical_stretch},
                      {"fracture_energy", spec.fracture_energy ? json(*spec.fracture_energy) : json(nullptr)},
+                     {"dissipation_ratio", spec.dissipation_ratio},
                      {"steps", fr.history.size()},
                      {"stop", fr.stop},
                      {"failed", fr.failed},

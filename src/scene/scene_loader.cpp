@@ -494,6 +494,9 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     if (!(spec.critical_stretch > 0) || !std::isfinite(spec.critical_stretch))
       throw Error("scene key 'fracture.critical_stretch': must be a positive number, got " +
                   format_number(spec.critical_stretch));
+    if (f->has("dissipation_ratio"))
+      throw Error("scene key 'fracture.dissipation_ratio': it calibrates the s0 that follows from "
+                  "'fracture_energy'; with 'critical_stretch' given, give the s0 wanted");
   } else {
     const double G0 = f->number("fracture_energy");
     if (!(G0 > 0) || !std::isfinite(G0))
@@ -512,6 +515,19 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
       k = pd::lps_fracture_energy_factor(pd::lps_material(dim, E, mat.nu, mat.plane), dim);
     spec.critical_stretch = std::sqrt(G0 / (k * delta));
+    // The formula assumes a crack's bonds all break at s0 and nothing else is lost.
+    // A growing crack of brittle bonds loses more: each bond that snaps also releases
+    // what its neighbours stored (docs/fracture.md, "Calibrating s0 for growth"), R
+    // times G0 per unit area, R measured there. Energies scale as s0^2, so s0 / sqrt(R)
+    // makes growth dissipate G0.
+    if (f->has("dissipation_ratio")) {
+      const double R = f->number("dissipation_ratio");
+      if (!(R > 0 && R <= 10))
+        throw Error("scene key 'fracture.dissipation_ratio': the energy a growing crack dissipates per unit "
+                    "area over G0 must lie in (0, 10], got " + format_number(R));
+      spec.dissipation_ratio = R;
+      spec.critical_stretch /= std::sqrt(R);
+    }
   }
   const bool has_steps = f->has("load_steps"), has_factors = f->has("load_factors");
   if (has_steps == has_factors)

@@ -183,6 +183,44 @@ SceneOptions growing() {
   return o;
 }
 
+// fracture.dissipation_ratio R divides s0 by sqrt(R). Between breaks the plate is
+// linear and a bond breaks when its stretch passes s0, so the calibrated run at load
+// factors lambda / sqrt(R) makes the classical run's every decision: the same bonds
+// break in the same rounds, with loads divided by sqrt(R) and energies by R.
+TEST(Fracture, TheGrowthCalibrationIsTheClassicalRunScaled) {
+  // 40 load factors to 0.75 (past complete failure, near 0.6), and the same over 1.2
+  // with R = 1.44.
+  const auto factors = [](double scale) {
+    std::string list = "fracture.load_factors=[";
+    char v[32];
+    for (int k = 1; k <= 40; ++k) {
+      std::snprintf(v, sizeof v, "%.17g", 0.75 * k / 40 / scale);
+      list += (k > 1 ? ", " : "") + std::string(v);
+    }
+    return list + "]";
+  };
+  SceneOptions classical = coarse(), calibrated = coarse();
+  classical.overrides.insert(classical.overrides.end(), {"fracture.load_steps=null", factors(1.0)});
+  calibrated.overrides.insert(calibrated.overrides.end(),
+                              {"fracture.load_steps=null", factors(1.2), "fracture.dissipation_ratio=1.44"});
+  const RunResult a = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", classical);
+  const RunResult b = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", calibrated);
+  ASSERT_TRUE(a.fracture && b.fracture);
+  const FractureResult &fa = *a.fracture, &fb = *b.fracture;
+  ASSERT_EQ(fa.history.size(), fb.history.size());
+  ASSERT_GT(fa.broken, 0);
+  EXPECT_EQ(fa.broken, fb.broken);
+  EXPECT_EQ(fa.peak_step, fb.peak_step);
+  for (size_t k = 0; k < fa.history.size(); ++k) {
+    const LoadStep &s = fa.history[k], &t = fb.history[k];
+    EXPECT_EQ(s.rounds, t.rounds) << "step " << s.step;
+    EXPECT_EQ(s.broken_total, t.broken_total) << "step " << s.step;
+    EXPECT_NEAR(t.load_measure * 1.2, s.load_measure, 1e-8 * fa.peak_load) << "step " << s.step;
+    EXPECT_NEAR(t.stored_energy * 1.44, s.stored_energy, 1e-8 * fa.history.back().external_work) << "step " << s.step;
+  }
+  EXPECT_NEAR(fb.dissipated * 1.44 / fa.dissipated, 1.0, 1e-7);
+}
+
 TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
   const RunResult band = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", coarse());
   const RunResult grow = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", growing());
@@ -249,9 +287,11 @@ INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps", "
 // (nu = 1/3) and state-based at nu = 0.2 (the scene's pd_model), each with where its
 // growth starts and where its tip ends, as measured there.
 struct StripCase {
+  const char* name;
   const char* pd_model;
   double nu;
   double tip_lo, tip_hi;  // the tip at lambda = 1
+  double ratio;           // fracture.dissipation_ratio (1: the classical s0)
 };
 class TaperedStrip : public ::testing::TestWithParam<StripCase> {};
 
@@ -259,6 +299,7 @@ TEST_P(TaperedStrip, GrowsItsCrackStablyAndStraight) {
   const StripCase& c = GetParam();
   SceneOptions o;
   o.overrides = {std::string("parameters.pd_model=") + c.pd_model};
+  if (c.ratio != 1) o.overrides.push_back("fracture.dissipation_ratio=" + std::to_string(c.ratio));
   const RunResult r = testkit::run_file_quiet("inputs/strip2d_stable_crack.yaml", o);
   ASSERT_TRUE(r.fracture.has_value());
   const FractureResult& fr = *r.fracture;
@@ -272,9 +313,10 @@ TEST_P(TaperedStrip, GrowsItsCrackStablyAndStraight) {
   EXPECT_TRUE(fr.large_steps.empty());
   const size_t first = testkit::first_breaking_step(fr.history);
   ASSERT_LT(first, fr.history.size());
+  // With s0 calibrated for growth, growth starts at G0 / R (the classical s0 at G0).
   const double g = 0.08 * fr.history[first].load_factor, G = 2 * g * g / (2.1 * (1 - c.nu * c.nu));
-  EXPECT_GT(G / 1e-3, 0.85);
-  EXPECT_LT(G / 1e-3, 1.15);
+  EXPECT_GT(G * c.ratio / 1e-3, 0.85);
+  EXPECT_LT(G * c.ratio / 1e-3, 1.15);
   // Breaking a bond at fixed grips can only lower the potential energy (PD rows and
   // FEM rows symmetric away from the transition, which the crack does not reach).
   for (const LoadStep& s : fr.history) {
@@ -303,12 +345,22 @@ TEST_P(TaperedStrip, GrowsItsCrackStablyAndStraight) {
   EXPECT_LT(tip, c.tip_hi);  // x_tip = 10 (1 - sqrt(G0 H (1 - nu^2) / 2) / 0.1) at G = G0: 6.9, 6.8
   EXPECT_LE(farthest, 3.5 * dx + 1e-9) << "the crack stays on y = 0";
   const double G0 = 1e-3, new_area = (tip - 2.0) * 1.0;
-  EXPECT_GT(fr.dissipated, G0 * new_area);
-  EXPECT_LT(fr.dissipated, 1.7 * G0 * new_area);
+  if (c.ratio == 1) {
+    EXPECT_GT(fr.dissipated, G0 * new_area);
+    EXPECT_LT(fr.dissipated, 1.7 * G0 * new_area);
+  } else {
+    // The issue's check: G0 per unit of new crack to 10 % (1.09 here, at the coarsest
+    // spacing; 1.00 and 1.02 at dx = 0.05 and 0.025, docs/fracture.md).
+    EXPECT_NEAR(fr.dissipated / (G0 * new_area), 1.0, 0.10);
+  }
 }
+// R = 1.45: the bond-based strip's own figure at m = 3 (benchmarks/growth_dissipation.py,
+// docs/fracture.md "Calibrating s0 for growth"); its tip reaches x = 6.9 at lambda = 1.
 INSTANTIATE_TEST_SUITE_P(Fracture, TaperedStrip,
-                         ::testing::Values(StripCase{"bond", 1.0 / 3.0, 5.5, 7.0}, StripCase{"lps", 0.2, 5.7, 6.9}),
-                         [](const auto& info) { return std::string(info.param.pd_model); });
+                         ::testing::Values(StripCase{"bond", "bond", 1.0 / 3.0, 5.5, 7.0, 1.0},
+                                           StripCase{"lps", "lps", 0.2, 5.7, 6.9, 1.0},
+                                           StripCase{"bond_calibrated", "bond", 1.0 / 3.0, 6.4, 7.6, 1.45}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // Bond-based and state-based (whose coupled 1D bar is exact on linear fields too).
 class UniformBar : public ::testing::TestWithParam<const char*> {};

@@ -266,6 +266,14 @@ TEST(SceneLoader, FractureEnergyGivesTheCriticalStretchOfTheModel) {
   EXPECT_NEAR(lps.fracture->critical_stretch, std::sqrt(0.002 / (0.728561 * 1.0)), 1e-6);  // delta = 2 x 0.5
   const Scene bond = testkit::scene_from(replace(statics, ", model: lps", ""));
   EXPECT_NEAR(bond.fracture->critical_stretch, std::sqrt(0.002 * 4 * M_PI / 9), 1e-12);
+  EXPECT_EQ(bond.fracture->dissipation_ratio, 1.0);
+  // fracture.dissipation_ratio R: growth dissipates R G0 with the classical s0, and
+  // energies scale as s0^2, so s0 / sqrt(R) dissipates G0 (docs/fracture.md).
+  SceneOptions calibrated;
+  calibrated.overrides = {"fracture.dissipation_ratio=1.44"};
+  const Scene R = testkit::scene_from(replace(statics, ", model: lps", ""), calibrated);
+  EXPECT_EQ(R.fracture->dissipation_ratio, 1.44);
+  EXPECT_NEAR(R.fracture->critical_stretch, std::sqrt(0.002 * 4 * M_PI / 9) / 1.2, 1e-12);
 }
 
 TEST(SceneLoader, HorizonAsDelta) {
@@ -349,6 +357,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_s0_and_g0", kFracture, {"fracture.fracture_energy=1"}, "give exactly one of 'critical_stretch' (s0) or 'fracture_energy' (G0)"},
         BadScene{"fracture_s0_negative", kFracture, {"fracture.critical_stretch=-1"}, "'fracture.critical_stretch': must be a positive number, got -1"},
         BadScene{"fracture_g0_zero", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 0"), {}, "'fracture.fracture_energy': must be a positive number, got 0"},
+        BadScene{"fracture_ratio_with_s0", kFracture, {"fracture.dissipation_ratio=1.5"}, "'fracture.dissipation_ratio': it calibrates the s0 that follows from 'fracture_energy'"},
+        BadScene{"fracture_ratio_zero", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=0"}, "'fracture.dissipation_ratio': the energy a growing crack dissipates per unit area over G0 must lie in (0, 10], got 0"},
+        BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
         BadScene{"fracture_no_steps", replace(kFracture, ", load_steps: 4", ""), {}, "give exactly one of 'load_steps' (a count) or 'load_factors' (a list)"},
         BadScene{"fracture_zero_steps", kFracture, {"fracture.load_steps=0"}, "'fracture.load_steps': must be between 1 and 100000, got 0"},
         BadScene{"fracture_empty_factors", replace(kFracture, "load_steps: 4", "load_factors: []"), {}, "'fracture.load_factors': the list is empty"},

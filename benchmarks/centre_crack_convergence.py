@@ -1,0 +1,50 @@
+#!/usr/bin/python3
+"""The centre-cracked plate's peak against fracture mechanics as the grid is refined
+(issue #13, verification 1; docs/fracture.md, "Calibrating s0 for growth").
+
+inputs/plate2d_fracture.yaml, the coupled model, whole runs to complete failure on 2 ranks
+(benchmarks/fracture_cost_study.py's one_run: node rows half a spacing off the crack line,
+the PD band of its table), at each spacing and each calibration of s0: `classical`
+(fracture.dissipation_ratio absent) and `growth` (fracture.dissipation_ratio = R). The load
+steps are finer than the scene's (`--load-steps`, default 120: 0.8 % of the peak load each)
+so that the peak is resolved below the 5 % the issue asks for.
+-> benchmarks/results/centre_crack_convergence.csv (docs/benchmarks.md).
+Usage: benchmarks/centre_crack_convergence.py [--spacings 0.2,0.1,0.05,0.025] [--ratio 1.45]
+       [--calibrations classical,growth] [--load-steps 120] [--append]
+"""
+import argparse
+import csv
+import os
+
+from fracture_cost_study import ROOT, one_run  # benchmarks/fracture_cost_study.py
+from sweep import write_csv  # benchmarks/sweep.py
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--fempd", default=os.path.join(ROOT, "build", "bin", "fempd"))
+    ap.add_argument("--spacings", default="0.2,0.1,0.05,0.025")
+    ap.add_argument("--ratio", type=float, default=1.45, help="R for the growth calibration")
+    ap.add_argument("--calibrations", default="classical,growth")
+    ap.add_argument("--load-steps", type=int, default=120)
+    ap.add_argument("--append", action="store_true", help="keep the rows already in --out")
+    ap.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results", "centre_crack_convergence.csv"))
+    args = ap.parse_args()
+    rows = []
+    if args.append and os.path.exists(args.out):
+        with open(args.out) as fh:
+            rows = list(csv.DictReader(fh))
+    for dx in [float(v) for v in args.spacings.split(",")]:
+        for cal in args.calibrations.split(","):
+            extra = ["fracture.load_steps=%d" % args.load_steps]
+            if cal == "growth":
+                extra.append("fracture.dissipation_ratio=%g" % args.ratio)
+            r = one_run(args.fempd, dx, "coupled", extra)
+            r["calibration"] = cal
+            print(r, flush=True)
+            rows.append(r)
+            write_csv(args.out, rows)  # after every run: a long study keeps what it has
+
+
+if __name__ == "__main__":
+    main()

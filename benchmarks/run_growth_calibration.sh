@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Calibrating s0 for growth (docs/fracture.md): the energy a growing crack dissipates per
+# unit area over G0 (R) on the stable strip at three spacings, and the centre-cracked
+# plate's peak against LEFM at four spacings with the classical s0 and with s0 / sqrt(R)
+# (about 30 minutes on 2 cores) -> benchmarks/results/growth_dissipation.csv,
+# centre_crack_convergence.csv, then docs/benchmarks.md.
+source "$(dirname "$0")/common.sh"
+bash scripts/apt_install.sh benchmarks python3-vtk9
+cmake --build build -j2 --target fempd >/dev/null
+bash benchmarks/machine.sh > benchmarks/results/growth_calibration.machine
+csv=benchmarks/results/growth_dissipation.csv
+rm -f "$csv"
+strip() {  # dx, PD band half-width, label, further --set values
+  local dx=$1 w=$2 label=$3 out; shift 3
+  out=$(mktemp -d)
+  $PY benchmarks/growth_dissipation.py --dx "$dx" --ranks 2 --csv "$csv" --label "$label" \
+    --out "$out" --set "regions.pd=[{x: [0, 10], y: [-$w, $w]}]" "$@"
+  rm -rf "$out"
+}
+strip 0.1 0.65 "bond m=3"
+strip 0.05 0.35 "bond m=3"
+strip 0.025 0.2 "bond m=3"
+strip 0.05 0.35 "bond m=3, s0 / sqrt(1.45)" --set fracture.dissipation_ratio=1.45
+strip 0.05 0.35 "lps nu=0.2 m=3" --set parameters.pd_model=lps
+# The classical s0 to dx = 0.05 only: at 0.025 its run is the calibrated one scaled
+# (docs/fracture.md), 12 minutes more.
+$PY benchmarks/centre_crack_convergence.py --ratio 1.45 --calibrations growth
+$PY benchmarks/centre_crack_convergence.py --calibrations classical --spacings 0.2,0.1,0.05 --append
+$PY benchmarks/report.py
