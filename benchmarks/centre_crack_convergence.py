@@ -10,7 +10,7 @@ steps are finer than the scene's (`--load-steps`, default 120: 0.8 % of the peak
 so that the peak is resolved below the 5 % the issue asks for.
 -> benchmarks/results/centre_crack_convergence.csv (docs/benchmarks.md).
 Usage: benchmarks/centre_crack_convergence.py [--spacings 0.2,0.1,0.05,0.025] [--ratio 1.45]
-       [--calibrations classical,growth] [--load-steps 120] [--append]
+       [--calibrations classical,growth] [--load-steps 120] [--pd-model bond|lps] [--append]
 """
 import argparse
 import csv
@@ -27,6 +27,7 @@ def main():
     ap.add_argument("--ratio", type=float, default=1.45, help="R for the growth calibration")
     ap.add_argument("--calibrations", default="classical,growth")
     ap.add_argument("--load-steps", type=int, default=120)
+    ap.add_argument("--pd-model", default="bond", help="the scene's pd_model: bond (nu = 1/3) or lps (nu = 0.2)")
     ap.add_argument("--append", action="store_true", help="keep the rows already in --out")
     ap.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results", "centre_crack_convergence.csv"))
     args = ap.parse_args()
@@ -34,13 +35,16 @@ def main():
     if args.append and os.path.exists(args.out):
         with open(args.out) as fh:
             rows = list(csv.DictReader(fh))
+        for r in rows:
+            r.setdefault("pd_model", "bond")  # rows written before the column was
     for dx in [float(v) for v in args.spacings.split(",")]:
         for cal in args.calibrations.split(","):
-            extra = ["fracture.load_steps=%d" % args.load_steps]
+            extra = ["fracture.load_steps=%d" % args.load_steps, "parameters.pd_model=" + args.pd_model]
             if cal == "growth":
                 extra.append("fracture.dissipation_ratio=%g" % args.ratio)
             r = one_run(args.fempd, dx, "coupled", extra)
             r["calibration"] = cal
+            r["pd_model"] = args.pd_model
             print(r, flush=True)
             rows.append(r)
             write_csv(args.out, rows)  # after every run: a long study keeps what it has

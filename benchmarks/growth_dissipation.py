@@ -50,20 +50,16 @@ def run_strip(args, out):
 
 
 def tips_per_step(out, dx):
-    """The crack tip at every Exodus time step (one per load step)."""
-    files = sorted(glob.glob(os.path.join(out, "fempd.e*")))
-    tips = None
-    for f in files:
+    """The crack tip at every Exodus time step (one per load step), from every rank's file."""
+    rows = None  # per step: (x, damage) of the nodes next to y = 0, a copy per file
+    for f in sorted(glob.glob(os.path.join(out, "fempd.e*"))):
         r = vtk.vtkExodusIIReader()
         r.SetFileName(f)
         r.SetApplyDisplacements(0)  # the reference positions
         r.UpdateInformation()
         r.SetPointResultArrayStatus("damage", 1)
         steps = r.GetNumberOfTimeSteps()
-        if tips is None:
-            tips = [0.0] * steps
-            faces = [0.0] * steps
-            parts = [[] for _ in range(steps)]
+        rows = rows or [[] for _ in range(steps)]
         for k in range(steps):
             r.SetTimeStep(k)
             r.Update()
@@ -73,16 +69,17 @@ def tips_per_step(out, dx):
                 block = it.GetCurrentDataObject()
                 xyz = vtk_to_numpy(block.GetPoints().GetData())
                 phi = vtk_to_numpy(block.GetPointData().GetArray("damage"))
-                parts[k].append((xyz, phi))
+                near = abs(xyz[:, 1]) < dx
+                rows[k].append((xyz[near, 0].copy(), phi[near].copy()))  # the reader reuses its arrays
                 it.GoToNextItem()
-    for k, blocks in enumerate(parts):
-        face = max((p[(abs(x[:, 1]) < dx) & (x[:, 0] < 1.5)].max(initial=0.0) for x, p in blocks), default=0.0)
+    tips = []
+    for blocks in rows or []:
+        face = max((p[x < 1.5].max(initial=0.0) for x, p in blocks), default=0.0)  # the pre-crack's faces
         tip = PRECRACK_TIP
         for x, p in blocks:
-            near = (abs(x[:, 1]) < dx) & (p >= 0.9 * face)
-            if near.any():
-                tip = max(tip, float(x[near, 0].max()))
-        tips[k] = tip
+            if (p >= 0.9 * face).any():
+                tip = max(tip, float(x[p >= 0.9 * face].max()))
+        tips.append(tip)
     return tips
 
 

@@ -467,10 +467,10 @@ def growth_calibration_section(rows, out):
         for r in plate:
             lo, hi = json.loads(r["growth_bracket"]) if r["growth_bracket"] not in ("", "None") else (float("nan"),) * 2
             lefm = float(r["peak_load"]) / float(r["peak_over_lefm"])
-            cells.append([r["dx"], r["calibration"], r["dissipation_ratio"], "(%.3f, %.3f]" % (lo / lefm, hi / lefm),
+            cells.append([r["dx"], r.get("pd_model", "bond"), r["calibration"], r["dissipation_ratio"], "(%.3f, %.3f]" % (lo / lefm, hi / lefm),
                           f(r["peak_over_lefm"], "%.4f"), "%+.1f %%" % (100 * (float(r["peak_over_lefm"]) - 1)),
                           r["peak_step"], r["broken_bonds"], r["rounds"], f(r["wall_s"]), f(r["peak_rss_mb"])])
-        table(out, ["dx", "s0", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "peak step",
+        table(out, ["dx", "model", "s0", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "peak step",
                     "broken bonds", "rounds", "wall s", "peak MB"], cells)
 
 

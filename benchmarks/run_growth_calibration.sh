@@ -2,7 +2,7 @@
 # Calibrating s0 for growth (docs/fracture.md): the energy a growing crack dissipates per
 # unit area over G0 (R) on the stable strip at three spacings, and the centre-cracked
 # plate's peak against LEFM at four spacings with the classical s0 and with s0 / sqrt(R)
-# (about 30 minutes on 2 cores) -> benchmarks/results/growth_dissipation.csv,
+# (about 25 minutes on 2 cores) -> benchmarks/results/growth_dissipation.csv,
 # centre_crack_convergence.csv, then docs/benchmarks.md.
 source "$(dirname "$0")/common.sh"
 bash scripts/apt_install.sh benchmarks python3-vtk9
@@ -26,4 +26,6 @@ strip 0.05 0.35 "lps nu=0.2 m=3" --set parameters.pd_model=lps
 # (docs/fracture.md), 12 minutes more.
 $PY benchmarks/centre_crack_convergence.py --ratio 1.45 --calibrations growth
 $PY benchmarks/centre_crack_convergence.py --calibrations classical --spacings 0.2,0.1,0.05 --append
+# State-based at nu = 0.2 with its own R (the strip's, above).
+$PY benchmarks/centre_crack_convergence.py --pd-model lps --ratio 1.34 --spacings 0.1,0.05 --append
 $PY benchmarks/report.py

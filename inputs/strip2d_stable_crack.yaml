@@ -33,7 +33,7 @@
 # than 1 % of the bonds; dissipated 1.39 G0 times the new crack area.
 # s0 = growth: s0 / sqrt(1.45) (fracture.dissipation_ratio, docs/fracture.md,
 # "Calibrating s0 for growth"): the dissipated energy is then G0 per unit of new crack
-# to within 10 % (1.09 at dx = 0.1, 1.00 and 1.02 at dx = 0.05 and 0.025).
+# to within 10 % (1.08 at dx = 0.1, 0.99 at dx = 0.05), and the tip reaches x = 7.0.
 #   fempd run inputs/strip2d_stable_crack.yaml --set parameters.s0=growth
 parameters:
   model: coupled   # coupled | pd

@@ -349,13 +349,13 @@ TEST_P(TaperedStrip, GrowsItsCrackStablyAndStraight) {
     EXPECT_GT(fr.dissipated, G0 * new_area);
     EXPECT_LT(fr.dissipated, 1.7 * G0 * new_area);
   } else {
-    // The check: G0 per unit of new crack to 10 % (1.09 here, at the coarsest
-    // spacing; 1.00 and 1.02 at dx = 0.05 and 0.025, docs/fracture.md).
+    // The check: G0 per unit of new crack to 10 % (1.08 here, at the coarsest
+    // spacing; 0.99 at dx = 0.05, docs/fracture.md).
     EXPECT_NEAR(fr.dissipated / (G0 * new_area), 1.0, 0.10);
   }
 }
 // R = 1.45: the bond-based strip's own figure at m = 3 (benchmarks/growth_dissipation.py,
-// docs/fracture.md "Calibrating s0 for growth"); its tip reaches x = 6.9 at lambda = 1.
+// docs/fracture.md "Calibrating s0 for growth"); its tip reaches x = 7.0 at lambda = 1.
 INSTANTIATE_TEST_SUITE_P(Fracture, TaperedStrip,
                          ::testing::Values(StripCase{"bond", "bond", 1.0 / 3.0, 5.5, 7.0, 1.0},
                                            StripCase{"lps", "lps", 0.2, 5.7, 6.9, 1.0},
