@@ -221,6 +221,26 @@ TEST(Fracture, TheGrowthCalibrationIsTheClassicalRunScaled) {
   EXPECT_NEAR(fb.dissipated * 1.44 / fa.dissipated, 1.0, 1e-7);
 }
 
+// s0 calibrated for growth on the strip (R = 1.45, docs/fracture.md "Calibrating s0
+// for growth"), on a different test: the centre-cracked plate's peak lies below LEFM
+// and comes towards it as dx halves (0.869 at dx = 0.2, 0.896 at 0.1; 0.965 and 0.995
+// at 0.05 and 0.025), where the classical s0's moves away above it (1.047, 1.076,
+// 1.169). 120 load steps: 0.8 % of the peak load each.
+TEST(Fracture, CalibratedCentreCrackPeakComesTowardsFractureMechanics) {
+  const std::vector<std::string> calibrated = {"fracture.load_steps=120", "fracture.dissipation_ratio=1.45"};
+  SceneOptions coarse_grid = coarse(), scene_grid;  // dx = 0.2 and the scene's 0.1
+  coarse_grid.overrides.insert(coarse_grid.overrides.end(), calibrated.begin(), calibrated.end());
+  scene_grid.overrides = calibrated;
+  const RunResult a = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", coarse_grid);
+  const RunResult b = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", scene_grid);
+  ASSERT_TRUE(a.fracture && b.fracture);
+  EXPECT_TRUE(a.fracture->failed && b.fracture->failed);
+  const double lefm = lefm_peak(), at_02 = a.fracture->peak_load / lefm, at_01 = b.fracture->peak_load / lefm;
+  EXPECT_GT(at_02, 0.8);
+  EXPECT_LT(at_01, 1.0);
+  EXPECT_LT(1.0 - at_01, 0.9 * (1.0 - at_02)) << "the error falls as dx halves";
+}
+
 TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
   const RunResult band = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", coarse());
   const RunResult grow = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", growing());
