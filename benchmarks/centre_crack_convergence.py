@@ -35,8 +35,6 @@ def main():
     if args.append and os.path.exists(args.out):
         with open(args.out) as fh:
             rows = list(csv.DictReader(fh))
-        for r in rows:
-            r.setdefault("pd_model", "bond")  # rows written before the column was
     for dx in [float(v) for v in args.spacings.split(",")]:
         for cal in args.calibrations.split(","):
             extra = ["fracture.load_steps=%d" % args.load_steps, "parameters.pd_model=" + args.pd_model]
