@@ -50,6 +50,38 @@ DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<Stenc
   return phi;
 }
 
+namespace {
+struct BrokenMeasure : DoubleDoubleReduceBase {
+  DeviceView<double*> factor;
+  DeviceView<int*> which;
+  DeviceView<StencilEntry*> stencil;
+  KOKKOS_INLINE_FUNCTION void operator()(const size_t q, value_type& acc) const {
+    if (factor(q) == 0.0) acc.add(stencil(which(q)).s * stencil(which(q)).beta);
+  }
+};
+}  // namespace
+
+DoubleDouble broken_bond_measure(const NeighborList& list, const DeviceView<StencilEntry*>& stencil) {
+  DoubleDouble sum;
+  if (list.factor.extent(0) == 0) return sum;
+  BrokenMeasure f;
+  f.factor = list.factor;
+  f.which = list.stencil;
+  f.stencil = stencil;
+  Kokkos::parallel_reduce("fempd::pd::broken_bond_measure", RangePolicy(0, list.factor.extent(0)), f, sum);
+  return sum;
+}
+
+double cut_bond_measure(const DeviceView<StencilEntry*>& stencil, int dim, double dx) {
+  const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
+  double sum = 0.0;
+  for (size_t k = 0; k < h.extent(0); ++k) {
+    const int across = dim == 1 ? h(k).di : dim == 2 ? h(k).dj : h(k).dk;
+    if (across > 0) sum += double(across) * h(k).s * h(k).beta;
+  }
+  return 2.0 * sum / (dim == 1 ? 1.0 : dim == 2 ? dx : dx * dx);
+}
+
 long long carry_bond_factors(const NeighborList& from, const NeighborList& to) {
   if (from.factor.extent(0) == 0) return 0;  // every bond intact in one material
   const auto off_a = from.offsets, off_b = to.offsets;

@@ -9,6 +9,7 @@
 // 0 broken; beta the partial-volume factor), 0 for an intact family and for FEM nodes.
 #pragma once
 
+#include "compensated_sum.hpp"
 #include "material_zones.hpp"
 #include "neighbor_list.hpp"
 
@@ -57,6 +58,20 @@ long long carry_bond_factors(const NeighborList& from, const NeighborList& to);
 
 // phi of each owned node (see above); all zeros without factors.
 DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);
+
+// How much crack the broken bonds make. Each broken (node, member) pair of `list`
+// counts |xi| / dx beta, its share of the energy a bond holds at s0 (1/2 c s0^2 |xi|
+// beta V^2, docs/theory.md "Critical stretch") up to a constant; this rank's sum,
+// compensated so that the ranks' total does not depend on how they split the bonds.
+DoubleDouble broken_bond_measure(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);
+
+// The same sum over the bonds a straight cut crosses in an infinite grid, per unit of
+// cut: in 2D between two rows, per unit length (2 sum_{dj > 0} dj |xi|/dx beta / dx,
+// both ends of each bond); in 3D between two node planes, per unit area (dk, dx^2);
+// in 1D one cut (di). broken / this is the length (2D) or area (3D) of the straight
+// crack that would break the same bonds: exact for a straight crack between rows far
+// from its ends and the body's edges, more where damage spreads off the path.
+double cut_bond_measure(const DeviceView<StencilEntry*>& stencil, int dim, double dx);
 
 // The bond factors of the nodes [lo, hi) as a dense table, one entry per stencil
 // offset s: what state-based rows read, since a row's dilatations take its partners'

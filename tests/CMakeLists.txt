@@ -89,6 +89,9 @@ fempd_add_gtest(NAME test_lpanel_3d RANKS 2 LABELS no_sanitize
 fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick
   SOURCES app/test_fracture.cpp
           app/test_lpanel.cpp)
+# Stable growth and the calibration of s0: longer runs, on one and two ranks.
+fempd_add_gtest(NAME test_fracture_growth RANKS 1 2 LABELS quick
+  SOURCES app/test_fracture_growth.cpp)
 fempd_add_gtest(NAME test_state_based RANKS 1 2 3 LABELS quick
   SOURCES app/test_state_based.cpp)
 

@@ -325,6 +325,11 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   out.broken = broken_total;
   if (out.stop.empty()) out.stop = "all " + std::to_string(spec.load_factors.size()) + " load factors applied";
   if (!out.history.empty()) out.dissipated = out.history.back().external_work - out.history.back().stored_energy;
+  const double grown =
+      compensated_sum_over_ranks(pd::broken_bond_measure(families.list, families.stencil), comm) -
+      families.precrack_measure;
+  out.new_crack_area = grown / pd::cut_bond_measure(families.stencil, dim, model.grid.dx) *
+                       (dim == 2 ? scene.material.thickness : 1.0);
   return out;
 }
 

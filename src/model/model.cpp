@@ -195,6 +195,7 @@ Families build_families(const Model& model, MPI_Comm comm, const Families* previ
           "fempd::model::broken_bonds", RangePolicy(0, factor.extent(0)),
           KOKKOS_LAMBDA(const GO q, long long& count) { count += factor(q) == 0.0; }, broken);
       fam.broken_bonds = sum_over_ranks(broken, comm);
+      fam.precrack_measure = compensated_sum_over_ranks(pd::broken_bond_measure(fam.list, fam.stencil), comm);
     }
     if (previous) {
       const long long differ = sum_over_ranks(pd::carry_bond_factors(previous->list, fam.list), comm);

@@ -63,6 +63,9 @@ struct Families {
   long long bonds = 0;         // global number of (PD node, family member) pairs
   long long broken_bonds = 0;  // of those, broken (global)
   std::vector<long long> bonds_cut;  // per crack (global pairs)
+  // The pre-cracks' broken bonds as pd::broken_bond_measure counts them (global): what
+  // a crack grown under load adds is the measure beyond this.
+  double precrack_measure = 0;
   // State-based rows with bond state: the factors their rows read, ghosts' included
   // (model/bond_window.hpp); refreshed by refill_after_breaking.
   pd::BondWindow window;

@@ -53,9 +53,10 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                   *spec.fracture_energy);
   }
   if (res.fracture)
-    std::printf("fracture: %zu load step(s), %s; peak load %.6g at step %d, %lld bonds broken, dissipated %.6g%s\n",
+    std::printf("fracture: %zu load step(s), %s; peak load %.6g at step %d, %lld bonds broken, dissipated %.6g "
+                "by a new crack of area %.4g%s\n",
                 res.fracture->history.size(), res.fracture->stop.c_str(), res.fracture->peak_load,
-                res.fracture->peak_step, res.broken_bonds, res.fracture->dissipated,
+                res.fracture->peak_step, res.broken_bonds, res.fracture->dissipated, res.fracture->new_crack_area,
                 !res.fracture->reached_fem ? ""
                 : scene.fracture->grow_pd
                     ? " (warning: bonds with a FEM end were stretched past s0 and kept: lower "

@@ -58,6 +58,10 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                      {"broken_bonds", res.broken_bonds},
                      {"max_damage", res.max_damage},
                      {"dissipated_energy", fr.dissipated},
+                     {"new_crack_area", fr.new_crack_area},
+                     {"dissipated_over_G0_area", spec.fracture_energy && fr.new_crack_area > 0
+                                                     ? json(fr.dissipated / (*spec.fracture_energy * fr.new_crack_area))
+                                                     : json(nullptr)},
                      {"large_steps", fr.large_steps},
                      {"damage_reached_fem", fr.reached_fem},
                      {"damage_reached_fem_step", fr.reached_fem_step > 0 ? json(fr.reached_fem_step) : json(nullptr)},

@@ -1,6 +1,7 @@
-// What the crack-growth tests (test_fracture.cpp, test_fracture_3d.cpp, the L-panels'
-// test_lpanel.cpp and test_lpanel_3d.cpp) read off a run: fracture mechanics' grip
-// force for their centre crack, where the first bond broke, the stiffness before it
+// What the crack-growth tests (test_fracture.cpp, test_fracture_growth.cpp,
+// test_fracture_3d.cpp, the L-panels' test_lpanel.cpp and test_lpanel_3d.cpp) read off
+// a run: the coarse centre-cracked plate, fracture mechanics' grip force for its
+// crack, where the first bond broke, the stiffness before it
 // (also against the finite elements alone), a reaction, and whether two partitions grew
 // the same crack.
 #pragma once
@@ -24,6 +25,17 @@ namespace fempd::testkit {
 inline double centre_crack_grip_force(double a = 2, double W = 10, double t = 1, double E = 1, double G0 = 1e-3) {
   const double pi = 3.14159265358979323846;
   return std::sqrt(E * G0 / (pi * a / std::cos(pi * a / W))) * W * t;
+}
+
+// inputs/plate2d_fracture.yaml at dx = 0.2: node rows at y = +-0.1, ..., the PD band
+// y in [-0.8, 0.8] (a horizon and a spacing around the crack line: with one horizon
+// only, bonds with a FEM end reach s0 as the plate comes apart).
+inline SceneOptions coarse_centre_crack() {
+  SceneOptions o;
+  o.overrides = {"domain.spacing=0.2", "domain.y=[-5.1, 5.1]", "regions.pd=[{x: [-5, 5], y: [-0.8, 0.8]}]",
+                 "job.constraints=[{segment: [[-5, 5.1], [5, 5.1]], v: 0.3}, {segment: [[-5, -5.1], [5, -5.1]], v: 0},"
+                 " {point: [0, -5.1], u: 0}]"};
+  return o;
 }
 
 // Scene options that apply load steps 1 .. last of a scene's `steps` equal steps

@@ -179,6 +179,38 @@ TEST(BondState, DamageByHand) {
   for (GO n = 0; n < L.own.count; ++n) EXPECT_EQ(none(n), 0.0);
 }
 
+// The crack measure (pd::broken_bond_measure over pd::cut_bond_measure) of a straight
+// crack between two rows, more than a horizon from the grid's edges, is its length.
+// Bonds of offset (di, dj), dj > 0, from the dj rows below the line cross it at x =
+// i + di (9.5 - j) / dj (grid units), points 1 apart in i whose fractions are
+// multiples of 1 / (2 dj), dj <= 3: a span of 20 whose ends (x = 10.1, 30.1) avoid
+// them all holds exactly 20 of each, so the crack of 20 dx breaks 20 dj bonds of
+// each offset, what the cut measure counts per 20 dx. Exact to round-off.
+TEST(BondState, TheBrokenBondMeasureOfAStraightCrackIsItsLength) {
+  // Full-area families at m = 1 first, by hand: the four nearest neighbours, beta = 1,
+  // |xi| = dx; one offset crosses, (0, 1), so the cut counts 2 bonds of |xi| / dx beta
+  // = 1 per dx, and the crack's 20 columns break 40 (node, member) pairs.
+  for (const auto& [m, rule] : {std::pair{1.0, pd::PartialVolumeRule::FullArea}, std::pair{1.0, pd::PartialVolumeRule::HHB},
+                                std::pair{2.0, pd::PartialVolumeRule::HHB}, std::pair{3.0, pd::PartialVolumeRule::HHB}}) {
+    const Lattice L = lattice(41, 20, m, rule);
+    const GridDesc& g = L.grid;
+    const double y = g.y0 + 9.5 * g.dx;
+    pd::NeighborList list = L.list;
+    list.factor = pd::bond_factors(g, L.own.first, list, MaterialZones{}, 0.0,
+                                   cracks_view({{g.x0 + 10.1 * g.dx, y, g.x0 + 30.1 * g.dx, y}}));
+    const double broken = compensated_sum_over_ranks(pd::broken_bond_measure(list, L.stencil), testkit::world());
+    const double cut = pd::cut_bond_measure(L.stencil, 2, g.dx);
+    EXPECT_NEAR(broken / cut, 20 * g.dx, 1e-12) << "m = " << m;
+    if (rule == pd::PartialVolumeRule::FullArea) {
+      EXPECT_DOUBLE_EQ(cut, 2.0 / g.dx);
+      EXPECT_DOUBLE_EQ(broken, 40.0);
+    }
+  }
+  // Without factors nothing is broken.
+  const Lattice L = lattice(8, 8, 2.0, pd::PartialVolumeRule::HHB);
+  EXPECT_EQ(pd::broken_bond_measure(L.list, L.stencil).value(), 0.0);
+}
+
 TEST(BondState, NewFactorsAndAValuesOnlyRefillGiveTheNewMatrix) {
   // Assembled intact, then refilled in place with the crack's factors: the values
   // equal a fresh assembly with the crack bit for bit, on the same graph, and the
