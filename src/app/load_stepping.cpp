@@ -328,8 +328,10 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   const double grown =
       compensated_sum_over_ranks(pd::broken_bond_measure(families.list, families.stencil), comm) -
       families.precrack_measure;
-  out.new_crack_area = grown / pd::cut_bond_measure(families.stencil, dim, model.grid.dx) *
-                       (dim == 2 ? scene.material.thickness : 1.0);
+  // cut_bond_measure is per cut (1D), per unit length (2D), per unit area (3D).
+  const double per_cut = pd::cut_bond_measure(families.stencil, dim, model.grid.dx);
+  const double section = dim == 1 ? scene.material.area : dim == 2 ? scene.material.thickness : 1.0;
+  out.new_crack_area = per_cut > 0 ? grown / per_cut * section : 0.0;
   return out;
 }
 

@@ -52,7 +52,8 @@ struct FractureResult {
   double peak_load = 0;   // the load measure's largest value, and the step (1-based) where
   int peak_step = 0;
   double dissipated = 0;  // external work minus stored energy at the end
-  // The crack grown under load: the area (2D: length x thickness) of the straight crack
+  // The crack grown under load: the area (2D: length x thickness; 1D: cuts x the
+  // bar's section) of the straight crack
   // between rows that breaks what the load broke (pd::cut_bond_measure), pre-cracks left
   // out. Over G0 times it, `dissipated` is R (docs/fracture.md, "Calibrating s0 for growth").
   double new_crack_area = 0;
