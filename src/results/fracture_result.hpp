@@ -52,10 +52,10 @@ struct FractureResult {
   double peak_load = 0;   // the load measure's largest value, and the step (1-based) where
   int peak_step = 0;
   double dissipated = 0;  // external work minus stored energy at the end
-  // The crack grown under load: the area (2D: length x thickness; 1D: cuts x the
-  // bar's section) of the straight crack
-  // between rows that breaks what the load broke (pd::cut_bond_measure), pre-cracks left
-  // out. Over G0 times it, `dissipated` is R (docs/fracture.md, "Calibrating s0 for growth").
+  // The crack grown under load: the area (2D: length x thickness; 1D: cuts x the bar's
+  // section) of the straight crack between rows that breaks what the load broke
+  // (pd::cut_bond_measure), pre-cracks left out. Over G0 times it, `dissipated` is R
+  // (docs/fracture.md, "Calibrating s0 for growth").
   double new_crack_area = 0;
   long long broken = 0;   // bonds broken under load, a failed last step's included
   // Load steps (1-based) that broke more than fracture.step_warning_fraction of the PD
