@@ -64,19 +64,11 @@ long long break_stretched_bonds(const StretchInput& in, double s0, double ratio_
 }
 
 double cut_energy_2d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double thickness, double dx) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
-  double sum = 0;
-  for (size_t k = 0; k < h.extent(0); ++k)
-    if (h(k).dj > 0) sum += double(h(k).dj) * h(k).s * h(k).beta;
-  return 0.5 * c * s0 * s0 * thickness * dx * dx * dx * dx * sum;
+  return 0.5 * c * s0 * s0 * thickness * dx * dx * dx * dx * cut_crossing_sum(stencil, 2);
 }
 
 double cut_energy_3d(const DeviceView<StencilEntry*>& stencil, double c, double s0, double dx) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
-  double sum = 0;
-  for (size_t k = 0; k < h.extent(0); ++k)
-    if (h(k).dk > 0) sum += double(h(k).dk) * h(k).s * h(k).beta;
-  return 0.5 * c * s0 * s0 * dx * dx * dx * dx * dx * sum;
+  return 0.5 * c * s0 * s0 * dx * dx * dx * dx * dx * cut_crossing_sum(stencil, 3);
 }
 
 double lps_cut_energy(const DeviceView<StencilEntry*>& stencil, const LpsMaterial& mat, int dim, double s0,

@@ -72,14 +72,18 @@ DoubleDouble broken_bond_measure(const NeighborList& list, const DeviceView<Sten
   return sum;
 }
 
-double cut_bond_measure(const DeviceView<StencilEntry*>& stencil, int dim, double dx) {
+double cut_crossing_sum(const DeviceView<StencilEntry*>& stencil, int dim) {
   const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil);
   double sum = 0.0;
   for (size_t k = 0; k < h.extent(0); ++k) {
     const int across = dim == 1 ? h(k).di : dim == 2 ? h(k).dj : h(k).dk;
     if (across > 0) sum += double(across) * h(k).s * h(k).beta;
   }
-  return 2.0 * sum / (dim == 1 ? 1.0 : dim == 2 ? dx : dx * dx);
+  return sum;
+}
+
+double cut_bond_measure(const DeviceView<StencilEntry*>& stencil, int dim, double dx) {
+  return 2.0 * cut_crossing_sum(stencil, dim) / (dim == 1 ? 1.0 : dim == 2 ? dx : dx * dx);
 }
 
 long long carry_bond_factors(const NeighborList& from, const NeighborList& to) {

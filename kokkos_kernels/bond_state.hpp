@@ -65,6 +65,13 @@ DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<Stenc
 // compensated so that the ranks' total does not depend on how they split the bonds.
 DoubleDouble broken_bond_measure(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);
 
+// sum over the stencil's offsets that cross a cut normal to the last axis (di > 0 in
+// 1D, dj > 0 in 2D, dk > 0 in 3D) of that component times |xi| / dx beta: how many node
+// rows (planes) each offset's bonds span across the cut, weighted as broken_bond_measure
+// weights them. The cut's bond measure below and its energy at s0 (bond_failure.hpp)
+// are this sum scaled.
+double cut_crossing_sum(const DeviceView<StencilEntry*>& stencil, int dim);
+
 // The same sum over the bonds a straight cut crosses in an infinite grid, per unit of
 // cut: in 2D between two rows, per unit length (2 sum_{dj > 0} dj |xi|/dx beta / dx,
 // both ends of each bond); in 3D between two node planes, per unit area (dk, dx^2);
