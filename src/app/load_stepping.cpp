@@ -99,6 +99,20 @@ StepSums step_sums(const StepFields& in, int dim, MPI_Comm comm) {
   return out;
 }
 
+// The crack grown under load (FractureResult::new_crack_area): the broken bonds' measure
+// less the pre-cracks', over a straight cut's measure (kokkos_kernels/bond_state.hpp),
+// times the section a 1D cut or 2D crack length stands for.
+double grown_crack_area(const Scene& scene, const Model& model, const Families& families, MPI_Comm comm) {
+  const int dim = model.dim();
+  const double grown =
+      compensated_sum_over_ranks(pd::broken_bond_measure(families.list, families.stencil), comm) -
+      families.precrack_measure;
+  // cut_bond_measure is per cut (1D), per unit length (2D), per unit area (3D).
+  const double per_cut = pd::cut_bond_measure(families.stencil, dim, model.grid.dx);
+  const double section = dim == 1 ? scene.material.area : dim == 2 ? scene.material.thickness : 1.0;
+  return per_cut > 0 ? grown / per_cut * section : 0.0;
+}
+
 }  // namespace
 
 // One column per load, reaction and imbalance component: x, y in 1D and 2D (y zero in
@@ -109,7 +123,7 @@ std::string history_header(int dim) {
   };
   return "step,load_factor,rounds,broken_step,broken_total," + components("load") + "," + components("reaction") +
          ",load_measure," + components("imbalance") +
-         ",stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes";
+         ",stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes,crack_area";
 }
 
 std::string history_row(const LoadStep& s, int dim) {
@@ -123,11 +137,11 @@ std::string history_row(const LoadStep& s, int dim) {
     }
     return out;
   };
-  char head[96], tail[192];
+  char head[96], tail[224];
   std::snprintf(head, sizeof head, "%d,%.17g,%d,%lld,%lld", s.step, s.load_factor, s.rounds, s.broken_step,
                 s.broken_total);
-  std::snprintf(tail, sizeof tail, "%.17g,%.17g,%.3e,%d,%d,%.6g,%lld", s.stored_energy, s.external_work,
-                s.energy_rise, s.iterations, s.setups, s.seconds, s.pd_nodes);
+  std::snprintf(tail, sizeof tail, "%.17g,%.17g,%.3e,%d,%d,%.6g,%lld,%.17g", s.stored_energy, s.external_work,
+                s.energy_rise, s.iterations, s.setups, s.seconds, s.pd_nodes, s.crack_area);
   char measure[32];
   std::snprintf(measure, sizeof measure, "%.17g", s.load_measure);
   return std::string(head) + "," + components(s.load, "%.17g") + "," + components(s.reaction, "%.17g") + "," +
@@ -167,6 +181,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     grip_max = max_over_ranks(local, comm);
   }
   double work = 0;
+  double crack_area = 0;  // the new crack's, at the end of the last step (LoadStep::crack_area)
   bool have_solution = false, solve_failed = false;
   int fresh_iterations = -1;  // iterations of the last solve with a new preconditioner
   double solved_lambda = 0;   // the load factor the current u solves
@@ -304,6 +319,9 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     step.external_work = work;
     step.broken_total = broken_total;
     step.pd_nodes = model.pd_nodes;
+    // A reduction over every bond: only when the bonds or the families changed.
+    if (step.broken_step > 0 || step.pd_added > 0) crack_area = grown_crack_area(scene, model, families, comm);
+    step.crack_area = crack_area;
     step.seconds = max_over_ranks(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), comm);
     Kokkos::deep_copy(f_prev, f);
     Kokkos::deep_copy(u_prev, u);
@@ -325,13 +343,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   out.broken = broken_total;
   if (out.stop.empty()) out.stop = "all " + std::to_string(spec.load_factors.size()) + " load factors applied";
   if (!out.history.empty()) out.dissipated = out.history.back().external_work - out.history.back().stored_energy;
-  const double grown =
-      compensated_sum_over_ranks(pd::broken_bond_measure(families.list, families.stencil), comm) -
-      families.precrack_measure;
-  // cut_bond_measure is per cut (1D), per unit length (2D), per unit area (3D).
-  const double per_cut = pd::cut_bond_measure(families.stencil, dim, model.grid.dx);
-  const double section = dim == 1 ? scene.material.area : dim == 2 ? scene.material.thickness : 1.0;
-  out.new_crack_area = per_cut > 0 ? grown / per_cut * section : 0.0;
+  out.new_crack_area = grown_crack_area(scene, model, families, comm);
   return out;
 }
 

@@ -40,6 +40,10 @@ struct LoadStep {
   double seconds = 0;
   long long pd_nodes = 0;          // PD nodes at the end of the step (global)
   long long pd_added = 0;          // of those, turned PD in this step (fracture.grow_pd)
+  // The crack grown under load to the end of this step, as FractureResult::new_crack_area
+  // measures it: history.csv's `crack_area`. The last row's equals new_crack_area unless
+  // the run stopped on a failed solve, whose step has no row but whose broken bonds count.
+  double crack_area = 0;
 };
 
 struct FractureResult {

@@ -58,6 +58,7 @@ TEST(Fracture3D, HistoryRowsHoldEveryComponent) {
   s.reaction[0] = 0.125, s.reaction[1] = 0.5, s.reaction[2] = -0.75;
   s.imbalance[0] = 1e-3, s.imbalance[1] = 2e-3, s.imbalance[2] = -4e-3;
   s.load_measure = 9.5;
+  s.crack_area = 0.375;
   auto split = [](const std::string& line) {
     std::vector<std::string> out(1);
     for (char c : line) {
@@ -78,6 +79,7 @@ TEST(Fracture3D, HistoryRowsHoldEveryComponent) {
     EXPECT_EQ(row.at("reaction_x"), 0.125);
     EXPECT_EQ(row.at("load_measure"), 9.5);
     EXPECT_EQ(row.at("imbalance_x"), 1e-3);
+    EXPECT_EQ(row.at("crack_area"), 0.375);
     if (dim == 3) {
       EXPECT_EQ(row.at("load_z"), 3.25);
       EXPECT_EQ(row.at("reaction_z"), -0.75);
@@ -85,10 +87,11 @@ TEST(Fracture3D, HistoryRowsHoldEveryComponent) {
       EXPECT_EQ(names[7], "load_z");
     }
   }
-  // The 2D header as it always was (scripts/fempd_plot.py and tests/output/check_history.py read it).
+  // The 2D header (scripts/fempd_plot.py and tests/output/check_history.py read it).
   EXPECT_EQ(history_header(2),
             "step,load_factor,rounds,broken_step,broken_total,load_x,load_y,reaction_x,reaction_y,load_measure,"
-            "imbalance_x,imbalance_y,stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes");
+            "imbalance_x,imbalance_y,stored_energy,external_work,energy_rise,iterations,setups,seconds,pd_nodes,"
+            "crack_area");
 }
 
 TEST(Fracture3D, CentreCrackGrowsThroughTheSlab) {

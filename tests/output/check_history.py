@@ -7,7 +7,8 @@ history.csv holds one row per load step with the columns of docs/fracture.md; as
 many rows as summary.json's fracture.steps; the largest load_measure in the step
 and with the value summary.json names as the peak; the load factors increasing;
 broken_total the running sum of broken_step; external work never below the stored
-energy. The Exodus files (vtkExodusIIReader, one per rank) hold one time step
+energy; crack_area zero until a bond breaks under load, then positive and never
+falling, ending at summary.json's new_crack_area. The Exodus files (vtkExodusIIReader, one per rank) hold one time step
 per load step (fracture.output_every = 1), at the load factors, with a nodal
 variable 'damage' that never falls from one step to the next at any node and ends
 at summary.json's largest damage. Exit 0 and 'history-ok' on success.
@@ -63,7 +64,7 @@ def main():
     frac = json.load(open(os.path.join(out, "summary.json")))["fracture"]
     expected = ["step", "load_factor", "rounds", "broken_step", "broken_total", "load_x", "load_y", "reaction_x",
                 "reaction_y", "load_measure", "imbalance_x", "imbalance_y", "stored_energy", "external_work", "energy_rise",
-                "iterations", "setups", "seconds", "pd_nodes"]
+                "iterations", "setups", "seconds", "pd_nodes", "crack_area"]
     if not rows or list(rows[0].keys()) != expected:
         fail(f"columns {list(rows[0].keys()) if rows else None}")
     if len(rows) != frac["steps"]:
@@ -80,6 +81,12 @@ def main():
             fail(f"row {k}: load factor does not increase")
         if float(r["external_work"]) < float(r["stored_energy"]) * (1 - 1e-9):
             fail(f"row {k}: external work below the stored energy")
+        area = float(r["crack_area"])
+        if (area > 0) != (total > 0) or (k and area < float(rows[k - 1]["crack_area"])):
+            fail(f"row {k}: crack_area {area} with {total} bonds broken (the row before: "
+                 f"{rows[k - 1]['crack_area'] if k else None})")
+    if rows and float(rows[-1]["crack_area"]) != frac["new_crack_area"]:
+        fail(f"last crack_area {rows[-1]['crack_area']}, summary.json's new_crack_area {frac['new_crack_area']}")
     check_exodus(out, int(sys.argv[2]), [float(r["load_factor"]) for r in rows], frac["max_damage"])
     print("history-ok")
 
