@@ -82,6 +82,7 @@ add_library(fempd_lib STATIC
   src/output/summary_json.cpp
   src/output/vtu_writer.cpp
   src/scene/expression.cpp
+  src/scene/measured_dissipation.cpp
   src/scene/scene_3d_checks.cpp
   src/scene/scene_loader.cpp
   src/scene/scene_node.cpp

@@ -23,18 +23,18 @@
 # 0.122093 (the band's 0.122083), the same bonds broken through the peak, 636 PD nodes
 # growing to 1610 as the crack runs out (the band has 1212).
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.model=grow
-# s0 = growth: s0 calibrated for a growing crack (fracture.dissipation_ratio: 1.45, the
-# energy per unit area a growing crack of these bonds dissipates over G0, measured on
-# inputs/strip2d_stable_crack.yaml; docs/fracture.md, "Calibrating s0 for growth").
+# s0 = growth: s0 calibrated for a growing crack (fracture.dissipation_ratio: measured,
+# the energy per unit area a growing crack of these bonds dissipates over G0, measured on
+# inputs/strip2d_stable_crack.yaml: 1.45 for bond-based PD at m = 3, 1.34 for the
+# state-based model at nu = 0.2; docs/fracture.md, "Calibrating s0 for growth").
 # Measured (coupled, 120 load steps, 2 ranks): peak 0.896 of LEFM at dx = 0.1, 0.965 at
 # dx = 0.05, 0.995 at 0.025 (the classical s0: 1.076, 1.169), the error falling with
-# each refinement. State-based (pd_model = lps) has its own R: --set
-# fracture.dissipation_ratio=1.34.
+# each refinement; state-based, 0.967 at dx = 0.1 and 0.983 at 0.05.
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.s0=growth
 parameters:
   model: coupled   # coupled | pd | grow
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.2)
-  s0: classical    # classical | growth (R = 1.45, bond-based; for lps give 1.34)
+  s0: classical    # classical | growth (R measured for the lattice: 1.45 bond, 1.34 lps)
 variants:
   model:
     pd: {regions.pd: all}
@@ -45,7 +45,7 @@ variants:
     lps: {peridynamics.model: lps, material.nu: 0.2}
   s0:
     classical: {}
-    growth: {fracture.dissipation_ratio: 1.45}
+    growth: {fracture.dissipation_ratio: measured}
 domain:
   dimension: 2
   x: [-5, 5]

@@ -46,8 +46,9 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
     const FractureSpec& spec = *scene.fracture;
     if (spec.dissipation_ratio != 1)
       std::printf("fracture: critical stretch s0 = %.6g from G0 = %.6g, divided by sqrt(%.6g) for growth "
-                  "(fracture.dissipation_ratio)\n", spec.critical_stretch, *spec.fracture_energy,
-                  spec.dissipation_ratio);
+                  "(fracture.dissipation_ratio%s%s)\n", spec.critical_stretch, *spec.fracture_energy,
+                  spec.dissipation_ratio, spec.dissipation_lattice.empty() ? "" : ": measured for ",
+                  spec.dissipation_lattice.c_str());
     else
       std::printf("fracture: critical stretch s0 = %.6g from G0 = %.6g\n", spec.critical_stretch,
                   *spec.fracture_energy);

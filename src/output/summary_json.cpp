@@ -49,6 +49,8 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
     j["fracture"] = {{"critical_stretch", spec.critical_stretch},
                      {"fracture_energy", spec.fracture_energy ? json(*spec.fracture_energy) : json(nullptr)},
                      {"dissipation_ratio", spec.dissipation_ratio},
+                     {"dissipation_lattice", spec.dissipation_lattice.empty() ? json(nullptr)
+                                                                              : json(spec.dissipation_lattice)},
                      {"steps", fr.history.size()},
                      {"stop", fr.stop},
                      {"failed", fr.failed},

@@ -110,6 +110,7 @@ struct FractureSpec {
   double critical_stretch = 0;            // s0, given or from fracture_energy
   std::optional<double> fracture_energy;  // G0, when s0 came from it
   double dissipation_ratio = 1;           // s0 from G0 divided by its square root
+  std::string dissipation_lattice;        // with `dissipation_ratio: measured`: the lattice it is of
   std::vector<double> load_factors;       // increasing, > 0
   enum class Break { All, MostStretched } rule = Break::All;
   int max_rounds = 1000;                  // breaking rounds per load step

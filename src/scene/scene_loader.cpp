@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "kokkos_kernels/cutouts.hpp"
 #include "kokkos_kernels/lps_law.hpp"
+#include "scene/measured_dissipation.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_3d_checks.hpp"
 #include "scene/scene_text.hpp"
@@ -521,7 +522,19 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     // times G0 per unit area, R measured there. Energies scale as s0^2, so s0 / sqrt(R)
     // makes growth dissipate G0.
     if (f->has("dissipation_ratio")) {
-      const double R = f->number("dissipation_ratio");
+      double R = 0;
+      if (f->text("dissipation_ratio") == "measured") {
+        // The R measured for this lattice (src/scene/measured_dissipation.hpp).
+        const auto measured = measured_dissipation(scene);
+        if (!measured)
+          throw Error("scene key 'fracture.dissipation_ratio': no R was measured for this lattice; fempd has "
+                      "it for " + measured_lattices() + ". Measure it with benchmarks/growth_dissipation.py "
+                      "(docs/fracture.md, \"Calibrating s0 for growth\") and give the number");
+        R = measured->ratio;
+        spec.dissipation_lattice = measured->lattice;
+      } else {
+        R = f->number("dissipation_ratio");
+      }
       if (!(R > 0 && R <= 10))
         throw Error("scene key 'fracture.dissipation_ratio': the energy a growing crack dissipates per unit "
                     "area over G0 must lie in (0, 10], got " + format_number(R));

@@ -276,6 +276,55 @@ TEST(SceneLoader, FractureEnergyGivesTheCriticalStretchOfTheModel) {
   EXPECT_NEAR(R.fracture->critical_stretch, std::sqrt(0.002 * 4 * M_PI / 9) / 1.2, 1e-12);
 }
 
+// `fracture.dissipation_ratio: measured` takes the R of the scene's lattice from the
+// table of src/scene/measured_dissipation.cpp, which the docs quote (docs/fracture.md,
+// "Calibrating s0 for growth": 2.00, 1.45, 1.27 at m = 2, 3, 4 in 2D, 1.27 at m = 3 in
+// 3D; state-based at nu = 0.2 and m = 3: 1.34); the refusals are below
+// (fracture_ratio_unmeasured_*).
+TEST(SceneLoader, MeasuredDissipationRatioIsTheLatticesOwn) {
+  const std::string statics =
+      replace(kCracked, "job: {type: imposed_displacement, displacement: {u: x}}",
+              "job: {type: static, constraints: [{point: [0, 0], u: 0, v: 0}]}") +
+      "fracture: {fracture_energy: 0.002, load_steps: 2, dissipation_ratio: measured}\n";
+  const auto s0_of = [&](const std::vector<std::string>& overrides, double* R, std::string* lattice) {
+    SceneOptions o;
+    o.overrides = overrides;
+    const Scene s = testkit::scene_from(statics, o);
+    *R = s.fracture->dissipation_ratio;
+    *lattice = s.fracture->dissipation_lattice;
+    return s.fracture->critical_stretch;
+  };
+  double R = 0;
+  std::string lattice;
+  // Bond-based, plane stress: G0 = 9 E s0^2 delta / (4 pi), delta = m dx.
+  for (const auto& [m, ratio] : {std::pair{2, 2.00}, std::pair{3, 1.45}, std::pair{4, 1.27}}) {
+    const double delta = m * 0.5;
+    const double s0 = s0_of({"peridynamics.m=" + std::to_string(m)}, &R, &lattice);
+    EXPECT_EQ(R, ratio) << "m = " << m;
+    EXPECT_NEAR(s0, std::sqrt(0.002 * 4 * M_PI / (9 * delta)) / std::sqrt(ratio), 1e-12) << "m = " << m;
+    EXPECT_EQ(lattice, "bond-based 2D, m = " + std::to_string(m) + ", moment-matched weights");
+  }
+  // Plane strain: the same lattice with another micromodulus, so the same R.
+  s0_of({"peridynamics.m=3", "material.plane=strain", "material.nu=0.25"}, &R, &lattice);
+  EXPECT_EQ(R, 1.45);
+  // State-based at nu = 0.2 (the scenes' `pd_model: lps`), m = 3.
+  s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.2"}, &R, &lattice);
+  EXPECT_EQ(R, 1.34);
+  EXPECT_EQ(lattice, "state-based 2D, m = 3, nu = 0.2, moment-matched weights");
+  // 3D bond-based at m = 3: G0 = 6 E s0^2 delta / 5.
+  SceneOptions cube;
+  cube.overrides = {"peridynamics.m=3"};
+  const Scene slab = testkit::scene_from(
+      kCubeStatic + "fracture: {fracture_energy: 0.002, load_steps: 2, dissipation_ratio: measured}\n", cube);
+  EXPECT_EQ(slab.fracture->dissipation_ratio, 1.27);
+  EXPECT_NEAR(slab.fracture->critical_stretch, std::sqrt(0.002 * 5 / (6 * 0.375)) / std::sqrt(1.27), 1e-12);
+  EXPECT_EQ(slab.fracture->dissipation_lattice, "bond-based 3D, m = 3, moment-matched weights");
+  // A number is taken as given, with no lattice named.
+  s0_of({"fracture.dissipation_ratio=1.5"}, &R, &lattice);
+  EXPECT_EQ(R, 1.5);
+  EXPECT_TRUE(lattice.empty());
+}
+
 TEST(SceneLoader, HorizonAsDelta) {
   const Scene s = testkit::scene_from(replace(kGood, "{m: 3}", "{delta: 0.05}"));
   EXPECT_NEAR(s.peridynamics->m, 2.5, 1e-12);
@@ -359,6 +408,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_g0_zero", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 0"), {}, "'fracture.fracture_energy': must be a positive number, got 0"},
         BadScene{"fracture_ratio_with_s0", kFracture, {"fracture.dissipation_ratio=1.5"}, "'fracture.dissipation_ratio': it calibrates the s0 that follows from 'fracture_energy'"},
         BadScene{"fracture_ratio_zero", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=0"}, "'fracture.dissipation_ratio': the energy a growing crack dissipates per unit area over G0 must lie in (0, 10], got 0"},
+        BadScene{"fracture_ratio_unmeasured_m", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.m=6"}, "'fracture.dissipation_ratio': no R was measured for this lattice; fempd has it for bond-based 2D, m = 2;"},
+        BadScene{"fracture_ratio_unmeasured_weights", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.partial_volume=hhb"}, "no R was measured for this lattice"},
+        BadScene{"fracture_ratio_unmeasured_nu", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.3"}, "Measure it with benchmarks/growth_dissipation.py"},
         BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
         BadScene{"fracture_no_steps", replace(kFracture, ", load_steps: 4", ""), {}, "give exactly one of 'load_steps' (a count) or 'load_factors' (a list)"},
         BadScene{"fracture_zero_steps", kFracture, {"fracture.load_steps=0"}, "'fracture.load_steps': must be between 1 and 100000, got 0"},
