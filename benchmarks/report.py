@@ -449,18 +449,30 @@ def fracture_cost_section(rows, out):
 def growth_calibration_section(rows, out):
     out.append("## Crack growth: calibrating s0 for growth\n")
     out.append("Command: `benchmarks/run_growth_calibration.sh`. First the stable strip "
-               "(inputs/strip2d_stable_crack.yaml, benchmarks/growth_dissipation.py, coupled, m = 3, moment-matched "
+               "(inputs/strip2d_stable_crack.yaml, benchmarks/growth_dissipation.py, coupled, moment-matched "
                "weights, 2 ranks): the dissipated energy (external work - stored energy, history.csv) over G0 times "
                "the new crack area, at the end (total R) and as the slope against the tip over the steps past two "
-               "horizons from the pre-crack (steady R). Then the centre-cracked plate (inputs/plate2d_fracture.yaml, "
+               "horizons from the pre-crack (steady R), at m = 2 to 5 and, in 3D, on the strip as a slab "
+               "(inputs/strip3d_stable_crack.yaml). Then the centre-cracked plate (inputs/plate2d_fracture.yaml, "
                "benchmarks/centre_crack_convergence.py, coupled, 120 load steps, 2 ranks) with the classical s0 and "
                "with `fracture.dissipation_ratio` = R: the peak grip force and the growth bracket (the last load "
                "with no broken bond, the elastic load of the first step with one) against LEFM's 0.11347. "
                "docs/fracture.md (\"Calibrating s0 for growth\") discusses it.\n")
     machine_lines(out, "growth_calibration")
-    table(out, ["strip", "dx", "s0", "tip at lambda = 1", "dissipated", "total R", "steady R", "wall s"],
-          [[r["label"], r["dx"], f(r["s0"], "%.4f"), f(r["tip_end"], "%.3f"), f(r["dissipated_end"], "%.5f"),
-            f(r["total_R"], "%.3f"), f(r["steady_R"], "%.3f"), f(r["wall_s"])] for r in rows])
+    out.append("total and steady R by the tip's advance; by the crack area: the same with history.csv's "
+               "crack_area (every broken bond counted as crack) in place of the tip's advance times the "
+               "thickness.\n")
+    table(out, ["strip", "dim", "dx", "s0", "tip at lambda = 1", "crack area", "dissipated", "total R", "steady R",
+                "total R by area", "steady R by area", "wall s"],
+          [[r["label"], r.get("dim", "2"), r["dx"], f(r["s0"], "%.4f")] +
+           # A crack that grew (by area) but not along y = 0, where the tip is looked for, has left its line.
+           (["off y = 0"] if r["steady_R"] == "nan" and r.get("steady_R_area", "nan") != "nan" else
+            [f(r["tip_end"], "%.3f")]) +
+           [f(r.get("crack_area_end", "nan"), "%.3f"), f(r["dissipated_end"], "%.5f")] +
+           (["", ""] if r["steady_R"] == "nan" and r.get("steady_R_area", "nan") != "nan" else
+            [f(r["total_R"], "%.3f"), f(r["steady_R"], "%.3f")]) +
+           [f(r.get("total_R_area", "nan"), "%.3f"), f(r.get("steady_R_area", "nan"), "%.3f"), f(r["wall_s"])]
+           for r in rows])
     plate = load("centre_crack_convergence")
     if plate:
         cells = []

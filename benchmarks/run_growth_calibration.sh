@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Calibrating s0 for growth (docs/fracture.md): the energy a growing crack dissipates per
-# unit area over G0 (R) on the stable strip at three spacings, and the centre-cracked
-# plate's peak against LEFM at four spacings with the classical s0 and with s0 / sqrt(R)
-# (about 25 minutes on 2 cores) -> benchmarks/results/growth_dissipation.csv,
+# unit area over G0 (R) on the stable strip at three spacings, at m = 2 to 5 and in 3D,
+# and the centre-cracked plate's peak against LEFM at four spacings with the classical s0
+# and with s0 / sqrt(R) (about 45 minutes on 2 cores; `run_growth_calibration.sh strips`:
+# the strips alone, about 30) -> benchmarks/results/growth_dissipation.csv,
 # centre_crack_convergence.csv, then docs/benchmarks.md.
 source "$(dirname "$0")/common.sh"
 bash scripts/apt_install.sh benchmarks python3-vtk9
@@ -10,11 +11,12 @@ cmake --build build -j2 --target fempd >/dev/null
 bash benchmarks/machine.sh > benchmarks/results/growth_calibration.machine
 csv=benchmarks/results/growth_dissipation.csv
 rm -f "$csv"
-strip() {  # dx, PD band half-width, label, further --set values
-  local dx=$1 w=$2 label=$3 out; shift 3
+strip() {  # dx, PD band half-width, label, further arguments of growth_dissipation.py
+  local dx=$1 w=$2 label=$3 out z=""; shift 3
+  [[ " $* " == *" --dim 3 "* ]] && z=", z: [0, 1]"
   out=$(mktemp -d)
   $PY benchmarks/growth_dissipation.py --dx "$dx" --ranks 2 --csv "$csv" --label "$label" \
-    --out "$out" --set "regions.pd=[{x: [0, 10], y: [-$w, $w]}]" "$@"
+    --out "$out" --set "regions.pd=[{x: [0, 10], y: [-$w, $w]$z}]" "$@"
   rm -rf "$out"
 }
 strip 0.1 0.65 "bond m=3"
@@ -22,6 +24,13 @@ strip 0.05 0.35 "bond m=3"
 strip 0.025 0.2 "bond m=3"
 strip 0.05 0.35 "bond m=3, s0 / sqrt(1.45)" --set fracture.dissipation_ratio=1.45
 strip 0.05 0.35 "lps nu=0.2 m=3" --set parameters.pd_model=lps
+# Other horizon ratios: the band keeps two horizons and a spacing on each side of y = 0.
+strip 0.05 0.35 "bond m=2" --set peridynamics.m=2
+strip 0.05 0.55 "bond m=4" --set peridynamics.m=4
+strip 0.05 0.65 "bond m=5" --set peridynamics.m=5
+# The strip as a slab, 1 thick (about 20 minutes).
+strip 0.1 0.65 "bond 3D m=3" --dim 3
+[ "${1:-}" = strips ] && { $PY benchmarks/report.py; exit 0; }
 # The classical s0 to dx = 0.05 only: at 0.025 its run is the calibrated one scaled
 # (docs/fracture.md), 12 minutes more.
 $PY benchmarks/centre_crack_convergence.py --ratio 1.45 --calibrations growth

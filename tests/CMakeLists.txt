@@ -103,12 +103,13 @@ if(NOT FEMPD_SANITIZE)
 endif()
 file(MAKE_DIRECTORY ${PROJECT_SOURCE_DIR}/build/stress)
 
-# Every shipped scene runs, alone and on two ranks. The 3D crack growths take one and
-# ten or more minutes on two ranks (tests/app/test_fracture_3d.cpp runs the slab whole,
-# test_lpanel_3d.cpp the panel coarsened): here their first two load steps, through
+# Every shipped scene runs, alone and on two ranks. The 3D crack growths take one to
+# twenty minutes on two ranks (tests/app/test_fracture_3d.cpp runs the slab whole,
+# test_lpanel_3d.cpp the panel coarsened; the 3D strip is a measurement,
+# benchmarks/growth_dissipation.py --dim 3): here their first two load steps, through
 # the command line and every writer.
 file(GLOB scenes RELATIVE ${PROJECT_SOURCE_DIR}/inputs ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
-set(heavy_scenes slab3d_fracture lpanel3d_winkler)
+set(heavy_scenes slab3d_fracture lpanel3d_winkler strip3d_stable_crack)
 foreach(scene ${scenes})
   get_filename_component(stem ${scene} NAME_WE)
   if(stem IN_LIST heavy_scenes)
@@ -138,6 +139,12 @@ fempd_add_cli_test(NAME cli.validate RANKS 1 2 ARGS validate inputs/bar1d_table2
 fempd_add_cli_test(NAME cli.table2_gamma3 RANKS 2
   ARGS run inputs/bar1d_table2.yaml --set parameters.gamma=3 --out ${CMAKE_BINARY_DIR}/cli_runs/t2g3
   EXPECT_OUTPUT "e_r +x: +2.954210e-04.*FEM force +0.0072040, PD force flux +0.0072120")
+# The scenes' `s0: growth` variant takes the R measured for the lattice the other
+# variants choose (src/scene/measured_dissipation.cpp): 1.34 for the state-based strip.
+fempd_add_cli_test(NAME cli.growth_ratio_follows_the_model RANKS 1 2
+  ARGS run inputs/strip2d_stable_crack.yaml --set parameters.s0=growth --set parameters.pd_model=lps
+       --set fracture.load_steps=null --set "fracture.load_factors=[0.1]" --out ${CMAKE_BINARY_DIR}/cli_runs/strip_lps_growth-np@NP@
+  EXPECT_OUTPUT "s0 = 0.058[0-9]* from G0 = 0.001, divided by sqrt\\(1.34\\) for growth \\(fracture.dissipation_ratio: measured for state-based 2D, m = 3, nu = 0.2")
 fempd_add_cli_test(NAME cli.no_subcommand RANKS 1 2 ARGS EXPECT_FAIL "subcommand")
 fempd_add_cli_test(NAME cli.cube_nu RANKS 1 2 ARGS run inputs/cube3d_patch.yaml --set material.nu=0.3
   EXPECT_FAIL "scene key 'material.nu': bond-based PD in 3D has nu = 1/4, got 0.3")
