@@ -19,9 +19,11 @@
 # through the interior planes; the front advances less than a spacing up to lambda = 0.40
 # and then runs: crack_area (history.csv) 0.033 at lambda = 0.40, 1.45 at 0.51 and 5.14 at
 # lambda = 1 (tip x = 6.5), 160 310 bonds broken, the peak grip force 0.1455 at step 40.
-# The dissipated energy is 1.135 G0 times the new crack area (steady: 1.131), against
-# 1.45-1.58 in 2D at m = 3: a 3D family holds 122 bonds to a 2D one's 28, and each break
-# releases less of what the others held. 465 MB per rank.
+# The dissipated energy is 1.30 G0 per unit of the tip's advance through the thickness
+# (steady: 1.25; the front is straight, x = 6.4-6.5 on every node plane) and 1.135 G0 per
+# unit of crack_area (steady: 1.131), against 1.41-1.58 and 1.38-1.42 in 2D at m = 3: a
+# 3D family holds 122 bonds to a 2D one's 28, and each break loses less of what it held.
+# `fracture.dissipation_ratio: measured` takes 1.27 for this lattice. 465 MB per rank.
 domain:
   dimension: 3
   x: [0, 10]
