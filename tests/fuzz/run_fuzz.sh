@@ -10,9 +10,9 @@ bash scripts/bootstrap.sh >/dev/null
 bash scripts/apt_install.sh run_fuzz clang libclang-rt-14-dev
 inc="-Isrc -I. -isystem /usr/include/trilinos"
 mkdir -p build-fuzz/corpus
+# Every file of the scene reader (src/scene/ needs nothing but yaml-cpp and muparser).
 clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $inc \
-  tests/fuzz/fuzz_scene.cpp src/scene/scene_loader.cpp src/scene/scene_3d_checks.cpp src/scene/scene_node.cpp \
-  src/scene/expression.cpp src/scene/yaml_checks.cpp \
+  tests/fuzz/fuzz_scene.cpp src/scene/*.cpp \
   -lyaml-cpp -lmuparser -o build-fuzz/fuzz_scene
 cp inputs/*.yaml tests/fuzz/regressions/* build-fuzz/corpus/
 # -rss_limit_mb and -timeout turn memory blow-ups and hangs into failures too.
