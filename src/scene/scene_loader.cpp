@@ -523,7 +523,7 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     // makes growth dissipate G0.
     if (f->has("dissipation_ratio")) {
       double R = 0;
-      if (f->text("dissipation_ratio") == "measured") {
+      if (lower(f->text("dissipation_ratio")) == "measured") {
         // The R measured for this lattice (src/scene/measured_dissipation.hpp).
         const auto measured = measured_dissipation(scene);
         if (!measured)
