@@ -8,10 +8,11 @@ many rows as summary.json's fracture.steps; the largest load_measure in the step
 and with the value summary.json names as the peak; the load factors increasing;
 broken_total the running sum of broken_step; external work never below the stored
 energy; crack_area zero until a bond breaks under load, then positive and never
-falling, ending at summary.json's new_crack_area. The Exodus files (vtkExodusIIReader, one per rank) hold one time step
-per load step (fracture.output_every = 1), at the load factors, with a nodal
-variable 'damage' that never falls from one step to the next at any node and ends
-at summary.json's largest damage. Exit 0 and 'history-ok' on success.
+falling, ending at summary.json's new_crack_area. The Exodus files
+(vtkExodusIIReader, one per rank) hold one time step per load step
+(fracture.output_every = 1), at the load factors, with a nodal variable 'damage'
+that never falls from one step to the next at any node and ends at summary.json's
+largest damage. Exit 0 and 'history-ok' on success.
 """
 import csv
 import json
