@@ -44,8 +44,9 @@ struct CoupledRowsInput {
   double node_volume = 0.0;                  // V_i = A dx (1D) or t dx^2 (2D)
   double horizon_ratio = 0.0;                // m = delta / dx (sets the window reach)
   // State-based rows (lps_rows.hpp) instead of bond-based ones: every node is a
-  // material point of the PD kinematics, the rows reach two horizons. One material
-  // (no zones: the model refuses them with LPS). Bonds with a state (families.factor,
+  // material point of the PD kinematics, the rows reach two horizons. Material zones
+  // scale each node's force state (zones, MaterialZones::node_scale: 2D and 3D; the
+  // scene loader refuses them in 1D). Bonds with a state (families.factor,
   // 0 or 1: cracks, fracture) come in bond_window, over the nodes lps_partner_range
   // names, ghosts included.
   bool state_based = false;

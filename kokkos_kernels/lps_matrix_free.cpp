@@ -32,6 +32,11 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
   const GO n0 = in.n0, n_owned = in.n_owned;
   const LO n_cols = cols.num_columns();
   DeviceView<double*> theta("fempd::lps::theta", n_cols), m_col("fempd::lps::m", n_cols);
+  // Material zones: each column node's modulus scale (MaterialZones::node_scale), by
+  // which its force state is scaled (lps_rows_detail.hpp).
+  const MaterialZones zones = in.zones;
+  const bool zoned = zones.boxes.extent(0) > 0;
+  DeviceView<double*> s_col("fempd::lps::node_scale", zoned ? n_cols : 0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const pd::BondWindow bonds = in.bond_window;
   const bool has_state = !bonds.empty();
@@ -69,11 +74,12 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
         }
         if (m == 0.0) m = 1.0;  // a removed node: see lps_weighted_volumes
         m_col(c) = m;
+        if (zoned) s_col(c) = zones.node_scale(grid, g);
         theta(c) = whole ? sum / m : nan;  // a NaN here would show in f: never read
       });
   const fem::ElementMatrix Ke = in.element;
   const fem::Hex8Table He = in.hex8;
-  const MaterialZones zones = in.zones;
+  const bool scaled_cells = !zones.empty();
   const RegionMap regions = in.regions;
   const CouplingRule rule = in.rule;
   const pd::LpsMaterial mat = in.lps;
@@ -82,7 +88,8 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
         const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
         double fn[Dim] = {};
         if (rules.bond_row(n)) {
-          const double m_i = m_col(n), a_i = mat.A / m_i, b_i = mat.B / m_i, th_i = theta(n);
+          const double s_i = zoned ? s_col(n) : 1.0;
+          const double m_i = m_col(n), a_i = s_i * mat.A / m_i, b_i = s_i * mat.B / m_i, th_i = theta(n);
           for (int s = 0; s < int(offsets.extent(0)); ++s) {
             const LpsOffset& o = offsets(s);
             if (!inside_grid<Dim>(grid, i + o.di, j + o.dj, k + o.dk)) continue;
@@ -90,15 +97,15 @@ void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceVie
             if (rule.partners_must_be_pd() && !regions.is_pd(pj)) continue;
             const LO lj = column_of(cols, pj);
             const double e = extension(o, lj, LO(n));
-            const double m_j = m_col(lj);
+            const double m_j = m_col(lj), s_j = zoned ? s_col(lj) : 1.0;
             // K u = -V F: -(pair (b_i + b_j) e + dilatation (a_i theta_i + a_j theta_j)) n.
-            const double t = mu(g, s) * (o.pair * (b_i + mat.B / m_j) * e +
-                                         o.dilatation * (a_i * th_i + mat.A / m_j * theta(lj)));
+            const double t = mu(g, s) * (o.pair * (b_i + s_j * mat.B / m_j) * e +
+                                         o.dilatation * (a_i * th_i + s_j * mat.A / m_j * theta(lj)));
             for (int a = 0; a < Dim; ++a) fn[a] -= t * o.n[a];
           }
         } else {
           ElementBox<Dim> box;
-          lps_element_blocks<Dim>(grid, Ke, He, zones, has_cutouts, g, rule.element_cells_tested(), regions, box);
+          lps_element_blocks<Dim>(grid, Ke, He, zones, scaled_cells, g, rule.element_cells_tested(), regions, box);
           const auto& acc = box.v;
           for_each_box_node(grid, g, [&](int p, GO col) {
             const LO lc = column_of(cols, col);
@@ -154,7 +161,7 @@ struct LpsCrossing : DoubleDoubleReduceBase {
       return;
     }
     ElementBox<Dim> box;
-    lps_element_blocks<Dim>(grid, Ke, He, zones, zones.cutouts.count() > 0, g, k.rule.element_cells_tested(), regions, box);
+    lps_element_blocks<Dim>(grid, Ke, He, zones, !zones.empty(), g, k.rule.element_cells_tested(), regions, box);
     for_each_box_node(grid, g, [&](int p, GO col) {
       if constexpr (Dim == 3) {
         add(col, box.v[p]);

@@ -31,7 +31,7 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
   const fem::ElementMatrix Ke = in.element;
   const fem::Hex8Table He = in.hex8;
   const MaterialZones zones = in.zones;
-  const bool cut_cells = !zones.cutouts.empty();
+  const bool scaled_cells = !zones.empty();  // cut-outs' cells or material zones
   const RegionMap regions = in.regions;
   const RowWriter<Dim, false> writer{local_col, colv, valv, n0, n1};
   Kokkos::parallel_for(
@@ -41,9 +41,8 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
         const int ncols = int(node_ptr(n + 1) - begin);
         auto write = [&](int slot, GO col, const Block<BD>& b) { writer(begin, ncols, slot, col, b); };
         if (!rules.bond_row(n)) {
-          // Scaled only for cut-outs' cells: material zones are bond-based only.
           ElementBox<Dim> box;
-          lps_element_blocks<Dim>(grid, Ke, He, zones, cut_cells, g, cells_tested, regions, box);
+          lps_element_blocks<Dim>(grid, Ke, He, zones, scaled_cells, g, cells_tested, regions, box);
           write_element_box<Dim>(grid, g, n0, n1, box, write);
           return;
         }
@@ -60,10 +59,11 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
           else
             n_mine = int(k.bulk_pattern.extent(0));
           int q = 0;
+          const double s = k.zoned ? k.bulk_scale(n) : 1.0;  // the partners' one modulus scale
           k.for_each_bulk_entry(g, [&](int, GO col) {
             const int slot = sorted_slot(q, col, n0, n1, n_left, n_mine);
             Block<BD> b;
-            for (int c = 0; c < BD * BD; ++c) b.v[c / BD][c % BD] = k.bulk_values(q, c);
+            for (int c = 0; c < BD * BD; ++c) b.v[c / BD][c % BD] = s * k.bulk_values(q, c);
             write(slot, col, b);
             ++q;
           });
@@ -101,7 +101,6 @@ CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
 
 void check_input(const CoupledRowsInput& in) {
   if (!in.state_based) throw std::logic_error("fempd: the state-based rows need in.state_based");
-  if (in.zones.boxes.extent(0) > 0) throw std::logic_error("fempd: state-based rows take one material only");
   if (!in.zones.cutouts.empty() && in.bond_window.empty())
     throw std::logic_error("fempd: state-based rows with cut-outs need their bonds' state in in.bond_window");
   if (in.families.factor.extent(0) > 0 && in.bond_window.empty())

@@ -61,6 +61,13 @@ struct LpsRowKernel {
   double m_bulk = 0.0;            // the weighted volume of a whole horizon
   DeviceView<double*> m_window;   // weighted volumes of nodes [m_lo, ...)
   GO m_lo;
+  // Material zones: each node's force state takes its own modulus scale
+  // (MaterialZones::node_scale) over the same window as m_window, and bulk rows are
+  // copied times bulk_scale, their partners' common scale (-1: not one, so no bulk
+  // row). Empty with one material, where every scale is 1.
+  bool zoned = false;
+  DeviceView<double*> s_window;
+  DeviceView<double*> bulk_scale;  // per owned row
   RegionMap regions;
   pd::LpsMaterial mat;
   // Bonds with a state: their factors over the partners' range, and which owned rows
@@ -80,17 +87,19 @@ struct LpsRowKernel {
     return (oi + R2) + (Dim == 1 ? 0 : side * ((oj + R2) + (Dim == 3 ? side * (ok + R2) : 0)));
   }
   KOKKOS_INLINE_FUNCTION double m_of(GO g) const { return m_window(g - m_lo); }
+  KOKKOS_INLINE_FUNCTION double s_of(GO g) const { return zoned ? s_window(g - m_lo) : 1.0; }
   KOKKOS_INLINE_FUNCTION bool inside(GO i, GO j, GO k) const { return inside_grid<Dim>(grid, i, j, k); }
   KOKKOS_INLINE_FUNCTION GO node(GO i, GO j, GO k) const { return grid_node<Dim>(grid, i, j, k); }
 
   // A coupled row whose partners' horizons all lie inside the grid, with every bond
   // in them intact: every partner is held, every weighted volume is m_bulk, theta_i's
   // and each theta_j's own terms vanish (their factors sum to zero over a whole
-  // horizon), and the columns are bulk_pattern. In one material (what lps_rows.hpp
-  // takes) all such rows are the same: they are computed once, into bulk_values, and
-  // copied.
+  // horizon), and the columns are bulk_pattern. Where the node and its partners are
+  // one material all such rows are the same up to that material's modulus scale:
+  // they are computed once, into bulk_values, and copied times the scale.
   KOKKOS_INLINE_FUNCTION bool bulk(GO g) const {
     if (rule.complement() || (has_state && !whole_rows(g - n0))) return false;
+    if (zoned && bulk_scale(g - n0) < 0.0) return false;
     const GO i = grid.ix(g), j = grid.iy(g);
     if (i < R2 || i + R2 >= grid.nx) return false;
     if (Dim >= 2 && (j < R2 || j + R2 >= grid.ny)) return false;
@@ -122,7 +131,10 @@ struct LpsRowKernel {
     };
     auto at = [&](GO ii, GO jj, GO kk) { return Bulk || inside(ii, jj, kk); };
     touch(self);
-    const double m_i = Bulk ? m_bulk : m_of(g), a_i = mat.A / m_i, b_i = mat.B / m_i;
+    // A node's force state carries its own modulus scale (1 in one material, and in
+    // the bulk row, which fill scales as a whole): s A / m and s B / m.
+    const double s_i = Bulk ? 1.0 : s_of(g);
+    const double m_i = Bulk ? m_bulk : m_of(g), a_i = s_i * mat.A / m_i, b_i = s_i * mat.B / m_i;
     double D[BD] = {};  // sum over held bonds of a_i d_ij: the theta_i term's direction
     bool any = false;
     for (int s = 0; s < n_off; ++s) {
@@ -132,12 +144,13 @@ struct LpsRowKernel {
       if (!Bulk && rule.partners_must_be_pd() && !regions.is_pd(pj)) continue;
       any = true;
       const int pb = self + e.box_step;
-      const double m_j = Bulk ? m_bulk : m_of(pj), a_j = mat.A / m_j, mu_ij = mu(g, s);
+      const double s_j = Bulk ? 1.0 : s_of(pj);
+      const double m_j = Bulk ? m_bulk : m_of(pj), a_j = s_j * mat.A / m_j, mu_ij = mu(g, s);
       // Pair term (b_i + b_j) w beta V^2 n n^T (u_j - u_i), symmetric: the upper
       // triangle computed, the lower mirrored.
       touch(pb);
       if constexpr (Values) {
-        const double kp = mu_ij * (b_i + mat.B / m_j) * e.pair;
+        const double kp = mu_ij * (b_i + s_j * mat.B / m_j) * e.pair;
         for (int a = 0; a < BD; ++a)
           for (int b = a; b < BD; ++b) {
             const double pab = kp * e.n[a] * e.n[b];
@@ -220,13 +233,13 @@ struct ElementBox {
 
 template <int Dim>
 KOKKOS_INLINE_FUNCTION void lps_element_blocks(const GridDesc& grid, const fem::ElementMatrix& Ke,
-                                               const fem::Hex8Table& He, const MaterialZones& zones, bool cut_cells,
+                                               const fem::Hex8Table& He, const MaterialZones& zones, bool scaled_cells,
                                                GO g, bool check_cells, const RegionMap& regions, ElementBox<Dim>& box) {
   const GO i = grid.ix(g), j = grid.iy(g);
   if constexpr (Dim == 3) {
-    if (cut_cells) hex8_row_blocks<true>(grid, He, zones, i, j, grid.iz(g), check_cells, regions, box.v);
+    if (scaled_cells) hex8_row_blocks<true>(grid, He, zones, i, j, grid.iz(g), check_cells, regions, box.v);
     else hex8_row_blocks<false>(grid, He, zones, i, j, grid.iz(g), check_cells, regions, box.v);
-  } else if (cut_cells) {
+  } else if (scaled_cells) {
     fem_row_blocks<true>(grid, Ke, zones, i, j, check_cells, regions, box.v);
   } else {
     fem_row_blocks<false>(grid, Ke, zones, i, j, check_cells, regions, box.v);
@@ -347,6 +360,36 @@ DeviceView<std::uint8_t*> intact_neighbourhoods(const LpsRowKernel<Dim>& k) {
   return whole;
 }
 
+// Material zones: the scale of every node whose state a row reads (the partners'
+// window), and per owned row its partners' common scale, or -1 where they differ
+// (such a row is computed, not copied from the bulk row).
+template <int Dim>
+void set_node_scales(LpsRowKernel<Dim>& k, const MaterialZones& zones, const NodeRange& partners) {
+  const GridDesc grid = k.grid;
+  k.zoned = true;
+  k.s_window = DeviceView<double*>("fempd::lps::node_scale", size_t(partners.hi - partners.lo));
+  const auto s_window = k.s_window;
+  const GO lo = partners.lo;
+  Kokkos::parallel_for(
+      "fempd::lps::node_scales", RangePolicy(0, partners.hi - partners.lo),
+      KOKKOS_LAMBDA(const GO q) { s_window(q) = zones.node_scale(grid, lo + q); });
+  const GO n0 = k.n0, n_owned = k.n1 - k.n0;
+  k.bulk_scale = DeviceView<double*>("fempd::lps::bulk_scale", size_t(n_owned));
+  const auto bulk_scale = k.bulk_scale;
+  const LpsRowKernel<Dim> kernel = k;
+  Kokkos::parallel_for(
+      "fempd::lps::bulk_scales", RangePolicy(0, n_owned), KOKKOS_LAMBDA(const GO n) {
+        const GO g = n0 + n, i = grid.ix(g), j = grid.iy(g), kz = grid.iz(g);
+        const double s = kernel.s_of(g);
+        bool one = true;
+        for (size_t e = 0; e < kernel.offsets.extent(0) && one; ++e) {
+          const LpsOffset& o = kernel.offsets(e);
+          if (kernel.inside(i + o.di, j + o.dj, kz + o.dk)) one = kernel.s_of(kernel.node(i + o.di, j + o.dj, kz + o.dk)) == s;
+        }
+        bulk_scale(n) = one ? s : -1.0;
+      });
+}
+
 // The kernel for the rows of `in` (in.state_based), with its tables, the weighted
 // volumes of the nodes within one horizon of the owned ones and their bonds' state.
 template <int Dim>
@@ -371,6 +414,7 @@ LpsRowKernel<Dim> make_lps_kernel(const CoupledRowsInput& in) {
   const NodeRange partners = lps_partner_range(grid, in.horizon_ratio, n0, n_owned);
   k.m_lo = partners.lo;
   k.m_window = lps_weighted_volumes(in, partners.lo, partners.hi);
+  if (in.zones.boxes.extent(0) > 0) set_node_scales(k, in.zones, partners);
   k.has_state = !in.bond_window.empty();
   if (k.has_state) {
     const pd::BondWindow& w = in.bond_window;

@@ -47,6 +47,43 @@ struct MaterialZones {
     return 1.0;
   }
 
+  // The scale of node g as a material point of state-based PD (lps_rows_detail.hpp):
+  // the mean of the zone scales of the cells around it that lie in the grid (2, 4 or
+  // 8), each taken at the cell's centre as element_scale takes it, so that a node on
+  // an interface is half of each material, as its volume is. Cut-outs do not count
+  // here: their nodes have no bonds. Where every cell has one scale that scale is
+  // returned as it is, not as a sum divided.
+  KOKKOS_INLINE_FUNCTION double node_scale(const GridDesc& grid, GO g) const {
+    if (boxes.extent(0) == 0) return 1.0;
+    const GO i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
+    const int dim = grid.dim;
+    double sum = 0.0, first = -1.0;
+    bool same = true;
+    int count = 0;
+    for (GO ck = dim == 3 ? k - 1 : 0; ck <= k; ++ck)
+      for (GO cj = dim >= 2 ? j - 1 : 0; cj <= j; ++cj)
+        for (GO ci = i - 1; ci <= i; ++ci) {
+          if (ci < 0 || ci >= grid.nx - 1) continue;
+          if (dim >= 2 && (cj < 0 || cj >= grid.ny - 1)) continue;
+          if (dim == 3 && (ck < 0 || ck >= grid.nz - 1)) continue;
+          const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
+          const double yc = grid.y0 + grid.dx * (double(cj) + 0.5);
+          const double zc = grid.z0 + grid.dx * (double(ck) + 0.5);
+          double s = 1.0;
+          for (size_t z = 0; z < boxes.extent(0); ++z)
+            if (box_contains(boxes(z), dim, xc, yc, 0.0, zc)) {
+              s = scale(z);
+              break;
+            }
+          if (count == 0) first = s;
+          same = same && s == first;
+          sum += s;
+          ++count;
+        }
+    if (count == 0) return 1.0;  // a grid of one node has no cells
+    return same ? first : sum / double(count);
+  }
+
   // The scale every bond of node g shares when all of them (reach: the farthest
   // bond component, in length) lie strictly inside one zone or strictly outside
   // all; -1 when some bond may cross or touch a zone edge. One test per row

@@ -175,7 +175,12 @@ Families build_families(const Model& model, MPI_Comm comm, const Families* previ
     for (const CrackSpec& c : model.cracks) segments.push_back({c.x0, c.y0, c.x1, c.y1});
     // The farthest bond component, as the zones' row test takes it.
     const double reach = double(pd::stencil_radius(model.m)) * model.grid.dx;
-    fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, model.zones, reach,
+    // A bond-based bond takes its zones' series mean into its factor; a state-based
+    // node's state takes its own node's scale instead (lps_rows_detail.hpp), so
+    // there a factor is 0 or 1 and the zones stay out of it.
+    MaterialZones bond_zones = model.zones;
+    if (model.state_based) bond_zones.boxes = {}, bond_zones.scale = {};
+    fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, bond_zones, reach,
                                        to_device("fempd::cracks", segments),
                                        model.bonds_break || model.surface_correction);
     if (model.surface_correction) {

@@ -806,8 +806,14 @@ SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break) {
 // What the state-based model does not do yet, refused by the key that asks for it.
 void state_based_checks(Scene& scene) {
   if (!scene.peridynamics || scene.peridynamics->model != PeridynamicsSpec::Model::Lps) return;
-  const char* why = " is not available with peridynamics.model: lps yet (bond-based only)";
-  if (!scene.material.zones.empty()) throw Error(std::string("scene key 'material.zones'") + why);
+  // In 1D the state-based force is its dilatation term alone, whose near-zero-energy
+  // modes (period m along the bar) a modulus jump excites: a layered all-PD bar at a
+  // contrast of 10 came out 70-90 % long, striped with strains of +-1e4, at three
+  // spacings (docs/theory.md, "Material zones").
+  if (scene.domain.dim == 1 && !scene.material.zones.empty())
+    throw Error("scene key 'material.zones': not available with peridynamics.model: lps in 1D, where the "
+                "state-based force is its dilatation alone and a modulus jump excites its zero-energy modes; "
+                "the bond-based model (its series-mean bonds are exact for a layered bar) takes zones in 1D");
   // Plane strain stiffens without bound as nu -> 1/2 (kappa = lambda + mu): the PD
   // rows' dilatation term dominates and the system's condition number grows with it.
   const MaterialSpec& mat = scene.material;

@@ -205,3 +205,45 @@ TEST(StateBased, CoupledBarIsExactForItsLinearField) {
   ASSERT_EQ(t.x.size(), 101u);
   for (size_t n = 0; n < t.x.size(); ++n) EXPECT_NEAR(t.u[n], t.x[n], 1e-11) << "node " << n;
 }
+
+// Two materials in series across a state-based PD band (inputs/plate2d_layered.yaml:
+// E = 1 and 10, nu = 0, so that the exact field is u = x / E(x), v = 0). Each node's
+// state takes its own modulus, so the crossing bonds are as stiff as the mean of their
+// ends: u(4) falls short of 2.2 by an amount first order in delta (halving dx halves
+// it), while three horizons from the interface each layer carries its exact strain,
+// and the coupling's e_r falls with dx.
+TEST(StateBased, LayeredPlateConvergesToTheSeriesSolutionAtFirstOrder) {
+  std::vector<double> error, e_r;
+  for (double dx : {0.05, 0.025}) {
+    SCOPED_TRACE("dx " + std::to_string(dx));
+    SceneOptions o;
+    o.overrides = {"domain.spacing=" + std::to_string(dx)};
+    const RunResult r = testkit::run_file_quiet("inputs/plate2d_layered.yaml", o);
+    ASSERT_TRUE(r.solve && r.solve->converged);
+    ASSERT_GT(r.pd_nodes, 1000);
+    e_r.push_back(std::fabs(r.equilibrium.e_r[0]));
+    if (!is_root()) continue;
+    const NodeTable& t = r.nodes_table;
+    auto mean_u = [&](double x) {
+      double sum = 0;
+      int count = 0;
+      for (size_t n = 0; n < t.x.size(); ++n)
+        if (std::fabs(t.x[n] - x) < 1e-9) sum += t.u[2 * n], ++count;
+      return sum / count;
+    };
+    error.push_back(mean_u(4) / 2.2 - 1);
+    EXPECT_NEAR((mean_u(1) - mean_u(0.5)) / 0.5, 1.0, 5e-4);    // the soft layer's strain
+    EXPECT_NEAR((mean_u(3.5) - mean_u(3)) / 0.5, 0.1, 5e-5);    // the stiff one's
+    double v_max = 0;
+    for (size_t n = 0; n < t.x.size(); ++n) v_max = std::max(v_max, std::fabs(t.u[2 * n + 1]));
+    EXPECT_LT(v_max, 0.01);  // exact: 0; the free edges' PD skin contracts a little
+  }
+  EXPECT_LT(e_r[1], 0.5 * e_r[0]);
+  EXPECT_GT(e_r[0], 1e-5) << "the interface's layer reaches the transitions: not round-off";
+  if (!is_root()) return;
+  ASSERT_EQ(error.size(), 2u);
+  EXPECT_LT(error[0], -0.02);
+  EXPECT_GT(error[0], -0.04);
+  EXPECT_LT(error[1], 0.0);
+  EXPECT_NEAR(error[0] / error[1], 2.0, 0.2);
+}

@@ -2,7 +2,9 @@
 // expectations: the bond-based rows they must reduce to at nu = 1/3 (plane stress)
 // and 1/4 (plane strain), and a direct evaluation of the LPS force of lps_law.hpp,
 // written here from the formulas (dilatation, force state, force density) rather
-// than from the stiffness, on a coupled grid with a non-integer horizon ratio.
+// than from the stiffness, on a coupled grid with a non-integer horizon ratio; with
+// material zones, the same evaluation with each node's force state scaled by its own
+// node's modulus.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -51,7 +53,9 @@ double entry(const Matrix& K, GO r, GO c) {
 // point), written from the formulas - dilatation, force state, force density -
 // rather than from the stiffness: F_i = sum_j mu_ij beta V (t_ij + t_ji) n_ij with
 // theta_i = (d / m_i) sum_j mu_ij w beta V r e_ij and the reference m_i (broken
-// bonds included). mu(g, k): 1 for an intact bond, 0 for a broken one.
+// bonds included). mu(g, k): 1 for an intact bond, 0 for a broken one. scale(g):
+// node g's modulus scale (material zones: its force state is s_g times the base
+// material's, A and B alike); 1 when unset.
 struct DirectLps {
   GO nx, ny;
   int dim;
@@ -59,6 +63,7 @@ struct DirectLps {
   std::function<double(GO, GO)> mu;
   Kokkos::View<pd::StencilEntry*, Kokkos::HostSpace> st;
   std::vector<double> m, theta;
+  std::function<double(GO)> scale = [](GO) { return 1.0; };
 
   bool inside(GO i, GO j) const { return i >= 0 && i < nx && j >= 0 && j < ny; }
   template <class F>
@@ -87,8 +92,8 @@ struct DirectLps {
     std::array<double, 2> F = {0, 0};
     for_each_bond(g, u, [&](GO k, double r, double beta, double n0, double n1, double e) {
       const double w = 1 / r;
-      const double t_gk = A / m[g] * w * r * theta[g] + B / m[g] * w * e;
-      const double t_kg = A / m[k] * w * r * theta[k] + B / m[k] * w * e;
+      const double t_gk = scale(g) * (A / m[g] * w * r * theta[g] + B / m[g] * w * e);
+      const double t_kg = scale(k) * (A / m[k] * w * r * theta[k] + B / m[k] * w * e);
       F[0] += mu(g, k) * beta * V * (t_gk + t_kg) * n0;
       F[1] += mu(g, k) * beta * V * (t_gk + t_kg) * n1;
     });
@@ -161,6 +166,33 @@ std::string coupled_plate_2d(const std::string& plane, double m, const std::stri
          (cracked ? kCrackSegment : "") +
          "job: {type: imposed_displacement, matrix_free: " + (stored ? "false" : "true") +
          ", displacement: {u: \"0\", v: \"0\"}}\n";
+}
+
+// coupled_plate_2d with two material zones (base E = 3): one of E = 6 whose edges lie
+// on grid lines (x = 3 and y = 2, below the PD region, so that elements are scaled
+// too), one of E = 1.5 with edges between them (x = 5.2, y = 6.3); `model` bond or lps.
+const char* kZones = "zones: [{x: [0, 3], y: [2, 10.5], E: 6}, {x: [5.2, 8], y: [6.3, 9], E: 1.5}]";
+std::string zoned_plate_2d(const std::string& model, bool stored, bool cracked = false) {
+  std::string yaml = coupled_plate_2d("stress", 3, "moment", cracked, stored);
+  yaml.replace(yaml.find("plane: stress}"), 14, std::string("plane: stress, ") + kZones + "}");
+  if (model != "lps") yaml.replace(yaml.find("model: lps"), 10, "model: " + model);
+  return yaml;
+}
+
+// The modulus scale of node (i, j) of that plate, from its definition: the mean of
+// the scales at the centres of the cells around it that lie in the grid.
+double zoned_plate_node_scale(GO g) {
+  const GO i = g % 24, j = g / 24;
+  double sum = 0;
+  int cells = 0;
+  for (GO cj = j - 1; cj <= j; ++cj)
+    for (GO ci = i - 1; ci <= i; ++ci) {
+      if (ci < 0 || ci > 22 || cj < 0 || cj > 20) continue;
+      const double x = 0.5 * (double(ci) + 0.5), y = 0.5 * (double(cj) + 0.5);
+      sum += x < 3 && y > 2 ? 2.0 : x > 5.2 && x < 8 && y > 6.3 && y < 9 ? 0.5 : 1.0;
+      ++cells;
+    }
+  return sum / cells;
 }
 
 // Whether the bond between nodes a and b (grid of spacing 0.5, 24 nodes a row)
@@ -266,22 +298,98 @@ TEST(LpsRows, PdRowsEqualADirectEvaluationOfTheStateBasedForce) {
   }
 }
 
+// Material zones with the state-based model: each node's force state takes its own
+// node's modulus scale (material_zones.hpp, node_scale), so that K u = -V F with F the
+// direct evaluation's, each t_gk times s_g. The zones' edges lie on grid lines and
+// between them, inside the PD region (where bulk rows of one zone are copied times
+// its scale) and across its edge; element rows take the cell-centre scale, as the
+// bond-based model's do.
+TEST(LpsRows, ZonedRowsGiveEachNodesStateItsOwnModulus) {
+  const Model model = build_model(testkit::scene_from(zoned_plate_2d("lps", true)), testkit::world());
+  const Matrix K = matrix_of(zoned_plate_2d("lps", true));
+  const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
+  DirectLps direct{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
+                   [](GO, GO) { return 1.0; },
+                   Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                       pd::make_stencil(2, 3, pd::PartialVolumeRule::HHB, true)),
+                   {}, {}, zoned_plate_node_scale};
+  const std::vector<double> u = wavy_field(24, 22, 2, dx);
+  direct.dilatations(u);
+  int bulk_rows = 0;
+  EXPECT_EQ(expect_pd_rows_match(K, model, direct, u, &bulk_rows), 17 * 16);
+  EXPECT_GT(bulk_rows, 20);
+  // The zones matter: a node in the stiff zone's bulk, one on its edge x = 3 (half
+  // of each material) and one in the soft zone differ from one material by far more
+  // than the tolerance.
+  DirectLps one = direct;
+  one.scale = [](GO) { return 1.0; };
+  for (GO g : {3 + 24 * 14, 6 + 24 * 14, 13 + 24 * 15}) {
+    EXPECT_GT(std::fabs(one.force(g, u)[0] - direct.force(g, u)[0]), 1e-2 * std::fabs(one.force(g, u)[0])) << g;
+  }
+  EXPECT_DOUBLE_EQ(zoned_plate_node_scale(6 + 24 * 14), 1.5);
+  // Every FEM node's row (its elements, some of them in the stiff zone) is the
+  // bond-based model's.
+  const Matrix K_bond = matrix_of(zoned_plate_2d("bond", true));
+  int fem_rows = 0;
+  for (GO g = 0; g < 24 * 22; ++g) {
+    if (model.grid.y(g) >= 3 - 1e-9 && model.grid.x(g) <= 8 + 1e-9) continue;  // a PD node
+    for (int a = 0; a < 2; ++a)
+      for (const auto& [key, value] : K_bond)
+        if (key.first == 2 * g + a) {
+          EXPECT_NEAR(entry(K, key.first, key.second), value, 1e-15) << g;  // entries O(1)
+        }
+    fem_rows += model.grid.x(g) < 3 && model.grid.y(g) > 2 && model.grid.y(g) < 3;  // in the stiff zone
+  }
+  EXPECT_EQ(fem_rows, 6);
+}
+
+// The zoned plate with the pre-crack: bond factors 0 or 1 (the zones kept out of
+// them, src/model/model.cpp) and each node's own scale, together.
+TEST(LpsRows, ZonedCrackedRowsGiveEachNodesStateItsOwnModulus) {
+  const Matrix K = matrix_of(zoned_plate_2d("lps", true, true));
+  const Model model = build_model(testkit::scene_from(zoned_plate_2d("lps", true, true)), testkit::world());
+  const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
+  DirectLps direct{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
+                   [](GO a, GO b) { return crosses_test_crack(a, b) ? 0.0 : 1.0; },
+                   Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                       pd::make_stencil(2, 3, pd::PartialVolumeRule::HHB, true)),
+                   {}, {}, zoned_plate_node_scale};
+  const std::vector<double> u = wavy_field(24, 22, 2, dx);
+  direct.dilatations(u);
+  EXPECT_EQ(expect_pd_rows_match(K, model, direct, u), 17 * 16);
+}
+
+// One zone over the whole plate: every row is the base material's times its scale,
+// bulk rows (copied times the scale) and edge rows (computed) alike.
+TEST(LpsRows, AZoneOverTheWholeGridScalesEveryRow) {
+  const std::string base = coupled_plate_2d("stress", 3, "moment", false, true);
+  std::string zoned = base;
+  zoned.replace(zoned.find("plane: stress}"), 14, "plane: stress, zones: [{x: [0, 11.5], y: [0, 10.5], E: 7.5}]}");
+  const Matrix K = matrix_of(base), K_zoned = matrix_of(zoned);
+  ASSERT_EQ(K.size(), K_zoned.size());
+  std::map<GO, double> row_max;
+  for (const auto& [key, value] : K) row_max[key.first] = std::max(row_max[key.first], std::fabs(value));
+  for (const auto& [key, value] : K)
+    EXPECT_NEAR(entry(K_zoned, key.first, key.second), 2.5 * value, 1e-14 * row_max[key.first]);
+}
+
 // The matrix-free state-based operator (lps_matrix_free.cpp) against the assembled
 // rows applied in global column order (ordered_apply), coupled and complement, 1D and
 // 2D (intact and cracked), with the PD region at the grid's edge and in its bulk;
 // and the force across a 1D transition from both.
 TEST(LpsRows, MatrixFreeApplyEqualsTheAssembledRows) {
-  for (int variant : {1, 2, 3}) {  // 1D, 2D, 2D with a pre-crack
+  for (int variant : {1, 2, 3, 4}) {  // 1D, 2D, 2D with a pre-crack, 2D with material zones
     const int dim = variant == 1 ? 1 : 2;
     const bool cracked = variant == 3;
-    SCOPED_TRACE("dim " + std::to_string(dim) + (cracked ? " cracked" : ""));
+    SCOPED_TRACE("dim " + std::to_string(dim) + (cracked ? " cracked" : "") + (variant == 4 ? " zoned" : ""));
     const std::string yaml =
         dim == 1 ? "domain: {dimension: 1, x: [0, 29.5], spacing: 0.5}\n"
                    "material: {E: 3, area: 0.6}\n"
                    "regions: {pd: [{x: [0, 6]}, {x: [12, 20]}]}\n"
                    "peridynamics: {m: 2.5, model: lps, partial_volume: moment}\n"
                    "job: {type: imposed_displacement, displacement: {u: \"0\"}}\n"
-                 : coupled_plate_2d("stress", 3, "moment", cracked, false);
+                 : variant == 4 ? zoned_plate_2d("lps", false)
+                                : coupled_plate_2d("stress", 3, "moment", cracked, false);
     const Model model = build_model(testkit::scene_from(yaml), testkit::world());
     const Families families = build_families(model, testkit::world());
     const GO n_dofs = model.owned_dofs();

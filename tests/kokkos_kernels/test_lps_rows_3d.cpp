@@ -8,7 +8,9 @@
 // - on a quadratic field, with moment-matched weights, Navier's operator at nu = 0.3
 //   in every row whose partners' horizons are whole, PD and FEM alike;
 // - the matrix-free operator (lps_matrix_free.cpp) and its force across a plane
-//   against the assembled rows, coupled and complement.
+//   against the assembled rows, coupled and complement;
+// - with a material zone, the direct evaluation with each node's state scaled by
+//   its node's modulus.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -54,13 +56,15 @@ Problem3D lps_problem(GO nx, GO ny, GO nz, double m, bool moment, double nu, con
 // The LPS force density on the whole grid (every node a material point), from the
 // formulas of lps_law.hpp with w = 1 / r: m_i = sum beta V r (broken bonds
 // included), theta_i = (3 / m_i) sum mu beta V e_ij, F_i = sum mu beta V (t_ij + t_ji)
-// n_ij; mu(i, j) is 1 for an intact bond and 0 for a broken one.
+// n_ij; mu(i, j) is 1 for an intact bond and 0 for a broken one; scale(g) node g's
+// modulus scale (material zones: its force state is s_g times the base one's).
 struct DirectLps3D {
   GridDesc grid;
   double V, A, B;
   std::vector<pd::StencilEntry> st;
   std::function<double(GO, GO)> mu;
   std::vector<double> m, theta;
+  std::function<double(GO)> scale = [](GO) { return 1.0; };
 
   template <class F>
   void for_each_bond(GO g, const std::function<double(GO, int)>& u, F&& f) const {
@@ -90,8 +94,8 @@ struct DirectLps3D {
     std::array<double, 3> F{};
     for_each_bond(g, u, [&](GO q, double r, double beta, const double* n, double ext) {
       const double w = 1 / r;
-      const double t_gq = A / m[size_t(g)] * w * r * theta[size_t(g)] + B / m[size_t(g)] * w * ext;
-      const double t_qg = A / m[size_t(q)] * w * r * theta[size_t(q)] + B / m[size_t(q)] * w * ext;
+      const double t_gq = scale(g) * (A / m[size_t(g)] * w * r * theta[size_t(g)] + B / m[size_t(g)] * w * ext);
+      const double t_qg = scale(q) * (A / m[size_t(q)] * w * r * theta[size_t(q)] + B / m[size_t(q)] * w * ext);
       for (int a = 0; a < 3; ++a) F[size_t(a)] += mu(g, q) * beta * V * (t_gq + t_qg) * n[a];
     });
     return F;
@@ -158,6 +162,56 @@ TEST(LpsRows3D, PdRowsEqualADirectEvaluationOfTheStateBasedForce) {
         test3d::apply_rows(p, rows, [&](GO n, int a) { return rigid_body_mode(p.grid, n, a, k); }, &scale);
     for (size_t r = 0; r < Kv.size(); ++r) EXPECT_LE(std::fabs(Kv[r]), 1e-11 * scale[r]) << "mode " << k << " row " << r;
   }
+}
+
+// Material zones in 3D: a zone of three times the modulus whose x face lies between
+// grid planes and whose z face lies between others, across the PD region. Each node's
+// state takes the mean scale of the eight cells around it (at their centres):
+// K u = -V F with the direct evaluation's t_gq times s_g.
+TEST(LpsRows3D, ZonedRowsGiveEachNodesStateItsOwnModulus) {
+  Problem3D p = lps_problem(11, 10, 9, 1.4, false, 0.3, [](GO i, GO, GO) { return i <= 6; }, kCoupledRule,
+                            PartialVolumeRule::FullArea);
+  const GridDesc& gr = p.grid;
+  const double x_face = gr.x0 + 3.3 * gr.dx, z_face = gr.z0 + 4.2 * gr.dx;
+  p.in.zones.boxes = to_device("zone", std::vector<Box>{{-1.0, x_face, -1.0, 1.0, z_face, 1.0}});
+  p.in.zones.scale = to_device("zone_scale", std::vector<double>{3.0});
+  const CoupledRows rows = assemble_coupled_rows(p.in);
+  auto node_scale = [&](GO g) {
+    double sum = 0;
+    int cells = 0;
+    for (GO ck = gr.iz(g) - 1; ck <= gr.iz(g); ++ck)
+      for (GO cj = gr.iy(g) - 1; cj <= gr.iy(g); ++cj)
+        for (GO ci = gr.ix(g) - 1; ci <= gr.ix(g); ++ci) {
+          if (ci < 0 || cj < 0 || ck < 0 || ci >= gr.nx - 1 || cj >= gr.ny - 1 || ck >= gr.nz - 1) continue;
+          const double x = gr.x0 + gr.dx * (double(ci) + 0.5), z = gr.z0 + gr.dx * (double(ck) + 0.5);
+          sum += x < x_face && z > z_face ? 3.0 : 1.0;
+          ++cells;
+        }
+    return sum / cells;
+  };
+  const double E = p.E, nu = 0.3, mu = E / (2 * (1 + nu)), K = E / (3 * (1 - 2 * nu));
+  DirectLps3D direct{p.grid, p.in.node_volume, 3 * K - 5 * mu, 15 * mu, to_host_vector(p.in.stencil),
+                     [](GO, GO) { return 1.0; }, {}, {}, node_scale};
+  const auto u = [&](GO n, int a) { return wavy(p.grid, n, a); };
+  direct.dilatations(u);
+  DirectLps3D one = direct;
+  one.scale = [](GO) { return 1.0; };
+  std::vector<double> term;
+  const std::vector<double> Ku = test3d::apply_rows(p, rows, u, &term);
+  int pd_rows = 0, zoned_rows = 0;
+  for (GO n = 0; n < p.own.count; ++n) {
+    const GO g = p.own.first + n;
+    if (!p.region[size_t(g)]) continue;
+    const std::array<double, 3> F = direct.force(g, u), F1 = one.force(g, u);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(Ku[size_t(3 * n + a)], -p.in.node_volume * F[size_t(a)], 1e-11 * term[size_t(3 * n + a)])
+          << "node " << g << " component " << a;
+    ++pd_rows;
+    zoned_rows += std::fabs(F1[0] - F[0]) > 1e-3 * std::fabs(F1[0]);  // rows the zone changes
+  }
+  EXPECT_GT(plain_sum_over_ranks(double(pd_rows), MPI_COMM_WORLD), 600.0);
+  EXPECT_GT(plain_sum_over_ranks(double(zoned_rows), MPI_COMM_WORLD), 100.0);
+  EXPECT_DOUBLE_EQ(node_scale(gr.node(3, 4, 4)), 1.5);  // two of its eight cells in the zone
 }
 
 // With A = 3 K - 5 mu = 0 (nu = 1/4) an LPS row is its pair term, (30 mu / m) beta V^2

@@ -398,8 +398,8 @@ INSTANTIATE_TEST_SUITE_P(
         // State-based PD (peridynamics.model: lps): what it does not do yet, and its limits.
         BadScene{"lps_unknown_model", kStatic, {"peridynamics.model=ordinary"}, "'peridynamics.model': unknown model 'ordinary' (expected bond or lps)"},
         BadScene{"lps_micromodulus", kStatic, {"peridynamics.model=lps", "peridynamics.micromodulus=5"}, "'peridynamics.micromodulus': only with model: bond"},
+        BadScene{"lps_zones_1d", kStatic, {"peridynamics.model=lps", "material.zones=[{x: [0, 0.5], E: 2}]"}, "'material.zones': not available with peridynamics.model: lps in 1D"},
         BadScene{"lps_large_m", kStatic, {"peridynamics.model=lps", "peridynamics.m=7"}, "model: lps supports horizon ratios m <= 6, got m = 7"},
-        BadScene{"lps_zones", kStatic, {"peridynamics.model=lps", "material.zones=[{x: [0, 0.5], E: 2}]"}, "'material.zones' is not available with peridynamics.model: lps yet"},
         BadScene{"lps_nu_half", kCracked, {"peridynamics.model=lps", "material.nu=0.5", "material.plane=strain"}, "'material.nu': must lie in (-1, 0.5), got 0.5"},
         BadScene{"fracture_imposed", kGood + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bonds break under load: it needs job.type: static"},
         BadScene{"fracture_no_pd", kFracture, {"regions.pd=[]"}, "'fracture': the scene has no PD region"},
