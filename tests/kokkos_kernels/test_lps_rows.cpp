@@ -373,6 +373,31 @@ TEST(LpsRows, AZoneOverTheWholeGridScalesEveryRow) {
     EXPECT_NEAR(entry(K_zoned, key.first, key.second), 2.5 * value, 1e-14 * row_max[key.first]);
 }
 
+// All PD with zones, the rows are the Hessian of an energy (each node's LPS strain
+// energy times its own scale), so K is symmetric; and every bond's force acts on its
+// two ends oppositely, so each column sums to zero (Newton's third law).
+TEST(LpsRows, ZonedAllPdRowsAreSymmetricAndBalanced) {
+  std::string yaml = plate(21, "stress", 0.2, "lps", "");
+  yaml.replace(yaml.find("plane: stress}"), 14,
+               "plane: stress, zones: [{x: [0, 8.5], y: [0, 20], E: 10}, {x: [12, 16], y: [5.3, 9.7], E: 0.5}]}");
+  const Matrix K = matrix_of(yaml);
+  double scale = 0;
+  for (const auto& [key, value] : K) scale = std::max(scale, std::fabs(value));
+  std::map<GO, double> column_sum;
+  int asymmetric = 0;
+  for (const auto& [key, value] : K) {
+    asymmetric += std::fabs(value - entry(K, key.second, key.first)) > 1e-13 * scale;
+    column_sum[key.second] += value;
+  }
+  EXPECT_EQ(asymmetric, 0);
+  for (const auto& [col, sum] : column_sum) EXPECT_NEAR(sum, 0.0, 1e-12 * scale) << "column " << col;
+  // The zones matter: the rows differ from one material's.
+  const Matrix K_one = matrix_of(plate(21, "stress", 0.2, "lps", ""));
+  int differing = 0;
+  for (const auto& [key, value] : K) differing += std::fabs(value - entry(K_one, key.first, key.second)) > 1e-3 * scale;
+  EXPECT_GT(differing, 1000);
+}
+
 // The matrix-free state-based operator (lps_matrix_free.cpp) against the assembled
 // rows applied in global column order (ordered_apply), coupled and complement, 1D and
 // 2D (intact and cracked), with the PD region at the grid's edge and in its bulk;
