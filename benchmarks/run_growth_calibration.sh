@@ -36,5 +36,5 @@ strip 0.1 0.65 "bond 3D m=3" --dim 3
 $PY benchmarks/centre_crack_convergence.py --ratio 1.45 --calibrations growth
 $PY benchmarks/centre_crack_convergence.py --calibrations classical --spacings 0.2,0.1,0.05 --append
 # State-based at nu = 0.2 with its own R (the strip's, above).
-$PY benchmarks/centre_crack_convergence.py --pd-model lps --ratio 1.34 --spacings 0.1,0.05 --append
+$PY benchmarks/centre_crack_convergence.py --pd-model lps --ratio 1.37 --spacings 0.1,0.05 --append
 $PY benchmarks/report.py

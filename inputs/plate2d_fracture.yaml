@@ -25,7 +25,7 @@
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.model=grow
 # s0 = growth: s0 calibrated for a growing crack (fracture.dissipation_ratio: measured,
 # the energy per unit area a growing crack of these bonds dissipates over G0, measured on
-# inputs/strip2d_stable_crack.yaml: 1.45 for bond-based PD at m = 3, 1.34 for the
+# inputs/strip2d_stable_crack.yaml: 1.45 for bond-based PD at m = 3, 1.37 for the
 # state-based model at nu = 0.2; docs/fracture.md, "Calibrating s0 for growth").
 # Measured (coupled, 120 load steps, 2 ranks): peak 0.896 of LEFM at dx = 0.1, 0.965 at
 # dx = 0.05, 0.995 at 0.025 (the classical s0: 1.076, 1.169), the error falling with
@@ -34,7 +34,7 @@
 parameters:
   model: coupled   # coupled | pd | grow
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.2)
-  s0: classical    # classical | growth (R measured for the lattice: 1.45 bond, 1.34 lps)
+  s0: classical    # classical | growth (R measured for the lattice: 1.45 bond, 1.37 lps)
 variants:
   model:
     pd: {regions.pd: all}

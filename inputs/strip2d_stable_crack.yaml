@@ -32,14 +32,14 @@
 # (G = 0.92 G0), straight, to x = 6.4 at lambda = 1 (G = 1.29 G0); no step breaks more
 # than 1 % of the bonds; dissipated 1.39 G0 times the new crack area.
 # s0 = growth: s0 / sqrt(R), R measured for the lattice (fracture.dissipation_ratio:
-# measured; 1.45 bond-based, 1.34 state-based at nu = 0.2; docs/fracture.md,
+# measured; 1.45 bond-based, 1.37 state-based at nu = 0.2; docs/fracture.md,
 # "Calibrating s0 for growth"): the dissipated energy is then G0 per unit of new crack
 # to within 10 % (1.08 at dx = 0.1, 0.99 at dx = 0.05), and the tip reaches x = 7.0.
 #   fempd run inputs/strip2d_stable_crack.yaml --set parameters.s0=growth
 parameters:
   model: coupled   # coupled | pd
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.2)
-  s0: classical    # classical | growth (R measured for the lattice: 1.45 bond, 1.34 lps)
+  s0: classical    # classical | growth (R measured for the lattice: 1.45 bond, 1.37 lps)
 variants:
   model:
     pd: {regions.pd: all}

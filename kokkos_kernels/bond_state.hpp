@@ -15,27 +15,46 @@
 
 namespace fempd::pd {
 
+// A crack segment (x0, y0) -> (x1, y1). on_line: how near (a length) a point must be
+// to a line to count as on it. Node coordinates carry round-off (x0 + i dx), so a node
+// on the crack's line, or a bond through a crack's end point, would otherwise fall on
+// one side or the other by the sign of that round-off, and mirror images of one bond
+// differently: a symmetric pre-crack came out asymmetric at its tips. make_crack
+// sets it to the grid's region tolerance (kOnGridTolerance dx, or the coordinates'
+// resolution where that is coarser: grid.hpp).
 struct CrackSegment {
   double x0, y0, x1, y1;
+  double on_line = 0.0;
 };
+
+inline CrackSegment make_crack(double x0, double y0, double x1, double y1, const GridDesc& grid) {
+  return {x0, y0, x1, y1, region_tolerance(grid)};
+}
+
+// The sign of a cross product whose length factor is `length`: 0 within on_line.
+KOKKOS_INLINE_FUNCTION int side(double cross, double length, double on_line) {
+  const double t = on_line * length;
+  return cross > t ? 1 : cross < -t ? -1 : 0;
+}
 
 // Which side of the crack's line (x0, y0) -> (x1, y1) a point lies on: true on the
 // left or on the line. A node on the line counts as left, so each node has one side
 // whatever bond is tested, and a crack drawn through a row of nodes leaves no bond
 // across it intact (it acts as a crack a hair to the right of that row).
 KOKKOS_INLINE_FUNCTION bool left_of(const CrackSegment& c, double x, double y) {
-  return (c.x1 - c.x0) * (y - c.y0) - (c.y1 - c.y0) * (x - c.x0) >= 0.0;
+  const double cx = c.x1 - c.x0, cy = c.y1 - c.y0;
+  return side(cx * (y - c.y0) - cy * (x - c.x0), Kokkos::Experimental::sqrt(cx * cx + cy * cy), c.on_line) >= 0;
 }
 
 // A bond a -> b crosses the crack when its ends lie on two sides of the crack's line
 // and the crack's ends lie on two sides of (or on) the bond's line: the segments meet,
-// the crack's end points included.
+// the crack's end points included (a bond through an end point is cut).
 KOKKOS_INLINE_FUNCTION bool bond_crosses(const CrackSegment& c, double xa, double ya, double xb, double yb) {
   if (left_of(c, xa, ya) == left_of(c, xb, yb)) return false;
-  const double ex = xb - xa, ey = yb - ya;
-  const double o0 = ex * (c.y0 - ya) - ey * (c.x0 - xa);
-  const double o1 = ex * (c.y1 - ya) - ey * (c.x1 - xa);
-  return (o0 <= 0.0 && o1 >= 0.0) || (o0 >= 0.0 && o1 <= 0.0);
+  const double ex = xb - xa, ey = yb - ya, len = Kokkos::Experimental::sqrt(ex * ex + ey * ey);
+  const int s0 = side(ex * (c.y0 - ya) - ey * (c.x0 - xa), len, c.on_line);
+  const int s1 = side(ex * (c.y1 - ya) - ey * (c.x1 - xa), len, c.on_line);
+  return s0 * s1 <= 0;
 }
 
 // The factor of every bond of `list` (owned nodes from n0): zone scale (bond_scale,

@@ -140,11 +140,11 @@ fempd_add_cli_test(NAME cli.table2_gamma3 RANKS 2
   ARGS run inputs/bar1d_table2.yaml --set parameters.gamma=3 --out ${CMAKE_BINARY_DIR}/cli_runs/t2g3
   EXPECT_OUTPUT "e_r +x: +2.954210e-04.*FEM force +0.0072040, PD force flux +0.0072120")
 # The scenes' `s0: growth` variant takes the R measured for the lattice the other
-# variants choose (src/scene/measured_dissipation.cpp): 1.34 for the state-based strip.
+# variants choose (src/scene/measured_dissipation.cpp): 1.37 for the state-based strip.
 fempd_add_cli_test(NAME cli.growth_ratio_follows_the_model RANKS 1 2
   ARGS run inputs/strip2d_stable_crack.yaml --set parameters.s0=growth --set parameters.pd_model=lps
        --set fracture.load_steps=null --set "fracture.load_factors=[0.1]" --out ${CMAKE_BINARY_DIR}/cli_runs/strip_lps_growth-np@NP@
-  EXPECT_OUTPUT "s0 = 0.058[0-9]* from G0 = 0.001, divided by sqrt\\(1.34\\) for growth \\(fracture.dissipation_ratio: measured for state-based 2D, m = 3, nu = 0.2")
+  EXPECT_OUTPUT "s0 = 0.0577[0-9]* from G0 = 0.001, divided by sqrt\\(1.37\\) for growth \\(fracture.dissipation_ratio: measured for state-based 2D, m = 3, nu = 0.2")
 fempd_add_cli_test(NAME cli.no_subcommand RANKS 1 2 ARGS EXPECT_FAIL "subcommand")
 fempd_add_cli_test(NAME cli.cube_nu RANKS 1 2 ARGS run inputs/cube3d_patch.yaml --set material.nu=0.3
   EXPECT_FAIL "scene key 'material.nu': bond-based PD in 3D has nu = 1/4, got 0.3")

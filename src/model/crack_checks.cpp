@@ -82,7 +82,7 @@ std::vector<long long> check_cracks(const Model& model, const pd::NeighborList& 
     if (const GO e = element_on_crack(grid, model.pd_boxes, spec); e >= 0)
       throw Error("scene key '" + spec.where + "': the crack runs through the finite element with lower-left node " +
                   point_text(grid, e) + keep_inside);
-    const pd::CrackSegment seg{spec.x0, spec.y0, spec.x1, spec.y1};
+    const pd::CrackSegment seg = pd::make_crack(spec.x0, spec.y0, spec.x1, spec.y1, grid);
     long long mine = 0, fem_end = 0;
     Kokkos::parallel_reduce(
         "fempd::cracks::census", RangePolicy(0, n_owned),

@@ -172,7 +172,7 @@ Families build_families(const Model& model, MPI_Comm comm, const Families* previ
     fam.list = pd::build_neighbor_list(model.grid, model.owned.first, n_owned, model.owned_is_pd, fam.stencil,
                                        nullptr, model.zones.cutouts);
     std::vector<pd::CrackSegment> segments;
-    for (const CrackSpec& c : model.cracks) segments.push_back({c.x0, c.y0, c.x1, c.y1});
+    for (const CrackSpec& c : model.cracks) segments.push_back(pd::make_crack(c.x0, c.y0, c.x1, c.y1, model.grid));
     // The farthest bond component, as the zones' row test takes it.
     const double reach = double(pd::stencil_radius(model.m)) * model.grid.dx;
     // A bond-based bond takes its zones' series mean into its factor; a state-based

@@ -12,9 +12,10 @@ namespace {
 // (benchmarks/growth_dissipation.py) at dx = 0.05 in 2D and at dx = 0.1 in 3D (the
 // slab, inputs/strip3d_stable_crack.yaml), coupled, moment-matched weights, no surface
 // correction; docs/benchmarks.md, "Crack growth: calibrating s0 for growth". At m = 3
-// in 2D, 1.45: fempd's scenes' value, within the 1.41-1.48 of dx = 0.05 and 0.025.
-// Not m = 5: there the strip's crack leaves its line (docs/fracture.md), so the strip
-// does not measure a straight crack's R.
+// in 2D, 1.45: fempd's scenes' value, within the 1.44-1.51 of dx = 0.05 and 0.025. The
+// 2D entries were measured after pre-cracks' end points were made exact (2026-12-24,
+// kokkos_kernels/bond_state.hpp: before, the m = 5 strip's crack left its line); the 3D
+// one before, when the same change moved the 2D coarsest strip's R by 0.3 %.
 struct Entry {
   PeridynamicsSpec::Model model;
   int dim;
@@ -24,11 +25,12 @@ struct Entry {
 };
 
 constexpr Entry kTable[] = {
-    {PeridynamicsSpec::Model::Bond, 2, 2, 0.0, 2.00},
+    {PeridynamicsSpec::Model::Bond, 2, 2, 0.0, 2.01},
     {PeridynamicsSpec::Model::Bond, 2, 3, 0.0, 1.45},
-    {PeridynamicsSpec::Model::Bond, 2, 4, 0.0, 1.27},
+    {PeridynamicsSpec::Model::Bond, 2, 4, 0.0, 1.31},
+    {PeridynamicsSpec::Model::Bond, 2, 5, 0.0, 1.25},
     {PeridynamicsSpec::Model::Bond, 3, 3, 0.0, 1.27},
-    {PeridynamicsSpec::Model::Lps, 2, 3, 0.2, 1.34},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.2, 1.37},
 };
 
 std::string describe(const Entry& e) {

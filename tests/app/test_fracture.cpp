@@ -100,22 +100,18 @@ TEST(Fracture, CentreCrackGrowsThroughThePlate) {
                 1e-8);
   }
   // Overall equilibrium through the history: while the plate is elastic the
-  // imbalance is the coupling's own, the same at every step (the load scales out) to
-  // the solver's accuracy, and small (moment-matched weights, docs/balance.md).
-  const double elastic = fr.history[0].imbalance[1];
-  EXPECT_GT(std::fabs(elastic), 0.0);
-  EXPECT_LT(std::fabs(elastic), 1e-4);
-  for (size_t k = 0; k < first_break; ++k)
-    EXPECT_NEAR(fr.history[k].imbalance[1], elastic, 1e-4 * std::fabs(elastic)) << "step " << k + 1;
+  // imbalance is the coupling's own. The plate and its pre-crack are symmetric about
+  // y = 0 and the weights moment-matched (docs/balance.md), so along the load it is
+  // the solver's accuracy (each solve stops at a relative residual of 1e-10) at every
+  // step. (It read 2e-6 while round-off decided which bonds through the crack's end
+  // points were cut, on one side of the crack and not on the other: bond_state.hpp.)
+  double elastic = 0;
+  for (size_t k = 0; k < first_break; ++k) elastic = std::max(elastic, std::fabs(fr.history[k].imbalance[1]));
+  EXPECT_LT(elastic, 1e-8);
   // Once bonds with a FEM end are stretched past s0 the crack has reached the
-  // transition, where a PD row's bond to a FEM node has no partner in the FEM row:
-  // the imbalance says so, by orders of magnitude.
-  if (fr.reached_fem) {
-    double after = 0;
-    for (size_t k = size_t(fr.reached_fem_step - 1); k < fr.history.size(); ++k)
-      after = std::max(after, std::fabs(fr.history[k].imbalance[1]));
-    EXPECT_GT(after, 100 * std::fabs(elastic));
-  }
+  // transition, where a PD row's bond to a FEM node has no partner in the FEM row.
+  // The overall sums do not show it here: the crack stays symmetric about y = 0 and
+  // x = 0, so the transitions' imbalances cancel in them. The warning below does.
   // The steps that broke more than 1 % of the bonds (fracture.step_warning_fraction)
   // are named, and only those; the run through the width has at least one.
   std::vector<int> large;

@@ -97,7 +97,7 @@ TEST(BondState, ACrackThroughARowOfNodesLeavesNoBondAcrossIt) {
   const GridDesc& g = L.grid;
   const double yc = g.y0 + 8 * g.dx, xa = g.x0 + 4 * g.dx, xb = g.x0 + 15 * g.dx;
   const auto factor = host_copy(pd::bond_factors(g, L.own.first, L.list, MaterialZones{}, 0.0,
-                                                 cracks_view({{xa, yc, xb, yc}})));
+                                                 cracks_view({pd::make_crack(xa, yc, xb, yc, g)})));
   const auto off = host_copy(L.list.offsets);
   const auto nbr = host_copy(L.list.neighbor);
   for (GO n = 0; n < L.own.count; ++n)
@@ -115,6 +115,52 @@ TEST(BondState, ACrackThroughARowOfNodesLeavesNoBondAcrossIt) {
       }
       EXPECT_EQ(factor(q), across ? 0.0 : 1.0) << "bond " << a << " - " << b;
     }
+}
+
+// A crack midway between two node rows, ending on grid columns, on a grid whose
+// coordinates carry round-off (origin off zero, x0 + i dx): many bonds pass exactly
+// through its end points, and each is cut (the end points are part of the crack),
+// whichever side the round-off of its ends' coordinates puts it on. The expectation
+// is integer geometry in half spacings, exact, so the cut bonds are mirror images of
+// each other about the crack's line, as the scene is (a round-off tie-break made them
+// not: the m = 5 strip's crack then left its line, docs/fracture.md).
+TEST(BondState, BondsThroughACracksEndPointsAreCutOnBothSides) {
+  for (double m : {3.0, 5.0}) {
+    SCOPED_TRACE("m " + std::to_string(m));
+    Lattice L;
+    L.grid.dim = 2, L.grid.nx = 31, L.grid.ny = 24, L.grid.x0 = -1.03, L.grid.y0 = -0.575, L.grid.dx = 0.05;
+    L.own = block_partition(L.grid.num_nodes(), mpi_rank(testkit::world()), mpi_size(testkit::world()));
+    L.is_pd = DeviceView<std::uint8_t*>("test::is_pd", L.own.count);
+    Kokkos::deep_copy(L.is_pd, 1);
+    L.stencil = pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, true);
+    L.list = pd::build_neighbor_list(L.grid, L.own.first, L.own.count, L.is_pd, L.stencil);
+    const GridDesc& g = L.grid;
+    // The crack y = y0 + 11.5 dx (between rows 11 and 12), x from column 7 to column 22.
+    const double yc = g.y0 + 11.5 * g.dx, xa = g.x0 + 7 * g.dx, xb = g.x0 + 22 * g.dx;
+    const auto factor = host_copy(pd::bond_factors(g, L.own.first, L.list, MaterialZones{}, 0.0,
+                                                   cracks_view({pd::make_crack(xa, yc, xb, yc, g)})));
+    const auto off = host_copy(L.list.offsets);
+    const auto nbr = host_copy(L.list.neighbor);
+    long long cut = 0, through_ends = 0;
+    for (GO n = 0; n < L.own.count; ++n)
+      for (size_t q = off(n); q < off(n + 1); ++q) {
+        const GO a = L.own.first + n, b = nbr(q);
+        // Rows in half spacings from the crack's line (odd integers), columns in spacings.
+        const long long ya = 2 * g.iy(a) - 23, yb = 2 * g.iy(b) - 23, ia = g.ix(a), ib = g.ix(b);
+        bool crosses = false;
+        if ((ya < 0) != (yb < 0)) {
+          // The crossing's x times (ya - yb) > 0 (a below: flip): ia (ya - yb) + (ib - ia) ya.
+          const long long den = ya > yb ? ya - yb : yb - ya, num = ya > yb ? ia * (ya - yb) + (ib - ia) * ya
+                                                                            : ib * (yb - ya) + (ia - ib) * yb;
+          crosses = num >= 7 * den && num <= 22 * den;
+          through_ends += num == 7 * den || num == 22 * den;
+        }
+        EXPECT_EQ(factor(q), crosses ? 0.0 : 1.0) << "bond " << a << " - " << b;
+        cut += factor(q) == 0.0;
+      }
+    EXPECT_GT(sum_over_ranks(through_ends, testkit::world()), 8) << "bonds through the end points must be tested";
+    EXPECT_GT(sum_over_ranks(cut, testkit::world()), 100);
+  }
 }
 
 TEST(BondState, ZoneScalesAreFoldedIntoTheFactors) {

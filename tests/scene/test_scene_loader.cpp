@@ -278,8 +278,8 @@ TEST(SceneLoader, FractureEnergyGivesTheCriticalStretchOfTheModel) {
 
 // `fracture.dissipation_ratio: measured` takes the R of the scene's lattice from the
 // table of src/scene/measured_dissipation.cpp, which the docs quote (docs/fracture.md,
-// "Calibrating s0 for growth": 2.00, 1.45, 1.27 at m = 2, 3, 4 in 2D, 1.27 at m = 3 in
-// 3D; state-based at nu = 0.2 and m = 3: 1.34); the refusals are below
+// "Calibrating s0 for growth": 2.01, 1.45, 1.31, 1.25 at m = 2, 3, 4, 5 in 2D, 1.27 at
+// m = 3 in 3D; state-based at nu = 0.2 and m = 3: 1.37); the refusals are below
 // (fracture_ratio_unmeasured_*).
 TEST(SceneLoader, MeasuredDissipationRatioIsTheLatticesOwn) {
   const std::string statics =
@@ -297,7 +297,7 @@ TEST(SceneLoader, MeasuredDissipationRatioIsTheLatticesOwn) {
   double R = 0;
   std::string lattice;
   // Bond-based, plane stress: G0 = 9 E s0^2 delta / (4 pi), delta = m dx.
-  for (const auto& [m, ratio] : {std::pair{2, 2.00}, std::pair{3, 1.45}, std::pair{4, 1.27}}) {
+  for (const auto& [m, ratio] : {std::pair{2, 2.01}, std::pair{3, 1.45}, std::pair{4, 1.31}, std::pair{5, 1.25}}) {
     const double delta = m * 0.5;
     const double s0 = s0_of({"peridynamics.m=" + std::to_string(m)}, &R, &lattice);
     EXPECT_EQ(R, ratio) << "m = " << m;
@@ -309,7 +309,7 @@ TEST(SceneLoader, MeasuredDissipationRatioIsTheLatticesOwn) {
   EXPECT_EQ(R, 1.45);
   // State-based at nu = 0.2 (the scenes' `pd_model: lps`), m = 3.
   s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.2"}, &R, &lattice);
-  EXPECT_EQ(R, 1.34);
+  EXPECT_EQ(R, 1.37);
   EXPECT_EQ(lattice, "state-based 2D, m = 3, nu = 0.2, moment-matched weights");
   // 3D bond-based at m = 3: G0 = 6 E s0^2 delta / 5.
   SceneOptions cube;
