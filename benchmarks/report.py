@@ -727,6 +727,9 @@ def lps_section(rows, out):
         out.append("The standard rules plateau, as with bond-based PD (docs/balance.md): |e_r| at the finest dx "
                    "%s.\n" % ", ".join("%s %.2g (dx = %s)" % (k, abs(float(v["e_r"])), v["spacing"])
                                          for k, v in standard.items()))
+    notes = os.path.join(ROOT, "benchmarks", "lps_notes.md")  # measurements by hand, kept beside the table
+    if os.path.exists(notes):
+        out += [open(notes).read().strip(), ""]
 
 
 def lps_3d_section(rows, out):

@@ -27,9 +27,9 @@
 # the energy per unit area a growing crack of these bonds dissipates over G0, measured on
 # inputs/strip2d_stable_crack.yaml: 1.45 for bond-based PD at m = 3, 1.37 for the
 # state-based model at nu = 0.2; docs/fracture.md, "Calibrating s0 for growth").
-# Measured (coupled, 120 load steps, 2 ranks): peak 0.896 of LEFM at dx = 0.1, 0.965 at
-# dx = 0.05, 0.995 at 0.025 (the classical s0: 1.076, 1.169), the error falling with
-# each refinement; state-based, 0.967 at dx = 0.1 and 0.983 at 0.05.
+# Measured (coupled, 120 load steps, 2 ranks): peak 0.947 of LEFM at dx = 0.1, 0.960 at
+# dx = 0.05, 0.995 at 0.025 (the classical s0: 1.149, 1.162), the error falling with
+# each refinement; state-based, 0.925 at dx = 0.1 and 0.960 at 0.05.
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.s0=growth
 parameters:
   model: coupled   # coupled | pd | grow
