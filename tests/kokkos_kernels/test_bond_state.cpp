@@ -47,15 +47,22 @@ struct Lattice {
 };
 
 // An all-PD grid offset from the origin, split over the ranks.
-Lattice lattice(GO nx, GO ny, double m, pd::PartialVolumeRule rule) {
+Lattice lattice(GO nx, GO ny, double m, pd::PartialVolumeRule rule, double x0 = -1.3, double y0 = 0.7,
+                double dx = 0.25, bool moment = false) {
   Lattice L;
-  L.grid.dim = 2, L.grid.nx = nx, L.grid.ny = ny, L.grid.x0 = -1.3, L.grid.y0 = 0.7, L.grid.dx = 0.25;
+  L.grid.dim = 2, L.grid.nx = nx, L.grid.ny = ny, L.grid.x0 = x0, L.grid.y0 = y0, L.grid.dx = dx;
   L.own = block_partition(L.grid.num_nodes(), mpi_rank(testkit::world()), mpi_size(testkit::world()));
   L.is_pd = DeviceView<std::uint8_t*>("test::is_pd", L.own.count);
   Kokkos::deep_copy(L.is_pd, 1);
-  L.stencil = pd::make_stencil(2, m, rule);
+  L.stencil = pd::make_stencil(2, m, rule, moment);
   L.list = pd::build_neighbor_list(L.grid, L.own.first, L.own.count, L.is_pd, L.stencil);
   return L;
+}
+
+// The factors of L's bonds with one straight crack from (xa, y) to (xb, y).
+auto straight_crack_factors(const Lattice& L, double xa, double xb, double y) {
+  return host_copy(pd::bond_factors(L.grid, L.own.first, L.list, MaterialZones{}, 0.0,
+                                    cracks_view({pd::make_crack(xa, y, xb, y, L.grid)})));
 }
 
 }  // namespace
@@ -95,9 +102,7 @@ TEST(BondState, ACrackThroughARowOfNodesLeavesNoBondAcrossIt) {
   // span, is broken; no other bond is.
   const Lattice L = lattice(20, 17, 2.0, pd::PartialVolumeRule::FullArea);
   const GridDesc& g = L.grid;
-  const double yc = g.y0 + 8 * g.dx, xa = g.x0 + 4 * g.dx, xb = g.x0 + 15 * g.dx;
-  const auto factor = host_copy(pd::bond_factors(g, L.own.first, L.list, MaterialZones{}, 0.0,
-                                                 cracks_view({pd::make_crack(xa, yc, xb, yc, g)})));
+  const auto factor = straight_crack_factors(L, g.x0 + 4 * g.dx, g.x0 + 15 * g.dx, g.y0 + 8 * g.dx);
   const auto off = host_copy(L.list.offsets);
   const auto nbr = host_copy(L.list.neighbor);
   for (GO n = 0; n < L.own.count; ++n)
@@ -127,18 +132,10 @@ TEST(BondState, ACrackThroughARowOfNodesLeavesNoBondAcrossIt) {
 TEST(BondState, BondsThroughACracksEndPointsAreCutOnBothSides) {
   for (double m : {3.0, 5.0}) {
     SCOPED_TRACE("m " + std::to_string(m));
-    Lattice L;
-    L.grid.dim = 2, L.grid.nx = 31, L.grid.ny = 24, L.grid.x0 = -1.03, L.grid.y0 = -0.575, L.grid.dx = 0.05;
-    L.own = block_partition(L.grid.num_nodes(), mpi_rank(testkit::world()), mpi_size(testkit::world()));
-    L.is_pd = DeviceView<std::uint8_t*>("test::is_pd", L.own.count);
-    Kokkos::deep_copy(L.is_pd, 1);
-    L.stencil = pd::make_stencil(2, m, pd::PartialVolumeRule::HHB, true);
-    L.list = pd::build_neighbor_list(L.grid, L.own.first, L.own.count, L.is_pd, L.stencil);
+    const Lattice L = lattice(31, 24, m, pd::PartialVolumeRule::HHB, -1.03, -0.575, 0.05, true);
     const GridDesc& g = L.grid;
     // The crack y = y0 + 11.5 dx (between rows 11 and 12), x from column 7 to column 22.
-    const double yc = g.y0 + 11.5 * g.dx, xa = g.x0 + 7 * g.dx, xb = g.x0 + 22 * g.dx;
-    const auto factor = host_copy(pd::bond_factors(g, L.own.first, L.list, MaterialZones{}, 0.0,
-                                                   cracks_view({pd::make_crack(xa, yc, xb, yc, g)})));
+    const auto factor = straight_crack_factors(L, g.x0 + 7 * g.dx, g.x0 + 22 * g.dx, g.y0 + 11.5 * g.dx);
     const auto off = host_copy(L.list.offsets);
     const auto nbr = host_copy(L.list.neighbor);
     long long cut = 0, through_ends = 0;
