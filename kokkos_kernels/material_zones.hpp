@@ -27,24 +27,26 @@ struct MaterialZones {
 
   bool empty() const { return boxes.extent(0) == 0 && cutouts.empty(); }
 
-  // 3D: the hexahedron with lowest corner (ci, cj, ck), by its centre.
-  KOKKOS_INLINE_FUNCTION double element_scale_3d(const GridDesc& grid, GO ci, GO cj, GO ck) const {
-    if (cutouts.count() > 0 && cutouts.cell_cut(grid, ci, cj, ck)) return 0.0;
+  // The scale of the zone holding the centre of the cell with lowest corner (ci, cj,
+  // ck) (ck and cj unread below their dimension), cut-outs aside: 1 outside all zones.
+  KOKKOS_INLINE_FUNCTION double cell_zone_scale(const GridDesc& grid, GO ci, GO cj, GO ck) const {
     const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
     const double yc = grid.y0 + grid.dx * (double(cj) + 0.5);
     const double zc = grid.z0 + grid.dx * (double(ck) + 0.5);
     for (size_t z = 0; z < boxes.extent(0); ++z)
-      if (box_contains(boxes(z), 3, xc, yc, 0.0, zc)) return scale(z);
+      if (box_contains(boxes(z), grid.dim, xc, yc, 0.0, zc)) return scale(z);
     return 1.0;
+  }
+
+  // 3D: the hexahedron with lowest corner (ci, cj, ck), by its centre.
+  KOKKOS_INLINE_FUNCTION double element_scale_3d(const GridDesc& grid, GO ci, GO cj, GO ck) const {
+    if (cutouts.count() > 0 && cutouts.cell_cut(grid, ci, cj, ck)) return 0.0;
+    return cell_zone_scale(grid, ci, cj, ck);
   }
 
   KOKKOS_INLINE_FUNCTION double element_scale(const GridDesc& grid, GO ci, GO cj) const {
     if (cutouts.count() > 0 && cutouts.cell_cut(grid, ci, cj)) return 0.0;
-    const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
-    const double yc = grid.y0 + grid.dx * (double(cj) + 0.5);
-    for (size_t z = 0; z < boxes.extent(0); ++z)
-      if (box_contains(boxes(z), grid.dim, xc, yc, 0.0)) return scale(z);
-    return 1.0;
+    return cell_zone_scale(grid, ci, cj, 0);
   }
 
   // The scale of node g as a material point of state-based PD (lps_rows_detail.hpp):
@@ -66,15 +68,7 @@ struct MaterialZones {
           if (ci < 0 || ci >= grid.nx - 1) continue;
           if (dim >= 2 && (cj < 0 || cj >= grid.ny - 1)) continue;
           if (dim == 3 && (ck < 0 || ck >= grid.nz - 1)) continue;
-          const double xc = grid.x0 + grid.dx * (double(ci) + 0.5);
-          const double yc = grid.y0 + grid.dx * (double(cj) + 0.5);
-          const double zc = grid.z0 + grid.dx * (double(ck) + 0.5);
-          double s = 1.0;
-          for (size_t z = 0; z < boxes.extent(0); ++z)
-            if (box_contains(boxes(z), dim, xc, yc, 0.0, zc)) {
-              s = scale(z);
-              break;
-            }
+          const double s = cell_zone_scale(grid, ci, cj, ck);
           if (count == 0) first = s;
           same = same && s == first;
           sum += s;
