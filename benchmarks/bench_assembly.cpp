@@ -5,7 +5,8 @@
 //     --naive-m 3 --csv out.csv          (one command line)
 //
 // All-PD grids (the heaviest rows). Phases (each a median over repeats, max over
-// ranks): neighbours (families), graph (column layout + row pointers + storage),
+// ranks): neighbours (families, with the bonds' factors where zones need them, as
+// build_families makes them), graph (column layout + row pointers + storage),
 // values (fill), tpetra (maps + CrsMatrix from the arrays + expertStaticFillComplete),
 // refill (values only, in place). The first repetition writes fresh memory ("cold",
 // reported apart: on this VM first-touch runs at ~0.4 GB/s, faster with the huge
@@ -153,6 +154,8 @@ int main(int argc, char** argv) {
       const double tn = timed(comm, [&] {
         families = pd::build_neighbor_list(model.grid, model.owned.first, model.owned.count,
                                            model.owned_is_pd, stencil, &old_families);
+        // The bonds' factors as a run has them (material zones; empty, and free, without).
+        families.factor = bond_factors_of(model, families);
       });
       Families timed_families;  // the families just built, as a run has them
       timed_families.list = families;

@@ -159,6 +159,20 @@ void refill_after_breaking(const Model& model, const Families& families, Coupled
   fill_coupled_rows(rows_input(model, families), rows, true);
 }
 
+DeviceView<double*> bond_factors_of(const Model& model, const pd::NeighborList& list) {
+  std::vector<pd::CrackSegment> segments;
+  for (const CrackSpec& c : model.cracks) segments.push_back(pd::make_crack(c.x0, c.y0, c.x1, c.y1, model.grid));
+  // The farthest bond component, as the zones' row test takes it.
+  const double reach = double(pd::stencil_radius(model.m)) * model.grid.dx;
+  // A bond-based bond takes its zones' series mean into its factor; a state-based
+  // node's state takes its own node's scale instead (lps_rows_detail.hpp), so
+  // there a factor is 0 or 1 and the zones stay out of it.
+  MaterialZones bond_zones = model.zones;
+  if (model.state_based) bond_zones.boxes = {}, bond_zones.scale = {};
+  return pd::bond_factors(model.grid, model.owned.first, list, bond_zones, reach, to_device("fempd::cracks", segments),
+                          model.bonds_break || model.surface_correction);
+}
+
 Families build_families(const Model& model, MPI_Comm comm, const Families* previous) {
   Families fam;
   const GO n_owned = model.owned.count;
@@ -171,18 +185,7 @@ Families build_families(const Model& model, MPI_Comm comm, const Families* previ
     }
     fam.list = pd::build_neighbor_list(model.grid, model.owned.first, n_owned, model.owned_is_pd, fam.stencil,
                                        nullptr, model.zones.cutouts);
-    std::vector<pd::CrackSegment> segments;
-    for (const CrackSpec& c : model.cracks) segments.push_back(pd::make_crack(c.x0, c.y0, c.x1, c.y1, model.grid));
-    // The farthest bond component, as the zones' row test takes it.
-    const double reach = double(pd::stencil_radius(model.m)) * model.grid.dx;
-    // A bond-based bond takes its zones' series mean into its factor; a state-based
-    // node's state takes its own node's scale instead (lps_rows_detail.hpp), so
-    // there a factor is 0 or 1 and the zones stay out of it.
-    MaterialZones bond_zones = model.zones;
-    if (model.state_based) bond_zones.boxes = {}, bond_zones.scale = {};
-    fam.list.factor = pd::bond_factors(model.grid, model.owned.first, fam.list, bond_zones, reach,
-                                       to_device("fempd::cracks", segments),
-                                       model.bonds_break || model.surface_correction);
+    fam.list.factor = bond_factors_of(model, fam.list);
     if (model.surface_correction) {
       // Every node a bond-based row's columns reach: its partners, and a FEM row's
       // complement partners (the same horizon).

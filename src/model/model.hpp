@@ -78,6 +78,11 @@ struct Families {
 // bonds keep their state (pd::carry_bond_factors).
 Families build_families(const Model& model, MPI_Comm comm, const Families* previous = nullptr);
 
+// The factors of the owned nodes' bonds in `list` as build_families gives them (the
+// zones' series mean for bond-based PD, 0 across the pre-cracks; empty when every
+// factor is 1 and none can change), before the surface correction. Local.
+DeviceView<double*> bond_factors_of(const Model& model, const pd::NeighborList& list);
+
 // After bonds broke (families.list.factor): new values on the graph of `rows` (the
 // model's coupled rows), the ghost nodes' bond state that state-based rows read
 // brought up to date first. Collective. The one way to refill after breaking: a
