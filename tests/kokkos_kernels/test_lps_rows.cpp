@@ -168,6 +168,18 @@ std::string coupled_plate_2d(const std::string& plane, double m, const std::stri
          ", displacement: {u: \"0\", v: \"0\"}}\n";
 }
 
+// The direct evaluation for coupled_plate_2d's material and lattice (24 x 22 nodes,
+// dx = 0.5, E = 3, nu = 0.2 in plane stress, thickness 0.4, m = 3, moment-matched
+// PA-HHB): mu 0 on the bonds `broken` names; each node's modulus scale from `scale`.
+DirectLps plate_direct(bool (*broken)(GO, GO), std::function<double(GO)> scale = [](GO) { return 1.0; }) {
+  const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
+  return DirectLps{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
+                   [broken](GO a, GO b) { return broken && broken(a, b) ? 0.0 : 1.0; },
+                   Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                       pd::make_stencil(2, 3, pd::PartialVolumeRule::HHB, true)),
+                   {}, {}, std::move(scale)};
+}
+
 // coupled_plate_2d with two material zones (base E = 3): one of E = 6 whose edges lie
 // on grid lines (x = 3 and y = 2, below the PD region, so that elements are scaled
 // too), one of E = 1.5 with edges between them (x = 5.2, y = 6.3); `model` bond or lps.
@@ -307,13 +319,8 @@ TEST(LpsRows, PdRowsEqualADirectEvaluationOfTheStateBasedForce) {
 TEST(LpsRows, ZonedRowsGiveEachNodesStateItsOwnModulus) {
   const Model model = build_model(testkit::scene_from(zoned_plate_2d("lps", true)), testkit::world());
   const Matrix K = matrix_of(zoned_plate_2d("lps", true));
-  const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
-  DirectLps direct{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
-                   [](GO, GO) { return 1.0; },
-                   Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
-                                                       pd::make_stencil(2, 3, pd::PartialVolumeRule::HHB, true)),
-                   {}, {}, zoned_plate_node_scale};
-  const std::vector<double> u = wavy_field(24, 22, 2, dx);
+  DirectLps direct = plate_direct(nullptr, zoned_plate_node_scale);
+  const std::vector<double> u = wavy_field(24, 22, 2, 0.5);
   direct.dilatations(u);
   int bulk_rows = 0;
   EXPECT_EQ(expect_pd_rows_match(K, model, direct, u, &bulk_rows), 17 * 16);
@@ -348,13 +355,8 @@ TEST(LpsRows, ZonedRowsGiveEachNodesStateItsOwnModulus) {
 TEST(LpsRows, ZonedCrackedRowsGiveEachNodesStateItsOwnModulus) {
   const Matrix K = matrix_of(zoned_plate_2d("lps", true, true));
   const Model model = build_model(testkit::scene_from(zoned_plate_2d("lps", true, true)), testkit::world());
-  const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
-  DirectLps direct{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
-                   [](GO a, GO b) { return crosses_test_crack(a, b) ? 0.0 : 1.0; },
-                   Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
-                                                       pd::make_stencil(2, 3, pd::PartialVolumeRule::HHB, true)),
-                   {}, {}, zoned_plate_node_scale};
-  const std::vector<double> u = wavy_field(24, 22, 2, dx);
+  DirectLps direct = plate_direct(crosses_test_crack, zoned_plate_node_scale);
+  const std::vector<double> u = wavy_field(24, 22, 2, 0.5);
   direct.dilatations(u);
   EXPECT_EQ(expect_pd_rows_match(K, model, direct, u), 17 * 16);
 }
@@ -468,13 +470,8 @@ TEST(LpsRows, BrokenBondsLeaveThePairForceAndBothEndsDilatations) {
   ASSERT_FALSE(families.window.empty());
   EXPECT_GT(families.broken_bonds, 100);
   const Matrix K = testkit::gather_matrix(assemble_coupled_rows(rows_input(model, families)), 2, testkit::world());
-  const double E = 3, nu = 0.2, dx = 0.5, mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 - nu));
-  DirectLps direct{24, 22, 2, dx, 0.4 * dx * dx, 2 * kappa - 4 * mu, 8 * mu,
-                   [](GO a, GO b) { return crosses_test_crack(a, b) ? 0.0 : 1.0; },
-                   Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
-                                                       pd::make_stencil(2, 3, pd::PartialVolumeRule::HHB, true)),
-                   {}, {}};
-  const std::vector<double> u = wavy_field(24, 22, 2, dx);
+  DirectLps direct = plate_direct(crosses_test_crack);
+  const std::vector<double> u = wavy_field(24, 22, 2, 0.5);
   direct.dilatations(u);
   EXPECT_GT(expect_pd_rows_match(K, model, direct, u), 250);
   // The crack matters: the intact force differs at its faces by far more than the tolerance.
