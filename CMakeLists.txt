@@ -60,6 +60,7 @@ add_library(fempd_lib STATIC
   src/diagnostics/equilibrium.cpp
   src/diagnostics/out_of_balance_force.cpp
   src/linalg/linear_system.cpp
+  src/linalg/tied_operator.cpp
   src/linalg/parameter_check.cpp
   src/linalg/parameter_list.cpp
   src/linalg/grid_coarsening.cpp
@@ -72,6 +73,7 @@ add_library(fempd_lib STATIC
   src/model/region_growth.cpp
   src/model/partition_counts.cpp
   src/model/finite_checks.cpp
+  src/model/fem_coarsening.cpp
   src/model/model.cpp
   src/model/resource_estimate.cpp
   src/output/console_report.cpp

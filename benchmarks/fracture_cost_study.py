@@ -3,7 +3,9 @@
 
 inputs/plate2d_fracture.yaml, the centre-cracked plate, whole runs to complete failure on
 2 ranks, at each spacing: the coupled model (PD band |y| <= w, quadrilaterals
-elsewhere) and PD everywhere (`parameters.model=pd`), alternating, `--repeats` runs each.
+elsewhere), the same with coarse elements away from the band (`coarse`:
+regions.fem_coarsening = --coarsening, src/model/fem_coarsening.hpp) and PD everywhere
+(`parameters.model=pd`), alternating, `--repeats` runs each.
 The node rows stay half a spacing off the crack line (y edges at +-(5 + dx/2)), the band
 as tests/app/test_fracture.cpp's refinement rows (w = 0.55 at dx = 0.1, 0.525 at 0.05).
 Per run: wall time (summary.json timing_s.total) and its phases, the peak resident memory
@@ -11,7 +13,7 @@ Per run: wall time (summary.json timing_s.total) and its phases, the peak reside
 iterations and preconditioner setups (history.csv sums).
 -> benchmarks/results/fracture_cost.csv (docs/benchmarks.md, "Crack growth: coupled
 against PD everywhere").
-Usage: benchmarks/fracture_cost_study.py [--spacings 0.1,0.05] [--repeats 3,1] [--fempd BIN]
+Usage: benchmarks/fracture_cost_study.py [--spacings 0.1,0.05] [--repeats 3,1] [--coarsening 4] [--fempd BIN]
 (--repeats: runs of each model per spacing, in the order of --spacings)
 """
 import argparse
@@ -44,14 +46,15 @@ def growth_bracket(hist):
 
 
 def one_run(fempd, dx, model, extra=()):
-    """One whole run on 2 ranks; `extra`: further --set overrides."""
+    """One whole run on 2 ranks; `extra`: further --set overrides. `coarse` is the
+    coupled model with the extra overrides (regions.fem_coarsening)."""
     h = 5 + dx / 2
     w = BAND.get(dx, 0.55)
     sets = ["domain.spacing=%g" % dx, "domain.y=[-%g, %g]" % (h, h),
             "job.constraints=[{segment: [[-5, %g], [5, %g]], v: 0.3}, {segment: [[-5, -%g], [5, -%g]], v: 0}, "
             "{point: [0, -%g], u: 0}]" % (h, h, h, h, h),
-            "parameters.model=%s" % model, "output.vtu=false", "output.exodus=false", "output.csv=false"]
-    if model == "coupled":  # the pd variant sets regions.pd: all
+            "parameters.model=%s" % ("coupled" if model == "coarse" else model), "output.vtu=false", "output.exodus=false", "output.csv=false"]
+    if model != "pd":  # the pd variant sets regions.pd: all
         sets.append("regions.pd=[{x: [-5, 5], y: [-%g, %g]}]" % (w, w))
     sets += list(extra)
     with tempfile.TemporaryDirectory() as out:
@@ -65,7 +68,10 @@ def one_run(fempd, dx, model, extra=()):
             hist = list(csv.DictReader(fh))
     t = s["timing_s"]
     fr = s["fracture"]
+    coarse = s["model"].get("fem_coarsening")
     return {"dx": dx, "model": model, "dofs": s["model"]["dofs"], "pd_nodes": s["model"]["pd_nodes"],
+            "solved_dofs": coarse["solved_dofs"] if coarse else s["model"]["dofs"],
+            "solved_nnz": coarse["solved_nnz"] if coarse else s["model"]["nnz"],
             "nnz": s["model"]["nnz"], "wall_s": t["total"], "assembly_s": t["assembly"], "solve_s": t["solve"],
             "peak_rss_mb": max(s["memory"]["peak_rss_mb"]), "peak_load": fr["peak_load"],
             "peak_over_lefm": fr["peak_load"] / LEFM, "peak_step": fr["peak_step"], "steps": fr["steps"],
@@ -80,6 +86,7 @@ def main():
     ap.add_argument("--fempd", default=os.path.join(ROOT, "build", "bin", "fempd"))
     ap.add_argument("--spacings", default="0.1,0.05")
     ap.add_argument("--repeats", default="3,1")
+    ap.add_argument("--coarsening", type=int, default=4, help="regions.fem_coarsening of the coarse model")
     ap.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results", "fracture_cost.csv"))
     args = ap.parse_args()
     rows = []
@@ -87,12 +94,14 @@ def main():
     repeats = [int(v) for v in args.repeats.split(",")]
     repeats += [repeats[-1]] * (len(spacings) - len(repeats))
     for dx, n in zip(spacings, repeats):
-        runs = {"coupled": [], "pd": []}
+        models = ("coupled", "coarse", "pd")
+        runs = {m: [] for m in models}
         for _ in range(n):
-            for model in ("coupled", "pd"):
-                runs[model].append(one_run(args.fempd, dx, model))
+            for model in models:
+                extra = ["regions.fem_coarsening=%d" % args.coarsening] if model == "coarse" else []
+                runs[model].append(one_run(args.fempd, dx, model, extra))
                 print(runs[model][-1], flush=True)
-        for model in ("coupled", "pd"):
+        for model in models:
             r = dict(runs[model][0])
             for k in ("wall_s", "assembly_s", "solve_s", "peak_rss_mb"):
                 r[k] = statistics.median(x[k] for x in runs[model])

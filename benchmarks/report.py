@@ -425,24 +425,32 @@ def fracture_cost_section(rows, out):
     out.append("## Crack growth: coupled against PD everywhere\n")
     out.append("Command: `benchmarks/run_fracture_cost.sh` (benchmarks/fracture_cost_study.py: "
                "inputs/plate2d_fracture.yaml, the centre-cracked plate, to complete failure on 2 ranks; the coupled "
-               "model's PD band |y| <= w (0.55 at dx = 0.1, 0.525 at 0.05) against `parameters.model=pd`, the two "
+               "model's PD band |y| <= w (0.55 at dx = 0.1, 0.525 at 0.05); `coarse`: the same with "
+               "`regions.fem_coarsening` (k x k cells one element away from the band, src/model/fem_coarsening.hpp); "
+               "against `parameters.model=pd`, the models "
                "alternating; times are medians of \"runs\" whole runs, summary.json's). Peak: the largest grip "
                "force against LEFM's 0.11347 (Feddersen). Rounds, iterations and setups: history.csv's sums. "
                "docs/fracture.md discusses it.\n")
     machine_lines(out, "fracture_cost")
-    table(out, ["dx", "model", "dofs", "PD nodes", "nonzeros", "runs", "wall s", "assembly s", "solve s", "peak MB",
-                "peak / LEFM", "broken bonds", "rounds", "iterations", "setups"],
-          [[r["dx"], r["model"], r["dofs"], r["pd_nodes"], r["nnz"], r["repeats"], f(r["wall_s"]), f(r["assembly_s"]),
+    table(out, ["dx", "model", "dofs", "solved dofs", "PD nodes", "nonzeros", "solved nonzeros", "runs", "wall s",
+                "assembly s", "solve s", "peak MB", "peak / LEFM", "broken bonds", "rounds", "iterations", "setups"],
+          [[r["dx"], r["model"], r["dofs"], r.get("solved_dofs", r["dofs"]), r["pd_nodes"], r["nnz"],
+            r.get("solved_nnz", r["nnz"]), r["repeats"], f(r["wall_s"]), f(r["assembly_s"]),
             f(r["solve_s"]), f(r["peak_rss_mb"]), f(r["peak_over_lefm"], "%.4f"), r["broken_bonds"], r["rounds"],
             r["iterations"], r["setups"]] for r in rows])
     by = {(r["dx"], r["model"]): r for r in rows}
     for dx in sorted({r["dx"] for r in rows}, key=float, reverse=True):
-        c, p = by.get((dx, "coupled")), by.get((dx, "pd"))
-        if c and p:
-            out.append("- dx = %s: the coupled model takes %.2fx the wall time and %.2fx the peak memory of PD "
-                       "everywhere; peaks %.4f and %.4f of LEFM." % (
-                           dx, float(c["wall_s"]) / float(p["wall_s"]), float(c["peak_rss_mb"]) / float(p["peak_rss_mb"]),
-                           float(c["peak_over_lefm"]), float(p["peak_over_lefm"])))
+        p = by.get((dx, "pd"))
+        for name in ("coupled", "coarse"):
+            c = by.get((dx, name))
+            if c and p:
+                out.append("- dx = %s: the %s model takes %.2fx the wall time and %.2fx the peak memory of PD "
+                           "everywhere (%.1fx faster); peaks %.4f and %.4f of LEFM (%.2f %% apart)." % (
+                               dx, name, float(c["wall_s"]) / float(p["wall_s"]),
+                               float(c["peak_rss_mb"]) / float(p["peak_rss_mb"]),
+                               float(p["wall_s"]) / float(c["wall_s"]),
+                               float(c["peak_over_lefm"]), float(p["peak_over_lefm"]),
+                               100 * abs(float(c["peak_over_lefm"]) / float(p["peak_over_lefm"]) - 1)))
     out.append("")
 
 

@@ -23,6 +23,13 @@
 # 0.122093 (the band's 0.122083), the same bonds broken through the peak, 636 PD nodes
 # growing to 1610 as the crack runs out (the band has 1212).
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.model=grow
+# model = coarse: the coupled model with 4 x 4 cells one bilinear element wherever
+# they are more than a row's reach from the band and the grips
+# (regions.fem_coarsening, docs/theory.md, "Coarse finite elements"): 6696 of 20604
+# dofs solved. Measured (2 ranks): peak 0.130458 (the fine coupled model's 0.130358),
+# the same 5788 bonds broken, 2.05 s against 3.59 s (PD everywhere: 6.23 s);
+# benchmarks/run_fracture_cost.sh, docs/fracture.md.
+#   fempd run inputs/plate2d_fracture.yaml --set parameters.model=coarse
 # s0 = growth: s0 calibrated for a growing crack (fracture.dissipation_ratio: measured,
 # the energy per unit area a growing crack of these bonds dissipates over G0, measured on
 # inputs/strip2d_stable_crack.yaml: 1.45 for bond-based PD at m = 3, 1.37 for the
@@ -32,7 +39,7 @@
 # each refinement; state-based, 0.925 at dx = 0.1 and 0.960 at 0.05.
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.s0=growth
 parameters:
-  model: coupled   # coupled | pd | grow
+  model: coupled   # coupled | pd | grow | coarse
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.2)
   s0: classical    # classical | growth (R measured for the lattice: 1.45 bond, 1.37 lps)
 variants:
@@ -40,6 +47,7 @@ variants:
     pd: {regions.pd: all}
     coupled: {}
     grow: {regions.pd: [{x: [-2.6, 2.6], y: [-0.55, 0.55]}], fracture.grow_pd: {strain: 0.5, margin: 2}}
+    coarse: {regions.fem_coarsening: 4}
   pd_model:
     bond: {}
     lps: {peridynamics.model: lps, material.nu: 0.2}

@@ -39,7 +39,8 @@ fempd_add_gtest(NAME test_model RANKS 1 2 3 LABELS quick
   SOURCES model/test_finite_checks.cpp
           model/test_resource_estimate.cpp
           model/test_region_growth.cpp
-          model/test_partition_counts.cpp)
+          model/test_partition_counts.cpp
+          model/test_fem_coarsening.cpp)
 fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
   SOURCES core/test_collective.cpp
           bc/test_node_selection.cpp
@@ -47,6 +48,7 @@ fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
           output/test_exodus_writer.cpp
           linalg/test_write_system.cpp
           linalg/test_solve_reuse.cpp
+          linalg/test_tied_system.cpp
           linalg/test_grid_coarsening.cpp
           linalg/test_geometric_multigrid.cpp)
 # The Exodus test reads files back with the Exodus library's own API.
@@ -68,7 +70,8 @@ fempd_add_gtest(NAME test_app RANKS 1 2 3 4 LABELS quick
           app/test_cutouts_3d.cpp
           app/test_cube3d.cpp
           app/test_beam3d.cpp
-          app/test_surface_correction.cpp)
+          app/test_surface_correction.cpp
+          app/test_fem_coarsening.cpp)
 # A 3D static solve refined once: seconds per solve, so not under the sanitizers.
 fempd_add_gtest(NAME test_beam3d_refinement RANKS 2 LABELS quick no_sanitize
   SOURCES app/test_beam3d_refinement.cpp)

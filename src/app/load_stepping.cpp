@@ -274,6 +274,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
       }
       {
         state.system->apply(u, f);  // f is the step's scratch until its end
+        state.system->gather_tied_forces(f);  // the grips' forces of the tied model (f_first)
         const Energies e = energies(u, f, loads, comm);
         if (step.rounds > 0 && energy_reference) rise = std::max(rise, e.potential - potential);
         else if (step.rounds == 0) {
@@ -303,6 +304,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     if (solve_failed) break;
     // The state at the end of the step: forces, reactions, energies.
     ordered_apply(rows, dim, state.system->to_columns(u), f);
+    state.system->gather_tied_forces(f);  // coarse elements: the masters' forces
     const StepSums sums = step_sums(StepFields{loads, value, f, f_prev, u, u_prev, f_first, u_first, bc.value, fixed}, dim, comm);
     {
       BoundaryConditions step_bc = bc;  // this step's loads; reactions come out of f

@@ -17,6 +17,7 @@
 #include "core/memory.hpp"
 #include "core/mpi_utils.hpp"
 #include "diagnostics/out_of_balance_force.hpp"
+#include "model/fem_coarsening.hpp"
 #include "model/finite_checks.hpp"
 #include "model/model.hpp"
 #include "model/partition_counts.hpp"
@@ -130,6 +131,8 @@ class SceneRun {
       // f = K u in global column order: bitwise the same on any number of ranks.
       u_columns_ = system_->to_columns(u_);
       ordered_apply(rows_, model().dim(), u_columns_, f_);
+      // Coarse elements: the forces of the model whose nodes are the masters.
+      system_->gather_tied_forces(f_);
     }
     diagnose();
     res_.timing.total = max_over_ranks(seconds_since(t_start_), comm_);
@@ -223,6 +226,7 @@ class SceneRun {
   void solve() {
     bc_ = build_boundary_conditions(scene_, model());
     require_finite(bc_.loads, "applied nodal load", model(), comm_);
+    if (scene_.fem_coarsening > 1) tie_coarse_elements();
     u_ = DeviceView<double*>("fempd::u", model().owned_dofs());
     const auto t0 = std::chrono::steady_clock::now();
     SolverSpec spec = scene_.solver;
@@ -236,6 +240,22 @@ class SceneRun {
     }
     res_.timing.solve = max_over_ranks(seconds_since(t0), comm_);
     if (!scene_.fracture || res_.fracture->history.empty()) require_converged(*res_.solve, scene_.solver);
+  }
+
+  // regions.fem_coarsening: blocks of cells far from PD, loads and constraints become
+  // one element each; the solves then solve for the nodes left untied.
+  void tie_coarse_elements() {
+    const NodeTies ties = tie_coarse_cells(model(), bc_.fixed, bc_.loads, scene_.fem_coarsening, comm_);
+    system_->tie_nodes(ties);
+    RunResult::Coarsening c;
+    c.k = ties.k;
+    c.coarse_elements = ties.coarse_cells;
+    c.tied_nodes = ties.tied_nodes;
+    c.solved_dofs = system_->solved_dofs();
+    c.solved_nnz = system_->solved_nnz();
+    res_.coarsening = c;
+    progress_("coarse elements: " + std::to_string(c.coarse_elements) + ", " + std::to_string(c.tied_nodes) +
+              " nodes tied, " + std::to_string(c.solved_dofs) + " dofs solved");
   }
 
   // Load steps with bond failure; history.csv and the Exodus series grow as they finish.

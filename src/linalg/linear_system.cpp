@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "kokkos_kernels/rigid_body_modes.hpp"
+#include "linalg/tied_operator.hpp"
 #include "linalg/tpetra_types.hpp"
 
 namespace fempd {
@@ -164,6 +165,7 @@ struct LinearSystem::Impl {
   RCP<const Map> row_map, col_map;
   RCP<Matrix> K;
   mutable RCP<Operator> preconditioner;  // the last iterative solve's (SolveOptions)
+  std::unique_ptr<TiedOperator> tied;     // tie_nodes: the system on the masters
 
   // Owned-dof vector <-> Tpetra vector on the row map.
   RCP<Vector> wrap(const DeviceView<const double*>& x) const {
@@ -186,6 +188,19 @@ struct LinearSystem::Impl {
           for (int c = 0; c < d; ++c)
             for (int k = 0; k < nmodes; ++k) view(n * d + c, k) = rigid_body_mode(g, n0 + n, c, k);
         });
+    return modes;
+  }
+  // The same modes on the masters of tied nodes (T reproduces linear fields, so
+  // these are the modes of K_r).
+  RCP<MV> near_null_space_at_masters() const {
+    const RCP<const Map> map = tied->master_map();
+    const int nmodes = rigid_body_mode_count(dim);
+    auto modes = rcp(new MV(map, nmodes));
+    auto view = modes->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO r = 0; r < LO(map->getNodeNumElements()); ++r) {
+      const GO gid = map->getGlobalElement(r);
+      for (int k = 0; k < nmodes; ++k) view(r, k) = rigid_body_mode(rows.grid, gid / dim, int(gid % dim), k);
+    }
     return modes;
   }
   static void unwrap(const MV& v, const DeviceView<double*>& x) {
@@ -284,6 +299,9 @@ void LinearSystem::write_system(const std::string& dir, const DeviceView<const s
                                 const DeviceView<const double*>& loads,
                                 const DeviceView<const double*>& u) const {
   const Impl& I = *impl_;
+  if (I.tied)
+    throw Error("scene key 'output.matrix': the system of a scene with regions.fem_coarsening is solved on the "
+                "coarse elements' corners; writing it is not supported yet");
   DirichletRows constrained(I.rows.csr, fixed, fixed_value, loads);
   using Writer = Tpetra::MatrixMarket::Writer<Matrix>;
   const std::string what = "the system fempd solves: K with Dirichlet rows replaced by K_ii e_i (docs/scenes.md)";
@@ -298,15 +316,25 @@ void LinearSystem::write_system(const std::string& dir, const DeviceView<const s
   }
 }
 
-SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
-                                const DeviceView<const double*>& fixed_value,
-                                const DeviceView<const double*>& loads,
-                                const DeviceView<double*>& u, const SolveOptions& options) const {
-  const Impl& I = *impl_;
-  const LocalCsr& csr = I.rows.csr;
-  const LO n_rows = LO(csr.row_ptr.extent(0) - 1);
+namespace {
 
-  DirichletRows constrained(csr, fixed, fixed_value, loads);
+// K u = f on the rows of A (K, or K_r of tied nodes), every vector on A's row map:
+// Dirichlet rows, equilibration, the solve and its true-residual assessment.
+struct SolveInputs {
+  RCP<const Matrix> A;
+  LocalCsr csr;  // A's values, modified in place during the solve and restored
+  DeviceView<const std::uint8_t*> fixed;
+  DeviceView<const double*> fixed_value, loads;
+  std::function<RCP<MV>()> near_null_space;
+  GridDesc grid;
+};
+
+SolveReport solve_rows(const SolveInputs& in, const SolverSpec& spec, const DeviceView<double*>& u,
+                       const SolveOptions& options, RCP<Operator>& preconditioner, MPI_Comm comm) {
+  const LocalCsr& csr = in.csr;
+  const LO n_rows = LO(csr.row_ptr.extent(0) - 1);
+  const auto fixed = in.fixed;
+  DirichletRows constrained(csr, in.fixed, in.fixed_value, in.loads);
   const auto vals = csr.val;
   DeviceView<double*> b = constrained.rhs, x0 = constrained.guess;
   if (options.warm_start) {
@@ -322,7 +350,7 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
   // unscaled one times a power of two), so the solution is bitwise the same; but
   // norms no longer underflow or overflow (loads of 1e-162 had given u = 0 after
   // "0 iterations"; loads of 1e154 gave NaN inside Belos).
-  const double k_max = global_max_abs(vals, I.comm), b_max = global_max_abs(b, I.comm);
+  const double k_max = global_max_abs(vals, comm), b_max = global_max_abs(b, comm);
   SolveReport report;
   if (b_max == 0.0) {
     // No load and no prescribed displacement: u = 0 exactly, nothing to iterate.
@@ -341,23 +369,83 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
     double factor;
     ~UnscaleMatrix() { scale_values(vals, factor); }
   } unscale{vals, 1.0 / k_scale};
-  const RCP<const Matrix> A = I.K;
 
-  RCP<MV> X = I.wrap(x0);
-  RCP<const MV> B = I.wrap(b);
-  if (spec.kind == SolverSpec::Kind::Direct) solve_direct(A, X, B, spec, report);
+  const auto wrap = [&](const DeviceView<double*>& x) {
+    auto v = rcp(new Vector(in.A->getRowMap(), false));
+    auto view = v->getLocalViewDevice(Tpetra::Access::OverwriteAll);
+    Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
+    return v;
+  };
+  RCP<MV> X = wrap(x0);
+  RCP<const MV> B = wrap(b);
+  if (spec.kind == SolverSpec::Kind::Direct) solve_direct(in.A, X, B, spec, report);
   else {
-    if (!options.reuse_preconditioner) I.preconditioner = Teuchos::null;
-    // The rigid-body modes only for a new MueLu (not for a reused preconditioner or
-    // another kind): a 1e6-dof plate's three modes are 24 MB of fresh memory.
-    solve_iterative(A, X, B, [&I] { return I.near_null_space(); }, I.rows.grid, spec, report, &I.preconditioner);
-    if (!options.keep_preconditioner) I.preconditioner = Teuchos::null;
+    if (!options.reuse_preconditioner) preconditioner = Teuchos::null;
+    solve_iterative(in.A, X, B, in.near_null_space, in.grid, spec, report, &preconditioner);
+    if (!options.keep_preconditioner) preconditioner = Teuchos::null;
   }
 
-  assess_solution(*A, *X, *B, csr, spec, I.comm, report);
-  Impl::unwrap(*X, u);
+  assess_solution(*in.A, *X, *B, csr, spec, comm, report);
+  {
+    auto view = X->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    Kokkos::deep_copy(u, Kokkos::subview(view, Kokkos::ALL(), 0));
+  }
   scale_values(u, k_scale / b_scale);
   return report;
+}
+
+}  // namespace
+
+SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
+                                const DeviceView<const double*>& fixed_value,
+                                const DeviceView<const double*>& loads,
+                                const DeviceView<double*>& u, const SolveOptions& options) const {
+  const Impl& I = *impl_;
+  // The rigid-body modes only for a new MueLu (not for a reused preconditioner or
+  // another kind): a 1e6-dof plate's three modes are 24 MB of fresh memory.
+  if (!I.tied) {
+    const SolveInputs in{I.K, I.rows.csr, fixed, fixed_value, loads, [&I] { return I.near_null_space(); }, I.rows.grid};
+    return solve_rows(in, spec, u, options, I.preconditioner, I.comm);
+  }
+  // Tied nodes: solve for the masters on K_r, then u = T u_r.
+  if (spec.kind == SolverSpec::Kind::Iterative && spec.preconditioner == "geometric")
+    throw Error("scene key 'solver.preconditioner': the geometric multigrid coarsens the fine grid, which "
+                "regions.fem_coarsening has tied; use MueLu");
+  TiedOperator& tied = *I.tied;
+  tied.refresh();  // K's values may have changed since the last solve (a refill)
+  const DeviceView<double*> u_r = tied.at_masters<double>(u);
+  const SolveInputs in{tied.reduced(), tied.reduced_csr(), tied.at_masters<std::uint8_t>(fixed),
+                       tied.at_masters<double>(fixed_value), tied.at_masters<double>(loads),
+                       [&I] { return I.near_null_space_at_masters(); }, I.rows.grid};
+  SolveReport report = solve_rows(in, spec, u_r, options, I.preconditioner, I.comm);
+  Vector X(tied.master_map(), false);
+  {
+    auto view = X.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+    Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), u_r);
+  }
+  tied.expand(X, u);
+  return report;
+}
+
+void LinearSystem::tie_nodes(const NodeTies& ties) {
+  Impl& I = *impl_;
+  I.preconditioner = Teuchos::null;
+  I.tied.reset();
+  if (ties.empty()) return;
+  I.tied = std::make_unique<TiedOperator>(ties, I.K, I.rows.csr, I.row_map, I.dim, I.rows.columns.n0);
+}
+
+bool LinearSystem::tied() const { return bool(impl_->tied); }
+
+long long LinearSystem::solved_dofs() const {
+  return impl_->tied ? (long long)impl_->tied->master_map()->getGlobalNumElements()
+                     : (long long)impl_->row_map->getGlobalNumElements();
+}
+
+long long LinearSystem::solved_nnz() const { return impl_->tied ? impl_->tied->global_nnz() : global_nnz(); }
+
+void LinearSystem::gather_tied_forces(const DeviceView<double*>& f) const {
+  if (impl_->tied) impl_->tied->gather(f);
 }
 
 }  // namespace fempd

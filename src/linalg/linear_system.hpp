@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kokkos_kernels/coupled_csr.hpp"
+#include "linalg/node_ties.hpp"
 #include "linalg/solver_spec.hpp"
 
 namespace fempd {
@@ -93,6 +94,18 @@ class LinearSystem {
   void write_system(const std::string& dir, const DeviceView<const std::uint8_t*>& fixed,
                     const DeviceView<const double*>& fixed_value, const DeviceView<const double*>& loads,
                     const DeviceView<const double*>& u) const;
+
+  // Tie nodes to masters (node_ties.hpp; empty ties untie): later solves solve
+  // K_r u_r = T^T f on the masters and return u = T u_r; K keeps its fine rows, and
+  // K_r takes K's new values at each solve (the rows a refill can change: every PD
+  // row). Drops a kept preconditioner. Collective.
+  void tie_nodes(const NodeTies& ties);
+  bool tied() const;
+  long long solved_dofs() const;  // global: the masters' dofs when tied, else every dof
+  long long solved_nnz() const;   // global: K_r's entries when tied, else K's
+  // f (owned dofs, K u) <- the nodal forces of the tied model: T^T f at the masters,
+  // 0 at tied nodes, which carry no load. Nothing when untied. Collective.
+  void gather_tied_forces(const DeviceView<double*>& f) const;
 
   SolveReport solve(const SolverSpec& spec, const DeviceView<const std::uint8_t*>& fixed,
                     const DeviceView<const double*>& fixed_value,

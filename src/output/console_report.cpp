@@ -26,6 +26,11 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
   std::printf("), %lld dofs, %lld elements, %lld bonds, ", res.dofs, res.elements, res.bonds);
   if (res.nnz >= 0) std::printf("%lld nonzeros\n", res.nnz);
   else std::printf("matrix-free\n");
+  if (res.coarsening)
+    std::printf("coarse elements: %lld of %d x %d cells, %lld nodes tied to their corners; solved %lld dofs, "
+                "%lld nonzeros\n",
+                res.coarsening->coarse_elements, res.coarsening->k, res.coarsening->k, res.coarsening->tied_nodes,
+                res.coarsening->solved_dofs, res.coarsening->solved_nnz);
   if (res.pd_nodes > 0) {
     const std::string rule = (scene.peridynamics->moment ? "moment on " : "") + to_string(scene.peridynamics->rule);
     if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps && res.dim == 1)  // 1D: no nu

@@ -31,6 +31,12 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                 {"removed_nodes", res.removed_nodes},
                 {"dofs", res.dofs},          {"elements", res.elements},
                 {"bonds", res.bonds},        {"nnz", res.nnz >= 0 ? json(res.nnz) : json(nullptr)}};
+  if (res.coarsening)
+    j["model"]["fem_coarsening"] = {{"k", res.coarsening->k},
+                                    {"coarse_elements", res.coarsening->coarse_elements},
+                                    {"tied_nodes", res.coarsening->tied_nodes},
+                                    {"solved_dofs", res.coarsening->solved_dofs},
+                                    {"solved_nnz", res.coarsening->solved_nnz}};
   const bool lps = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
   if (res.pd_nodes > 0 || scene.peridynamics)
     j["model"]["peridynamics"] = {{"model", lps ? "lps" : "bond"},

@@ -147,6 +147,9 @@ struct Scene {
   DomainSpec domain;
   MaterialSpec material;
   std::vector<Box> pd_regions;
+  // regions.fem_coarsening: k x k blocks of cells far from PD and from loads are one
+  // bilinear element (src/model/fem_coarsening.hpp); 1 = every cell its own.
+  int fem_coarsening = 1;
   std::optional<PeridynamicsSpec> peridynamics;  // present when any PD region
   std::vector<CrackSpec> cracks;
   std::optional<FractureSpec> fracture;  // static jobs with PD only

@@ -752,7 +752,25 @@ void read_job(const SceneNode& root, Scene& scene) {
   }
 }
 
-SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break) {
+// regions.fem_coarsening (after the job and fracture are read).
+int read_fem_coarsening(const SceneNode& root, const Scene& scene) {
+  const auto regions = root.optional_child("regions");
+  if (!regions || !regions->has("fem_coarsening")) return 1;
+  const double k = regions->number("fem_coarsening");
+  const std::string key = "scene key 'regions.fem_coarsening'";
+  if (!(k >= 1 && k <= 64 && k == std::floor(k)))
+    throw Error(key + ": the cells per coarse element side, a whole number from 1 (no coarsening) to 64, got " +
+                format_number(k));
+  if (k == 1) return 1;
+  if (scene.domain.dim != 2) throw Error(key + ": coarse finite elements are 2D only so far");
+  if (scene.job != JobType::Static)
+    throw Error(key + ": only static jobs solve a system (an imposed displacement needs no coarsening)");
+  if (scene.fracture && scene.fracture->grow_pd)
+    throw Error(key + ": not with fracture.grow_pd (a PD region cannot grow into coarse elements yet)");
+  return int(k);
+}
+
+SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break, bool tied_nodes) {
   SolverSpec s;
   // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale. On
   // fempd's grid the geometric hierarchy solves an intact plate in 0.3-0.5x the time
@@ -764,7 +782,9 @@ SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break) {
   // aggregates follow the broken bonds.
   // In 3D: MueLu with the six rigid-body modes (the geometric hierarchy coarsens
   // planes: linalg/precond_geometric.cpp).
-  s.preconditioner = dim == 1 ? "RILUK" : bonds_break || dim == 3 ? "MueLu" : "geometric";
+  // With coarse elements (regions.fem_coarsening) the fine grid the geometric
+  // hierarchy coarsens is not the system solved: MueLu.
+  s.preconditioner = dim == 1 ? "RILUK" : bonds_break || tied_nodes || dim == 3 ? "MueLu" : "geometric";
   const auto node = root.optional_child("solver");
   if (!node) {
     s.residual_check = 10.0 * s.tolerance;
@@ -932,7 +952,13 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   read_job(top, scene);
   scene.fracture = read_fracture(top, scene);
   state_based_checks(scene);
-  scene.solver = read_solver(top, scene.domain.dim, !scene.cracks.empty() || scene.fracture.has_value());
+  scene.fem_coarsening = read_fem_coarsening(top, scene);
+  scene.solver = read_solver(top, scene.domain.dim, !scene.cracks.empty() || scene.fracture.has_value(),
+                             scene.fem_coarsening > 1);
+  if (scene.fem_coarsening > 1 && scene.solver.kind == SolverSpec::Kind::Iterative &&
+      lower(scene.solver.preconditioner) == "geometric")
+    throw Error("scene key 'solver.preconditioner': the geometric multigrid coarsens the fine grid, which "
+                "regions.fem_coarsening ties to coarse elements; use MueLu (the default there)");
   coupling_warnings(scene, scene.warnings);
   if (scene.job == JobType::Static && scene.solver.kind == SolverSpec::Kind::Iterative &&
       scene.solver.tolerance < kRoundOffTolerance)
@@ -947,6 +973,9 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
     scene.output.csv = out->flag_or("csv", small);
     scene.output.vtu = out->flag_or("vtu", small);
     scene.output.matrix = out->flag_or("matrix", false);
+    if (scene.output.matrix && scene.fem_coarsening > 1)
+      throw Error("scene key 'output.matrix': not with regions.fem_coarsening (the solved system is on the "
+                  "coarse elements' corners; writing it is not supported yet)");
     if (scene.output.matrix && scene.job != JobType::Static)
       throw Error("scene key 'output.matrix': only static jobs solve a system (an imposed-displacement job "
                   "computes f = K u, with job.matrix_free: false if K is to be stored)");

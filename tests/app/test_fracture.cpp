@@ -199,14 +199,44 @@ TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
   EXPECT_FALSE(b.reached_fem);
 }
 
+// Coarse elements away from the band (regions.fem_coarsening: 2, 0.4-wide elements;
+// src/model/fem_coarsening.hpp): about half the dofs solved, and the crack of the
+// fine coupled model - the same bonds broken at every step through the peak, the
+// peak within 0.1 % (measured 0.03 %). The elastic imbalance is the coupling's own,
+// which no longer cancels between the two sides of the crack, as the block lattice
+// (anchored at the plate's corner) is not symmetric about it: 3e-8 here, against
+// the solver's 4e-10 for the fine model.
+TEST(Fracture, CoarseElementsAwayFromTheBandGrowTheFineModelsCrack) {
+  SceneOptions o = testkit::coarse_centre_crack();
+  const RunResult fine = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  o.overrides.push_back("regions.fem_coarsening=2");
+  const RunResult coarse = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  ASSERT_TRUE(fine.fracture && coarse.fracture);
+  ASSERT_TRUE(coarse.coarsening.has_value());
+  EXPECT_LT(coarse.coarsening->solved_dofs, coarse.dofs * 6 / 10);
+  const FractureResult &a = *fine.fracture, &b = *coarse.fracture;
+  EXPECT_EQ(a.peak_step, b.peak_step);
+  EXPECT_NEAR(b.peak_load / a.peak_load, 1.0, 1e-3);
+  ASSERT_GE(b.history.size(), size_t(a.peak_step));
+  for (int k = 0; k < a.peak_step; ++k)
+    EXPECT_EQ(a.history[size_t(k)].broken_total, b.history[size_t(k)].broken_total) << "step " << k + 1;
+  const size_t first_break = testkit::first_breaking_step(b.history);
+  for (size_t k = 0; k < first_break; ++k) {
+    EXPECT_LT(std::fabs(b.history[k].imbalance[1]), 1e-7) << "step " << k + 1;
+    EXPECT_NEAR(b.history[k].external_work / b.history[k].stored_energy, 1.0, 1e-9) << "step " << k + 1;
+  }
+  EXPECT_TRUE(b.failed) << b.stop;
+}
+
 // The crack path does not depend on the partition: the run on all ranks and on each
 // rank alone (MPI_COMM_SELF) break the same number of bonds in the same rounds of the
 // same steps. Each solve stops at a relative residual of 1e-10 along a rank-dependent
 // path, so the loads agree to that accuracy; a bond whose stretch were within that of
 // s0 could break on one partition and not on another (none does here).
 // Bond-based, state-based (whose rows read the ghost nodes' bonds,
-// src/model/bond_window.hpp), and bond-based with a growing PD region (each rank sets
-// its own window's flags from every rank's seeds: the same PD nodes at every step).
+// src/model/bond_window.hpp), bond-based with a growing PD region (each rank sets
+// its own window's flags from every rank's seeds: the same PD nodes at every step),
+// and bond-based with coarse elements (each rank's blocks from every rank's nodes).
 class CrackPath : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
@@ -216,6 +246,7 @@ TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
   if (mpi_size(testkit::world()) > 3) GTEST_SKIP() << "covered at 2 and 3 ranks";
   SceneOptions o = testkit::coarse_centre_crack();
   if (std::string(GetParam()) == "grow") o = growing();
+  else if (std::string(GetParam()) == "coarse") o.overrides.push_back("regions.fem_coarsening=2");
   else o.overrides.push_back(std::string("parameters.pd_model=") + GetParam());
   const Scene scene = load_scene("inputs/plate2d_fracture.yaml", o);
   RunOptions quiet;
@@ -224,7 +255,7 @@ TEST_P(CrackPath, IsTheSameOnAnyNumberOfRanks) {
   const RunResult one = run_scene(scene, MPI_COMM_SELF, quiet);
   testkit::expect_same_crack_path(all, one, 1000);
 }
-INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps", "grow"),
+INSTANTIATE_TEST_SUITE_P(Fracture, CrackPath, ::testing::Values("bond", "lps", "grow", "coarse"),
                          [](const auto& info) { return std::string(info.param); });
 
 // Bond-based and state-based (whose coupled 1D bar is exact on linear fields too).

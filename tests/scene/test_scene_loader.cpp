@@ -115,6 +115,18 @@ TEST(SceneLoader, MaterialZonesTouchingAndOffTheGrid) {
       << s.warnings[0];
 }
 
+// Coarse elements tie the fine grid the geometric multigrid coarsens: MueLu by default.
+TEST(SceneLoader, CoarseElementsDefaultToMueLu) {
+  const std::string plate = replace(kFracture2d, "fracture: {critical_stretch: 0.01, load_steps: 2}\n", "");
+  EXPECT_EQ(testkit::scene_from(plate).solver.preconditioner, "geometric");
+  SceneOptions o;
+  o.overrides = {"regions.fem_coarsening=4"};
+  const Scene s = load_scene_from_string(plate, "coarse", o);
+  EXPECT_EQ(s.fem_coarsening, 4);
+  EXPECT_EQ(s.solver.preconditioner, "MueLu");
+  EXPECT_EQ(testkit::scene_from(plate).fem_coarsening, 1);
+}
+
 TEST(SceneLoader, ReadsAGoodScene) {
   const Scene s = testkit::scene_from(kGood);
   EXPECT_EQ(s.domain.dim, 1);
@@ -402,6 +414,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"lps_large_m", kStatic, {"peridynamics.model=lps", "peridynamics.m=7"}, "model: lps supports horizon ratios m <= 6, got m = 7"},
         BadScene{"lps_nu_half", kCracked, {"peridynamics.model=lps", "material.nu=0.5", "material.plane=strain"}, "'material.nu': must lie in (-1, 0.5), got 0.5"},
         BadScene{"fracture_imposed", kGood + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bonds break under load: it needs job.type: static"},
+        BadScene{"coarsening_zero", kFracture2d, {"regions.fem_coarsening=0"}, "'regions.fem_coarsening': the cells per coarse element side, a whole number from 1 (no coarsening) to 64, got 0"},
+        BadScene{"coarsening_fraction", kFracture2d, {"regions.fem_coarsening=2.5"}, "a whole number from 1 (no coarsening) to 64, got 2.5"},
+        BadScene{"coarsening_1d", kStatic, {"regions.fem_coarsening=2"}, "'regions.fem_coarsening': coarse finite elements are 2D only so far"},
+        BadScene{"coarsening_3d", kCubeStatic, {"regions.fem_coarsening=2"}, "'regions.fem_coarsening': coarse finite elements are 2D only so far"},
+        BadScene{"coarsening_imposed", kCracked, {"regions.fem_coarsening=2"}, "'regions.fem_coarsening': only static jobs solve a system"},
+        BadScene{"coarsening_grow_pd", kFracture2d, {"regions.fem_coarsening=2", "fracture.grow_pd={}"}, "'regions.fem_coarsening': not with fracture.grow_pd"},
+        BadScene{"coarsening_geometric", kFracture2d, {"regions.fem_coarsening=2", "solver.preconditioner=geometric"}, "'solver.preconditioner': the geometric multigrid coarsens the fine grid"},
+        BadScene{"coarsening_matrix", kFracture2d, {"regions.fem_coarsening=2", "output.matrix=true"}, "'output.matrix': not with regions.fem_coarsening"},
         BadScene{"fracture_no_pd", kFracture, {"regions.pd=[]"}, "'fracture': the scene has no PD region"},
         BadScene{"fracture_s0_and_g0", kFracture, {"fracture.fracture_energy=1"}, "give exactly one of 'critical_stretch' (s0) or 'fracture_energy' (G0)"},
         BadScene{"fracture_s0_negative", kFracture, {"fracture.critical_stretch=-1"}, "'fracture.critical_stretch': must be a positive number, got -1"},
