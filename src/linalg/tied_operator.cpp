@@ -62,7 +62,7 @@ TiedOperator::TiedOperator(const NodeTies& ties, const RCP<const Matrix>& K, con
   master_dof_ = to_device<LO>("fempd::tied::master_dof", master_dof);
 
   // T: one row per fine dof, the component's masters and weights.
-  T_ = rcp(new Matrix(fine_map_, 4));
+  T_ = rcp(new Matrix(fine_map_, 8));  // a hexahedron's corners at most
   std::vector<GO> cols;
   std::vector<double> vals;
   for (GO n = 0; n < n_owned; ++n)

@@ -4,28 +4,45 @@
 #include <cmath>
 #include <vector>
 
-#include "core/error.hpp"
 #include "core/mpi_utils.hpp"
 
 namespace fempd {
 
 namespace {
 
-// The k x k blocks of cells: block (I, J) spans nodes [I k, I k + k] x [J k, J k + k].
-// Blocks that would stick out of the grid are not in the lattice (never coarse).
+// The blocks of k cells a side: block B spans nodes [B_a k, B_a k + k] along each axis
+// a < dim. Blocks that would stick out of the grid are not in the lattice (never
+// coarse); axes past the dimension have one block, index 0.
 struct BlockLattice {
-  GO k = 1, ni = 0, nj = 0;
+  int dim;
+  GO k;
+  GO count[3] = {1, 1, 1};
   std::vector<std::uint8_t> veto;  // per block: 1 if it must stay fine
 
-  BlockLattice(const GridDesc& g, GO k_) : k(k_), ni((g.nx - 1) / k_), nj((g.ny - 1) / k_), veto(size_t(ni * nj), 0) {}
-  bool coarse(GO I, GO J) const { return I >= 0 && I < ni && J >= 0 && J < nj && !veto[size_t(I + ni * J)]; }
-  // Vetoes every block whose closure meets the node window [i0, i1] x [j0, j1].
-  void veto_window(GO i0, GO i1, GO j0, GO j1) {
-    auto first = [&](GO lo) { return std::max<GO>(0, lo <= k ? 0 : (lo - 1) / k); };
-    const GO I0 = first(i0), I1 = std::min(ni - 1, i1 / k), J0 = first(j0), J1 = std::min(nj - 1, j1 / k);
-    for (GO J = J0; J <= J1; ++J)
-      for (GO I = I0; I <= I1; ++I)
-        if (I * k <= i1 && I * k + k >= i0 && J * k <= j1 && J * k + k >= j0) veto[size_t(I + ni * J)] = 1;
+  BlockLattice(const GridDesc& g, GO k_) : dim(g.dim), k(k_) {
+    const GO nodes[3] = {g.nx, g.ny, g.nz};
+    for (int a = 0; a < dim; ++a) count[a] = (nodes[a] - 1) / k;
+    veto.assign(size_t(count[0] * count[1] * count[2]), 0);
+  }
+  bool in_lattice(const GO B[3]) const {
+    for (int a = 0; a < 3; ++a)
+      if (B[a] < 0 || B[a] >= count[a]) return false;
+    return true;
+  }
+  size_t index(const GO B[3]) const { return size_t(B[0] + count[0] * (B[1] + count[1] * B[2])); }
+  bool coarse(const GO B[3]) const { return in_lattice(B) && !veto[index(B)]; }
+  // Vetoes every block whose closure meets the node window [lo_a, hi_a] (axes < dim).
+  void veto_window(const GO lo[3], const GO hi[3]) {
+    GO first[3] = {0, 0, 0}, last[3] = {0, 0, 0};
+    for (int a = 0; a < dim; ++a) {
+      first[a] = std::max<GO>(0, lo[a] <= k ? 0 : (lo[a] - 1) / k);  // the first block with B k + k >= lo
+      last[a] = std::min(count[a] - 1, hi[a] / k);                      // the last with B k <= hi
+      if (hi[a] < 0 || last[a] < first[a]) return;
+    }
+    GO B[3];
+    for (B[2] = first[2]; B[2] <= last[2]; ++B[2])
+      for (B[1] = first[1]; B[1] <= last[1]; ++B[1])
+        for (B[0] = first[0]; B[0] <= last[0]; ++B[0]) veto[index(B)] = 1;
   }
 };
 
@@ -34,55 +51,89 @@ struct BlockLattice {
 NodeTies tie_coarse_cells(const Model& model, const DeviceView<const std::uint8_t*>& fixed,
                           const DeviceView<const double*>& loads, int k, MPI_Comm comm) {
   const GridDesc& g = model.grid;
-  if (g.dim != 2) throw Error("scene key 'regions.fem_coarsening': coarse finite elements are 2D only so far");
+  const int dim = g.dim;
   NodeTies ties;
   ties.k = k;
   const GO n_owned = model.owned.count, n0 = model.owned.first;
-  const int dim = g.dim;
   BlockLattice lattice(g, k);
   const auto is_pd = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), model.owned_is_pd);
   const auto fx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fixed);
   const auto ld = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), loads);
   const Cutouts& cut = model.zones.cutouts;
   const bool has_cutouts = cut.count() > 0;
+  const GO nodes[3] = {g.nx, g.ny, g.nz};
   const GO reach = GO(std::ceil(coarsening_margin(model) / g.dx - kOnGridTolerance));
+  auto coords = [&](GO gid, GO c[3]) { c[0] = g.ix(gid), c[1] = g.iy(gid), c[2] = g.iz(gid); };
+
   for (GO n = 0; n < n_owned; ++n) {
-    const GO gid = n0 + n, i = g.ix(gid), j = g.iy(gid);
-    const bool corner = i % k == 0 && j % k == 0;
-    bool constrained = false;
-    for (int c = 0; c < dim; ++c) constrained = constrained || fx(n * dim + c) || ld(n * dim + c) != 0.0;
-    if (is_pd(n)) lattice.veto_window(i - reach, i + reach, j - reach, j + reach);
-    else if ((has_cutouts && cut.node_removed(g, gid)) || (constrained && !corner)) lattice.veto_window(i, i, j, j);
-    if (has_cutouts && i + 1 < g.nx && j + 1 < g.ny && cut.cell_cut(g, i, j) && i / k < lattice.ni && j / k < lattice.nj)
-      lattice.veto[size_t(i / k + lattice.ni * (j / k))] = 1;
+    const GO gid = n0 + n;
+    GO c[3];
+    coords(gid, c);
+    bool corner = true, constrained = false, cell_inside = true;
+    for (int a = 0; a < dim; ++a) corner = corner && c[a] % k == 0, cell_inside = cell_inside && c[a] + 1 < nodes[a];
+    for (int d = 0; d < dim; ++d) constrained = constrained || fx(n * dim + d) || ld(n * dim + d) != 0.0;
+    GO lo[3] = {c[0], c[1], c[2]}, hi[3] = {c[0], c[1], c[2]};
+    if (is_pd(n)) {
+      for (int a = 0; a < dim; ++a) lo[a] -= reach, hi[a] += reach;
+      lattice.veto_window(lo, hi);
+    } else if ((has_cutouts && cut.node_removed(g, gid)) || (constrained && !corner)) {
+      lattice.veto_window(lo, hi);
+    }
+    // The cell whose lowest corner this node is: a cut one keeps its block fine.
+    if (has_cutouts && cell_inside && cut.cell_cut(g, c[0], c[1], c[2])) {
+      const GO B[3] = {c[0] / k, dim >= 2 ? c[1] / k : 0, dim == 3 ? c[2] / k : 0};
+      if (lattice.in_lattice(B)) lattice.veto[lattice.index(B)] = 1;
+    }
   }
   if (!lattice.veto.empty())
     MPI_Allreduce(MPI_IN_PLACE, lattice.veto.data(), int(lattice.veto.size()), MPI_UNSIGNED_CHAR, MPI_MAX, comm);
   ties.coarse_cells = (long long)std::count(lattice.veto.begin(), lattice.veto.end(), std::uint8_t(0));
 
+  // A node off the lattice's corners lies inside a block along the axes where its
+  // index is not a multiple of k (`between`) and on block faces along the others. It
+  // is tied when one of the blocks whose closure holds it is coarse: to the 2^|between|
+  // corners of that block's face through it, with the product of the linear weights.
   ties.ptr.assign(size_t(n_owned) + 1, 0);
   long long tied = 0;
   const double inv_k = 1.0 / double(k);
   for (GO n = 0; n < n_owned; ++n) {
-    const GO gid = n0 + n, i = g.ix(gid), j = g.iy(gid), ri = i % k, rj = j % k, I = i / k, J = j / k;
-    const GO i0 = I * k, j0 = J * k;
-    const double a = double(ri) * inv_k, b = double(rj) * inv_k;
-    auto add = [&](GO ii, GO jj, double w) {
-      ties.master.push_back(g.node(ii, jj));
-      ties.weight.push_back(w);
-    };
-    if (ri != 0 && rj != 0 && lattice.coarse(I, J)) {
-      add(i0, j0, (1 - a) * (1 - b)), add(i0 + k, j0, a * (1 - b));
-      add(i0, j0 + k, (1 - a) * b), add(i0 + k, j0 + k, a * b);
-      ++tied;
-    } else if (ri == 0 && rj != 0 && (lattice.coarse(I - 1, J) || lattice.coarse(I, J))) {
-      add(i, j0, 1 - b), add(i, j0 + k, b);  // on a vertical block edge
-      ++tied;
-    } else if (rj == 0 && ri != 0 && (lattice.coarse(I, J - 1) || lattice.coarse(I, J))) {
-      add(i0, j, 1 - a), add(i0 + k, j, a);  // on a horizontal block edge
-      ++tied;
+    const GO gid = n0 + n;
+    GO c[3];
+    coords(gid, c);
+    int between[3], nb = 0;
+    for (int a = 0; a < dim; ++a)
+      if (c[a] % k != 0) between[nb++] = a;
+    bool any_coarse = false;
+    if (nb > 0) {
+      // Along an axis where the node is on a block face, the blocks on both sides.
+      GO base[3] = {c[0] / k, c[1] / k, c[2] / k}, B[3];
+      int on_face[3], nf = 0;
+      for (int a = 0; a < dim; ++a)
+        if (c[a] % k == 0) on_face[nf++] = a;
+      for (int side = 0; side < (1 << nf) && !any_coarse; ++side) {
+        for (int a = 0; a < 3; ++a) B[a] = base[a];
+        for (int f = 0; f < nf; ++f) B[on_face[f]] -= (side >> f) & 1;
+        any_coarse = lattice.coarse(B);
+      }
+    }
+    if (!any_coarse) {
+      ties.master.push_back(gid);
+      ties.weight.push_back(1.0);
     } else {
-      add(i, j, 1.0);
+      ++tied;
+      for (int corner = 0; corner < (1 << nb); ++corner) {
+        GO m[3] = {c[0], c[1], c[2]};
+        double w = 1.0;
+        for (int b = 0; b < nb; ++b) {
+          const int a = between[b];
+          const double t = double(c[a] % k) * inv_k;
+          const bool upper = (corner >> b) & 1;
+          m[a] = (c[a] / k) * k + (upper ? k : 0);
+          w *= upper ? t : 1.0 - t;
+        }
+        ties.master.push_back(dim == 3 ? g.node(m[0], m[1], m[2]) : g.node(m[0], m[1]));
+        ties.weight.push_back(w);
+      }
     }
     ties.ptr[size_t(n) + 1] = ties.master.size();
   }

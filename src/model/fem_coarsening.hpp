@@ -1,14 +1,16 @@
 // Finite elements coarser than the grid (scene key regions.fem_coarsening: k).
 //
-// The grid's cells are grouped into k x k blocks on a lattice anchored at the grid's
-// first node. A block becomes one bilinear element when nothing in it needs the
-// fine grid: every node of the block (edges included) is a FEM node farther than a
-// row's reach from any PD node, no cell of it is cut out,
-// and no node other than its four corners is prescribed or loaded. Its other nodes
-// are then tied to the corners: bilinearly inside, linearly along an edge (also the
-// edge it shares with a fine block, which keeps the field continuous there: the
-// hanging nodes of a refined mesh). The fine elements under a block then hold exactly
-// the block's bilinear field, and K_r = T^T K T is the coarse element's stiffness
+// The grid's cells are grouped into blocks k cells a side (k x k in 2D, k x k x k in
+// 3D, k in 1D) on a lattice anchored at the grid's first node. A block becomes one
+// element (a bar, a bilinear quadrilateral, a trilinear hexahedron) when nothing in
+// it needs the fine grid: every node of the block (its boundary included) is a FEM
+// node farther than a row's reach from any PD node, no cell of it is cut out,
+// and no node other than its corners is prescribed or loaded. Its other nodes are
+// then tied to the corners with the block's shape functions: inside, on a face
+// (bilinearly, 3D) and along an edge (linearly), also where the block meets a fine
+// one, which keeps the field continuous there (the hanging nodes of a refined mesh).
+// The fine elements under a block then hold exactly the block's field, and
+// K_r = T^T K T is the coarse element's stiffness
 // (docs/theory.md, "Coarse finite elements"). No PD row reaches a tied node or a
 // coarse block's corner, so PD rows, the only rows a broken bond changes, are the
 // same rows in K_r as in K.
@@ -23,9 +25,9 @@
 
 namespace fempd {
 
-// The ties of the owned nodes for blocks of k x k cells (2D; k >= 2), given which
-// owned dofs are prescribed (`fixed`) and loaded (`loads` non-zero). Collective: a
-// block is coarse on every rank or on none.
+// The ties of the owned nodes for blocks of k cells a side (k >= 2; 1D, 2D, 3D),
+// given which owned dofs are prescribed (`fixed`) and loaded (`loads` non-zero).
+// Collective: a block is coarse on every rank or on none.
 NodeTies tie_coarse_cells(const Model& model, const DeviceView<const std::uint8_t*>& fixed,
                           const DeviceView<const double*>& loads, int k, MPI_Comm comm);
 

@@ -168,6 +168,9 @@ ResourceEstimate estimate_resources(const Scene& scene, MPI_Comm comm, bool writ
                  + csr + 8.0 * dofs_r           // matrix and its column map
                  + 160.0 * dofs_r;              // ~20 vectors of dofs (u, f, loads, ghosts, Tpetra copies)
   double rank0_extra = 0;
+  // Coarse elements (src/linalg/tied_operator.cpp): K_r, at most the matrix's size, is
+  // kept beside K; while it is formed a values array and a product of its size live too.
+  if (scene.job == JobType::Static && scene.fem_coarsening > 1) bytes += 2.0 * csr + 8.0 * nnz_r;
   if (scene.job == JobType::Static) {
     const SolverSpec& s = scene.solver;
     if (s.kind == SolverSpec::Kind::Iterative) {

@@ -762,7 +762,6 @@ int read_fem_coarsening(const SceneNode& root, const Scene& scene) {
     throw Error(key + ": the cells per coarse element side, a whole number from 1 (no coarsening) to 64, got " +
                 format_number(k));
   if (k == 1) return 1;
-  if (scene.domain.dim != 2) throw Error(key + ": coarse finite elements are 2D only so far");
   if (scene.job != JobType::Static)
     throw Error(key + ": only static jobs solve a system (an imposed displacement needs no coarsening)");
   if (scene.fracture && scene.fracture->grow_pd)

@@ -1,9 +1,9 @@
 // Coarse finite elements (src/model/fem_coarsening.hpp): which nodes are tied, and to
-// what. Checked against the geometry itself: a tie must reproduce the bilinear
-// fields 1, x, y and x y at the node (so the fine elements under a block hold the
-// block's bilinear field), and a block is coarse exactly when a brute-force look at
-// its nodes finds no PD node within a row's reach, no cut cell and no load or
-// constraint off its corners.
+// what. Checked against the geometry itself: a tie must reproduce the block's shape
+// functions' fields at the node - 1, x, y, x y in 2D; 1, x, y, z, x y, y z, z x, x y z
+// in 3D; 1, x in 1D - so the fine elements under a block hold the block's field, and
+// (2D) a block is coarse exactly when a brute-force look at its nodes finds no PD node
+// within a row's reach, no cut cell and no load or constraint off its corners.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,14 +61,18 @@ TEST(FemCoarsening, EveryTieReproducesTheBilinearFields) {
     for (GO n = 0; n < t.model.owned.count; ++n) {
       const GO gid = t.model.owned.first + n;
       const bool is_tied = t.ties.ptr[n + 1] - t.ties.ptr[n] > 1;
-      if (!is_tied) EXPECT_EQ(t.ties.master[t.ties.ptr[n]], gid);
+      if (!is_tied) {
+        EXPECT_EQ(t.ties.master[t.ties.ptr[n]], gid);
+      }
       double w = 0, x = 0, y = 0, xy = 0;
       for (size_t q = t.ties.ptr[n]; q < t.ties.ptr[n + 1]; ++q) {
         const GO m = t.ties.master[q];
         const double wq = t.ties.weight[q];
         EXPECT_GT(wq, 0.0);
         // A tied node's masters are corners of the block lattice, never tied themselves.
-        if (is_tied) EXPECT_TRUE(g.ix(m) % k == 0 && g.iy(m) % k == 0) << "k " << k << " node " << gid;
+        if (is_tied) {
+          EXPECT_TRUE(g.ix(m) % k == 0 && g.iy(m) % k == 0) << "k " << k << " node " << gid;
+        }
         w += wq, x += wq * g.x(m), y += wq * g.y(m), xy += wq * g.x(m) * g.y(m);
       }
       tied += is_tied;
@@ -80,6 +84,52 @@ TEST(FemCoarsening, EveryTieReproducesTheBilinearFields) {
     EXPECT_EQ(sum_over_ranks(tied, testkit::world()), t.ties.tied_nodes);
     EXPECT_GT(t.ties.tied_nodes, 0);
   }
+}
+
+// A 3D block with a PD box and a clamped face; a 1D bar with a PD middle.
+const char* kBlock = R"(
+domain: {dimension: 3, x: [0, 4.0], y: [0, 2.4], z: [0, 2.4], spacing: 0.2}
+material: {E: 1, nu: 0.25}
+regions: {pd: [{x: [1.2, 2.0], y: [0.8, 1.6], z: [0.8, 1.6]}], fem_coarsening: 2}
+peridynamics: {m: 2}
+job:
+  type: static
+  constraints: [{box: {x: [0, 0], y: [0, 2.4], z: [0, 2.4]}, u: 0, v: 0, w: 0}]
+  loads: [{point: [4.0, 2.4, 2.4], fz: 1}]
+)";
+const char* kBar = R"(
+domain: {dimension: 1, x: [0, 6], spacing: 0.1}
+material: {E: 1}
+regions: {pd: [{x: [2.5, 3.5]}], fem_coarsening: 2}
+peridynamics: {m: 3}
+job: {type: static, constraints: [{point: [0], u: 0}], loads: [{point: [6], fx: 1}]}
+)";
+
+TEST(FemCoarsening, TiesReproduceTheTrilinearFieldsIn3DAndTheLinearOnesIn1D) {
+  for (const char* yaml : {kBlock, kBar})
+    for (int k : {2, 3}) {
+      const Tied t(yaml, k);
+      const GridDesc& g = t.model.grid;
+      for (GO n = 0; n < t.model.owned.count; ++n) {
+        const GO gid = t.model.owned.first + n;
+        const double p[3] = {g.x(gid), g.y(gid), g.z(gid)};
+        double f[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // 1, x, y, z, xy, yz, zx, xyz
+        for (size_t q = t.ties.ptr[n]; q < t.ties.ptr[n + 1]; ++q) {
+          const GO m = t.ties.master[q];
+          const double w = t.ties.weight[q], x = g.x(m), y = g.y(m), z = g.z(m);
+          const double terms[8] = {1, x, y, z, x * y, y * z, z * x, x * y * z};
+          for (int e = 0; e < 8; ++e) f[e] += w * terms[e];
+          if (t.ties.ptr[n + 1] - t.ties.ptr[n] > 1) {
+            EXPECT_EQ(g.ix(m) % k, 0);
+            EXPECT_EQ(g.dim >= 2 ? g.iy(m) % k : 0, 0);
+            EXPECT_EQ(g.dim == 3 ? g.iz(m) % k : 0, 0);
+          }
+        }
+        const double exact[8] = {1, p[0], p[1], p[2], p[0] * p[1], p[1] * p[2], p[2] * p[0], p[0] * p[1] * p[2]};
+        for (int e = 0; e < 8; ++e) EXPECT_NEAR(f[e], exact[e], 1e-12) << "dim " << g.dim << " k " << k << " node " << gid << " term " << e;
+      }
+      EXPECT_GT(t.ties.tied_nodes, 0) << "dim " << t.model.dim() << " k " << k;
+    }
 }
 
 TEST(FemCoarsening, ABlockIsCoarseExactlyWhenNothingInItNeedsTheFineGrid) {

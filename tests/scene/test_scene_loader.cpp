@@ -416,8 +416,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_imposed", kGood + "fracture: {critical_stretch: 0.01, load_steps: 2}\n", {}, "'fracture': bonds break under load: it needs job.type: static"},
         BadScene{"coarsening_zero", kFracture2d, {"regions.fem_coarsening=0"}, "'regions.fem_coarsening': the cells per coarse element side, a whole number from 1 (no coarsening) to 64, got 0"},
         BadScene{"coarsening_fraction", kFracture2d, {"regions.fem_coarsening=2.5"}, "a whole number from 1 (no coarsening) to 64, got 2.5"},
-        BadScene{"coarsening_1d", kStatic, {"regions.fem_coarsening=2"}, "'regions.fem_coarsening': coarse finite elements are 2D only so far"},
-        BadScene{"coarsening_3d", kCubeStatic, {"regions.fem_coarsening=2"}, "'regions.fem_coarsening': coarse finite elements are 2D only so far"},
         BadScene{"coarsening_imposed", kCracked, {"regions.fem_coarsening=2"}, "'regions.fem_coarsening': only static jobs solve a system"},
         BadScene{"coarsening_grow_pd", kFracture2d, {"regions.fem_coarsening=2", "fracture.grow_pd={}"}, "'regions.fem_coarsening': not with fracture.grow_pd"},
         BadScene{"coarsening_geometric", kFracture2d, {"regions.fem_coarsening=2", "solver.preconditioner=geometric"}, "'solver.preconditioner': the geometric multigrid coarsens the fine grid"},
