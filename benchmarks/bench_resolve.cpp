@@ -25,6 +25,7 @@
 #include "core/mpi_utils.hpp"
 #include "core/runtime.hpp"
 #include "linalg/linear_system.hpp"
+#include "model/fem_coarsening.hpp"
 #include "model/model.hpp"
 
 using namespace fempd;
@@ -95,9 +96,14 @@ int main(int argc, char** argv) {
     CoupledRows rows = assemble_coupled_rows(input);
     // Two operators on the same arrays: one keeps the unbroken matrix's preconditioner
     // (as the load stepping does), the other builds a new one at every solve.
-    const LinearSystem stepping(comm, model.dim(), model.num_nodes(), rows);
-    const LinearSystem fresh(comm, model.dim(), model.num_nodes(), rows);
+    LinearSystem stepping(comm, model.dim(), model.num_nodes(), rows);
+    LinearSystem fresh(comm, model.dim(), model.num_nodes(), rows);
     const BoundaryConditions bc = build_boundary_conditions(scene, model);
+    if (scene.fem_coarsening > 1) {  // coarse elements, as run_scene ties them
+      const NodeTies ties = tie_coarse_cells(model, bc.fixed, bc.loads, scene.fem_coarsening, comm);
+      stepping.tie_nodes(ties);
+      fresh.tie_nodes(ties);
+    }
     const GO n_dofs = model.owned_dofs();
     SolverSpec spec = scene.solver;
 
@@ -156,6 +162,8 @@ int main(int argc, char** argv) {
     require(diff < 1e-6, "the two solves disagree: ||u_fresh - u_resolve|| / ||u|| = " + std::to_string(diff));
     const double f = bench::median(t_fresh), s = bench::median(t_setup), re = bench::median(t_resolve);
     if (root) {
+      if (scene.fem_coarsening > 1)
+        std::printf("coarse elements (k = %d): %lld dofs solved\n", scene.fem_coarsening, stepping.solved_dofs());
       std::printf("dofs %lld, ranks %d, load factor %.6g, broken %lld bonds (of %lld) in one round (%.3g s)\n",
                   (long long)model.num_dofs(), mpi_size(comm), lambda, broken, (long long)families.bonds, round_s);
       std::printf("fresh    : %.4g s (setup %.4g s), %d iterations\n", f, s, it_fresh);

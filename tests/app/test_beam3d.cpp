@@ -38,8 +38,7 @@ TEST(Beam3D, ReactionsBalanceTheLoadsWhereTheModelIsOneMethod) {
 // within 2 dx (the horizon, m = 2) of the surface of a cube with a PD cube inside; the
 // free nodes' rows are then complete, and the solve must give the linear field there.
 TEST(Beam3D, StaticLinearPatchIsReproduced) {
-  const std::string field[3] = {"1e-3 * (x + 0.5 * y - 0.2 * z)", "1e-3 * (0.3 * x - y + 0.4 * z)",
-                                "1e-3 * (0.1 * x + 0.2 * y + 0.7 * z)"};
+  const char* const* field = testkit::kPatchField3D;
   std::string constraints;
   const char* slabs[6] = {"{x: [0, 2], y: [0, 12], z: [0, 12]}", "{x: [10, 12], y: [0, 12], z: [0, 12]}",
                           "{x: [0, 12], y: [0, 2], z: [0, 12]}", "{x: [0, 12], y: [10, 12], z: [0, 12]}",
@@ -56,14 +55,7 @@ TEST(Beam3D, StaticLinearPatchIsReproduced) {
     const RunResult r = testkit::run_quiet(yaml);
     ASSERT_TRUE(r.solve && r.solve->converged) << region;
     if (mpi_rank(MPI_COMM_WORLD) != 0) continue;
-    const NodeTable& t = r.nodes_table;
-    double worst = 0;
-    for (size_t n = 0; n < t.x.size(); ++n) {
-      const double x = t.x[n], y = t.y[n], z = t.z[n];
-      const double want[3] = {1e-3 * (x + 0.5 * y - 0.2 * z), 1e-3 * (0.3 * x - y + 0.4 * z),
-                              1e-3 * (0.1 * x + 0.2 * y + 0.7 * z)};
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(t.u[3 * n + c] - want[c]));
-    }
+    const double worst = testkit::patch_field_3d_error(r.nodes_table);
     EXPECT_LT(worst, 1e-12) << region;  // u is of order 1e-2; the solve's tolerance 1e-12
   }
 }

@@ -20,29 +20,24 @@ using namespace fempd;
 
 namespace {
 
-// A 4 x 2 plate held at three block corners and loaded at two: every block can be
-// coarse at k = 2 and 4, so the tied plate is the plate meshed at k dx.
-std::string corner_loaded_plate(double dx, int k) {
-  return "domain: {dimension: 2, x: [0, 4], y: [0, 2], spacing: " + std::to_string(dx) + "}\n" +
-         "material: {E: 1, nu: 0.3}\n" + "regions: {fem_coarsening: " + std::to_string(k) + "}\n" +
+// A 4 x 2 plate (2D) or 4 x 2 x 2 block (3D) held at block corners against the
+// rigid-body modes and loaded at two: every block can be coarse at k = 2 (and 4 in
+// 2D), so the tied body is the body meshed at k dx.
+std::string corner_loaded(int dim, double dx, int k) {
+  const bool d3 = dim == 3;
+  return "domain: {dimension: " + std::to_string(dim) + ", x: [0, 4], y: [0, 2]" + (d3 ? ", z: [0, 2]" : "") +
+         ", spacing: " + std::to_string(dx) + "}\n" + "material: {E: 1, nu: 0.3}\n" +
+         "regions: {fem_coarsening: " + std::to_string(k) + "}\n" +
          "solver: {preconditioner: MueLu, tolerance: 1.0e-12}\n"
          "output: {csv: true}\n"
-         "job:\n  type: static\n  constraints:\n"
-         "    - {point: [0, 0], u: 0, v: 0}\n    - {point: [0, 2], u: 0}\n    - {point: [4, 0], v: 0}\n"
-         "  loads:\n    - {point: [4, 2], fx: 1, fy: 0.5}\n    - {point: [2, 1.2], fy: -1}\n";
+         "job:\n  type: static\n  constraints:\n" +
+         (d3 ? "    - {point: [0, 0, 0], u: 0, v: 0, w: 0}\n    - {point: [4, 0, 0], v: 0, w: 0}\n"
+               "    - {point: [0, 2, 0], w: 0}\n"
+               "  loads:\n    - {point: [4, 2, 2], fx: 1, fy: 0.5, fz: -0.3}\n    - {point: [2, 1, 2], fz: -1}\n"
+             : "    - {point: [0, 0], u: 0, v: 0}\n    - {point: [0, 2], u: 0}\n    - {point: [4, 0], v: 0}\n"
+               "  loads:\n    - {point: [4, 2], fx: 1, fy: 0.5}\n    - {point: [2, 1.2], fy: -1}\n");
 }
-
-// The same, in 3D (held at three corners against the six rigid-body modes) and 1D.
-std::string corner_loaded_block(double dx, int k) {
-  return "domain: {dimension: 3, x: [0, 4], y: [0, 2], z: [0, 2], spacing: " + std::to_string(dx) + "}\n" +
-         "material: {E: 1, nu: 0.3}\n" + "regions: {fem_coarsening: " + std::to_string(k) + "}\n" +
-         "solver: {tolerance: 1.0e-12}\n"
-         "output: {csv: true}\n"
-         "job:\n  type: static\n  constraints:\n"
-         "    - {point: [0, 0, 0], u: 0, v: 0, w: 0}\n    - {point: [4, 0, 0], v: 0, w: 0}\n"
-         "    - {point: [0, 2, 0], w: 0}\n"
-         "  loads:\n    - {point: [4, 2, 2], fx: 1, fy: 0.5, fz: -0.3}\n    - {point: [2, 1, 2], fz: -1}\n";
-}
+// The same in 1D: a bar held at one end, loaded at the other and in its middle.
 std::string end_loaded_bar(double dx, int k) {
   return "domain: {dimension: 1, x: [0, 6], spacing: " + std::to_string(dx) + "}\n" +
          "material: {E: 2}\nregions: {fem_coarsening: " + std::to_string(k) + "}\n" +
@@ -92,8 +87,8 @@ Agreement compare(const RunResult& tied, const RunResult& coarse, double dx, int
 TEST(FemCoarsening, AllCoarseBlocksAreTheCoarseMesh) {
   for (int k : {2, 4}) {
     const double dx = 0.1;
-    const RunResult tied = testkit::run_quiet(corner_loaded_plate(dx, k));
-    const RunResult coarse = testkit::run_quiet(corner_loaded_plate(k * dx, 1));
+    const RunResult tied = testkit::run_quiet(corner_loaded(2, dx, k));
+    const RunResult coarse = testkit::run_quiet(corner_loaded(2, k * dx, 1));
     ASSERT_TRUE(tied.coarsening.has_value());
     EXPECT_EQ(tied.coarsening->coarse_elements, (40 / k) * (20 / k));
     EXPECT_EQ(tied.coarsening->solved_dofs, coarse.dofs);
@@ -116,7 +111,7 @@ TEST(FemCoarsening, AllCoarseBlocksAreTheCoarseMeshIn3DAnd1D) {
     double dx;
     std::string fine, coarse;
   };
-  const Case cases[] = {{3, 0.25, corner_loaded_block(0.25, 2), corner_loaded_block(0.5, 1)},
+  const Case cases[] = {{3, 0.25, corner_loaded(3, 0.25, 2), corner_loaded(3, 0.5, 1)},
                         {1, 0.1, end_loaded_bar(0.1, 3), end_loaded_bar(0.3, 1)}};
   for (const Case& c : cases) {
     const RunResult tied = testkit::run_quiet(c.fine);
@@ -162,8 +157,7 @@ TEST(FemCoarsening, CoupledStaticLinearPatchIsExactThroughCoarseElements) {
 // The 3D static patch test: u = 1e-3 (x + 0.5 y - 0.2 z, ...) prescribed on the faces
 // of a 20-cube with a PD cube in its middle; hexahedra of 2 x 2 x 2 cells between.
 TEST(FemCoarsening, CoupledStaticLinearPatchIsExactThroughCoarseHexahedra) {
-  const std::string field[3] = {"1e-3 * (x + 0.5 * y - 0.2 * z)", "1e-3 * (0.3 * x - y + 0.4 * z)",
-                                "1e-3 * (0.1 * x + 0.2 * y + 0.7 * z)"};
+  const char* const* field = testkit::kPatchField3D;
   std::string constraints;
   for (const char* face : {"{x: [0, 0], y: [0, 20], z: [0, 20]}", "{x: [20, 20], y: [0, 20], z: [0, 20]}",
                            "{x: [0, 20], y: [0, 0], z: [0, 20]}", "{x: [0, 20], y: [20, 20], z: [0, 20]}",
@@ -181,13 +175,5 @@ TEST(FemCoarsening, CoupledStaticLinearPatchIsExactThroughCoarseHexahedra) {
   ASSERT_TRUE(r.coarsening.has_value());
   EXPECT_GT(r.coarsening->tied_nodes, 1000);
   if (mpi_rank(MPI_COMM_WORLD) != 0) return;
-  const NodeTable& t = r.nodes_table;
-  double worst = 0;
-  for (size_t n = 0; n < t.x.size(); ++n) {
-    const double x = t.x[n], y = t.y[n], z = t.z[n];
-    const double exact[3] = {1e-3 * (x + 0.5 * y - 0.2 * z), 1e-3 * (0.3 * x - y + 0.4 * z),
-                             1e-3 * (0.1 * x + 0.2 * y + 0.7 * z)};
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(t.u[3 * n + c] - exact[c]));
-  }
-  EXPECT_LT(worst, 1e-13);  // u is of order 2e-2
+  EXPECT_LT(testkit::patch_field_3d_error(r.nodes_table), 1e-13);  // u is of order 2e-2
 }

@@ -16,13 +16,6 @@ using namespace fempd;
 
 namespace {
 
-template <class View>
-auto host_copy(const View& v) {
-  auto h = Kokkos::create_mirror(Kokkos::HostSpace(), v);
-  Kokkos::deep_copy(h, v);
-  return h;
-}
-
 // Segments a -> b and p -> q meet at a + t (b - a) = p + s (q - p), t, s in [0, 1]
 // (Cramer's rule); only for segments in general position (no shared points).
 bool segments_meet(double ax, double ay, double bx, double by, const pd::CrackSegment& c) {
@@ -61,7 +54,7 @@ Lattice lattice(GO nx, GO ny, double m, pd::PartialVolumeRule rule, double x0 = 
 
 // The factors of L's bonds with one straight crack from (xa, y) to (xb, y).
 auto straight_crack_factors(const Lattice& L, double xa, double xb, double y) {
-  return host_copy(pd::bond_factors(L.grid, L.own.first, L.list, MaterialZones{}, 0.0,
+  return testkit::host_copy(pd::bond_factors(L.grid, L.own.first, L.list, MaterialZones{}, 0.0,
                                     cracks_view({pd::make_crack(xa, y, xb, y, L.grid)})));
 }
 
@@ -73,9 +66,9 @@ TEST(BondState, CracksBreakExactlyTheBondsThatCrossThem) {
   // starting outside the grid, and a short one inside a single horizon.
   const std::vector<pd::CrackSegment> cracks = {
       {-0.61, 2.013, 2.37, 3.291}, {-2.0, 4.4031, 0.3317, 4.2}, {2.9013, 1.5, 3.0521, 1.77}};
-  const auto factor = host_copy(pd::bond_factors(L.grid, L.own.first, L.list, MaterialZones{}, 0.0, cracks_view(cracks)));
-  const auto off = host_copy(L.list.offsets);
-  const auto nbr = host_copy(L.list.neighbor);
+  const auto factor = testkit::host_copy(pd::bond_factors(L.grid, L.own.first, L.list, MaterialZones{}, 0.0, cracks_view(cracks)));
+  const auto off = testkit::host_copy(L.list.offsets);
+  const auto nbr = testkit::host_copy(L.list.neighbor);
   ASSERT_EQ(factor.extent(0), nbr.extent(0));
   long long broken = 0, checked = 0;
   std::vector<long long> per_crack(cracks.size(), 0);
@@ -103,8 +96,8 @@ TEST(BondState, ACrackThroughARowOfNodesLeavesNoBondAcrossIt) {
   const Lattice L = lattice(20, 17, 2.0, pd::PartialVolumeRule::FullArea);
   const GridDesc& g = L.grid;
   const auto factor = straight_crack_factors(L, g.x0 + 4 * g.dx, g.x0 + 15 * g.dx, g.y0 + 8 * g.dx);
-  const auto off = host_copy(L.list.offsets);
-  const auto nbr = host_copy(L.list.neighbor);
+  const auto off = testkit::host_copy(L.list.offsets);
+  const auto nbr = testkit::host_copy(L.list.neighbor);
   for (GO n = 0; n < L.own.count; ++n)
     for (size_t q = off(n); q < off(n + 1); ++q) {
       const GO a = L.own.first + n, b = nbr(q);
@@ -136,8 +129,8 @@ TEST(BondState, BondsThroughACracksEndPointsAreCutOnBothSides) {
     const GridDesc& g = L.grid;
     // The crack y = y0 + 11.5 dx (between rows 11 and 12), x from column 7 to column 22.
     const auto factor = straight_crack_factors(L, g.x0 + 7 * g.dx, g.x0 + 22 * g.dx, g.y0 + 11.5 * g.dx);
-    const auto off = host_copy(L.list.offsets);
-    const auto nbr = host_copy(L.list.neighbor);
+    const auto off = testkit::host_copy(L.list.offsets);
+    const auto nbr = testkit::host_copy(L.list.neighbor);
     long long cut = 0, through_ends = 0;
     for (GO n = 0; n < L.own.count; ++n)
       for (size_t q = off(n); q < off(n + 1); ++q) {
@@ -176,7 +169,7 @@ TEST(BondState, ZoneScalesAreFoldedIntoTheFactors) {
     Kokkos::deep_copy(zones.scale, s);
   }
   const double reach = 3.0 * L.grid.dx;
-  const auto factor = host_copy(pd::bond_factors(L.grid, L.own.first, L.list, zones, reach, {}));
+  const auto factor = testkit::host_copy(pd::bond_factors(L.grid, L.own.first, L.list, zones, reach, {}));
   const auto off = L.list.offsets;
   const auto nbr = L.list.neighbor;
   const GridDesc grid = L.grid;
@@ -186,7 +179,7 @@ TEST(BondState, ZoneScalesAreFoldedIntoTheFactors) {
       "test::direct_scales", RangePolicy(0, L.own.count), KOKKOS_LAMBDA(const GO n) {
         for (size_t q = off(n); q < off(n + 1); ++q) direct(q) = zones.bond_scale(grid, n0 + n, nbr(q));
       });
-  const auto expect = host_copy(direct);
+  const auto expect = testkit::host_copy(direct);
   int in_zone = 0;
   for (size_t q = 0; q < expect.extent(0); ++q) {
     EXPECT_EQ(factor(q), expect(q)) << q;
@@ -196,7 +189,7 @@ TEST(BondState, ZoneScalesAreFoldedIntoTheFactors) {
   // No zones and no cracks: no factors stored (the kernels read none).
   EXPECT_EQ(pd::bond_factors(L.grid, n0, L.list, MaterialZones{}, reach, {}).extent(0), 0u);
   // Bonds that may break under load keep a state from the start: all intact.
-  const auto ones = host_copy(pd::bond_factors(L.grid, n0, L.list, MaterialZones{}, reach, {}, true));
+  const auto ones = testkit::host_copy(pd::bond_factors(L.grid, n0, L.list, MaterialZones{}, reach, {}, true));
   ASSERT_EQ(ones.extent(0), nbr.extent(0));
   for (size_t q = 0; q < ones.extent(0); ++q) EXPECT_EQ(ones(q), 1.0) << q;
 }
@@ -211,14 +204,14 @@ TEST(BondState, DamageByHand) {
   pd::NeighborList list = L.list;
   list.factor = pd::bond_factors(g, L.own.first, list, MaterialZones{}, 0.0,
                                  cracks_view({{g.x0 + 1.5 * g.dx, y, g.x0 + 3.5 * g.dx, y}}));
-  const auto phi = host_copy(pd::node_damage(list, L.stencil));
+  const auto phi = testkit::host_copy(pd::node_damage(list, L.stencil));
   for (GO n = 0; n < L.own.count; ++n) {
     const GO gid = L.own.first + n, i = g.ix(gid), j = g.iy(gid);
     const bool cut = (i == 2 || i == 3) && (j == 2 || j == 3);
     EXPECT_EQ(phi(n), cut ? 0.25 : 0.0) << "node " << i << ", " << j;
   }
   // Without factors every node is intact.
-  const auto none = host_copy(pd::node_damage(L.list, L.stencil));
+  const auto none = testkit::host_copy(pd::node_damage(L.list, L.stencil));
   for (GO n = 0; n < L.own.count; ++n) EXPECT_EQ(none(n), 0.0);
 }
 
@@ -272,18 +265,18 @@ job: {type: imposed_displacement, displacement: {u: x}}
   intact.list.factor = {};
   EXPECT_GT(cracked.broken_bonds, 0);
   CoupledRows rows = assemble_coupled_rows(rows_input(model, intact));
-  const auto cols_before = host_copy(rows.csr.col);
+  const auto cols_before = testkit::host_copy(rows.csr.col);
   fill_coupled_rows(rows_input(model, cracked), rows, true);
   const CoupledRows fresh = assemble_coupled_rows(rows_input(model, cracked));
-  const auto refilled = host_copy(rows.csr.val), expect = host_copy(fresh.csr.val);
-  const auto cols_fresh = host_copy(fresh.csr.col);
+  const auto refilled = testkit::host_copy(rows.csr.val), expect = testkit::host_copy(fresh.csr.val);
+  const auto cols_fresh = testkit::host_copy(fresh.csr.col);
   ASSERT_EQ(refilled.extent(0), expect.extent(0));
   for (size_t q = 0; q < expect.extent(0); ++q) {
     EXPECT_EQ(refilled(q), expect(q)) << q;
     EXPECT_EQ(cols_before(q), cols_fresh(q)) << q;
   }
   // Zero 2 x 2 blocks: one per broken bond of the owned nodes.
-  const auto row_ptr = host_copy(rows.csr.row_ptr);
+  const auto row_ptr = testkit::host_copy(rows.csr.row_ptr);
   long long zero_blocks = 0;
   for (GO n = 0; n < model.owned.count; ++n) {
     const size_t r0 = row_ptr(2 * n), r1 = row_ptr(2 * n + 1), width = r1 - r0;

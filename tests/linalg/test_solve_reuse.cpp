@@ -26,13 +26,6 @@ job:
   tractions: [{segment: [[0, 6.3], [6, 6.3]], ty: 1}]
 )";
 
-template <class View>
-auto host_copy(const View& v) {
-  auto h = Kokkos::create_mirror(Kokkos::HostSpace(), v);
-  Kokkos::deep_copy(h, v);
-  return h;
-}
-
 }  // namespace
 
 TEST(SolveReuse, AStalePreconditionerAndAWarmStartReachTheFreshSolution) {
@@ -56,7 +49,7 @@ TEST(SolveReuse, AStalePreconditionerAndAWarmStartReachTheFreshSolution) {
   ASSERT_TRUE(first.converged);
   EXPECT_FALSE(first.preconditioner_reused);
 
-  const auto before = host_copy(u);
+  const auto before = testkit::host_copy(u);
   // The crack's bonds broken in place, then solved twice: reusing, from the intact u,
   // and fresh, from zero.
   Kokkos::deep_copy(intact.list.factor, cracked.list.factor);
@@ -72,7 +65,7 @@ TEST(SolveReuse, AStalePreconditionerAndAWarmStartReachTheFreshSolution) {
   EXPECT_TRUE(again.preconditioner_reused);
   EXPECT_FALSE(fresh.preconditioner_reused);
   EXPECT_GT(again.iterations, 0);
-  const auto a = host_copy(u), b = host_copy(fresh_u);
+  const auto a = testkit::host_copy(u), b = testkit::host_copy(fresh_u);
   double diff = 0, norm = 0, change = 0;
   for (size_t d = 0; d < a.extent(0); ++d) {
     diff = std::max(diff, std::fabs(a(d) - b(d)));

@@ -29,13 +29,6 @@ job:
   tractions: [{segment: [[0, 6.3], [9.6, 6.3]], ty: 1}]
 )";
 
-template <class View>
-auto host_copy(const View& v) {
-  auto h = Kokkos::create_mirror(Kokkos::HostSpace(), v);
-  Kokkos::deep_copy(h, v);
-  return h;
-}
-
 // max |a - b| / max |b| over every rank.
 template <class A, class B>
 double relative_difference(const A& a, const B& b) {
@@ -75,17 +68,17 @@ TEST(TiedSystem, BrokenBondsReachTheReducedOperator) {
   LinearSystem system(testkit::world(), s.model.dim(), s.model.num_nodes(), rows);
   system.tie_nodes(s.ties);
   EXPECT_EQ(system.solved_dofs(), s.model.num_dofs() - 2 * s.ties.tied_nodes);
-  const auto u_intact = host_copy(s.solve(system));
+  const auto u_intact = testkit::host_copy(s.solve(system));
 
   // The crack's bonds broken in place and the values refilled, as a breaking round does.
   Kokkos::deep_copy(intact.list.factor, s.cracked.list.factor);
   fill_coupled_rows(rows_input(s.model, intact), rows, true);
-  const auto u_cracked = host_copy(s.solve(system));
+  const auto u_cracked = testkit::host_copy(s.solve(system));
 
   CoupledRows fresh_rows = assemble_coupled_rows(rows_input(s.model, s.cracked));
   LinearSystem fresh(testkit::world(), s.model.dim(), s.model.num_nodes(), fresh_rows);
   fresh.tie_nodes(s.ties);
-  const auto u_fresh = host_copy(s.solve(fresh));
+  const auto u_fresh = testkit::host_copy(s.solve(fresh));
   EXPECT_LT(relative_difference(u_cracked, u_fresh), 1e-8);
   EXPECT_GT(relative_difference(u_intact, u_fresh), 1e-3);  // the crack opened
 }
@@ -95,14 +88,14 @@ TEST(TiedSystem, ChangedElementValuesAreRecomputed) {
   CoupledRows rows = assemble_coupled_rows(rows_input(s.model, s.cracked));
   LinearSystem system(testkit::world(), s.model.dim(), s.model.num_nodes(), rows);
   system.tie_nodes(s.ties);
-  const auto u = host_copy(s.solve(system));
+  const auto u = testkit::host_copy(s.solve(system));
   // Every value doubled in place, the elements' included (rows K_r does not copy
   // from K): the same loads then give half the displacement.
   const auto vals = rows.csr.val;
   Kokkos::parallel_for(
       "test::double", RangePolicy(0, GO(vals.extent(0))), KOKKOS_LAMBDA(const GO q) { vals(q) *= 2.0; });
-  const auto u_stiff = host_copy(s.solve(system));
-  auto half = host_copy(DeviceView<double*>("test::half", u.extent(0)));
+  const auto u_stiff = testkit::host_copy(s.solve(system));
+  auto half = testkit::host_copy(DeviceView<double*>("test::half", u.extent(0)));
   for (size_t d = 0; d < u.extent(0); ++d) half(d) = 0.5 * u(d);
   EXPECT_LT(relative_difference(u_stiff, half), 1e-8);
 }

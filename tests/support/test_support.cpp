@@ -80,4 +80,18 @@ ForceDifference force_difference(const NodeTable& a, const NodeTable& b) {
   return d;
 }
 
+const char* const kPatchField3D[3] = {"1e-3 * (x + 0.5 * y - 0.2 * z)", "1e-3 * (0.3 * x - y + 0.4 * z)",
+                                      "1e-3 * (0.1 * x + 0.2 * y + 0.7 * z)"};
+
+double patch_field_3d_error(const NodeTable& t) {
+  double worst = 0;
+  for (size_t n = 0; n < t.x.size(); ++n) {
+    const double x = t.x[n], y = t.y[n], z = t.z[n];
+    const double want[3] = {1e-3 * (x + 0.5 * y - 0.2 * z), 1e-3 * (0.3 * x - y + 0.4 * z),
+                            1e-3 * (0.1 * x + 0.2 * y + 0.7 * z)};
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(t.u[3 * n + c] - want[c]));
+  }
+  return worst;
+}
+
 }  // namespace fempd::testkit

@@ -16,6 +16,20 @@ namespace fempd::testkit {
 
 inline MPI_Comm world() { return MPI_COMM_WORLD; }
 
+// A host copy of a View (whatever its memory space).
+template <class View>
+auto host_copy(const View& v) {
+  auto h = Kokkos::create_mirror(Kokkos::HostSpace(), v);
+  Kokkos::deep_copy(h, v);
+  return h;
+}
+
+// The 3D static patch test's linear field, u = 1e-3 (x + 0.5 y - 0.2 z, 0.3 x - y +
+// 0.4 z, 0.1 x + 0.2 y + 0.7 z): its components as scene expressions, and the largest
+// deviation of a run's nodal displacements from it (rank 0's node table).
+extern const char* const kPatchField3D[3];
+double patch_field_3d_error(const NodeTable& t);
+
 Scene scene_from(const std::string& yaml, const SceneOptions& options = {});
 RunResult run_quiet(const std::string& yaml, const SceneOptions& options = {});
 RunResult run_file_quiet(const std::string& path, const SceneOptions& options = {});
