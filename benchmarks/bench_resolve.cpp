@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
     LinearSystem fresh(comm, model.dim(), model.num_nodes(), rows);
     const BoundaryConditions bc = build_boundary_conditions(scene, model);
     if (scene.fem_coarsening > 1) {  // coarse elements, as run_scene ties them
-      const NodeTies ties = tie_coarse_cells(model, bc.fixed, bc.loads, scene.fem_coarsening, comm);
+      const NodeTies ties = tie_coarse_cells(model, scene, bc.fixed, bc.loads, comm);
       stepping.tie_nodes(ties);
       fresh.tie_nodes(ties);
     }

@@ -14,6 +14,7 @@
 #include "core/mpi_utils.hpp"
 #include "diagnostics/equilibrium.hpp"
 #include "kokkos_kernels/ordered_apply.hpp"
+#include "model/fem_coarsening.hpp"
 #include "model/region_growth.hpp"
 
 namespace fempd {
@@ -262,6 +263,10 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
           families = build_families(model, comm, &families);
           rows = assemble_coupled_rows(rows_input(model, families));
           state.system = std::make_unique<LinearSystem>(comm, dim, model.num_nodes(), rows);
+          // Coarse elements: the blocks the region grew near turn fine again. K has every
+          // fine row, so that is new ties alone (src/model/fem_coarsening.hpp).
+          if (scene.fem_coarsening > 1)
+            state.system->tie_nodes(tie_coarse_cells(model, scene, bc.fixed, bc.loads, comm));
           stretch = stretch_input(model, families, rows.columns);
           all_bonds = families.bonds;
           fresh_iterations = -1;  // a new matrix: a new preconditioner

@@ -245,8 +245,15 @@ class SceneRun {
   // regions.fem_coarsening: blocks of cells far from PD, loads and constraints become
   // one element each; the solves then solve for the nodes left untied.
   void tie_coarse_elements() {
-    const NodeTies ties = tie_coarse_cells(model(), bc_.fixed, bc_.loads, scene_.fem_coarsening, comm_);
+    const NodeTies ties = tie_coarse_cells(model(), scene_, bc_.fixed, bc_.loads, comm_);
     system_->tie_nodes(ties);
+    record_coarsening(ties);
+    progress_("coarse elements: " + std::to_string(res_.coarsening->coarse_elements) + ", " +
+              std::to_string(res_.coarsening->tied_nodes) + " nodes tied, " +
+              std::to_string(res_.coarsening->solved_dofs) + " dofs solved");
+  }
+  // The summary's counts, of the model the run ends on (a PD region that grew ties anew).
+  void record_coarsening(const NodeTies& ties) {
     RunResult::Coarsening c;
     c.k = ties.k;
     c.coarse_elements = ties.coarse_cells;
@@ -254,8 +261,6 @@ class SceneRun {
     c.solved_dofs = system_->solved_dofs();
     c.solved_nnz = system_->solved_nnz();
     res_.coarsening = c;
-    progress_("coarse elements: " + std::to_string(c.coarse_elements) + ", " + std::to_string(c.tied_nodes) +
-              " nodes tied, " + std::to_string(c.solved_dofs) + " dofs solved");
   }
 
   // Load steps with bond failure; history.csv and the Exodus series grow as they finish.
@@ -267,7 +272,11 @@ class SceneRun {
       fracture_output_->record(s, state);
     };
     res_.fracture = run_load_steps(scene_, {*model_, *families_, rows_, system_}, bc_, u_, spec, sink, comm_);
-    if (res_.fracture->growths > 0) record_regions(), record_matrix();
+    if (res_.fracture->growths > 0) {
+      record_regions(), record_matrix();
+      if (scene_.fem_coarsening > 1)
+        record_coarsening(tie_coarse_cells(model(), scene_, bc_.fixed, bc_.loads, comm_));
+    }
     fracture_files_ = fracture_output_->finish();
     res_.solve = res_.fracture->last_solve;
     // The load of the last step is the one u balances.

@@ -9,7 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.hpp"
 
 namespace fempd::tpetra {
 

@@ -48,8 +48,14 @@ struct BlockLattice {
 
 }  // namespace
 
-NodeTies tie_coarse_cells(const Model& model, const DeviceView<const std::uint8_t*>& fixed,
-                          const DeviceView<const double*>& loads, int k, MPI_Comm comm) {
+double coarsening_margin(const Model& model, const Scene& scene) {
+  const bool grows = scene.fracture && scene.fracture->grow_pd;
+  return model.row_reach() + (grows ? scene.fracture->grow_pd->margin * model.delta : 0.0);
+}
+
+NodeTies tie_coarse_cells(const Model& model, const Scene& scene, const DeviceView<const std::uint8_t*>& fixed,
+                          const DeviceView<const double*>& loads, MPI_Comm comm) {
+  const int k = scene.fem_coarsening;
   const GridDesc& g = model.grid;
   const int dim = g.dim;
   NodeTies ties;
@@ -62,7 +68,7 @@ NodeTies tie_coarse_cells(const Model& model, const DeviceView<const std::uint8_
   const Cutouts& cut = model.zones.cutouts;
   const bool has_cutouts = cut.count() > 0;
   const GO nodes[3] = {g.nx, g.ny, g.nz};
-  const GO reach = GO(std::ceil(coarsening_margin(model) / g.dx - kOnGridTolerance));
+  const GO reach = GO(std::ceil(coarsening_margin(model, scene) / g.dx - kOnGridTolerance));
   auto coords = [&](GO gid, GO c[3]) { c[0] = g.ix(gid), c[1] = g.iy(gid), c[2] = g.iz(gid); };
 
   for (GO n = 0; n < n_owned; ++n) {

@@ -25,14 +25,19 @@
 
 namespace fempd {
 
-// The ties of the owned nodes for blocks of k cells a side (k >= 2; 1D, 2D, 3D),
-// given which owned dofs are prescribed (`fixed`) and loaded (`loads` non-zero).
-// Collective: a block is coarse on every rank or on none.
-NodeTies tie_coarse_cells(const Model& model, const DeviceView<const std::uint8_t*>& fixed,
-                          const DeviceView<const double*>& loads, int k, MPI_Comm comm);
+// The ties of the owned nodes for blocks of k = scene.fem_coarsening cells a side
+// (1D, 2D, 3D), given which owned dofs are prescribed (`fixed`) and loaded (`loads`
+// non-zero). Collective: a block is coarse on every rank or on none.
+NodeTies tie_coarse_cells(const Model& model, const Scene& scene, const DeviceView<const std::uint8_t*>& fixed,
+                          const DeviceView<const double*>& loads, MPI_Comm comm);
 
 // The margin between a coarse block and the nearest PD node: a row's reach, so that
-// no PD row has a tied column or a coarse block's corner.
-inline double coarsening_margin(const Model& model) { return model.row_reach(); }
+// no PD row has a tied column or a coarse block's corner; with a PD region that grows
+// (fracture.grow_pd), the growth margin too. The region grows where finite elements
+// strain towards s0, and those must be fine elements: a coarse one's strain is the
+// block's, smeared over k cells, and with the reach alone the centre crack's region
+// grew late, its peak 1.3 % low and three steps early (0.03 % with the growth margin:
+// docs/fracture.md, "Cost").
+double coarsening_margin(const Model& model, const Scene& scene);
 
 }  // namespace fempd

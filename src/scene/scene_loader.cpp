@@ -764,8 +764,6 @@ int read_fem_coarsening(const SceneNode& root, const Scene& scene) {
   if (k == 1) return 1;
   if (scene.job != JobType::Static)
     throw Error(key + ": only static jobs solve a system (an imposed displacement needs no coarsening)");
-  if (scene.fracture && scene.fracture->grow_pd)
-    throw Error(key + ": not with fracture.grow_pd (a PD region cannot grow into coarse elements yet)");
   return int(k);
 }
 

@@ -228,6 +228,32 @@ TEST(Fracture, CoarseElementsAwayFromTheBandGrowTheFineModelsCrack) {
   EXPECT_TRUE(b.failed) << b.stop;
 }
 
+// A growing PD region with coarse elements: each growth ties the blocks anew, those
+// near the new PD nodes fine again, with the growth margin kept fine as well
+// (coarsening_margin); the run follows the fine growing run: the same bonds broken
+// and the same PD nodes at every step through the peak, the peak within 0.1 %
+// (measured 2e-5).
+TEST(Fracture, AGrowingRegionRetiesTheCoarseElements) {
+  const RunResult fine = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", growing());
+  SceneOptions o = growing();
+  o.overrides.push_back("regions.fem_coarsening=2");
+  const RunResult coarse = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  ASSERT_TRUE(fine.fracture && coarse.fracture);
+  const FractureResult &a = *fine.fracture, &b = *coarse.fracture;
+  EXPECT_GT(b.growths, 0);
+  ASSERT_TRUE(coarse.coarsening.has_value());
+  EXPECT_GT(coarse.coarsening->coarse_elements, 0);  // of the model the run ended on
+  EXPECT_EQ(coarse.pd_nodes, fine.pd_nodes);
+  EXPECT_EQ(a.peak_step, b.peak_step);
+  EXPECT_NEAR(b.peak_load / a.peak_load, 1.0, 1e-3);
+  ASSERT_GE(b.history.size(), size_t(a.peak_step));
+  for (int k = 0; k < a.peak_step; ++k) {
+    EXPECT_EQ(a.history[size_t(k)].broken_total, b.history[size_t(k)].broken_total) << "step " << k + 1;
+    EXPECT_EQ(a.history[size_t(k)].pd_nodes, b.history[size_t(k)].pd_nodes) << "step " << k + 1;
+  }
+  EXPECT_TRUE(b.failed) << b.stop;
+}
+
 // The crack path does not depend on the partition: the run on all ranks and on each
 // rank alone (MPI_COMM_SELF) break the same number of bonds in the same rounds of the
 // same steps. Each solve stops at a relative residual of 1e-10 along a rank-dependent

@@ -45,7 +45,7 @@ struct Plate {
   Model model = build_model(scene, testkit::world());
   Families cracked = build_families(model, testkit::world());
   BoundaryConditions bc = build_boundary_conditions(scene, model);
-  NodeTies ties = tie_coarse_cells(model, bc.fixed, bc.loads, 2, testkit::world());
+  NodeTies ties = tie_coarse_cells(model, scene, bc.fixed, bc.loads, testkit::world());
   SolverSpec spec = scene.solver;
   Plate() { spec.residual_check = 1e-9; }
   DeviceView<double*> solve(const LinearSystem& system) const {

@@ -39,14 +39,17 @@ job:
 )";
 
 struct Tied {
+  Scene scene;
   Model model;
   BoundaryConditions bc;
   NodeTies ties;
   Tied(const char* yaml, int k) {
-    const Scene scene = testkit::scene_from(yaml);
+    SceneOptions o;
+    o.overrides = {"regions.fem_coarsening=" + std::to_string(k)};
+    scene = testkit::scene_from(yaml, o);
     model = build_model(scene, testkit::world());
     bc = build_boundary_conditions(scene, model);
-    ties = tie_coarse_cells(model, bc.fixed, bc.loads, k, testkit::world());
+    ties = tie_coarse_cells(model, scene, bc.fixed, bc.loads, testkit::world());
   }
 };
 
@@ -136,7 +139,8 @@ TEST(FemCoarsening, ABlockIsCoarseExactlyWhenNothingInItNeedsTheFineGrid) {
   for (int k : {2, 3, 4}) {
     const Tied t(kPlate, k);
     const GridDesc& g = t.model.grid;
-    const double reach = coarsening_margin(t.model);
+    const double reach = (2 + 1) * 0.2;  // a bond-based row's reach, (m + 1) dx
+    ASSERT_NEAR(coarsening_margin(t.model, t.scene), reach, 1e-12);
     const double tol = 1e-9;
     // The scene's geometry, by hand: PD box, cut-out, prescribed edge y = 0, loads.
     auto near_pd = [&](double x, double y) {  // Chebyshev distance to the box's nodes
@@ -175,4 +179,16 @@ TEST(FemCoarsening, ABlockIsCoarseExactlyWhenNothingInItNeedsTheFineGrid) {
     }
     EXPECT_GT(expected, 0) << "k " << k;
   }
+}
+
+// A PD region that grows keeps fine elements where it will grow next: the margin adds
+// the growth margin's horizons (fracture.grow_pd.margin).
+TEST(FemCoarsening, AGrowingRegionWidensTheMarginByItsGrowthMargin) {
+  const std::string yaml = std::string(kPlate) +
+                           "fracture: {critical_stretch: 0.01, load_steps: 2, grow_pd: {strain: 0.5, margin: 1.5}}\n";
+  const Tied t(yaml.c_str(), 2);
+  EXPECT_NEAR(coarsening_margin(t.model, t.scene), (2 + 1) * 0.2 + 1.5 * (2 * 0.2), 1e-12);
+  const Tied fixed_region(kPlate, 2);
+  EXPECT_LT(t.ties.tied_nodes, fixed_region.ties.tied_nodes);
+  EXPECT_GT(t.ties.tied_nodes, 0);
 }

@@ -417,7 +417,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"coarsening_zero", kFracture2d, {"regions.fem_coarsening=0"}, "'regions.fem_coarsening': the cells per coarse element side, a whole number from 1 (no coarsening) to 64, got 0"},
         BadScene{"coarsening_fraction", kFracture2d, {"regions.fem_coarsening=2.5"}, "a whole number from 1 (no coarsening) to 64, got 2.5"},
         BadScene{"coarsening_imposed", kCracked, {"regions.fem_coarsening=2"}, "'regions.fem_coarsening': only static jobs solve a system"},
-        BadScene{"coarsening_grow_pd", kFracture2d, {"regions.fem_coarsening=2", "fracture.grow_pd={}"}, "'regions.fem_coarsening': not with fracture.grow_pd"},
         BadScene{"coarsening_geometric", kFracture2d, {"regions.fem_coarsening=2", "solver.preconditioner=geometric"}, "'solver.preconditioner': the geometric multigrid coarsens the fine grid"},
         BadScene{"coarsening_matrix", kFracture2d, {"regions.fem_coarsening=2", "output.matrix=true"}, "'output.matrix': not with regions.fem_coarsening"},
         BadScene{"fracture_no_pd", kFracture, {"regions.pd=[]"}, "'fracture': the scene has no PD region"},
