@@ -20,15 +20,15 @@
 # model = grow: PD only around the pre-crack, two horizons past its tips
 # (x in [-2.6, 2.6]), growing where the finite elements strain past 0.5 s0
 # (fracture.grow_pd, docs/fracture.md, "A PD region that grows"). Measured: peak
-# 0.122093 (the band's 0.122083), the same bonds broken through the peak, 636 PD nodes
-# growing to 1610 as the crack runs out (the band has 1212).
+# 0.130373 (the band's 0.130358), the same bonds broken through the peak, 636 PD nodes
+# growing to 1712 as the crack runs out (the band has 1212).
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.model=grow
 # model = coarse: the coupled model with 4 x 4 cells one bilinear element wherever
 # they are more than a row's reach from the band and the grips
 # (regions.fem_coarsening, docs/theory.md, "Coarse finite elements"): 6696 of 20604
 # dofs solved. Measured (2 ranks): peak 0.130458 (the fine coupled model's 0.130358),
-# the same 5788 bonds broken, 2.05 s against 3.59 s (PD everywhere: 6.23 s);
-# benchmarks/run_fracture_cost.sh, docs/fracture.md.
+# the same 5788 bonds broken, 1.99 s against 3.67 s (PD everywhere: 6.17 s; medians
+# of 3, benchmarks/run_fracture_cost.sh, docs/fracture.md).
 #   fempd run inputs/plate2d_fracture.yaml --set parameters.model=coarse
 # s0 = growth: s0 calibrated for a growing crack (fracture.dissipation_ratio: measured,
 # the energy per unit area a growing crack of these bonds dissipates over G0, measured on
