@@ -207,7 +207,6 @@ void TiedOperator::refresh() {
   if (!changed) return;
   compute_values();  // collective, on every rank alike
   save_watched();
-  ++recomputed_;
 }
 
 void TiedOperator::expand(const MV& x, const DeviceView<double*>& fine) const {

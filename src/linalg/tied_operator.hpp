@@ -19,7 +19,6 @@ class TiedOperator {
   const Teuchos::RCP<Matrix>& reduced() const { return Kr_; }
   const LocalCsr& reduced_csr() const { return kr_csr_; }
   const Teuchos::RCP<const Map>& master_map() const { return master_map_; }
-  LO num_masters() const { return LO(master_dof_.extent(0)); }
   long long global_nnz() const { return (long long)Kr_->getGlobalNumEntries(); }
 
   // K_r = T^T K T for K's current values (K's graph must not change). The rows
@@ -27,7 +26,6 @@ class TiedOperator {
   // only rows a broken bond changes) take K's values; should any other entry of K
   // have changed, every value of K_r is recomputed. Collective.
   void refresh();
-  int recomputed() const { return recomputed_; }  // how often refresh() recomputed K_r
   // The values of a fine owned-dof vector at the masters.
   template <class T>
   DeviceView<T*> at_masters(const DeviceView<const T*>& fine) const {
@@ -56,7 +54,6 @@ class TiedOperator {
   DeviceView<size_t*> watch_;                      // every other K entry
   DeviceView<double*> watched_;                    // its value when K_r was computed
   MPI_Comm comm_;
-  int recomputed_ = 0;
 };
 
 }  // namespace fempd::tpetra

@@ -37,7 +37,7 @@ NodeTies tie_coarse_cells(const Model& model, const Scene& scene, const DeviceVi
 // strain towards s0, and those must be fine elements: a coarse one's strain is the
 // block's, smeared over k cells, and with the reach alone the centre crack's region
 // grew late, its peak 1.3 % low and three steps early (0.03 % with the growth margin:
-// docs/fracture.md, "Cost").
+// docs/fracture.md, "A PD region that grows").
 double coarsening_margin(const Model& model, const Scene& scene);
 
 }  // namespace fempd
