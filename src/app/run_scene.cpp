@@ -245,19 +245,19 @@ class SceneRun {
   // regions.fem_coarsening: blocks of cells far from PD, loads and constraints become
   // one element each; the solves then solve for the nodes left untied.
   void tie_coarse_elements() {
-    const NodeTies ties = tie_coarse_cells(model(), scene_, bc_.fixed, bc_.loads, comm_);
-    system_->tie_nodes(ties);
-    record_coarsening(ties);
+    system_->tie_nodes(tie_coarse_cells(model(), scene_, bc_.fixed, bc_.loads, comm_));
+    record_coarsening();
     progress_("coarse elements: " + std::to_string(res_.coarsening->coarse_elements) + ", " +
               std::to_string(res_.coarsening->tied_nodes) + " nodes tied, " +
               std::to_string(res_.coarsening->solved_dofs) + " dofs solved");
   }
-  // The summary's counts, of the model the run ends on (a PD region that grew ties anew).
-  void record_coarsening(const NodeTies& ties) {
+  // The summary's counts, of the system the run ends on (a PD region that grew ties anew).
+  void record_coarsening() {
+    const TieCounts t = system_->tie_counts();
     RunResult::Coarsening c;
-    c.k = ties.k;
-    c.coarse_elements = ties.coarse_cells;
-    c.tied_nodes = ties.tied_nodes;
+    c.k = t.k;
+    c.coarse_elements = t.coarse_cells;
+    c.tied_nodes = t.tied_nodes;
     c.solved_dofs = system_->solved_dofs();
     c.solved_nnz = system_->solved_nnz();
     res_.coarsening = c;
@@ -274,8 +274,7 @@ class SceneRun {
     res_.fracture = run_load_steps(scene_, {*model_, *families_, rows_, system_}, bc_, u_, spec, sink, comm_);
     if (res_.fracture->growths > 0) {
       record_regions(), record_matrix();
-      if (scene_.fem_coarsening > 1)
-        record_coarsening(tie_coarse_cells(model(), scene_, bc_.fixed, bc_.loads, comm_));
+      if (scene_.fem_coarsening > 1) record_coarsening();
     }
     fracture_files_ = fracture_output_->finish();
     res_.solve = res_.fracture->last_solve;

@@ -166,14 +166,10 @@ struct LinearSystem::Impl {
   RCP<Matrix> K;
   mutable RCP<Operator> preconditioner;  // the last iterative solve's (SolveOptions)
   std::unique_ptr<TiedOperator> tied;     // tie_nodes: the system on the masters
+  TieCounts tie_counts;                   // of the last tie_nodes
 
-  // Owned-dof vector <-> Tpetra vector on the row map.
-  RCP<Vector> wrap(const DeviceView<const double*>& x) const {
-    auto v = rcp(new Vector(row_map, false));
-    auto view = v->getLocalViewDevice(Tpetra::Access::OverwriteAll);
-    Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
-    return v;
-  }
+  // Owned-dof vector -> Tpetra vector on the row map.
+  RCP<Vector> wrap(const DeviceView<const double*>& x) const { return wrap_vector(row_map, x); }
   // Rigid-body modes on the row map: translations (and the in-plane rotation about
   // the domain centre, scaled by the domain size) - MueLu's near-null space.
   RCP<MV> near_null_space() const {
@@ -203,10 +199,6 @@ struct LinearSystem::Impl {
     }
     return modes;
   }
-  static void unwrap(const MV& v, const DeviceView<double*>& x) {
-    auto view = v.getLocalViewDevice(Tpetra::Access::ReadOnly);
-    Kokkos::deep_copy(x, Kokkos::subview(view, Kokkos::ALL(), 0));
-  }
 };
 
 LinearSystem::LinearSystem(MPI_Comm comm, int dim, long long num_nodes, const CoupledRows& rows)
@@ -231,7 +223,7 @@ void LinearSystem::apply(const DeviceView<const double*>& x, const DeviceView<do
   auto X = impl_->wrap(x);
   Vector Y(impl_->row_map, false);
   impl_->K->apply(*X, Y);
-  Impl::unwrap(Y, y);
+  unwrap_vector(Y, y);
 }
 
 DeviceView<double*> LinearSystem::to_columns(const DeviceView<const double*>& x) const {
@@ -242,6 +234,18 @@ DeviceView<double*> LinearSystem::to_columns(const DeviceView<const double*>& x)
 }
 
 namespace tpetra {
+
+RCP<Vector> wrap_vector(const RCP<const Map>& map, const DeviceView<const double*>& x) {
+  auto v = rcp(new Vector(map, false));
+  auto view = v->getLocalViewDevice(Tpetra::Access::OverwriteAll);
+  Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
+  return v;
+}
+
+void unwrap_vector(const MV& v, const DeviceView<double*>& x) {
+  auto view = v.getLocalViewDevice(Tpetra::Access::ReadOnly);
+  Kokkos::deep_copy(x, Kokkos::subview(view, Kokkos::ALL(), 0));
+}
 
 DofMaps make_dof_maps(MPI_Comm comm, int dim, long long num_nodes, const ColumnLayout& cols) {
   auto tcomm = rcp(new Teuchos::MpiComm<int>(comm));
@@ -370,14 +374,8 @@ SolveReport solve_rows(const SolveInputs& in, const SolverSpec& spec, const Devi
     ~UnscaleMatrix() { scale_values(vals, factor); }
   } unscale{vals, 1.0 / k_scale};
 
-  const auto wrap = [&](const DeviceView<double*>& x) {
-    auto v = rcp(new Vector(in.A->getRowMap(), false));
-    auto view = v->getLocalViewDevice(Tpetra::Access::OverwriteAll);
-    Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
-    return v;
-  };
-  RCP<MV> X = wrap(x0);
-  RCP<const MV> B = wrap(b);
+  RCP<MV> X = wrap_vector(in.A->getRowMap(), x0);
+  RCP<const MV> B = wrap_vector(in.A->getRowMap(), b);
   if (spec.kind == SolverSpec::Kind::Direct) solve_direct(in.A, X, B, spec, report);
   else {
     if (!options.reuse_preconditioner) preconditioner = Teuchos::null;
@@ -386,10 +384,7 @@ SolveReport solve_rows(const SolveInputs& in, const SolverSpec& spec, const Devi
   }
 
   assess_solution(*in.A, *X, *B, csr, spec, comm, report);
-  {
-    auto view = X->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    Kokkos::deep_copy(u, Kokkos::subview(view, Kokkos::ALL(), 0));
-  }
+  unwrap_vector(*X, u);
   scale_values(u, k_scale / b_scale);
   return report;
 }
@@ -418,12 +413,7 @@ SolveReport LinearSystem::solve(const SolverSpec& spec, const DeviceView<const s
                        tied.at_masters<double>(fixed_value), tied.at_masters<double>(loads),
                        [&I] { return I.near_null_space_at_masters(); }, I.rows.grid};
   SolveReport report = solve_rows(in, spec, u_r, options, I.preconditioner, I.comm);
-  Vector X(tied.master_map(), false);
-  {
-    auto view = X.getLocalViewDevice(Tpetra::Access::OverwriteAll);
-    Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), u_r);
-  }
-  tied.expand(X, u);
+  tied.expand(*wrap_vector(tied.master_map(), u_r), u);
   return report;
 }
 
@@ -431,11 +421,12 @@ void LinearSystem::tie_nodes(const NodeTies& ties) {
   Impl& I = *impl_;
   I.preconditioner = Teuchos::null;
   I.tied.reset();
+  I.tie_counts = ties.counts;
   if (ties.empty()) return;
   I.tied = std::make_unique<TiedOperator>(ties, I.K, I.rows.csr, I.row_map, I.dim, I.rows.columns.n0);
 }
 
-bool LinearSystem::tied() const { return bool(impl_->tied); }
+TieCounts LinearSystem::tie_counts() const { return impl_->tie_counts; }
 
 long long LinearSystem::solved_dofs() const {
   return impl_->tied ? (long long)impl_->tied->master_map()->getGlobalNumElements()

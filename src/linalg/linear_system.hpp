@@ -100,7 +100,7 @@ class LinearSystem {
   // K_r takes K's new values at each solve (the rows a refill can change: every PD
   // row). Drops a kept preconditioner. Collective.
   void tie_nodes(const NodeTies& ties);
-  bool tied() const;
+  TieCounts tie_counts() const;   // the last ties' (zero when none)
   long long solved_dofs() const;  // global: the masters' dofs when tied, else every dof
   long long solved_nnz() const;   // global: K_r's entries when tied, else K's
   // f (owned dofs, K u) <- the nodal forces of the tied model: T^T f at the masters,

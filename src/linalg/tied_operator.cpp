@@ -4,11 +4,11 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "kokkos_kernels/host_vector.hpp"
 
 namespace fempd::tpetra {
 
@@ -17,25 +17,12 @@ using Teuchos::rcp;
 
 namespace {
 
-Vector wrapped(const RCP<const Map>& map, const DeviceView<const double*>& x) {
-  Vector v(map, false);
-  auto view = v.getLocalViewDevice(Tpetra::Access::OverwriteAll);
-  Kokkos::deep_copy(Kokkos::subview(view, Kokkos::ALL(), 0), x);
-  return v;
-}
-
-void unwrapped(const MV& v, const DeviceView<double*>& x) {
-  auto view = v.getLocalViewDevice(Tpetra::Access::ReadOnly);
-  Kokkos::deep_copy(x, Kokkos::subview(view, Kokkos::ALL(), 0));
-}
-
+// The payload of global column g in a row held as (column, payload) pairs sorted by
+// column, or null when the row has no such column.
 template <class T>
-DeviceView<T*> to_device(const char* label, const std::vector<T>& v) {
-  DeviceView<T*> d(std::string(label), v.size());
-  auto h = Kokkos::create_mirror_view(d);
-  for (size_t q = 0; q < v.size(); ++q) h(q) = v[q];
-  Kokkos::deep_copy(d, h);
-  return d;
+const T* find_column(const std::vector<std::pair<GO, T>>& row, GO g) {
+  const auto it = std::lower_bound(row.begin(), row.end(), g, [](const auto& e, GO c) { return e.first < c; });
+  return it != row.end() && it->first == g ? &it->second : nullptr;
 }
 
 }  // namespace
@@ -111,11 +98,11 @@ TiedOperator::TiedOperator(const NodeTies& ties, const RCP<const Matrix>& K, con
       for (int c = 0; c < dim; ++c) h(n * dim + c) = is_master(n) ? 0.0 : 1.0;
     Kokkos::deep_copy(tied_fine, h);
   }
-  const Vector tied_vec = wrapped(fine_map_, tied_fine);
+  const RCP<Vector> tied_vec = wrap_vector(fine_map_, tied_fine);
   DeviceView<double*> tied_col("fempd::tied::columns", K_->getColMap()->getNodeNumElements());
-  import_vector(tied_vec, K_->getColMap(), K_->getGraph()->getImporter(), tied_col);
+  import_vector(*tied_vec, K_->getColMap(), K_->getGraph()->getImporter(), tied_col);
   Vector ties_to(master_map_, true);
-  T_->apply(tied_vec, ties_to, Teuchos::TRANS);
+  T_->apply(*tied_vec, ties_to, Teuchos::TRANS);
   const auto h_tied_col = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), tied_col);
   const auto h_ties_to = ties_to.getLocalViewHost(Tpetra::Access::ReadOnly);
   const auto k_ptr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_csr_.row_ptr);
@@ -139,10 +126,9 @@ TiedOperator::TiedOperator(const NodeTies& ties, const RCP<const Matrix>& K, con
     std::sort(row.begin(), row.end());
     const size_t first = from.size();
     for (size_t q = r_ptr(r); q < r_ptr(r + 1) && plain; ++q) {
-      const GO g = r_cols.getGlobalElement(r_col(q));
-      const auto it = std::lower_bound(row.begin(), row.end(), std::make_pair(g, size_t(0)));
-      plain = it != row.end() && it->first == g;
-      if (plain) from.push_back(it->second), to.push_back(q);
+      const size_t* in_k = find_column(row, r_cols.getGlobalElement(r_col(q)));
+      plain = in_k != nullptr;
+      if (plain) from.push_back(*in_k), to.push_back(q);
     }
     if (!plain) from.resize(first), to.resize(first);
   }
@@ -184,9 +170,8 @@ void TiedOperator::compute_values() {
       row.emplace_back(p_cols.getGlobalElement(lp.graph.entries(q)), lp.values(q));
     std::sort(row.begin(), row.end());
     for (size_t q = r_ptr(r); q < r_ptr(r + 1); ++q) {
-      const GO g = r_cols.getGlobalElement(r_col(q));
-      const auto it = std::lower_bound(row.begin(), row.end(), std::make_pair(g, -HUGE_VAL));
-      h_val(q) = it != row.end() && it->first == g ? it->second : 0.0;
+      const double* value = find_column(row, r_cols.getGlobalElement(r_col(q)));
+      h_val(q) = value ? *value : 0.0;
     }
   }
   Kokkos::deep_copy(kr_csr_.val, h_val);
@@ -212,15 +197,14 @@ void TiedOperator::refresh() {
 void TiedOperator::expand(const MV& x, const DeviceView<double*>& fine) const {
   Vector y(fine_map_, false);
   T_->apply(x, y);
-  unwrapped(y, fine);
+  unwrap_vector(y, fine);
 }
 
 void TiedOperator::gather(const DeviceView<double*>& f) const {
-  const Vector F = wrapped(fine_map_, f);
   Vector y(master_map_, false);
-  T_->apply(F, y, Teuchos::TRANS);
+  T_->apply(*wrap_vector(fine_map_, f), y, Teuchos::TRANS);
   DeviceView<double*> at("fempd::tied::gathered", master_dof_.extent(0));
-  unwrapped(y, at);
+  unwrap_vector(y, at);
   Kokkos::deep_copy(f, 0.0);
   const auto dof = master_dof_;
   Kokkos::parallel_for(

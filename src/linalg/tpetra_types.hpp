@@ -32,6 +32,11 @@ struct DofMaps {
 };
 DofMaps make_dof_maps(MPI_Comm comm, int dim, long long num_nodes, const ColumnLayout& layout);
 
+// An owned-dof View as a Tpetra vector on `map` (copied), and the first column of a
+// multivector back into an owned-dof View.
+Teuchos::RCP<Vector> wrap_vector(const Teuchos::RCP<const Map>& map, const DeviceView<const double*>& x);
+void unwrap_vector(const MV& v, const DeviceView<double*>& x);
+
 // Vector on `target` (a column map) from a vector on `source`; importer may be null.
 void import_vector(const Vector& x, const Teuchos::RCP<const Map>& target,
                    const Teuchos::RCP<const Tpetra::Import<LO, GO>>& importer, const DeviceView<double*>& out);

@@ -59,7 +59,7 @@ NodeTies tie_coarse_cells(const Model& model, const Scene& scene, const DeviceVi
   const GridDesc& g = model.grid;
   const int dim = g.dim;
   NodeTies ties;
-  ties.k = k;
+  ties.counts.k = k;
   const GO n_owned = model.owned.count, n0 = model.owned.first;
   BlockLattice lattice(g, k);
   const auto is_pd = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), model.owned_is_pd);
@@ -93,7 +93,7 @@ NodeTies tie_coarse_cells(const Model& model, const Scene& scene, const DeviceVi
   }
   if (!lattice.veto.empty())
     MPI_Allreduce(MPI_IN_PLACE, lattice.veto.data(), int(lattice.veto.size()), MPI_UNSIGNED_CHAR, MPI_MAX, comm);
-  ties.coarse_cells = (long long)std::count(lattice.veto.begin(), lattice.veto.end(), std::uint8_t(0));
+  ties.counts.coarse_cells = (long long)std::count(lattice.veto.begin(), lattice.veto.end(), std::uint8_t(0));
 
   // A node off the lattice's corners lies inside a block along the axes where its
   // index is not a multiple of k (`between`) and on block faces along the others. It
@@ -143,7 +143,7 @@ NodeTies tie_coarse_cells(const Model& model, const Scene& scene, const DeviceVi
     }
     ties.ptr[size_t(n) + 1] = ties.master.size();
   }
-  ties.tied_nodes = sum_over_ranks(tied, comm);
+  ties.counts.tied_nodes = sum_over_ranks(tied, comm);
   return ties;
 }
 

@@ -33,8 +33,9 @@ struct RunResult {
   int dim = 1;
   long long nodes = 0, fem_nodes = 0, pd_nodes = 0, dofs = 0, elements = 0, bonds = 0, nnz = 0;
   long long removed_nodes = 0;  // inside domain.cutouts: in the grid's numbering, not in the body
-  // regions.fem_coarsening (src/model/fem_coarsening.hpp): k x k blocks that are one
-  // element, the nodes tied to their corners, and the system solved on the rest.
+  // regions.fem_coarsening (src/model/fem_coarsening.hpp): blocks of k cells a side
+  // that are one element, the nodes tied to their corners, and the system solved on
+  // the rest.
   struct Coarsening {
     int k = 1;
     long long coarse_elements = 0, tied_nodes = 0, solved_dofs = 0, solved_nnz = 0;

@@ -147,8 +147,8 @@ struct Scene {
   DomainSpec domain;
   MaterialSpec material;
   std::vector<Box> pd_regions;
-  // regions.fem_coarsening: k x k blocks of cells far from PD and from loads are one
-  // bilinear element (src/model/fem_coarsening.hpp); 1 = every cell its own.
+  // regions.fem_coarsening: blocks of k cells a side far from PD and from loads are
+  // one element (src/model/fem_coarsening.hpp); 1 = every cell its own.
   int fem_coarsening = 1;
   std::optional<PeridynamicsSpec> peridynamics;  // present when any PD region
   std::vector<CrackSpec> cracks;

@@ -60,14 +60,14 @@ struct Plate {
 
 TEST(TiedSystem, BrokenBondsReachTheReducedOperator) {
   const Plate s;
-  ASSERT_GT(s.ties.tied_nodes, 100);
+  ASSERT_GT(s.ties.counts.tied_nodes, 100);
   Families intact = s.cracked;
   intact.list.factor = DeviceView<double*>("test::ones", s.cracked.list.neighbor.extent(0));
   Kokkos::deep_copy(intact.list.factor, 1.0);
   CoupledRows rows = assemble_coupled_rows(rows_input(s.model, intact));
   LinearSystem system(testkit::world(), s.model.dim(), s.model.num_nodes(), rows);
   system.tie_nodes(s.ties);
-  EXPECT_EQ(system.solved_dofs(), s.model.num_dofs() - 2 * s.ties.tied_nodes);
+  EXPECT_EQ(system.solved_dofs(), s.model.num_dofs() - 2 * s.ties.counts.tied_nodes);
   const auto u_intact = testkit::host_copy(s.solve(system));
 
   // The crack's bonds broken in place and the values refilled, as a breaking round does.

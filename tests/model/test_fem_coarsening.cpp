@@ -84,8 +84,8 @@ TEST(FemCoarsening, EveryTieReproducesTheBilinearFields) {
       EXPECT_NEAR(y, g.y(gid), 1e-13) << "k " << k << " node " << gid;
       EXPECT_NEAR(xy, g.x(gid) * g.y(gid), 1e-12) << "k " << k << " node " << gid;
     }
-    EXPECT_EQ(sum_over_ranks(tied, testkit::world()), t.ties.tied_nodes);
-    EXPECT_GT(t.ties.tied_nodes, 0);
+    EXPECT_EQ(sum_over_ranks(tied, testkit::world()), t.ties.counts.tied_nodes);
+    EXPECT_GT(t.ties.counts.tied_nodes, 0);
   }
 }
 
@@ -131,7 +131,7 @@ TEST(FemCoarsening, TiesReproduceTheTrilinearFieldsIn3DAndTheLinearOnesIn1D) {
         const double exact[8] = {1, p[0], p[1], p[2], p[0] * p[1], p[1] * p[2], p[2] * p[0], p[0] * p[1] * p[2]};
         for (int e = 0; e < 8; ++e) EXPECT_NEAR(f[e], exact[e], 1e-12) << "dim " << g.dim << " k " << k << " node " << gid << " term " << e;
       }
-      EXPECT_GT(t.ties.tied_nodes, 0) << "dim " << t.model.dim() << " k " << k;
+      EXPECT_GT(t.ties.counts.tied_nodes, 0) << "dim " << t.model.dim() << " k " << k;
     }
 }
 
@@ -170,8 +170,8 @@ TEST(FemCoarsening, ABlockIsCoarseExactlyWhenNothingInItNeedsTheFineGrid) {
           for (GO i = I * k; i <= I * k + k; ++i)
             if ((i - I * k) % k != 0 || (j - J * k) % k != 0) tied_by_hand.insert(g.node(i, j));
       }
-    EXPECT_EQ(t.ties.coarse_cells, expected) << "k " << k;
-    EXPECT_EQ(t.ties.tied_nodes, (long long)tied_by_hand.size()) << "k " << k;
+    EXPECT_EQ(t.ties.counts.coarse_cells, expected) << "k " << k;
+    EXPECT_EQ(t.ties.counts.tied_nodes, (long long)tied_by_hand.size()) << "k " << k;
     for (GO n = 0; n < t.model.owned.count; ++n) {
       const GO gid = t.model.owned.first + n;
       const bool is_tied = t.ties.ptr[n + 1] - t.ties.ptr[n] > 1;
@@ -189,6 +189,6 @@ TEST(FemCoarsening, AGrowingRegionWidensTheMarginByItsGrowthMargin) {
   const Tied t(yaml.c_str(), 2);
   EXPECT_NEAR(coarsening_margin(t.model, t.scene), (2 + 1) * 0.2 + 1.5 * (2 * 0.2), 1e-12);
   const Tied fixed_region(kPlate, 2);
-  EXPECT_LT(t.ties.tied_nodes, fixed_region.ties.tied_nodes);
-  EXPECT_GT(t.ties.tied_nodes, 0);
+  EXPECT_LT(t.ties.counts.tied_nodes, fixed_region.ties.counts.tied_nodes);
+  EXPECT_GT(t.ties.counts.tied_nodes, 0);
 }
