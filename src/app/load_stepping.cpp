@@ -279,12 +279,14 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
       }
       {
         state.system->apply(u, f);  // f is the step's scratch until its end
-        state.system->gather_tied_forces(f);  // the grips' forces of the tied model (f_first)
         const Energies e = energies(u, f, loads, comm);
         if (step.rounds > 0 && energy_reference) rise = std::max(rise, e.potential - potential);
         else if (step.rounds == 0) {
           first_stored = e.stored;
-          Kokkos::deep_copy(f_first, f);  // the end of the step's elastic increment
+          // The end of the step's elastic increment; its grip forces are the tied
+          // model's (coarse elements), as the step's end ones are below.
+          state.system->gather_tied_forces(f);
+          Kokkos::deep_copy(f_first, f);
           Kokkos::deep_copy(u_first, u);
         }
         potential = e.potential;
