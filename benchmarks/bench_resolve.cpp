@@ -11,6 +11,11 @@
 // load: one solve at load factor 1 finds it); the round breaks every bond past s0
 // (as `break: all` does). Both solves must pass fempd's true-residual check and give
 // the same u to the solver's accuracy, or the benchmark fails.
+// Third, alternating with them: the same re-solve at fracture.round_tolerance (the
+// scene's, 1e-7 by default), which is what the load stepping does between the rounds
+// of a step (src/results/fracture_result.hpp, kRoundDecisionMargin): with the largest
+// change of a bond's s / s0 from it to the fresh solution, and the bonds it leaves
+// within the decision margin of s0 (which it could not decide).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -27,6 +32,7 @@
 #include "linalg/linear_system.hpp"
 #include "model/fem_coarsening.hpp"
 #include "model/model.hpp"
+#include "results/fracture_result.hpp"
 
 using namespace fempd;
 
@@ -141,9 +147,14 @@ int main(int argc, char** argv) {
       at_once.reuse_preconditioner = true;
       start_residual = stepping.solve(probe, bc.fixed, value, loads, u0, at_once).relative_residual;
     }
-    std::vector<double> t_fresh, t_resolve, t_setup;
-    int it_fresh = 0, it_resolve = 0;
-    DeviceView<double*> u_fresh("bench::u_fresh", n_dofs), u_resolve("bench::u_resolve", n_dofs);
+    SolverSpec loose = spec;  // as src/app/load_stepping.cpp sets it
+    const double round_tol = scene.fracture->round_tolerance > 0 ? scene.fracture->round_tolerance : spec.tolerance;
+    loose.tolerance = round_tol;
+    loose.residual_check = std::max(spec.residual_check, 10.0 * round_tol);
+    std::vector<double> t_fresh, t_resolve, t_setup, t_loose;
+    int it_fresh = 0, it_resolve = 0, it_loose = 0;
+    DeviceView<double*> u_fresh("bench::u_fresh", n_dofs), u_resolve("bench::u_resolve", n_dofs),
+        u_loose("bench::u_loose", n_dofs);
     for (int r = 0; r < opt.repeats; ++r) {
       SolveReport rf, rr;
       Kokkos::deep_copy(u_fresh, 0.0);
@@ -154,13 +165,26 @@ int main(int argc, char** argv) {
       again.warm_start = true;
       again.reuse_preconditioner = true;
       t_resolve.push_back(timed(comm, [&] { rr = stepping.solve(spec, bc.fixed, value, loads, u_resolve, again); }));
-      require(rf.converged && rr.converged, "a solve missed the true-residual check");
-      require(rr.preconditioner_reused && !rf.preconditioner_reused, "the solves did not reuse as asked");
-      it_fresh = rf.iterations, it_resolve = rr.iterations;
+      SolveReport rl;
+      Kokkos::deep_copy(u_loose, before);
+      t_loose.push_back(timed(comm, [&] { rl = stepping.solve(loose, bc.fixed, value, loads, u_loose, again); }));
+      require(rf.converged && rr.converged && rl.converged, "a solve missed the true-residual check");
+      require(rr.preconditioner_reused && rl.preconditioner_reused && !rf.preconditioner_reused,
+              "the solves did not reuse as asked");
+      it_fresh = rf.iterations, it_resolve = rr.iterations, it_loose = rl.iterations;
     }
+    // The loose re-solve against the fresh solution, in s / s0 (the decision's scale).
+    DeviceView<double*> change("bench::change", n_dofs);
+    Kokkos::parallel_for(
+        "bench::change", RangePolicy(0, n_dofs), KOKKOS_LAMBDA(const GO d) { change(d) = u_loose(d) - u_fresh(d); });
+    stretch.u_col = stepping.to_columns(u_fresh);
+    const double loose_error = max_over_ranks(pd::peak_stretch_ratio_change(stretch, stepping.to_columns(change), s0), comm);
+    stretch.u_col = stepping.to_columns(u_loose);
+    const long long undecided = sum_over_ranks(pd::count_stretch_ratios_near_one(stretch, s0, kRoundDecisionMargin), comm);
     const double unorm = norm2(u_fresh, comm), diff = difference_norm(u_fresh, u_resolve, comm) / unorm;
     require(diff < 1e-6, "the two solves disagree: ||u_fresh - u_resolve|| / ||u|| = " + std::to_string(diff));
-    const double f = bench::median(t_fresh), s = bench::median(t_setup), re = bench::median(t_resolve);
+    const double f = bench::median(t_fresh), s = bench::median(t_setup), re = bench::median(t_resolve),
+                 lo = bench::median(t_loose);
     if (root) {
       if (scene.fem_coarsening > 1)
         std::printf("coarse elements (k = %d): %lld dofs solved\n", scene.fem_coarsening, stepping.solved_dofs());
@@ -170,12 +194,19 @@ int main(int argc, char** argv) {
       std::printf("re-solve : %.4g s, %d iterations from a relative residual of %.2e\n", re, it_resolve,
                   start_residual);
       std::printf("ratio    : %.3f   (||u_fresh - u_resolve|| / ||u|| = %.2e)\n", re / f, diff);
+      std::printf("re-solve at round tolerance %.0e: %.4g s, %d iterations, ratio %.3f; s / s0 within %.2e of "
+                  "the fresh solution's, %lld bond(s) within %.0e of s0\n",
+                  round_tol, lo, it_loose, lo / f, loose_error, undecided, kRoundDecisionMargin);
       if (!opt.csv.empty()) {
         std::ofstream out(opt.csv, std::ios::app);
         out.seekp(0, std::ios::end);
-        if (out.tellp() == 0) out << "dofs,ranks,broken,round_s,fresh_s,setup_s,fresh_iterations,resolve_s,resolve_iterations,start_residual,ratio\n";
+        if (out.tellp() == 0)
+          out << "dofs,ranks,broken,round_s,fresh_s,setup_s,fresh_iterations,resolve_s,resolve_iterations,"
+                 "start_residual,ratio,round_tolerance,loose_s,loose_iterations,loose_ratio,loose_stretch_error,"
+                 "loose_undecided\n";
         out << model.num_dofs() << ',' << mpi_size(comm) << ',' << broken << ',' << round_s << ',' << f << ',' << s << ','
-            << it_fresh << ',' << re << ',' << it_resolve << ',' << start_residual << ',' << re / f << '\n';
+            << it_fresh << ',' << re << ',' << it_resolve << ',' << start_residual << ',' << re / f << ',' << round_tol
+            << ',' << lo << ',' << it_loose << ',' << lo / f << ',' << loose_error << ',' << undecided << '\n';
       }
     }
   } catch (const Error& e) {

@@ -410,15 +410,24 @@ def resolve_section(rows, out):
                "coupled centre-cracked plate, at three spacings, 2 ranks, GMRES + MueLu, relative tolerance 1e-10). "
                "At the load factor where the most stretched bond reaches 1.02 s0, one round breaks every bond past "
                "s0; then, alternating, medians of 5: a fresh solve of the new system (new MueLu hierarchy, zero "
-               "start) and the re-solve the load stepping does (warm start from the state before the round, the "
-               "unbroken matrix's hierarchy). \"starts at\": the true relative residual of the re-solve's starting "
-               "point (the tolerance is relative to the load, as in every solve). Both pass the true-residual check and agree to the solver's "
-               "accuracy. docs/fracture.md discusses it.\n")
+               "start), the re-solve at the solver's tolerance (warm start from the state before the round, the "
+               "unbroken matrix's hierarchy), and the same re-solve at fracture.round_tolerance (\"loose\"), which "
+               "is what the load stepping does between a step's rounds (it continues one to the solver's tolerance "
+               "before a decision the loose state cannot take and at every step's end: "
+               "src/results/fracture_result.hpp). \"starts at\": the true relative residual of the re-solve's "
+               "starting point (the tolerance is relative to the load, as in every solve). Every solve passes the "
+               "true-residual check; the tight ones agree to the solver's accuracy. \"loose s/s0 error\": the "
+               "largest change of a bond's s / s0 from the loose re-solve to the fresh solution; \"undecided\": "
+               "bonds the loose state leaves within the decision margin (1e-3) of s0. docs/fracture.md discusses it.\n")
     machine_lines(out, "resolve")
     table(out, ["dofs", "bonds broken", "fresh s", "of which setup s", "fresh iterations", "re-solve s",
-                "re-solve iterations", "re-solve starts at", "re-solve / fresh"],
+                "re-solve iterations", "re-solve starts at", "re-solve / fresh", "round tolerance", "loose s",
+                "loose iterations", "loose / fresh", "loose s/s0 error", "undecided"],
           [[r["dofs"], r["broken"], f(r["fresh_s"]), f(r["setup_s"]), r["fresh_iterations"], f(r["resolve_s"]),
-            r["resolve_iterations"], f(r.get("start_residual"), "%.1e"), f(r["ratio"], "%.2f")] for r in rows])
+            r["resolve_iterations"], f(r.get("start_residual"), "%.1e"), f(r["ratio"], "%.2f"),
+            f(r.get("round_tolerance"), "%.0e"), f(r.get("loose_s")), r.get("loose_iterations", ""),
+            f(r.get("loose_ratio"), "%.2f"), f(r.get("loose_stretch_error"), "%.1e"),
+            r.get("loose_undecided", "")] for r in rows])
 
 
 def fracture_cost_section(rows, out):

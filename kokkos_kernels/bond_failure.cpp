@@ -6,11 +6,23 @@ namespace fempd::pd {
 
 namespace {
 
-// s / s0 of bond q of owned node n; calls f(ratio, partner is PD).
-template <class F>
-KOKKOS_INLINE_FUNCTION void for_each_intact_bond(const StretchInput& in, GO n, double inv_s0, F&& f) {
-  const GridDesc& grid = in.grid;
+// The linearised stretch of a bond (partner column lc, stencil entry e, length r)
+// under the displacement u_col on the column layout.
+KOKKOS_INLINE_FUNCTION double bond_stretch(const GridDesc& grid, const DeviceView<const double*>& u_col, LO own,
+                                           LO lc, const StencilEntry& e, double r) {
   const int dim = grid.dim;
+  double s = (double(e.di) * grid.dx / r) * (u_col(lc * dim) - u_col(own * dim));
+  if (dim >= 2) s += (double(e.dj) * grid.dx / r) * (u_col(lc * dim + 1) - u_col(own * dim + 1));
+  if (dim == 3) s += (double(e.dk) * grid.dx / r) * (u_col(lc * dim + 2) - u_col(own * dim + 2));
+  return s / r;
+}
+
+// s / s0 of each intact bond q of owned node n; calls f(q, ratio, partner is PD,
+// ratio under `other` (another displacement on the columns; 0 when it is empty)).
+template <class F>
+KOKKOS_INLINE_FUNCTION void for_each_intact_bond(const StretchInput& in, GO n, double inv_s0, F&& f,
+                                                 const DeviceView<const double*>& other = {}) {
+  const GridDesc& grid = in.grid;
   const GO g = in.n0 + n;
   const auto& fam = in.families;
   const LO own = in.columns.local(g);
@@ -20,10 +32,9 @@ KOKKOS_INLINE_FUNCTION void for_each_intact_bond(const StretchInput& in, GO n, d
     const StencilEntry& e = in.stencil(fam.stencil(q));
     const double r = e.s * grid.dx;
     const LO lc = in.columns.local(col);
-    double s = (double(e.di) * grid.dx / r) * (in.u_col(lc * dim) - in.u_col(own * dim));
-    if (dim >= 2) s += (double(e.dj) * grid.dx / r) * (in.u_col(lc * dim + 1) - in.u_col(own * dim + 1));
-    if (dim == 3) s += (double(e.dk) * grid.dx / r) * (in.u_col(lc * dim + 2) - in.u_col(own * dim + 2));
-    f(q, s / r * inv_s0, in.regions.is_pd(col));
+    const double ratio = bond_stretch(grid, in.u_col, own, lc, e, r) * inv_s0;
+    const double ratio_other = other.extent(0) > 0 ? bond_stretch(grid, other, own, lc, e, r) * inv_s0 : 0.0;
+    f(q, ratio, in.regions.is_pd(col), ratio_other);
   }
 }
 
@@ -36,13 +47,48 @@ StretchPeak peak_stretch_ratio(const StretchInput& in, double s0) {
   Kokkos::parallel_reduce(
       "fempd::pd::peak_stretch", RangePolicy(0, n_owned),
       KOKKOS_LAMBDA(const GO n, double& b, double& f) {
-        for_each_intact_bond(in, n, inv, [&](size_t, double ratio, bool pd) {
+        for_each_intact_bond(in, n, inv, [&](size_t, double ratio, bool pd, double) {
           if (pd) b = ratio > b ? ratio : b;
           else f = ratio > f ? ratio : f;
         });
       },
       Kokkos::Max<double>(breakable), Kokkos::Max<double>(fem_end));
   return {breakable, fem_end};
+}
+
+long long count_stretch_ratios_near_one(const StretchInput& in, double s0, double margin) {
+  const GO n_owned = GO(in.families.offsets.extent(0)) - 1;
+  const double inv = 1.0 / s0;
+  long long near = 0;
+  Kokkos::parallel_reduce(
+      "fempd::pd::near_critical", RangePolicy(0, n_owned),
+      KOKKOS_LAMBDA(const GO n, long long& count) {
+        for_each_intact_bond(in, n, inv, [&](size_t, double ratio, bool pd, double) {
+          if (pd && Kokkos::Experimental::fabs(ratio - 1.0) < margin) ++count;
+        });
+      },
+      near);
+  return near;
+}
+
+double peak_stretch_ratio_change(const StretchInput& in, const DeviceView<const double*>& change_col, double s0) {
+  const GO n_owned = GO(in.families.offsets.extent(0)) - 1;
+  const double inv = 1.0 / s0;
+  double peak = 0;
+  Kokkos::parallel_reduce(
+      "fempd::pd::peak_ratio_change", RangePolicy(0, n_owned),
+      KOKKOS_LAMBDA(const GO n, double& m) {
+        for_each_intact_bond(
+            in, n, inv,
+            [&](size_t, double ratio, bool pd, double change) {
+              const double scale = Kokkos::Experimental::fabs(ratio) > 1.0 ? Kokkos::Experimental::fabs(ratio) : 1.0;
+              const double c = Kokkos::Experimental::fabs(change) / scale;
+              if (pd) m = c > m ? c : m;
+            },
+            change_col);
+      },
+      Kokkos::Max<double>(peak));
+  return peak;
 }
 
 long long break_stretched_bonds(const StretchInput& in, double s0, double ratio_floor) {
@@ -53,7 +99,7 @@ long long break_stretched_bonds(const StretchInput& in, double s0, double ratio_
   Kokkos::parallel_reduce(
       "fempd::pd::break_bonds", RangePolicy(0, n_owned),
       KOKKOS_LAMBDA(const GO n, long long& count) {
-        for_each_intact_bond(in, n, inv, [&](size_t q, double ratio, bool pd) {
+        for_each_intact_bond(in, n, inv, [&](size_t q, double ratio, bool pd, double) {
           if (!pd || !(ratio >= ratio_floor)) return;
           factor(q) = 0.0;
           ++count;

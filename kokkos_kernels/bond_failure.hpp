@@ -29,6 +29,19 @@ struct StretchPeak {
 };
 StretchPeak peak_stretch_ratio(const StretchInput& in, double s0);
 
+// Over this rank's intact bonds between PD nodes: how many have |s / s0 - 1| < margin.
+// A breaking decision taken from an inexact u (a re-solve at fracture.round_tolerance,
+// src/app/load_stepping.cpp) is the exact u's when this is 0 everywhere and the
+// stretch error is below the margin.
+long long count_stretch_ratios_near_one(const StretchInput& in, double s0, double margin);
+
+// Over this rank's intact bonds between PD nodes: the largest change of s / s0 that
+// adding `change_col` (on the column layout) to in.u_col makes, relative to
+// max(1, |s / s0|) (stretch is linear in u): how far from its value a bond's ratio
+// may be, on the scale of the decision at 1 (a bond at 10 s0 needs an error of 9 to
+// unbreak).
+double peak_stretch_ratio_change(const StretchInput& in, const DeviceView<const double*>& change_col, double s0);
+
 // Breaks (factor = 0) every intact bond between PD nodes whose s / s0 is at least
 // `ratio_floor` (> 1: exceeding s0; or the global peak, to break only the most
 // stretched). Returns the bonds broken on this rank ((node, member) pairs).

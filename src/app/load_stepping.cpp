@@ -187,6 +187,16 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   int fresh_iterations = -1;  // iterations of the last solve with a new preconditioner
   double solved_lambda = 0;   // the load factor the current u solves
   bool rebuild = false;       // the next solve builds a new one
+  // Re-solves after a breaking round at fracture.round_tolerance: a decision they cannot
+  // take (within round_margin, src/results/fracture_result.hpp), and every step's end,
+  // continue them to solver.tolerance.
+  SolverSpec loose = solver;
+  loose.tolerance = spec.round_tolerance;
+  loose.residual_check = std::max(solver.residual_check, 10.0 * spec.round_tolerance);
+  bool loose_on = spec.round_tolerance > solver.tolerance;
+  double round_margin = kRoundDecisionMargin;  // 10x the largest stretch error measured, at least
+  bool tighten = false;  // the next solve continues a loose one to solver.tolerance
+  DeviceView<double*> change("fempd::fracture::change", n_dofs);
   for (size_t k = 0; k < spec.load_factors.size() && out.stop.empty(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const double lambda = spec.load_factors[k];
@@ -213,10 +223,15 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
       options.warm_start = have_solution;
       options.reuse_preconditioner = fresh_iterations >= 0 && !rebuild;
       options.keep_preconditioner = true;
+      // The elastic increment (no round yet) is solved tight: its state is the step's
+      // reference for work and energy.
+      const bool tight = !loose_on || step.rounds == 0 || tighten;
+      const bool continues_loose = tighten;
+      tighten = false;
       SolveReport report;
       auto attempt = [&] {
         try {
-          report = state.system->solve(solver, fixed, value, loads, u, options);
+          report = state.system->solve(tight ? solver : loose, fixed, value, loads, u, options);
         } catch (const Error& e) {
           // A solver that breaks down (NaN) on a body that has come apart: a failed
           // solve like any other once there is a state to keep; before that, the error.
@@ -252,12 +267,40 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
       }
       have_solution = true;
       solved_lambda = lambda;
+      // A loose re-solve that met solver.tolerance anyway is as good as a tight one.
+      const bool accurate = tight || report.relative_residual <= solver.tolerance;
+      if (!tight) ++out.loose_solves;
       stretch.u_col = state.system->to_columns(u);
+      if (continues_loose) {
+        // What the continuation changed: the loose state's error in s / s0.
+        Kokkos::parallel_for(
+            "fempd::fracture::change", RangePolicy(0, n_dofs), KOKKOS_LAMBDA(const GO d) { change(d) = u(d) - last(d); });
+        const double error = max_over_ranks(
+            pd::peak_stretch_ratio_change(stretch, state.system->to_columns(change), spec.critical_stretch), comm);
+        ++out.tightened_solves;
+        out.round_stretch_error = std::max(out.round_stretch_error, error);
+        round_margin = std::max(round_margin, 10.0 * error);
+        out.round_margin = round_margin;
+        if (loose_on && round_margin > kMaxRoundDecisionMargin) {
+          loose_on = false;
+          out.round_tolerance_dropped_step = step.step;
+        }
+      }
       if (spec.grow_pd) {
         // Elements strained towards s0 turn PD before any bond breaks near them; the
         // solve is then redone at this load on the new model, from this u.
-        const std::vector<long long> seeds =
-            strained_fem_nodes(model, rows.columns, stretch.u_col, spec.grow_pd->strain * spec.critical_stretch);
+        const double limit = spec.grow_pd->strain * spec.critical_stretch;
+        const std::vector<long long> seeds = strained_fem_nodes(model, rows.columns, stretch.u_col, limit);
+        if (!accurate) {
+          // Certain only if no element lies within the margin of the threshold.
+          const auto count = [&](double l) {
+            return sum_over_ranks((long long)strained_fem_nodes(model, rows.columns, stretch.u_col, l).size(), comm);
+          };
+          if (count(limit * (1 - round_margin)) != count(limit * (1 + round_margin))) {
+            tighten = true;
+            continue;
+          }
+        }
         const long long added = grow_pd_region(model, seeds, spec.grow_pd->margin * model.delta, comm);
         if (added > 0) {
           families = build_families(model, comm, &families);
@@ -280,7 +323,8 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
       {
         state.system->apply(u, f);  // f is the step's scratch until its end
         const Energies e = energies(u, f, loads, comm);
-        if (step.rounds > 0 && energy_reference) rise = std::max(rise, e.potential - potential);
+        // A continuation refines the same state: no rise between the two.
+        if (step.rounds > 0 && energy_reference && !continues_loose) rise = std::max(rise, e.potential - potential);
         else if (step.rounds == 0) {
           first_stored = e.stored;
           // The end of the step's elastic increment; its grip forces are the tied
@@ -293,8 +337,18 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
         energy_reference = true;
       }
       const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
-      const double peak = max_over_ranks(local.breakable, comm);
-      if (!out.reached_fem && max_over_ranks(local.fem_end, comm) >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
+      const double peak = max_over_ranks(local.breakable, comm), fem_peak = max_over_ranks(local.fem_end, comm);
+      if (!accurate) {
+        // A loose state decides only what it decides with certainty; the step's end and
+        // bonds near s0 (either side) wait for the tight solution.
+        const long long near =
+            sum_over_ranks(pd::count_stretch_ratios_near_one(stretch, spec.critical_stretch, round_margin), comm);
+        if (!(peak >= 1.0) || near > 0 || std::fabs(fem_peak - 1.0) < round_margin) {
+          tighten = true;
+          continue;
+        }
+      }
+      if (!out.reached_fem && fem_peak >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
       if (!(peak >= 1.0)) break;
       if (step.rounds >= spec.max_rounds) {
         out.stop = "fracture.max_rounds = " + std::to_string(spec.max_rounds) + " breaking rounds at load factor " +

@@ -2,6 +2,9 @@
 // CMAME 346 (2019)): at each load factor, solve; break the PD bonds stretched past
 // s0 (kokkos_kernels/bond_failure.hpp); refill the matrix values on the same graph
 // and re-solve at the same load, until no bond breaks; then the next load factor.
+// The re-solves stop at fracture.round_tolerance and decide only what that accuracy
+// decides with certainty; the rest, and every step's end, take a tight solve
+// (src/results/fracture_result.hpp, kRoundDecisionMargin).
 // One row of history.csv per load step, written as the run goes (docs/fracture.md).
 // With fracture.grow_pd the PD region grows between solves where finite elements
 // strain towards s0 (src/model/region_growth.hpp), and the solve is redone.

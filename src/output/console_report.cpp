@@ -73,6 +73,12 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
     std::printf("fracture: the PD region grew %d time(s) by %lld nodes in all (fracture.grow_pd); the model "
                 "above is the one the run ended on\n",
                 res.fracture->growths, res.fracture->pd_added);
+  if (res.fracture && res.fracture->round_tolerance_dropped_step > 0)
+    std::printf("fracture: warning: re-solves at fracture.round_tolerance = %.3g changed a bond's s / s0 by up "
+                "to %.3g when continued to solver.tolerance; from step %d every solve was at solver.tolerance "
+                "(lower fracture.round_tolerance)\n",
+                scene.fracture->round_tolerance, res.fracture->round_stretch_error,
+                res.fracture->round_tolerance_dropped_step);
   if (res.fracture && !res.fracture->large_steps.empty()) {
     std::string steps;
     for (int s : res.fracture->large_steps) steps += (steps.empty() ? "" : ", ") + std::to_string(s);

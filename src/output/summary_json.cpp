@@ -74,7 +74,15 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                      {"damage_reached_fem", fr.reached_fem},
                      {"damage_reached_fem_step", fr.reached_fem_step > 0 ? json(fr.reached_fem_step) : json(nullptr)},
                      {"pd_nodes_added", fr.pd_added},
-                     {"region_growths", fr.growths}};
+                     {"region_growths", fr.growths},
+                     {"round_tolerance", spec.round_tolerance > 0 ? json(spec.round_tolerance) : json(nullptr)},
+                     {"loose_resolves", fr.loose_solves},
+                     {"tightened_solves", fr.tightened_solves},
+                     {"round_stretch_error", fr.round_stretch_error},
+                     {"round_decision_margin", fr.round_margin},
+                     {"round_tolerance_dropped_step", fr.round_tolerance_dropped_step > 0
+                                                          ? json(fr.round_tolerance_dropped_step)
+                                                          : json(nullptr)}};
   }
   const EquilibriumReport& eq = res.equilibrium;
   j["equilibrium"] = {{"sum_f", numbers_or_null(eq.sum_f)},

@@ -46,6 +46,20 @@ struct LoadStep {
   double crack_area = 0;
 };
 
+// A breaking decision is taken from a re-solve at fracture.round_tolerance
+// (src/app/load_stepping.cpp) only when no breakable bond's s / s0 lies within a
+// margin of 1 (nor, with grow_pd, an element's strain within that share of its
+// threshold). The margin starts at kRoundDecisionMargin; every continuation of such a
+// re-solve to solver.tolerance measures the change of s / s0 it made, and the margin
+// is kept at 10 times the largest change measured. Once that passes
+// kMaxRoundDecisionMargin (most rounds would need the tight solve anyway) the rest of
+// the run solves every round tight. Where bonds are nearly all broken around a node
+// its stiffness is small and a residual within the tolerance moves it far: on the
+// centre-cracked plate at dx = 0.05, as it came apart, the change reached 1.7e-4 at
+// tolerance 1e-7 and 2.6e-3 at 1e-6 (docs/fracture.md, "Re-solves").
+inline constexpr double kRoundDecisionMargin = 1e-3;
+inline constexpr double kMaxRoundDecisionMargin = 1e-2;
+
 struct FractureResult {
   std::vector<LoadStep> history;
   long long pd_added = 0;  // nodes the PD region gained (fracture.grow_pd), global
@@ -68,6 +82,14 @@ struct FractureResult {
   bool reached_fem = false;  // a bond with a FEM end was stretched past s0 (it does not break)
   int reached_fem_step = 0;  // the first step where it was (1-based), 0 if never
   SolveReport last_solve;
+  // Re-solves after a breaking round at fracture.round_tolerance, and solves that
+  // continued one of them to solver.tolerance (where it could not decide, and before
+  // every step's end); the largest change of a breakable bond's s / s0 that such a
+  // continuation made: the loose re-solves' stretch error, measured.
+  long long loose_solves = 0, tightened_solves = 0;
+  double round_stretch_error = 0;
+  double round_margin = kRoundDecisionMargin;  // the decision margin at the end
+  int round_tolerance_dropped_step = 0;  // from this step on every solve was tight (0: never)
 };
 
 }  // namespace fempd

@@ -117,6 +117,11 @@ struct FractureSpec {
   double failure_fraction = 0.05;         // stop when the load falls below this share of its peak
   double step_warning_fraction = 0.01;    // warn of a load step that breaks more than this share of the bonds
   int output_every = 1;                   // an Exodus step every this many load steps
+  // The tolerance of the re-solves after a breaking round (src/app/load_stepping.cpp):
+  // decisions are taken from them only where no bond is near s0, and each step ends
+  // on a solve at solver.tolerance. 0: every solve at solver.tolerance (direct
+  // solves, `break: most_stretched`).
+  double round_tolerance = 0;
   // The PD region grows where finite elements strain towards s0
   // (src/model/region_growth.hpp): cells whose largest principal strain reaches
   // `strain` s0 turn their nodes PD, with every node within `margin` horizons of them.

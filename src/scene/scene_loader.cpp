@@ -767,6 +767,36 @@ int read_fem_coarsening(const SceneNode& root, const Scene& scene) {
   return int(k);
 }
 
+// fracture.round_tolerance, which needs the solver: a re-solve after a breaking round
+// needs only the accuracy that keeps its bond decisions those of an exact solve, and
+// the load stepping checks that they are (src/app/load_stepping.cpp). 1e-7 by default
+// for iterative solves: on inputs/plate2d_fracture.yaml at dx = 0.1 and 0.05 every
+// step broke the same bonds as at 1e-10, in 0.64x and 0.46x the time, and a bond's
+// s / s0 moved by at most 1.7e-4 when a re-solve was continued to 1e-10; at 1e-6 it
+// moved by up to 2.6e-3 as the plate came apart (docs/fracture.md, "Re-solves").
+double read_round_tolerance(const SceneNode& root, const Scene& scene) {
+  constexpr double kDefaultRoundTolerance = 1e-7;
+  const FractureSpec& spec = *scene.fracture;
+  const SolverSpec& solver = scene.solver;
+  const bool applies = solver.kind == SolverSpec::Kind::Iterative && spec.rule == FractureSpec::Break::All;
+  const auto f = root.optional_child("fracture");
+  if (!f->has("round_tolerance")) return applies ? std::max(kDefaultRoundTolerance, solver.tolerance) : 0.0;
+  const double t = f->number("round_tolerance");
+  if (!(t > 0 && t < 1))
+    throw Error("scene key 'fracture.round_tolerance': must lie in (0, 1), got " + format_number(t));
+  if (solver.kind != SolverSpec::Kind::Iterative)
+    throw Error("scene key 'fracture.round_tolerance': it is the tolerance of iterative re-solves; "
+                "solver.type: direct solves every round exactly");
+  if (spec.rule != FractureSpec::Break::All)
+    throw Error("scene key 'fracture.round_tolerance': only with fracture.break: all (most_stretched "
+                "compares the stretches of bonds with each other, which an inexact solve cannot decide)");
+  if (t < solver.tolerance)
+    throw Error("scene key 'fracture.round_tolerance': " + format_number(t) +
+                " is below solver.tolerance (" + format_number(solver.tolerance) +
+                "); the re-solves may be looser than the solves, not tighter");
+  return t;
+}
+
 SolverSpec read_solver(const SceneNode& root, int dim, bool bonds_break, bool tied_nodes) {
   SolverSpec s;
   // ILU is nearly exact on a banded 1D operator; plates need multigrid to scale. On
@@ -952,6 +982,7 @@ Scene read_scene(YAML::Node root, const std::string& name, const SceneOptions& o
   scene.fem_coarsening = read_fem_coarsening(top, scene);
   scene.solver = read_solver(top, scene.domain.dim, !scene.cracks.empty() || scene.fracture.has_value(),
                              scene.fem_coarsening > 1);
+  if (scene.fracture) scene.fracture->round_tolerance = read_round_tolerance(top, scene);
   if (scene.fem_coarsening > 1 && scene.solver.kind == SolverSpec::Kind::Iterative &&
       lower(scene.solver.preconditioner) == "geometric")
     throw Error("scene key 'solver.preconditioner': the geometric multigrid coarsens the fine grid, which "

@@ -228,6 +228,59 @@ TEST(Fracture, CoarseElementsAwayFromTheBandGrowTheFineModelsCrack) {
   EXPECT_TRUE(b.failed) << b.stop;
 }
 
+// Re-solves between a step's rounds at fracture.round_tolerance (1e-7 by default,
+// src/results/fracture_result.hpp) against every solve at solver.tolerance (1e-10):
+// the same bonds broken in the same rounds of every step, since a loose state decides
+// only where no bond lies within the margin of s0, and every step ends on a tight
+// solve, so the loads agree to the solver's accuracy and the reactions balance the
+// load as the tight run's do. Each continuation measured how far the loose state's
+// s / s0 was off (up to 5e-4 - 7e-4 at 1-3 ranks, as the plate comes apart), and the
+// margin was kept at ten times that, below the largest one.
+TEST(Fracture, LooseReSolvesBreakTheBondsOfTightOnes) {
+  SceneOptions o = testkit::coarse_centre_crack();
+  const RunResult loose = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  o.overrides.push_back("fracture.round_tolerance=1e-10");
+  const RunResult tight = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  ASSERT_TRUE(loose.fracture && tight.fracture);
+  const FractureResult &a = *tight.fracture, &b = *loose.fracture;
+  EXPECT_EQ(a.loose_solves, 0);
+  EXPECT_EQ(a.tightened_solves, 0);
+  int breaking_steps = 0, rounds = 0;
+  for (const LoadStep& s : a.history) breaking_steps += s.rounds > 0, rounds += s.rounds;
+  EXPECT_EQ(b.loose_solves, rounds);
+  EXPECT_GE(b.tightened_solves, breaking_steps);  // one at each breaking step's end, at least
+  EXPECT_GT(b.round_stretch_error, 0.0);
+  EXPECT_NEAR(b.round_margin, std::max(kRoundDecisionMargin, 10 * b.round_stretch_error), 1e-15);
+  EXPECT_LT(b.round_margin, kMaxRoundDecisionMargin);
+  EXPECT_EQ(b.round_tolerance_dropped_step, 0);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (size_t k = 0; k < a.history.size(); ++k) {
+    const LoadStep &x = a.history[k], &y = b.history[k];
+    EXPECT_EQ(x.rounds, y.rounds) << "step " << k + 1;
+    EXPECT_EQ(x.broken_total, y.broken_total) << "step " << k + 1;
+    if (b.failed && k + 1 == b.history.size()) break;  // the plate in two: the load is ~0
+    EXPECT_NEAR(y.load_measure, x.load_measure, 1e-8 * x.load_measure) << "step " << k + 1;
+    EXPECT_LT(std::fabs(y.imbalance[1]), 1e-8) << "step " << k + 1;
+  }
+  EXPECT_NEAR(b.peak_load / a.peak_load, 1.0, 1e-8);
+  EXPECT_TRUE(b.failed) << b.stop;
+}
+
+// Re-solves too loose to decide: at round tolerance 1e-2 the first continuation finds
+// a bond's s / s0 off by more than a tenth of the largest margin, and from then on
+// every solve is tight (the run says so in its result and on the console).
+TEST(Fracture, ReSolvesTooLooseToDecideTurnTight) {
+  SceneOptions o = testkit::coarse_centre_crack();
+  o.overrides.push_back("fracture.round_tolerance=1e-2");
+  const RunResult r = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  ASSERT_TRUE(r.fracture);
+  const FractureResult& b = *r.fracture;
+  EXPECT_GT(b.round_stretch_error, 0.1 * kMaxRoundDecisionMargin);
+  EXPECT_EQ(b.round_tolerance_dropped_step, int(testkit::first_breaking_step(b.history)) + 1);
+  EXPECT_EQ(b.tightened_solves, 1);
+  EXPECT_TRUE(b.failed) << b.stop;
+}
+
 // A growing PD region with coarse elements: each growth ties the blocks anew, those
 // near the new PD nodes fine again, with the growth margin kept fine as well
 // (coarsening_margin); the run follows the fine growing run: the same bonds broken

@@ -127,6 +127,23 @@ TEST(SceneLoader, CoarseElementsDefaultToMueLu) {
   EXPECT_EQ(testkit::scene_from(plate).fem_coarsening, 1);
 }
 
+// Re-solves between a step's rounds: 1e-7 by default for iterative solves (never
+// tighter than the solver's own tolerance), none for direct solves and for
+// `break: most_stretched`, which compares bonds with each other.
+TEST(SceneLoader, RoundToleranceDefaults) {
+  EXPECT_EQ(testkit::scene_from(kFracture).fracture->round_tolerance, 1e-7);
+  SceneOptions loose_solver;
+  loose_solver.overrides = {"solver.tolerance=1e-6"};
+  EXPECT_EQ(testkit::scene_from(kFracture, loose_solver).fracture->round_tolerance, 1e-6);
+  SceneOptions direct, most, given;
+  direct.overrides = {"solver.type=direct"};
+  EXPECT_EQ(testkit::scene_from(kFracture, direct).fracture->round_tolerance, 0.0);
+  most.overrides = {"fracture.break=most_stretched"};
+  EXPECT_EQ(testkit::scene_from(kFracture, most).fracture->round_tolerance, 0.0);
+  given.overrides = {"fracture.round_tolerance=1e-10"};
+  EXPECT_EQ(testkit::scene_from(kFracture, given).fracture->round_tolerance, 1e-10);
+}
+
 TEST(SceneLoader, ReadsAGoodScene) {
   const Scene s = testkit::scene_from(kGood);
   EXPECT_EQ(s.domain.dim, 1);
@@ -443,6 +460,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"grow_pd_strain_above_one", kFracture2d, {"fracture.grow_pd={strain: 1.5}"}, "'fracture.grow_pd.strain': the share of the critical stretch at which a finite element turns PD must lie in (0, 1], got 1.5"},
         BadScene{"grow_pd_margin", kFracture2d, {"fracture.grow_pd={margin: -1}"}, "'fracture.grow_pd.margin': the horizons around a strained element that turn PD with it must lie in (0, 100], got -1"},
         BadScene{"grow_pd_unknown_key", kFracture2d, {"fracture.grow_pd={strain: 0.5, margins: 2}"}, "fracture.grow_pd.margins"},
+        BadScene{"round_tolerance_zero", kFracture, {"fracture.round_tolerance=0"}, "'fracture.round_tolerance': must lie in (0, 1), got 0"},
+        BadScene{"round_tolerance_below_solver", kFracture, {"fracture.round_tolerance=1e-12"}, "'fracture.round_tolerance': 1e-12 is below solver.tolerance (1e-10)"},
+        BadScene{"round_tolerance_direct", kFracture, {"fracture.round_tolerance=1e-6", "solver.type=direct"}, "'fracture.round_tolerance': it is the tolerance of iterative re-solves"},
+        BadScene{"round_tolerance_most", kFracture, {"fracture.round_tolerance=1e-6", "fracture.break=most_stretched"}, "'fracture.round_tolerance': only with fracture.break: all"},
         BadScene{"fracture_step_warning", kFracture, {"fracture.step_warning_fraction=0"}, "'fracture.step_warning_fraction': must lie in (0, 1], got 0"},
         BadScene{"crack_in_fem", kCracked, {"cracks=[{segment: [[0.25, 0.25], [0.75, 0.3]]}]"},
                  "'cracks[0].segment': the crack runs through the finite element with lower-left node (0, 0)"},

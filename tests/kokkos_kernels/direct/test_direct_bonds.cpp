@@ -62,6 +62,52 @@ TEST(DirectBonds, CrackFactorsAndDamageMatchAHandCount) {
 // (3, 1) and their mirrors ((3, 2), at e_x^2 = 9/13, is past the HHB horizon
 // m + 1/2). The peak ratio is 1 / 0.75 before; after, (1, 1) and (2, 2) lead with
 // e_x^2 = 1/2: 2/3.
+// The same strain for the two checks of a re-solve at fracture.round_tolerance
+// (src/app/load_stepping.cpp): the bonds within 0.15 of s0 ((2, 1) at 0.8 / 0.75 and
+// whichever longer offsets the horizon holds), counted by hand; and the change of
+// s / s0 that adding v = (0, eps y) makes, e_y^2 / 0.75, on the scale max(1, e_x^2 / 0.75).
+TEST(DirectBonds, BondsNearTheCriticalStretchAndTheChangeOfTheirRatio) {
+  PlateSpec spec;
+  spec.stateful = true;
+  const GridDesc grid = spec.grid();
+  const double eps = 2e-3, s0 = 0.75 * eps, margin = 0.15;
+  std::vector<double> u(size_t(grid.num_nodes() * 2), 0.0), v(u.size(), 0.0);
+  for (GO g = 0; g < grid.num_nodes(); ++g) {
+    u[size_t(2 * g)] = eps * grid.x(g) + 0.3;
+    v[size_t(2 * g + 1)] = eps * grid.y(g) - 0.1;
+  }
+  long long near = 0, expected_near = 0;
+  double change = 0, expected_change = 0;
+  for (const RankPart& p : make_partition(spec, 3)) {
+    const CoupledRows rows = assemble_coupled_rows(p.input(false));
+    pd::StretchInput in;
+    in.grid = grid;
+    in.n0 = p.n0;
+    in.families = p.families;
+    in.stencil = p.stencil;
+    in.regions = p.regions;
+    in.columns = rows.columns;
+    in.u_col = on_columns(rows.columns, 2, u);
+    near += pd::count_stretch_ratios_near_one(in, s0, margin);
+    change = std::max(change, pd::peak_stretch_ratio_change(in, on_columns(rows.columns, 2, v), s0));
+    const auto off = to_host_vector(p.families.offsets);
+    const auto nbr = to_host_vector(p.families.neighbor);
+    for (GO n = 0; n < p.n_owned; ++n)
+      for (size_t q = off[size_t(n)]; q < off[size_t(n + 1)]; ++q) {
+        const GO j = nbr[q];
+        if (!spec.is_pd(j)) continue;
+        const double di = double(grid.ix(j) - grid.ix(p.n0 + n)), dj = double(grid.iy(j) - grid.iy(p.n0 + n));
+        const double ex2 = di * di / (di * di + dj * dj), ratio = ex2 / 0.75;
+        expected_near += std::fabs(ratio - 1.0) < margin;
+        expected_change = std::max(expected_change, ((1 - ex2) / 0.75) / std::max(1.0, ratio));
+      }
+  }
+  EXPECT_EQ(near, expected_near);
+  EXPECT_GT(near, 0);
+  EXPECT_NEAR(change, expected_change, 1e-12);
+  EXPECT_NEAR(change, 1.0 / 0.75, 1e-12);  // a bond along y: e_y^2 = 1, ratio 0 under u
+}
+
 TEST(DirectBonds, UniformStrainBreaksExactlyTheBondsPastTheCriticalStretch) {
   PlateSpec spec;
   spec.stateful = true;
