@@ -73,6 +73,11 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
     std::printf("fracture: the PD region grew %d time(s) by %lld nodes in all (fracture.grow_pd); the model "
                 "above is the one the run ended on\n",
                 res.fracture->growths, res.fracture->pd_added);
+  if (res.fracture && res.fracture->loose_solves > 0)
+    std::printf("fracture: %lld re-solve(s) at fracture.round_tolerance = %.3g, %lld continued to solver.tolerance "
+                "(s / s0 off by at most %.2g; decision margin %.2g)\n",
+                res.fracture->loose_solves, scene.fracture->round_tolerance, res.fracture->tightened_solves,
+                res.fracture->round_stretch_error, res.fracture->round_margin);
   if (res.fracture && res.fracture->round_tolerance_dropped_step > 0)
     std::printf("fracture: warning: re-solves at fracture.round_tolerance = %.3g changed a bond's s / s0 by up "
                 "to %.3g when continued to solver.tolerance; from step %d every solve was at solver.tolerance "
