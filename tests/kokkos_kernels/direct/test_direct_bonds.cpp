@@ -62,6 +62,20 @@ TEST(DirectBonds, CrackFactorsAndDamageMatchAHandCount) {
 // (3, 1) and their mirrors ((3, 2), at e_x^2 = 9/13, is past the HHB horizon
 // m + 1/2). The peak ratio is 1 / 0.75 before; after, (1, 1) and (2, 2) lead with
 // e_x^2 = 1/2: 2/3.
+// A part's bonds under the displacement u (every node's, node-major) on its columns.
+pd::StretchInput stretch_input_of(const RankPart& p, const GridDesc& grid, const ColumnLayout& columns,
+                                  const std::vector<double>& u) {
+  pd::StretchInput in;
+  in.grid = grid;
+  in.n0 = p.n0;
+  in.families = p.families;
+  in.stencil = p.stencil;
+  in.regions = p.regions;
+  in.columns = columns;
+  in.u_col = on_columns(columns, 2, u);
+  return in;
+}
+
 // The same strain for the two checks of a re-solve at fracture.round_tolerance
 // (src/app/load_stepping.cpp): the bonds within 0.15 of s0 ((2, 1) at 0.8 / 0.75 and
 // whichever longer offsets the horizon holds), counted by hand; and the change of
@@ -80,14 +94,7 @@ TEST(DirectBonds, BondsNearTheCriticalStretchAndTheChangeOfTheirRatio) {
   double change = 0, expected_change = 0;
   for (const RankPart& p : make_partition(spec, 3)) {
     const CoupledRows rows = assemble_coupled_rows(p.input(false));
-    pd::StretchInput in;
-    in.grid = grid;
-    in.n0 = p.n0;
-    in.families = p.families;
-    in.stencil = p.stencil;
-    in.regions = p.regions;
-    in.columns = rows.columns;
-    in.u_col = on_columns(rows.columns, 2, u);
+    pd::StretchInput in = stretch_input_of(p, grid, rows.columns, u);
     near += pd::count_stretch_ratios_near_one(in, s0, margin);
     change = std::max(change, pd::peak_stretch_ratio_change(in, on_columns(rows.columns, 2, v), s0));
     const auto off = to_host_vector(p.families.offsets);
@@ -119,14 +126,7 @@ TEST(DirectBonds, UniformStrainBreaksExactlyTheBondsPastTheCriticalStretch) {
   int part_no = 0;
   for (const RankPart& p : make_partition(spec, 3)) {
     const CoupledRows rows = assemble_coupled_rows(p.input(false));
-    pd::StretchInput in;
-    in.grid = grid;
-    in.n0 = p.n0;
-    in.families = p.families;
-    in.stencil = p.stencil;
-    in.regions = p.regions;
-    in.columns = rows.columns;
-    in.u_col = on_columns(rows.columns, 2, u);
+    pd::StretchInput in = stretch_input_of(p, grid, rows.columns, u);
     const pd::StretchPeak before = pd::peak_stretch_ratio(in, s0);
     const auto off = to_host_vector(p.families.offsets);
     const auto nbr = to_host_vector(p.families.neighbor);
