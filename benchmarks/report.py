@@ -430,6 +430,27 @@ def resolve_section(rows, out):
             r.get("loose_undecided", "")] for r in rows])
 
 
+def round_tolerance_section(rows, out):
+    out.append("## Loose re-solves on whole runs\n")
+    out.append("Command: `benchmarks/run_round_tolerance.sh` (benchmarks/round_tolerance_study.py: each fracture "
+               "scene on 2 ranks, once with every solve at the solver's tolerance (`--set "
+               "fracture.round_tolerance=1e-10`) and once with the default round tolerance, which solves the "
+               "re-solves between a step's rounds loosely and continues them to 1e-10 before a decision they "
+               "cannot take and at every step's end: src/results/fracture_result.hpp). Wall: summary.json "
+               "timing_s.total, one run each. \"largest change\": the largest change of a bond's s / s0 a "
+               "continuation made (the loose states' measured error); \"margin\": the decision margin at the end "
+               "(10x that, at least 1e-3). \"same path\": every step broke the same bonds in the same rounds. "
+               "docs/fracture.md, \"Re-solves\", discusses it.\n")
+    machine_lines(out, "round_tolerance")
+    table(out, ["case", "dofs", "steps", "rounds", "bonds broken", "tight s", "loose s", "loose / tight",
+                "tight iterations", "loose iterations", "continuations", "largest change", "margin",
+                "fell back at step", "peak (loose / tight - 1)", "same path"],
+          [[r["case"], r["dofs"], r["steps"], r["rounds"], r["broken_bonds"], f(r["tight_s"]), f(r["loose_s"]),
+            f(r["time_ratio"], "%.2f"), r["tight_iterations"], r["loose_iterations"], r["continuations"],
+            f(r["largest_change"], "%.1e"), f(r["margin"], "%.1e"), r["dropped_step"] or "-",
+            f(float(r["loose_peak"]) / float(r["tight_peak"]) - 1, "%.1e"), r["same_path"]] for r in rows])
+
+
 def fracture_cost_section(rows, out):
     out.append("## Crack growth: coupled against PD everywhere\n")
     out.append("Command: `benchmarks/run_fracture_cost.sh` (benchmarks/fracture_cost_study.py: "
@@ -798,7 +819,7 @@ def main():
         out += [open(extra).read().strip(), ""]
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section), ("estimate", estimate_section),
-                          ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("fracture_cost", fracture_cost_section),
+                          ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("round_tolerance", round_tolerance_section), ("fracture_cost", fracture_cost_section),
                           ("growth_dissipation", growth_calibration_section), ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
