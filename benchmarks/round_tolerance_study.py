@@ -38,6 +38,7 @@ PLATE = "inputs/plate2d_fracture.yaml"
 CASES = {
     "plate": (PLATE, []),
     "plate_fine": (PLATE, plate_at(0.05, 0.525)),
+    "plate_dx02": (PLATE, plate_at(0.2, 0.8)),  # the tests' plate (a ctest smoke run); not in the default list
     "plate_lps": (PLATE, ["parameters.pd_model=lps"]),
     "plate_grow": (PLATE, ["parameters.model=grow"]),
     "plate_coarse": (PLATE, ["parameters.model=coarse"]),
@@ -62,7 +63,7 @@ def one_run(fempd, scene, sets):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fempd", default=os.path.join(ROOT, "build", "bin", "fempd"))
-    ap.add_argument("--cases", default=",".join(CASES))
+    ap.add_argument("--cases", default=",".join(c for c in CASES if c != "plate_dx02"))
     ap.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results", "round_tolerance.csv"))
     args = ap.parse_args()
     rows = []

@@ -204,11 +204,15 @@ add_test(NAME bench.fracture_cost_smoke
          COMMAND /usr/bin/python3 benchmarks/fracture_cost_study.py --spacings 0.2 --repeats 1
                  --fempd $<TARGET_FILE:fempd> --out ${CMAKE_BINARY_DIR}/bench_smoke/fracture_cost.csv
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME bench.round_tolerance_smoke
+         COMMAND /usr/bin/python3 benchmarks/round_tolerance_study.py --cases plate_dx02
+                 --fempd $<TARGET_FILE:fempd> --out ${CMAKE_BINARY_DIR}/bench_smoke/round_tolerance.csv
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/bench_smoke)
-set_tests_properties(bench.assembly_smoke bench.sweeps_smoke bench.micro_smoke bench.estimate_smoke bench.fracture_cost_smoke PROPERTIES
+set_tests_properties(bench.assembly_smoke bench.sweeps_smoke bench.micro_smoke bench.estimate_smoke bench.fracture_cost_smoke bench.round_tolerance_smoke PROPERTIES
   PROCESSORS 2 TIMEOUT 300 LABELS quick ENVIRONMENT "${FEMPD_TEST_ENV};FEMPD_BENCH_RESULTS=${CMAKE_BINARY_DIR}/bench_smoke")
 # python driving fempd runs
-set_tests_properties(bench.sweeps_smoke bench.estimate_smoke bench.fracture_cost_smoke PROPERTIES LABELS "quick;no_sanitize")
+set_tests_properties(bench.sweeps_smoke bench.estimate_smoke bench.fracture_cost_smoke bench.round_tolerance_smoke PROPERTIES LABELS "quick;no_sanitize")
 
 # The plot script on a fresh run (only where python3-matplotlib is installed).
 execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE FEMPD_NO_MATPLOTLIB
