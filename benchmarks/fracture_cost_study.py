@@ -17,15 +17,11 @@ Usage: benchmarks/fracture_cost_study.py [--spacings 0.1,0.05] [--repeats 3,1] [
 (--repeats: runs of each model per spacing, in the order of --spacings)
 """
 import argparse
-import csv
-import json
 import math
 import os
 import statistics
-import subprocess
-import tempfile
 
-from sweep import write_csv  # benchmarks/sweep.py
+from sweep import fracture_run, write_csv  # benchmarks/sweep.py
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = os.path.join(ROOT, "inputs", "plate2d_fracture.yaml")
@@ -57,15 +53,7 @@ def one_run(fempd, dx, model, extra=()):
     if model != "pd":  # the pd variant sets regions.pd: all
         sets.append("regions.pd=[{x: [-5, 5], y: [-%g, %g]}]" % (w, w))
     sets += list(extra)
-    with tempfile.TemporaryDirectory() as out:
-        cmd = ["mpirun", "-np", "2", fempd, "run", SCENE, "--out", out, "--quiet"]
-        for s in sets:
-            cmd += ["--set", s]
-        subprocess.run(cmd, check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
-        with open(os.path.join(out, "summary.json")) as fh:
-            s = json.load(fh)
-        with open(os.path.join(out, "history.csv")) as fh:
-            hist = list(csv.DictReader(fh))
+    s, hist = fracture_run(fempd, SCENE, sets)
     t = s["timing_s"]
     fr = s["fracture"]
     coarse = s["model"].get("fem_coarsening")

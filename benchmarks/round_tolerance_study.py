@@ -14,13 +14,9 @@ runs"; docs/fracture.md, "Re-solves").
 Usage: benchmarks/round_tolerance_study.py [--cases plate,plate_fine,...] [--fempd BIN]
 """
 import argparse
-import csv
-import json
 import os
-import subprocess
-import tempfile
 
-from sweep import write_csv  # benchmarks/sweep.py
+from sweep import fracture_run, write_csv  # benchmarks/sweep.py
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -48,16 +44,7 @@ CASES = {
 
 
 def one_run(fempd, scene, sets):
-    with tempfile.TemporaryDirectory() as out:
-        cmd = ["mpirun", "-np", "2", fempd, "run", scene, "--out", out, "--quiet"]
-        for s in sets + ["output.vtu=false", "output.exodus=false", "output.csv=false"]:
-            cmd += ["--set", s]
-        subprocess.run(cmd, check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
-        with open(os.path.join(out, "summary.json")) as fh:
-            summary = json.load(fh)
-        with open(os.path.join(out, "history.csv")) as fh:
-            history = list(csv.DictReader(fh))
-    return summary, history
+    return fracture_run(fempd, scene, sets + ["output.vtu=false", "output.exodus=false", "output.csv=false"])
 
 
 def main():

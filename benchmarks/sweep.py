@@ -66,6 +66,22 @@ def write_csv(path, rows):
         w.writerows(rows)
 
 
+def fracture_run(fempd, scene, sets, ranks=2):
+    """One fempd run of a fracture scene on `ranks` ranks with --set overrides `sets`, in a
+    scratch folder: its summary.json and history.csv rows (the fracture studies:
+    fracture_cost_study.py, round_tolerance_study.py)."""
+    with tempfile.TemporaryDirectory() as out:
+        cmd = ["mpirun", "-np", str(ranks), fempd, "run", scene, "--out", out, "--quiet"]
+        for s in sets:
+            cmd += ["--set", s]
+        subprocess.run(cmd, check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
+        with open(os.path.join(out, "summary.json")) as fh:
+            summary = json.load(fh)
+        with open(os.path.join(out, "history.csv")) as fh:
+            history = list(csv.DictReader(fh))
+    return summary, history
+
+
 def write(name, rows):
     path = os.path.join(RESULTS, name + ".csv")
     write_csv(path, rows)

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <map>
+#include <string>
+#include <utility>
 
 #include "kokkos_kernels/bond_failure.hpp"
 #include "kokkos_kernels/lps_law.hpp"
@@ -199,6 +201,14 @@ TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
   EXPECT_FALSE(b.reached_fem);
 }
 
+// The coarse centre crack run as it is, then with one override more.
+std::pair<RunResult, RunResult> centre_crack_as_is_and_with(const std::string& extra) {
+  SceneOptions o = testkit::coarse_centre_crack();
+  RunResult as_is = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  o.overrides.push_back(extra);
+  return {std::move(as_is), testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o)};
+}
+
 // Coarse elements away from the band (regions.fem_coarsening: 2, 0.4-wide elements;
 // src/model/fem_coarsening.hpp): about half the dofs solved, and the crack of the
 // fine coupled model - the same bonds broken at every step through the peak, the
@@ -207,10 +217,7 @@ TEST(Fracture, AGrowingPdRegionFollowsTheCrackAsTheBandDoes) {
 // (anchored at the plate's corner) is not symmetric about it: 3e-8 here, against
 // the solver's 4e-10 for the fine model.
 TEST(Fracture, CoarseElementsAwayFromTheBandGrowTheFineModelsCrack) {
-  SceneOptions o = testkit::coarse_centre_crack();
-  const RunResult fine = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
-  o.overrides.push_back("regions.fem_coarsening=2");
-  const RunResult coarse = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  const auto [fine, coarse] = centre_crack_as_is_and_with("regions.fem_coarsening=2");
   ASSERT_TRUE(fine.fracture && coarse.fracture);
   ASSERT_TRUE(coarse.coarsening.has_value());
   EXPECT_LT(coarse.coarsening->solved_dofs, coarse.dofs * 6 / 10);
@@ -237,10 +244,7 @@ TEST(Fracture, CoarseElementsAwayFromTheBandGrowTheFineModelsCrack) {
 // s / s0 was off (up to 5e-4 - 7e-4 at 1-3 ranks, as the plate comes apart), and the
 // margin was kept at ten times that, below the largest one.
 TEST(Fracture, LooseReSolvesBreakTheBondsOfTightOnes) {
-  SceneOptions o = testkit::coarse_centre_crack();
-  const RunResult loose = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
-  o.overrides.push_back("fracture.round_tolerance=1e-10");
-  const RunResult tight = testkit::run_file_quiet("inputs/plate2d_fracture.yaml", o);
+  const auto [loose, tight] = centre_crack_as_is_and_with("fracture.round_tolerance=1e-10");
   ASSERT_TRUE(loose.fracture && tight.fracture);
   const FractureResult &a = *tight.fracture, &b = *loose.fracture;
   EXPECT_EQ(a.loose_solves, 0);
