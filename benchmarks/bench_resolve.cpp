@@ -147,10 +147,8 @@ int main(int argc, char** argv) {
       at_once.reuse_preconditioner = true;
       start_residual = stepping.solve(probe, bc.fixed, value, loads, u0, at_once).relative_residual;
     }
-    SolverSpec loose = spec;  // as src/app/load_stepping.cpp sets it
     const double round_tol = scene.fracture->round_tolerance > 0 ? scene.fracture->round_tolerance : spec.tolerance;
-    loose.tolerance = round_tol;
-    loose.residual_check = std::max(spec.residual_check, 10.0 * round_tol);
+    const SolverSpec loose = round_solver(spec, round_tol);  // as the load stepping solves
     std::vector<double> t_fresh, t_resolve, t_setup, t_loose;
     int it_fresh = 0, it_resolve = 0, it_loose = 0;
     DeviceView<double*> u_fresh("bench::u_fresh", n_dofs), u_resolve("bench::u_resolve", n_dofs),

@@ -1,6 +1,7 @@
 #include "app/load_stepping.hpp"
 
 #include <KokkosBlas1_scal.hpp>
+#include <KokkosBlas1_update.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +24,13 @@ DeviceView<double*> scaled_copy(const DeviceView<const double*>& v, double s) {
   DeviceView<double*> out("fempd::scaled", v.extent(0));
   Kokkos::parallel_for("fempd::scale_copy", RangePolicy(0, v.extent(0)), KOKKOS_LAMBDA(const GO d) { out(d) = s * v(d); });
   return out;
+}
+
+SolverSpec round_solver(const SolverSpec& solver, double round_tolerance) {
+  SolverSpec loose = solver;
+  loose.tolerance = round_tolerance;
+  loose.residual_check = std::max(solver.residual_check, 10.0 * round_tolerance);
+  return loose;
 }
 
 namespace {
@@ -190,11 +198,9 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   // Re-solves after a breaking round at fracture.round_tolerance: a decision they cannot
   // take (within round_margin, src/results/fracture_result.hpp), and every step's end,
   // continue them to solver.tolerance.
-  SolverSpec loose = solver;
-  loose.tolerance = spec.round_tolerance;
-  loose.residual_check = std::max(solver.residual_check, 10.0 * spec.round_tolerance);
+  const SolverSpec loose = round_solver(solver, spec.round_tolerance);
   bool loose_on = spec.round_tolerance > solver.tolerance;
-  double round_margin = kRoundDecisionMargin;  // 10x the largest stretch error measured, at least
+  double& round_margin = out.round_margin;  // 10x the largest stretch error measured, at least
   bool tighten = false;  // the next solve continues a loose one to solver.tolerance
   DeviceView<double*> change("fempd::fracture::change", n_dofs);
   for (size_t k = 0; k < spec.load_factors.size() && out.stop.empty(); ++k) {
@@ -273,14 +279,12 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
       stretch.u_col = state.system->to_columns(u);
       if (continues_loose) {
         // What the continuation changed: the loose state's error in s / s0.
-        Kokkos::parallel_for(
-            "fempd::fracture::change", RangePolicy(0, n_dofs), KOKKOS_LAMBDA(const GO d) { change(d) = u(d) - last(d); });
+        KokkosBlas::update(1.0, u, -1.0, last, 0.0, change);
         const double error = max_over_ranks(
             pd::peak_stretch_ratio_change(stretch, state.system->to_columns(change), spec.critical_stretch), comm);
         ++out.tightened_solves;
         out.round_stretch_error = std::max(out.round_stretch_error, error);
         round_margin = std::max(round_margin, 10.0 * error);
-        out.round_margin = round_margin;
         if (loose_on && round_margin > kMaxRoundDecisionMargin) {
           loose_on = false;
           out.round_tolerance_dropped_step = step.step;
@@ -290,7 +294,6 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
         // Elements strained towards s0 turn PD before any bond breaks near them; the
         // solve is then redone at this load on the new model, from this u.
         const double limit = spec.grow_pd->strain * spec.critical_stretch;
-        const std::vector<long long> seeds = strained_fem_nodes(model, rows.columns, stretch.u_col, limit);
         if (!accurate) {
           // Certain only if no element lies within the margin of the threshold.
           const auto count = [&](double l) {
@@ -301,6 +304,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
             continue;
           }
         }
+        const std::vector<long long> seeds = strained_fem_nodes(model, rows.columns, stretch.u_col, limit);
         const long long added = grow_pd_region(model, seeds, spec.grow_pd->margin * model.delta, comm);
         if (added > 0) {
           families = build_families(model, comm, &families);
@@ -337,7 +341,9 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
         energy_reference = true;
       }
       const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
-      const double peak = max_over_ranks(local.breakable, comm), fem_peak = max_over_ranks(local.fem_end, comm);
+      // The FEM-end peak feeds a warning set once, and a loose state's certainty.
+      const double peak = max_over_ranks(local.breakable, comm);
+      const double fem_peak = !accurate || !out.reached_fem ? max_over_ranks(local.fem_end, comm) : 0.0;
       if (!accurate) {
         // A loose state decides only what it decides with certainty; the step's end and
         // bonds near s0 (either side) wait for the tight solution.

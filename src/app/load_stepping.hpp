@@ -52,6 +52,10 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
                               const DeviceView<double*>& u, const SolverSpec& solver, const StepSink& sink,
                               MPI_Comm comm);
 
+// The solver of the re-solves between a step's rounds: `solver` at round_tolerance, its
+// true-residual check 10 times that (or the scene's, if looser).
+SolverSpec round_solver(const SolverSpec& solver, double round_tolerance);
+
 // s v in a new View (the load factor times the loads or prescribed values).
 DeviceView<double*> scaled_copy(const DeviceView<const double*>& v, double s);
 
