@@ -13,7 +13,7 @@
 // pages fempd asks for); later ones recycle the arrays of the one before.
 // --set key=value (repeatable) overrides the benchmark scene, e.g.
 //   --set "material.zones=[{x: [200, 600], y: [100, 500], E: 1e3}]"
-//   --set peridynamics.model=lps   (state-based rows: graph and values in one phase, no refill)
+//   --set peridynamics.model=lps   (state-based rows: graph and values in one phase)
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -163,10 +163,11 @@ int main(int argc, char** argv) {
       const CoupledRowsInput in = rows_input(model, timed_families);
       const CoupledRows old_rows = rows;
       double tg = 0, tv = 0, tr = 0;
-      if (model.state_based) {
-        // State-based rows are assembled in one go (kokkos_kernels/lps_rows.hpp): the
-        // whole of it is reported as the values phase, and there is no refill.
-        tv = timed(comm, [&] { rows = assemble_lps_rows(in, &old_rows); });
+      if (model.state_based()) {
+        // State-based rows are timed in one go, which builds their pre-pass once
+        // (kokkos_kernels/pd_models.hpp; the graph and the fill apart would build it
+        // twice): the whole of it is reported as the values phase.
+        tv = timed(comm, [&] { rows = assemble_coupled_rows(in, &old_rows); });
       } else {
         tg = timed(comm, [&] { rows = build_coupled_graph(in, &old_rows); });
         tv = timed(comm, [&] { fill_coupled_rows(in, rows, false); });
@@ -174,7 +175,7 @@ int main(int argc, char** argv) {
       const double tt = timed(comm, [&] {
         system = std::make_unique<LinearSystem>(comm, model.dim(), model.num_nodes(), rows);
       });
-      if (!model.state_based) tr = timed(comm, [&] { fill_coupled_rows(in, rows, true); });
+      tr = timed(comm, [&] { fill_coupled_rows(in, rows, true); });
       const size_t local_matrix = rows.csr.row_ptr.extent(0) * sizeof(size_t) +
                                   rows.csr.col.extent(0) * sizeof(LO) + rows.csr.val.extent(0) * sizeof(double);
       const size_t local_nbr = families.offsets.extent(0) * sizeof(size_t) +

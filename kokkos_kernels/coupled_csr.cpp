@@ -2,7 +2,7 @@
 
 #include "bond_law.hpp"
 #include "coupled_rows_detail.hpp"
-#include "lps_rows.hpp"
+#include "model_rows.hpp"
 #include "offsets.hpp"
 #include "streaming_alloc.hpp"
 
@@ -13,8 +13,8 @@ namespace fempd {
 
 using namespace detail;
 
-GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, bool state_based) {
-  const GO r = any_pd ? std::max<GO>(1, (state_based ? 2 : 1) * pd::stencil_radius(horizon_ratio)) : 1;
+GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, pd::ForceModel model) {
+  const GO r = any_pd ? std::max<GO>(1, pd::reach_horizons(model) * pd::stencil_radius(horizon_ratio)) : 1;
   if (grid.dim == 1) return r;
   return grid.dim == 2 ? r * grid.nx + r : r * grid.nx * grid.ny + r * grid.nx + r;
 }
@@ -23,7 +23,7 @@ namespace detail {
 
 GO row_column_reach(const CoupledRowsInput& in) {
   const bool any_pd = in.families.neighbor.extent(0) > 0 || (in.rule.complement() && in.stencil.extent(0) > 0);
-  return column_reach(in.grid, in.horizon_ratio, any_pd);
+  return column_reach(in.grid, in.horizon_ratio, any_pd, pd::ForceModel::BondBased);
 }
 
 ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr) {
@@ -127,14 +127,14 @@ void allocate_rows(CoupledRows& out, GO n_owned, const CoupledRows* recycle) {
 
 CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle) {
   check_3d_rows(in);
-  if (in.state_based)
-    throw std::logic_error("fempd: state-based rows are assembled whole (assemble_lps_rows, lps_rows.hpp)");
-  CoupledRows out;
-  out.grid = in.grid;
-  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
-  out.columns = mark_columns(in, out.node_ptr);
-  allocate_rows(out, in.n_owned, recycle);
-  return out;
+  return pd::with_force_model(in.force_model, [&](auto model) {
+    CoupledRows out;
+    out.grid = in.grid;
+    out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
+    out.columns = ModelRows<decltype(model)>::mark_columns(in, out.node_ptr);
+    allocate_rows(out, in.n_owned, recycle);
+    return out;
+  });
 }
 
 namespace {
@@ -195,11 +195,13 @@ void fill_rows_of_dim(const CoupledRowsInput& in, CoupledRows& rows) {
 
 }  // namespace
 
-void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
-  check_3d_rows(in);
-  if (in.state_based && values_only) return refill_lps_rows(in, rows);
-  if (in.state_based)
-    throw std::logic_error("fempd: state-based rows are assembled whole (assemble_lps_rows, lps_rows.hpp)");
+namespace detail {
+
+ColumnLayout ModelRows<pd::BondBased>::mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr) {
+  return detail::mark_columns(in, node_ptr);
+}
+
+void ModelRows<pd::BondBased>::fill(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
   const bool scaled = scaled_rows(in);
   if (scaled && values_only) fill_rows_of_dim<true, true>(in, rows);
   else if (scaled) fill_rows_of_dim<true, false>(in, rows);
@@ -207,14 +209,24 @@ void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool value
   else fill_rows_of_dim<false, false>(in, rows);
 }
 
-CoupledRows assemble_coupled_rows(const CoupledRowsInput& in) {
-  if (in.state_based) {
-    check_3d_rows(in);  // the bond-based phases below check for themselves
-    return assemble_lps_rows(in);
-  }
-  CoupledRows rows = build_coupled_graph(in);
-  fill_coupled_rows(in, rows, false);
+CoupledRows ModelRows<pd::BondBased>::assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
+  CoupledRows rows = build_coupled_graph(in, recycle);
+  fill(in, rows, false);
   return rows;
+}
+
+}  // namespace detail
+
+void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
+  check_3d_rows(in);
+  pd::with_force_model(in.force_model,
+                       [&](auto model) { ModelRows<decltype(model)>::fill(in, rows, values_only); });
+}
+
+CoupledRows assemble_coupled_rows(const CoupledRowsInput& in, const CoupledRows* recycle) {
+  check_3d_rows(in);
+  return pd::with_force_model(in.force_model,
+                              [&](auto model) { return ModelRows<decltype(model)>::assemble(in, recycle); });
 }
 
 }  // namespace fempd

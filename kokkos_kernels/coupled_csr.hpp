@@ -22,6 +22,7 @@
 #include "lps_law.hpp"
 #include "material_zones.hpp"
 #include "neighbor_list.hpp"
+#include "pd_models.hpp"
 #include "surface_correction.hpp"
 
 namespace fempd {
@@ -43,13 +44,13 @@ struct CoupledRowsInput {
   double micromodulus = 0.0;
   double node_volume = 0.0;                  // V_i = A dx (1D) or t dx^2 (2D)
   double horizon_ratio = 0.0;                // m = delta / dx (sets the window reach)
-  // State-based rows (lps_rows.hpp) instead of bond-based ones: every node is a
-  // material point of the PD kinematics, the rows reach two horizons. Material zones
-  // scale each node's force state (zones, MaterialZones::node_scale: 2D and 3D; the
-  // scene loader refuses them in 1D). Bonds with a state (families.factor,
+  // The PD force model (pd_models.hpp). State-based rows (lps_rows.hpp): every node
+  // is a material point of the PD kinematics, the rows reach two horizons. Material
+  // zones scale each node's force state (zones, MaterialZones::node_scale: 2D and 3D;
+  // the scene loader refuses them in 1D). Bonds with a state (families.factor,
   // 0 or 1: cracks, fracture) come in bond_window, over the nodes lps_partner_range
   // names, ghosts included.
-  bool state_based = false;
+  pd::ForceModel force_model = pd::ForceModel::BondBased;
   pd::LpsMaterial lps;
   pd::BondWindow bond_window;
   // The bond-based surface correction (surface_correction.hpp; empty: none). The
@@ -73,20 +74,23 @@ struct CoupledRows {
   LocalCsr csr;
 };
 
-// Graph and values in one go (bond-based here, state-based in lps_rows.cpp).
-CoupledRows assemble_coupled_rows(const CoupledRowsInput& in);
+// Graph and values in one go, by the rows' force model (model_rows.hpp). recycle:
+// storage of an earlier assembly of the same problem to write into (its matrix must
+// be gone); arrays of another length are allocated afresh.
+CoupledRows assemble_coupled_rows(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
 
 // The two phases apart (timed apart by the benchmarks): the graph - column layout,
 // row pointers, storage - and the fill of columns and values. values_only refills
-// the values of an existing graph in place (same pattern, e.g. a new material);
-// for state-based rows, whose graph only assemble_lps_rows builds, it is the one
-// fill there is (refill_lps_rows). recycle: storage of an earlier assembly of the same problem to write into (its
-// matrix must be gone); arrays of another length are allocated afresh.
+// the values of an existing graph in place (same pattern: bonds broken, a new
+// material). A state-based graph costs its pre-pass again in the fill, which
+// assemble_coupled_rows shares.
 CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
 void fill_coupled_rows(const CoupledRowsInput& in, CoupledRows& rows, bool values_only);
 
-// Farthest global-id distance between a row node and any of its columns: one
-// stencil radius (bond-based), or two (state-based).
-GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd, bool state_based = false);
+// Farthest global-id distance between a row node and any of its columns: the
+// model's reach (pd::reach_horizons: one stencil radius bond-based, two
+// state-based).
+GO column_reach(const GridDesc& grid, double horizon_ratio, bool any_pd,
+                pd::ForceModel model = pd::ForceModel::BondBased);
 
 }  // namespace fempd

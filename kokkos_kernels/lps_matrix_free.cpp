@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "lps_rows_detail.hpp"
+#include "model_rows.hpp"
 
 namespace fempd {
 
@@ -23,7 +24,7 @@ KOKKOS_INLINE_FUNCTION LO column_of(const ColumnLayout& cols, GO gid) {
 }
 
 template <int Dim>
-void apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u,
+void lps_apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u,
            const DeviceView<double*>& f) {
   // Only the offsets: this computes its own weighted volumes, and has no bulk rows.
   const auto offsets = to_device("fempd::lps::offsets", lps_offset_table<Dim>(in, 0));
@@ -175,7 +176,7 @@ struct LpsCrossing : DoubleDoubleReduceBase {
 };
 
 template <int Dim>
-DoubleDouble crossing(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
+DoubleDouble lps_crossing(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
                       const DeviceView<const double*>& u, double cut, double reach, int comp) {
   const LpsCrossing<Dim> functor{{}, make_lps_kernel<Dim>(in), cols, in.element, in.hex8, in.zones, in.regions,
                                  RowRules(in), u, pd_rows, cut, comp};
@@ -187,25 +188,32 @@ DoubleDouble crossing(const CoupledRowsInput& in, const ColumnLayout& cols, bool
 
 }  // namespace
 
-ColumnLayout lps_column_layout(const CoupledRowsInput& in) {
-  const DeviceView<size_t*> no_counts;
-  if (in.grid.dim == 3) return lps_mark_columns(make_lps_kernel<3>(in), in, no_counts);
-  return in.grid.dim == 1 ? lps_mark_columns(make_lps_kernel<1>(in), in, no_counts)
-                          : lps_mark_columns(make_lps_kernel<2>(in), in, no_counts);
+namespace detail {
+
+MatrixFreeRows ModelRows<pd::StateBased>::matrix_free(const CoupledRowsInput& in) {
+  MatrixFreeRows op;
+  op.input = in;
+  op.columns = mark_columns(in, DeviceView<size_t*>());
+  return op;
 }
 
-void lps_matrix_free_apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u_col,
-                           const DeviceView<double*>& f) {
-  if (in.grid.dim == 1) apply<1>(in, cols, u_col, f);
-  else if (in.grid.dim == 2) apply<2>(in, cols, u_col, f);
-  else apply<3>(in, cols, u_col, f);
+void ModelRows<pd::StateBased>::apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
+                                      const DeviceView<double*>& f) {
+  const CoupledRowsInput& in = op.input;
+  if (in.grid.dim == 1) lps_apply<1>(in, op.columns, u_col, f);
+  else if (in.grid.dim == 2) lps_apply<2>(in, op.columns, u_col, f);
+  else lps_apply<3>(in, op.columns, u_col, f);
 }
 
-DoubleDouble lps_crossing_force(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
-                                const DeviceView<const double*>& u_col, double cut, double reach, int comp) {
-  if (in.grid.dim == 3) return crossing<3>(in, cols, pd_rows, u_col, cut, reach, comp);
-  return in.grid.dim == 1 ? crossing<1>(in, cols, pd_rows, u_col, cut, reach, comp)
-                          : crossing<2>(in, cols, pd_rows, u_col, cut, reach, comp);
+DoubleDouble ModelRows<pd::StateBased>::crossing(const MatrixFreeRows& op, bool pd_rows,
+                                                 const DeviceView<const double*>& u_col, double cut, double reach,
+                                                 int comp) {
+  const CoupledRowsInput& in = op.input;
+  if (in.grid.dim == 3) return lps_crossing<3>(in, op.columns, pd_rows, u_col, cut, reach, comp);
+  return in.grid.dim == 1 ? lps_crossing<1>(in, op.columns, pd_rows, u_col, cut, reach, comp)
+                          : lps_crossing<2>(in, op.columns, pd_rows, u_col, cut, reach, comp);
 }
+
+}  // namespace detail
 
 }  // namespace fempd

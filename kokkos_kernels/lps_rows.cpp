@@ -6,6 +6,7 @@
 
 #include "coupled_rows_detail.hpp"
 #include "lps_rows_detail.hpp"
+#include "model_rows.hpp"
 
 namespace fempd {
 
@@ -16,13 +17,13 @@ namespace {
 // Columns and values of every owned row into the graph of `out` (which the marking
 // pass sized): a refill writes the same columns again.
 template <int Dim>
-void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& out) {
+void fill_lps_rows(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& out) {
   constexpr int BD = LpsRowKernel<Dim>::BD;
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const RowRules rules(in);
   const bool cells_tested = in.rule.element_cells_tested();
-  const GO reach = column_reach(grid, in.horizon_ratio, true, true);
+  const GO reach = column_reach(grid, in.horizon_ratio, true, pd::ForceModel::StateBased);
   const auto node_ptr = out.node_ptr;
   constexpr int kBox = LpsRowKernel<Dim>::kBoxSize;
   const ColumnLayout local_col = out.columns;
@@ -87,20 +88,22 @@ void fill(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, CoupledRows& o
       });
 }
 
+// Graph and fill with one kernel: its pre-pass (weighted volumes, the bulk row)
+// serves both.
 template <int Dim>
-CoupledRows assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
-  const LpsRowKernel<Dim> k = make_lps_kernel<Dim>(in);
+CoupledRows assemble_with(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, const CoupledRows* recycle) {
   CoupledRows out;
   out.grid = in.grid;
   out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
   out.columns = lps_mark_columns(k, in, out.node_ptr);
   allocate_rows(out, in.n_owned, recycle);
-  fill(k, in, out);
+  fill_lps_rows(k, in, out);
   return out;
 }
 
 void check_input(const CoupledRowsInput& in) {
-  if (!in.state_based) throw std::logic_error("fempd: the state-based rows need in.state_based");
+  if (in.force_model != pd::ForceModel::StateBased)
+    throw std::logic_error("fempd: the state-based rows need in.force_model = StateBased");
   if (!in.zones.cutouts.empty() && in.bond_window.empty())
     throw std::logic_error("fempd: state-based rows with cut-outs need their bonds' state in in.bond_window");
   if (in.families.factor.extent(0) > 0 && in.bond_window.empty())
@@ -156,17 +159,31 @@ NodeRange lps_partner_range(const GridDesc& grid, double horizon_ratio, GO n0, G
   return r;
 }
 
-CoupledRows assemble_lps_rows(const CoupledRowsInput& in, const CoupledRows* recycle) {
-  check_input(in);
-  if (in.grid.dim == 3) return assemble<3>(in, recycle);
-  return in.grid.dim == 1 ? assemble<1>(in, recycle) : assemble<2>(in, recycle);
+namespace detail {
+
+// f(kernel) with the kernel of the grid's dimension (make_lps_kernel: the pre-pass).
+template <class F>
+decltype(auto) with_lps_kernel(const CoupledRowsInput& in, F&& f) {
+  if (in.grid.dim == 3) return f(make_lps_kernel<3>(in));
+  return in.grid.dim == 1 ? f(make_lps_kernel<1>(in)) : f(make_lps_kernel<2>(in));
 }
 
-void refill_lps_rows(const CoupledRowsInput& in, CoupledRows& rows) {
+ColumnLayout ModelRows<pd::StateBased>::mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr) {
   check_input(in);
-  if (in.grid.dim == 1) fill(make_lps_kernel<1>(in), in, rows);
-  else if (in.grid.dim == 2) fill(make_lps_kernel<2>(in), in, rows);
-  else fill(make_lps_kernel<3>(in), in, rows);
+  return with_lps_kernel(in, [&](const auto& k) { return lps_mark_columns(k, in, node_ptr); });
 }
+
+// The graph's columns are the rows' intact neighbourhood; a fill writes them again.
+void ModelRows<pd::StateBased>::fill(const CoupledRowsInput& in, CoupledRows& rows, bool /*values_only*/) {
+  check_input(in);
+  with_lps_kernel(in, [&](const auto& k) { fill_lps_rows(k, in, rows); });
+}
+
+CoupledRows ModelRows<pd::StateBased>::assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
+  check_input(in);
+  return with_lps_kernel(in, [&](const auto& k) { return assemble_with(k, in, recycle); });
+}
+
+}  // namespace detail
 
 }  // namespace fempd

@@ -14,6 +14,10 @@
 // in.bond_window) drops out of the pair force and of both ends' dilatations. A row
 // keeps the columns of its intact neighbourhood, so that a refill after bonds break
 // writes into the same graph.
+//
+// The operations on these rows are ModelRows<pd::StateBased> (model_rows.hpp:
+// lps_rows.cpp, lps_matrix_free.cpp), which coupled_csr.hpp and matrix_free.hpp call
+// for in.force_model = StateBased.
 #pragma once
 
 #include "compensated_sum.hpp"
@@ -21,28 +25,12 @@
 
 namespace fempd {
 
-// Graph and values (in.state_based must be set). Columns in global order per row.
-// recycle: storage of an earlier assembly to write into, as build_coupled_graph.
-CoupledRows assemble_lps_rows(const CoupledRowsInput& in, const CoupledRows* recycle = nullptr);
-
-// New values on the graph of assemble_lps_rows (after bonds broke: in.bond_window).
-void refill_lps_rows(const CoupledRowsInput& in, CoupledRows& rows);
-
 // The nodes whose bonds a rank's rows read: those within one horizon, in global id,
 // of the owned nodes [n0, n0 + n_owned) (a row's partners), clipped to the grid.
 struct NodeRange {
   GO lo = 0, hi = 0;
 };
 NodeRange lps_partner_range(const GridDesc& grid, double horizon_ratio, GO n0, GO n_owned);
-
-// Without a stored matrix (lps_matrix_free.cpp; matrix_free.hpp dispatches here): the
-// rows' column layout, f = K u on owned dofs from u on it, and the force across x = cut
-// (as crossing_force in equilibrium_kernels.hpp).
-ColumnLayout lps_column_layout(const CoupledRowsInput& in);
-void lps_matrix_free_apply(const CoupledRowsInput& in, const ColumnLayout& cols, const DeviceView<const double*>& u_col,
-                           const DeviceView<double*>& f);
-DoubleDouble lps_crossing_force(const CoupledRowsInput& in, const ColumnLayout& cols, bool pd_rows,
-                                const DeviceView<const double*>& u_col, double cut, double reach, int comp);
 
 // Weighted volume m of nodes [lo, hi) (lps_law.hpp), as the rows take it (lps_rows_detail.hpp).
 DeviceView<double*> lps_weighted_volumes(const CoupledRowsInput& in, GO lo, GO hi);

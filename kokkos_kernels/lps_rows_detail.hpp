@@ -390,7 +390,7 @@ void set_node_scales(LpsRowKernel<Dim>& k, const MaterialZones& zones, const Nod
       });
 }
 
-// The kernel for the rows of `in` (in.state_based), with its tables, the weighted
+// The kernel for the rows of `in` (state-based), with its tables, the weighted
 // volumes of the nodes within one horizon of the owned ones and their bonds' state.
 template <int Dim>
 LpsRowKernel<Dim> make_lps_kernel(const CoupledRowsInput& in) {
@@ -434,7 +434,7 @@ ColumnLayout lps_mark_columns(const LpsRowKernel<Dim>& k, const CoupledRowsInput
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned, n1 = n0 + n_owned;
   const RowRules rules(in);
-  const GO reach = column_reach(grid, in.horizon_ratio, true, true);
+  const GO reach = column_reach(grid, in.horizon_ratio, true, pd::ForceModel::StateBased);
   ColumnLayout cols = make_column_window(n0, n_owned, grid.num_nodes(), reach);
   const auto marks = cols.marks;
   const GO lo = cols.lo;

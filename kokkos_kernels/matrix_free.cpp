@@ -2,8 +2,8 @@
 
 #include "coupled_rows_detail.hpp"
 #include "equilibrium_kernels.hpp"
-#include "lps_rows.hpp"
 #include "mirror_pairs.hpp"
+#include "model_rows.hpp"
 
 #include <stdexcept>
 
@@ -13,16 +13,21 @@ using namespace detail;
 
 MatrixFreeRows make_matrix_free_rows(const CoupledRowsInput& in) {
   check_3d_rows(in);
+  return pd::with_force_model(in.force_model,
+                              [&](auto model) { return ModelRows<decltype(model)>::matrix_free(in); });
+}
+
+namespace detail {
+
+MatrixFreeRows ModelRows<pd::BondBased>::matrix_free(const CoupledRowsInput& in) {
   MatrixFreeRows op;
   op.input = in;
-  if (in.state_based) {  // lps_matrix_free.cpp
-    op.columns = lps_column_layout(in);
-    return op;
-  }
-  op.columns = mark_columns(in, DeviceView<size_t*>());
+  op.columns = detail::mark_columns(in, DeviceView<size_t*>());
   op.bond_blocks = bond_block_table(in);
   return op;
 }
+
+}  // namespace detail
 
 namespace {
 
@@ -154,24 +159,40 @@ DoubleDouble crossing_force(const MatrixFreeRows& op, bool pd_rows, const Device
 
 }  // namespace
 
-void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
-                       const DeviceView<double*>& f) {
-  if (op.input.state_based) return lps_matrix_free_apply(op.input, op.columns, u_col, f);
+namespace detail {
+
+void ModelRows<pd::BondBased>::apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
+                                     const DeviceView<double*>& f) {
   const bool scaled = scaled_rows(op.input), three = op.input.grid.dim == 3;
   if (three) scaled ? apply_rows<true, 3>(op, u_col, f) : apply_rows<false, 3>(op, u_col, f);
   else scaled ? apply_rows<true, 2>(op, u_col, f) : apply_rows<false, 2>(op, u_col, f);
 }
 
-DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
-                                        const DeviceView<const double*>& u_col, double cut, double reach,
-                                        int comp) {
-  if (op.input.state_based) return lps_crossing_force(op.input, op.columns, pd_rows, u_col, cut, reach, comp);
+DoubleDouble ModelRows<pd::BondBased>::crossing(const MatrixFreeRows& op, bool pd_rows,
+                                                const DeviceView<const double*>& u_col, double cut, double reach,
+                                                int comp) {
   const bool scaled = scaled_rows(op.input);
   if (op.input.grid.dim == 3)
     return scaled ? crossing_force<true, 3>(op, pd_rows, u_col, cut, reach, comp)
                   : crossing_force<false, 3>(op, pd_rows, u_col, cut, reach, comp);
   return scaled ? crossing_force<true, 2>(op, pd_rows, u_col, cut, reach, comp)
                 : crossing_force<false, 2>(op, pd_rows, u_col, cut, reach, comp);
+}
+
+}  // namespace detail
+
+void matrix_free_apply(const MatrixFreeRows& op, const DeviceView<const double*>& u_col,
+                       const DeviceView<double*>& f) {
+  pd::with_force_model(op.input.force_model,
+                       [&](auto model) { ModelRows<decltype(model)>::apply(op, u_col, f); });
+}
+
+DoubleDouble matrix_free_crossing_force(const MatrixFreeRows& op, bool pd_rows,
+                                        const DeviceView<const double*>& u_col, double cut, double reach,
+                                        int comp) {
+  return pd::with_force_model(op.input.force_model, [&](auto model) {
+    return ModelRows<decltype(model)>::crossing(op, pd_rows, u_col, cut, reach, comp);
+  });
 }
 
 }  // namespace fempd

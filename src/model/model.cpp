@@ -13,6 +13,13 @@
 namespace fempd {
 
 namespace {
+
+// The scene's PD model as the kernels name it.
+pd::ForceModel force_model_of(const Scene& scene) {
+  const bool lps = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
+  return lps ? pd::ForceModel::StateBased : pd::ForceModel::BondBased;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -74,8 +81,7 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
   const GO n0 = model.owned.first, n_owned = model.owned.count;
   model.pd_boxes = scene.pd_regions;
   {
-    const bool state_based = scene.peridynamics && scene.peridynamics->model == PeridynamicsSpec::Model::Lps;
-    const GO reach = column_reach(grid, scene.peridynamics ? scene.peridynamics->m : 0.0, true, state_based);
+    const GO reach = column_reach(grid, scene.peridynamics ? scene.peridynamics->m : 0.0, true, force_model_of(scene));
     GO lo = 0, hi = 0;
     region_window(grid, n0, n_owned, reach, lo, hi);
     model.regions = region_map_from_boxes(grid, to_device("fempd::pd_boxes", scene.pd_regions),
@@ -109,8 +115,8 @@ Model build_model(const Scene& scene, MPI_Comm comm) {
     model.cracks = scene.cracks;
     model.bonds_break = scene.fracture.has_value();
     model.surface_correction = p.surface_correction;
-    model.state_based = p.model == PeridynamicsSpec::Model::Lps;
-    if (model.state_based)
+    model.force_model = force_model_of(scene);
+    if (model.state_based())
       model.lps = pd::lps_material(d.dim, mat.E, mat.nu, mat.plane);
     model.micromodulus = p.micromodulus ? *p.micromodulus
                          : d.dim == 1   ? pd::micromodulus_1d(mat.E, mat.area, p.delta)
@@ -147,7 +153,7 @@ CoupledRowsInput rows_input(const Model& model, const Families& families, Coupli
   in.zones = model.zones;
   in.rule = rule;
   in.regions = model.regions;
-  in.state_based = model.state_based;
+  in.force_model = model.force_model;
   in.lps = model.lps;
   in.bond_window = families.window;
   in.surface = families.surface;
@@ -168,7 +174,7 @@ DeviceView<double*> bond_factors_of(const Model& model, const pd::NeighborList& 
   // node's state takes its own node's scale instead (lps_rows_detail.hpp), so
   // there a factor is 0 or 1 and the zones stay out of it.
   MaterialZones bond_zones = model.zones;
-  if (model.state_based) bond_zones.boxes = {}, bond_zones.scale = {};
+  if (model.state_based()) bond_zones.boxes = {}, bond_zones.scale = {};
   return pd::bond_factors(model.grid, model.owned.first, list, bond_zones, reach, to_device("fempd::cracks", segments),
                           model.bonds_break || model.surface_correction);
 }
@@ -190,7 +196,7 @@ Families build_families(const Model& model, MPI_Comm comm, const Families* previ
       // Every node a bond-based row's columns reach: its partners, and a FEM row's
       // complement partners (the same horizon).
       const GO n0 = model.owned.first, n1 = n0 + n_owned;
-      const GO gid_reach = column_reach(model.grid, model.m, true, false);
+      const GO gid_reach = column_reach(model.grid, model.m, true, pd::ForceModel::BondBased);
       const GO lo = std::max<GO>(0, n0 - gid_reach), hi = std::min<GO>(model.grid.num_nodes(), n1 + gid_reach);
       fam.surface = pd::surface_factors(model.grid, fam.stencil, model.zones.cutouts, lo, hi);
       pd::apply_surface_factors(model.grid, n0, fam.list, fam.stencil, fam.surface);
@@ -213,7 +219,7 @@ Families build_families(const Model& model, MPI_Comm comm, const Families* previ
     }
     // Decided from the model, not from this rank's factors: a rank without PD nodes has
     // none, but its rows may read its neighbours', and the gather is collective.
-    if (model.state_based && (model.bonds_break || !model.cracks.empty() || !model.zones.cutouts.empty()))
+    if (model.state_based() && (model.bonds_break || !model.cracks.empty() || !model.zones.cutouts.empty()))
       fam.window = gather_bond_window(model, fam.list, fam.stencil, comm);
   } else {
     fam.list.offsets = DeviceView<size_t*>("fempd::pd::neighbor_offsets", n_owned + 1);

@@ -12,6 +12,7 @@
 #include "kokkos_kernels/bond_state.hpp"
 #include "kokkos_kernels/fem_elements.hpp"
 #include "kokkos_kernels/neighbor_list.hpp"
+#include "kokkos_kernels/pd_models.hpp"
 #include "scene/scene.hpp"
 
 namespace fempd {
@@ -30,7 +31,7 @@ struct Model {
   double m = 0, delta = 0, micromodulus = 0;
   pd::PartialVolumeRule rule = pd::PartialVolumeRule::HHB;
   bool moment = false;  // moment-matched weights on top of `rule`
-  bool state_based = false;                 // LPS rows (lps_rows.hpp) instead of bond-based
+  pd::ForceModel force_model = pd::ForceModel::BondBased;  // the PD rows' law (kokkos_kernels/pd_models.hpp)
   pd::LpsMaterial lps;
   fem::ElementMatrix element;               // of the base material (bar, Q4)
   fem::Hex8Table hex8;                      // 3D: the hexahedron of the base material
@@ -42,7 +43,8 @@ struct Model {
   int dim() const { return grid.dim; }
   // How far a row's columns reach, in grid spacings: the longest bond (half a cell
   // past the horizon) or element, twice for state-based rows (a partner's partners).
-  double row_reach() const { return (state_based ? 2.0 : 1.0) * (std::max(m, 1.0) + 1.0) * grid.dx; }
+  double row_reach() const { return pd::reach_horizons(force_model) * (std::max(m, 1.0) + 1.0) * grid.dx; }
+  bool state_based() const { return force_model == pd::ForceModel::StateBased; }
   long long num_nodes() const { return grid.num_nodes(); }
   long long num_dofs() const { return grid.num_nodes() * grid.dim; }
   long long owned_dofs() const { return owned.count * grid.dim; }

@@ -48,7 +48,7 @@ Problem3D lps_problem(GO nx, GO ny, GO nz, double m, bool moment, double nu, con
   }
   p.nu = nu;
   p.in.hex8 = fem::hex8_table(fem::hex8_element(p.E, nu, p.grid.dx));
-  p.in.state_based = true;
+  p.in.force_model = pd::ForceModel::StateBased;
   p.in.lps = pd::lps_material_3d(p.E, nu);
   return p;
 }

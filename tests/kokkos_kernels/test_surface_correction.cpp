@@ -123,7 +123,7 @@ TEST(SurfaceCorrection, AnLShapedPlateAgainstBruteForce) {
 
   // This rank's owned nodes, its window the owned range and a horizon of ghosts.
   const BlockRange own = block_partition(N, mpi_rank(testkit::world()), mpi_size(testkit::world()));
-  const GO reach = column_reach(grid, m, true, false);
+  const GO reach = column_reach(grid, m, true, pd::ForceModel::BondBased);
   const GO lo = std::max<GO>(0, own.first - reach), hi = std::min<GO>(N, own.first + own.count + reach);
   const Corrected mine = corrected(grid, own.first, own.count, lo, hi, m, pd::PartialVolumeRule::HHB, true, cutouts);
   const auto moff = to_host_vector(mine.list.offsets);

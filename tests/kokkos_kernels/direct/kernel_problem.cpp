@@ -47,7 +47,7 @@ RankPart make_part(const PlateSpec& spec, GO n0, GO n_owned) {
   p.n_owned = n_owned;
   {
     GO lo = 0, hi = 0;
-    region_window(p.grid, n0, n_owned, column_reach(p.grid, spec.m, true, spec.state_based), lo, hi);
+    region_window(p.grid, n0, n_owned, column_reach(p.grid, spec.m, true, spec.force_model()), lo, hi);
     p.regions = region_map_from_boxes(p.grid, to_device("direct::pd_box", std::vector<Box>{spec.pd}),
                                       region_tolerance(p.grid), lo, hi);
   }
@@ -95,7 +95,7 @@ CoupledRowsInput RankPart::input(bool complement) const {
   in.element = spec.element();
   in.rule = complement ? kComplementRule : kCoupledRule;
   in.regions = regions;
-  in.state_based = spec.state_based;
+  in.force_model = spec.force_model();
   if (spec.state_based) in.lps = spec.lps();
   in.bond_window = bond_window;
   return in;

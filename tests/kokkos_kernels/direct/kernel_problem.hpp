@@ -26,6 +26,7 @@ struct PlateSpec {
   std::vector<pd::CrackSegment> cracks;
   bool stateful = false;  // factors stored even without cracks (bonds that may break)
   bool state_based = false;  // LPS rows (lps_rows.hpp) instead of bond-based ones
+  pd::ForceModel force_model() const { return state_based ? pd::ForceModel::StateBased : pd::ForceModel::BondBased; }
 
   GridDesc grid() const;
   bool is_pd(GO g) const;  // host-side region test

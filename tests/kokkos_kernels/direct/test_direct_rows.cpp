@@ -224,5 +224,45 @@ TEST(DirectRows, StateBasedRowsWithBrokenBondsEqualTheDenseLpsRows) {
   }
 }
 
+// The force models (kokkos_kernels/pd_models.hpp) through the same entry points: for
+// each, the graph and the fill apart (build_coupled_graph, fill_coupled_rows) give the
+// rows of assemble_coupled_rows bit for bit, and equal the dense rows of the model's
+// definition. Each model's farthest column, from the dense rows, lies within
+// column_reach of its model; the state-based rows reach past one horizon's window,
+// which is why the model says two.
+TEST(DirectRows, EachForceModelsGraphAndFillGiveItsRowsWithinItsReach) {
+  for (const bool lps : {false, true}) {
+    PlateSpec spec;
+    spec.state_based = lps;
+    spec.nu = lps ? 0.2 : 1.0 / 3.0;
+    const GridDesc grid = spec.grid();
+    const DenseMatrix K = lps ? dense_lps_rows(spec, unit_factor) : dense_rows(spec, false, unit_factor);
+    GO farthest = 0;  // in global node id, over every nonzero of the dense rows
+    for (GO r = 0; r < K.n; ++r)
+      for (GO c = 0; c < K.n; ++c)
+        if (K.at(r, c) != 0.0) farthest = std::max<GO>(farthest, std::abs(c / spec.dim - r / spec.dim));
+    const GO one = column_reach(grid, spec.m, true, pd::ForceModel::BondBased);
+    const GO own = column_reach(grid, spec.m, true, spec.force_model());
+    EXPECT_LE(farthest, own) << (lps ? "lps" : "bond");
+    if (lps) {
+      EXPECT_GT(farthest, one) << "state-based rows reach past one horizon";
+    }
+    EXPECT_EQ(own, lps ? 2 * 4 * grid.nx + 2 * 4 : 4 * grid.nx + 4);  // stencil radius 4 at m = 3
+    int part_no = 0;
+    for (const RankPart& part : make_partition(spec, 3)) {
+      const std::string tag = std::string(lps ? "lps" : "bond") + ".part" + std::to_string(part_no++);
+      const CoupledRowsInput in = part.input(false);
+      const CoupledRows whole = assemble_coupled_rows(in);
+      CoupledRows phased = build_coupled_graph(in);
+      fill_coupled_rows(in, phased, false);
+      EXPECT_EQ(to_host_vector(phased.csr.row_ptr), to_host_vector(whole.csr.row_ptr)) << tag;
+      EXPECT_EQ(to_host_vector(phased.csr.col), to_host_vector(whole.csr.col)) << tag;
+      EXPECT_EQ(to_host_vector(phased.csr.val), to_host_vector(whole.csr.val)) << tag;
+      EXPECT_EQ(to_host_vector(phased.columns.ghosts), to_host_vector(whole.columns.ghosts)) << tag;
+      expect_rows_equal_dense(part, phased, K, tag);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fempd::direct
