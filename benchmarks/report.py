@@ -524,6 +524,38 @@ def growth_calibration_section(rows, out):
                     "broken bonds", "rounds", "wall s", "peak MB"], cells)
 
 
+def lps_dissipation_section(rows, out):
+    out.append("## Crack growth: the state-based lattice's R against nu\n")
+    out.append("Command: `benchmarks/run_lps_dissipation.sh`. The stable strip of \"Crack growth: calibrating s0 for "
+               "growth\" (dx = 0.05, coupled, moment-matched weights, 2 ranks) with state-based PD in plane stress "
+               "at m = 3, at nine Poisson ratios (FEM at the same nu). R is the mean of the total and the steady R "
+               "by the tip's advance, the value src/scene/measured_dissipation.cpp holds for "
+               "`fracture.dissipation_ratio: measured`; between the measured nu it takes the line through the two "
+               "neighbours. The last columns test that line: each inner nu left out, R from its neighbours' line "
+               "against the measured one.\n")
+    machine_lines(out, "lps_dissipation")
+
+    def nu_of(r):
+        for item in r["sets"].split(" "):
+            if item.startswith("material.nu="):
+                return float(item.split("=", 1)[1])
+        return float("nan")
+
+    pts = sorted((nu_of(r), r) for r in rows)
+    R = [(float(r["total_R"]) + float(r["steady_R"])) / 2 for _, r in pts]
+    cells = []
+    for k, (nu, r) in enumerate(pts):
+        line = ["", ""]
+        if 0 < k < len(pts) - 1:
+            n0, n1 = pts[k - 1][0], pts[k + 1][0]
+            guess = R[k - 1] + (nu - n0) / (n1 - n0) * (R[k + 1] - R[k - 1])
+            line = ["%.4f" % guess, "%+.2f %%" % (100 * (guess / R[k] - 1))]
+        cells.append(["%.4g" % nu, f(r["s0"], "%.5f"), f(r["tip_end"], "%.3f"), f(r["total_R"], "%.4f"),
+                      f(r["steady_R"], "%.4f"), "%.4f" % R[k]] + line + [f(r["wall_s"])])
+    table(out, ["nu", "s0", "tip at lambda = 1", "total R", "steady R", "R", "R from the neighbours' line",
+                "line / R - 1", "wall s"], cells)
+
+
 def threads_section(rows, out):
     out.append("## Threads against ranks (assembly kernels)\n")
     out.append("Command: `benchmarks/run_threads.sh` (2D all-PD grid of 1e6 nodes, m = 3, moment-matched weights; "
@@ -820,7 +852,8 @@ def main():
     for name, section in [("assembly", assembly_section), ("solver", solver_section), ("models", models_section),
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section), ("estimate", estimate_section),
                           ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("round_tolerance", round_tolerance_section), ("fracture_cost", fracture_cost_section),
-                          ("growth_dissipation", growth_calibration_section), ("threads", threads_section),
+                          ("growth_dissipation", growth_calibration_section), ("lps_dissipation", lps_dissipation_section),
+                          ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),
                           ("preconditioners", preconditioners_section), ("lps", lps_section),

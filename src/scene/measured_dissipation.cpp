@@ -1,6 +1,8 @@
 #include "scene/measured_dissipation.hpp"
 
 #include <cmath>
+#include <iterator>
+#include <utility>
 
 #include "scene/scene_text.hpp"
 
@@ -16,6 +18,10 @@ namespace {
 // 2D entries were measured after pre-cracks' end points were made exact (2026-12-24,
 // kokkos_kernels/bond_state.hpp: before, the m = 5 strip's crack left its line); the 3D
 // one before, when the same change moved the 2D coarsest strip's R by 0.3 %.
+// State-based PD in plane stress at m = 3: R at nine Poisson ratios
+// (benchmarks/run_lps_dissipation.sh, docs/benchmarks.md "Crack growth: the state-based
+// lattice's R against nu"), linear in between: with each inner nu left out, the line
+// through its neighbours gives its R within 0.3 %.
 struct Entry {
   PeridynamicsSpec::Model model;
   int dim;
@@ -30,14 +36,51 @@ constexpr Entry kTable[] = {
     {PeridynamicsSpec::Model::Bond, 2, 4, 0.0, 1.31},
     {PeridynamicsSpec::Model::Bond, 2, 5, 0.0, 1.25},
     {PeridynamicsSpec::Model::Bond, 3, 3, 0.0, 1.27},
-    {PeridynamicsSpec::Model::Lps, 2, 3, 0.2, 1.37},
+    // State-based entries of one lattice come in increasing nu (interpolated between).
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.0, 1.238},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.1, 1.307},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.15, 1.337},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.2, 1.370},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.25, 1.400},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.3, 1.428},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 1.0 / 3.0, 1.445},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.4, 1.484},
+    {PeridynamicsSpec::Model::Lps, 2, 3, 0.45, 1.509},
 };
 
-std::string describe(const Entry& e) {
+constexpr bool same_lattice(const Entry& a, const Entry& b) {
+  return a.model == b.model && a.dim == b.dim && a.m == b.m;
+}
+
+// Interpolation needs a lattice's entries together and in increasing nu.
+constexpr bool entries_in_order() {
+  for (size_t i = 1; i < std::size(kTable); ++i)
+    if (same_lattice(kTable[i - 1], kTable[i]) && !(kTable[i - 1].nu < kTable[i].nu)) return false;
+  for (size_t i = 0; i < std::size(kTable); ++i)
+    for (size_t j = i + 2; j < std::size(kTable); ++j)
+      if (same_lattice(kTable[i], kTable[j]) && !same_lattice(kTable[i], kTable[j - 1])) return false;
+  return true;
+}
+static_assert(entries_in_order(), "measured_dissipation: a lattice's entries must come together, in increasing nu");
+
+std::string lattice_name(const Entry& e) {
   std::string s = e.model == PeridynamicsSpec::Model::Bond ? "bond-based " : "state-based ";
-  s += std::to_string(e.dim) + "D, m = " + std::to_string(e.m);
+  return s + std::to_string(e.dim) + "D, m = " + std::to_string(e.m);
+}
+
+std::string describe(const Entry& e) {
+  std::string s = lattice_name(e);
   if (e.model == PeridynamicsSpec::Model::Lps) s += ", nu = " + format_number(e.nu);
   return s;
+}
+
+// The state-based entries of e's lattice: [first, last) in kTable.
+std::pair<const Entry*, const Entry*> nu_range(const Entry& e) {
+  const Entry* first = std::begin(kTable);
+  while (first != std::end(kTable) && !same_lattice(*first, e)) ++first;
+  const Entry* last = first;
+  while (last != std::end(kTable) && same_lattice(*last, e)) ++last;
+  return {first, last};
 }
 
 }  // namespace
@@ -49,22 +92,42 @@ std::optional<MeasuredDissipation> measured_dissipation(const Scene& scene) {
   // both change the bonds' weights and so the lattice.
   if (!pd.moment || pd.surface_correction) return std::nullopt;
   constexpr double same = 1e-9;  // an integer m, a nu typed to ten digits
+  const std::string weights = ", moment-matched weights";
   for (const Entry& e : kTable) {
     if (e.model != pd.model || e.dim != scene.domain.dim || std::fabs(pd.m - e.m) > same) continue;
     // Bond-based PD in plane strain is the plane-stress lattice with another
     // micromodulus c; s0 from G0 scales as 1 / sqrt(c), so every energy of a history in
     // units of G0, and R with them, is the same.
-    if (e.model == PeridynamicsSpec::Model::Lps &&
-        (std::fabs(scene.material.nu - e.nu) > same || scene.material.plane != pd::PlaneModel::Stress))
-      continue;
-    return MeasuredDissipation{e.ratio, describe(e) + ", moment-matched weights"};
+    if (e.model == PeridynamicsSpec::Model::Bond) return MeasuredDissipation{e.ratio, describe(e) + weights};
+    if (scene.material.plane != pd::PlaneModel::Stress) return std::nullopt;
+    const double nu = scene.material.nu;
+    const auto [first, last] = nu_range(e);
+    for (const Entry* p = first; p != last; ++p)
+      if (std::fabs(nu - p->nu) <= same) return MeasuredDissipation{p->ratio, describe(*p) + weights};
+    for (const Entry* p = first; p + 1 != last; ++p)
+      if (nu > p->nu && nu < (p + 1)->nu) {
+        const double t = (nu - p->nu) / ((p + 1)->nu - p->nu);
+        return MeasuredDissipation{p->ratio + t * ((p + 1)->ratio - p->ratio),
+                                   lattice_name(e) + ", nu = " + format_number(nu) + " (linear between nu = " +
+                                       format_number(p->nu) + " and " + format_number((p + 1)->nu) + ")" + weights};
+      }
+    return std::nullopt;
   }
   return std::nullopt;
 }
 
 std::string measured_lattices() {
   std::string s;
-  for (const Entry& e : kTable) s += (s.empty() ? "" : "; ") + describe(e);
+  for (const Entry* e = std::begin(kTable); e != std::end(kTable);) {
+    s += s.empty() ? "" : "; ";
+    if (e->model == PeridynamicsSpec::Model::Bond) {
+      s += describe(*e++);
+      continue;
+    }
+    const auto [first, last] = nu_range(*e);
+    s += lattice_name(*e) + ", nu in [" + format_number(first->nu) + ", " + format_number((last - 1)->nu) + "]";
+    e = last;
+  }
   return s + " (moment-matched weights, no surface correction; state-based in plane stress)";
 }
 

@@ -340,6 +340,16 @@ TEST(SceneLoader, MeasuredDissipationRatioIsTheLatticesOwn) {
   s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.2"}, &R, &lattice);
   EXPECT_EQ(R, 1.37);
   EXPECT_EQ(lattice, "state-based 2D, m = 3, nu = 0.2, moment-matched weights");
+  // At the other measured nu, and linear in between: at 0.27, 0.4 of the way from
+  // 0.25 (1.400) to 0.3 (1.428).
+  s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.3"}, &R, &lattice);
+  EXPECT_EQ(R, 1.428);
+  EXPECT_EQ(lattice, "state-based 2D, m = 3, nu = 0.3, moment-matched weights");
+  s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.27"}, &R, &lattice);
+  EXPECT_NEAR(R, 1.400 + 0.4 * 0.028, 1e-12);
+  EXPECT_EQ(lattice, "state-based 2D, m = 3, nu = 0.27 (linear between nu = 0.25 and 0.3), moment-matched weights");
+  s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0"}, &R, &lattice);
+  EXPECT_EQ(R, 1.238);
   // 3D bond-based at m = 3: G0 = 6 E s0^2 delta / 5.
   SceneOptions cube;
   cube.overrides = {"peridynamics.m=3"};
@@ -444,7 +454,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_ratio_zero", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=0"}, "'fracture.dissipation_ratio': the energy a growing crack dissipates per unit area over G0 must lie in (0, 10], got 0"},
         BadScene{"fracture_ratio_unmeasured_m", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.m=6"}, "'fracture.dissipation_ratio': no R was measured for this lattice; fempd has it for bond-based 2D, m = 2;"},
         BadScene{"fracture_ratio_unmeasured_weights", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.partial_volume=hhb"}, "no R was measured for this lattice"},
-        BadScene{"fracture_ratio_unmeasured_nu", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.3"}, "Measure it with benchmarks/growth_dissipation.py"},
+        BadScene{"fracture_ratio_unmeasured_nu", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.48"}, "state-based 2D, m = 3, nu in [0, 0.45] (moment-matched weights, no surface correction; state-based in plane stress). Measure it with benchmarks/growth_dissipation.py"},
+        BadScene{"fracture_ratio_unmeasured_plane_strain", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.2", "material.plane=strain"}, "no R was measured for this lattice"},
         BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
         BadScene{"fracture_no_steps", replace(kFracture, ", load_steps: 4", ""), {}, "give exactly one of 'load_steps' (a count) or 'load_factors' (a list)"},
         BadScene{"fracture_zero_steps", kFracture, {"fracture.load_steps=0"}, "'fracture.load_steps': must be between 1 and 100000, got 0"},
