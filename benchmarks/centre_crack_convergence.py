@@ -9,8 +9,9 @@ the PD band of its table), at each spacing and each calibration of s0: `classica
 steps are finer than the scene's (`--load-steps`, default 120: 0.8 % of the peak load each)
 so that the peak is resolved below the 5 % the issue asks for.
 -> benchmarks/results/centre_crack_convergence.csv (docs/benchmarks.md).
-Usage: benchmarks/centre_crack_convergence.py [--spacings 0.2,0.1,0.05,0.025] [--ratio 1.45]
-       [--calibrations classical,growth] [--load-steps 120] [--pd-model bond|lps] [--append]
+Usage: benchmarks/centre_crack_convergence.py [--spacings 0.2,0.1,0.05,0.025] [--ratio 1.45|measured]
+       [--calibrations classical,growth] [--load-steps 120] [--pd-model bond|lps] [--nu NU] [--append]
+       [--out CSV]
 """
 import argparse
 import csv
@@ -24,10 +25,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fempd", default=os.path.join(ROOT, "build", "bin", "fempd"))
     ap.add_argument("--spacings", default="0.2,0.1,0.05,0.025")
-    ap.add_argument("--ratio", type=float, default=1.45, help="R for the growth calibration")
+    ap.add_argument("--ratio", default="1.45", help="R for the growth calibration: a number, or `measured` (the "
+                    "lattice's own, src/scene/measured_dissipation.cpp)")
     ap.add_argument("--calibrations", default="classical,growth")
     ap.add_argument("--load-steps", type=int, default=120)
     ap.add_argument("--pd-model", default="bond", help="the scene's pd_model: bond (nu = 1/3) or lps (nu = 0.2)")
+    ap.add_argument("--nu", default=None, help="with lps: another Poisson ratio (material.nu)")
     ap.add_argument("--append", action="store_true", help="keep the rows already in --out")
     ap.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results", "centre_crack_convergence.csv"))
     args = ap.parse_args()
@@ -38,11 +41,13 @@ def main():
     for dx in [float(v) for v in args.spacings.split(",")]:
         for cal in args.calibrations.split(","):
             extra = ["fracture.load_steps=%d" % args.load_steps, "parameters.pd_model=" + args.pd_model]
+            if args.nu is not None:
+                extra.append("material.nu=" + args.nu)
             if cal == "growth":
-                extra.append("fracture.dissipation_ratio=%g" % args.ratio)
+                extra.append("fracture.dissipation_ratio=" + args.ratio)
             r = one_run(args.fempd, dx, "coupled", extra)
             r["calibration"] = cal
-            r["pd_model"] = args.pd_model
+            r["pd_model"] = args.pd_model + ("" if args.nu is None else ", nu = %s" % args.nu)
             print(r, flush=True)
             rows.append(r)
             write_csv(args.out, rows)  # after every run: a long study keeps what it has

@@ -554,6 +554,20 @@ def lps_dissipation_section(rows, out):
                       f(r["steady_R"], "%.4f"), "%.4f" % R[k]] + line + [f(r["wall_s"])])
     table(out, ["nu", "s0", "tip at lambda = 1", "total R", "steady R", "R", "R from the neighbours' line",
                 "line / R - 1", "wall s"], cells)
+    plate = load("lps_centre_crack")
+    if plate:
+        out.append("Then the centre-cracked plate (inputs/plate2d_fracture.yaml, benchmarks/centre_crack_convergence.py "
+                   "`--pd-model lps --nu NU --ratio measured`, coupled, 120 load steps, 2 ranks) at two nu the "
+                   "scene's own variant does not take, with the R the table gives there:\n")
+        cells = []
+        for r in plate:
+            lo, hi = json.loads(r["growth_bracket"]) if r["growth_bracket"] not in ("", "None") else (float("nan"),) * 2
+            lefm = float(r["peak_load"]) / float(r["peak_over_lefm"])
+            cells.append([r["dx"], r["pd_model"], f(r["dissipation_ratio"], "%.4g"), "(%.3f, %.3f]" % (lo / lefm, hi / lefm),
+                          f(r["peak_over_lefm"], "%.4f"), "%+.1f %%" % (100 * (float(r["peak_over_lefm"]) - 1)),
+                          r["broken_bonds"], r["rounds"], f(r["wall_s"]), f(r["peak_rss_mb"])])
+        table(out, ["dx", "model", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "broken bonds", "rounds",
+                    "wall s", "peak MB"], cells)
 
 
 def threads_section(rows, out):

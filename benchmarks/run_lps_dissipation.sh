@@ -2,9 +2,11 @@
 # The state-based lattice's R against nu (docs/fracture.md, "Calibrating s0 for growth"):
 # the stable strip (inputs/strip2d_stable_crack.yaml, benchmarks/growth_dissipation.py)
 # with state-based PD in plane stress at m = 3, dx = 0.05, at nine Poisson ratios, as
-# run_growth_calibration.sh runs it at nu = 0.2 (about 5 minutes on 2 cores)
-# -> benchmarks/results/lps_dissipation.csv, then docs/benchmarks.md. The table of
-# src/scene/measured_dissipation.cpp holds the mean of each row's total and steady R.
+# run_growth_calibration.sh runs it at nu = 0.2; then the centre-cracked plate with that
+# R (`fracture.dissipation_ratio: measured`) at two other nu (about 8 minutes on 2 cores)
+# -> benchmarks/results/lps_dissipation.csv, lps_centre_crack.csv, then
+# docs/benchmarks.md. The table of src/scene/measured_dissipation.cpp holds the mean of
+# each strip's total and steady R.
 source "$(dirname "$0")/common.sh"
 bash scripts/apt_install.sh benchmarks python3-vtk9
 cmake --build build -j2 --target fempd >/dev/null
@@ -16,5 +18,11 @@ for nu in ${FEMPD_LPS_NU:-0 0.1 0.15 0.2 0.25 0.3 0.3333333333333333 0.4 0.45}; 
   $PY benchmarks/growth_dissipation.py --dx 0.05 --ranks 2 --csv "$csv" --label "lps nu=$nu m=3" --out "$out" \
     --set "regions.pd=[{x: [0, 10], y: [-0.35, 0.35]}]" --set parameters.pd_model=lps --set "material.nu=$nu"
   rm -rf "$out"
+done
+plate=benchmarks/results/lps_centre_crack.csv
+rm -f "$plate"
+for nu in 0 0.4; do
+  $PY benchmarks/centre_crack_convergence.py --pd-model lps --nu "$nu" --ratio measured --calibrations growth \
+    --spacings 0.1,0.05 --append --out "$plate"
 done
 $PY benchmarks/report.py
