@@ -3,7 +3,7 @@
 # the stable strip (inputs/strip2d_stable_crack.yaml, benchmarks/growth_dissipation.py)
 # with state-based PD in plane stress at m = 3, dx = 0.05, at nine Poisson ratios, as
 # run_growth_calibration.sh runs it at nu = 0.2; then the centre-cracked plate with that
-# R (`fracture.dissipation_ratio: measured`) at two other nu (about 8 minutes on 2 cores)
+# R (`fracture.dissipation_ratio: measured`) at two other nu (about 35 minutes on 2 cores)
 # -> benchmarks/results/lps_dissipation.csv, lps_centre_crack.csv, then
 # docs/benchmarks.md. The table of src/scene/measured_dissipation.cpp holds the mean of
 # each strip's total and steady R.
@@ -25,4 +25,7 @@ for nu in 0 0.4; do
   $PY benchmarks/centre_crack_convergence.py --pd-model lps --nu "$nu" --ratio measured --calibrations growth \
     --spacings 0.1,0.05 --append --out "$plate"
 done
+# The finest spacing (delta = a / 27) at nu = 0.4, about 25 minutes more.
+$PY benchmarks/centre_crack_convergence.py --pd-model lps --nu 0.4 --ratio measured --calibrations growth \
+  --spacings 0.025 --append --out "$plate"
 $PY benchmarks/report.py
