@@ -16,8 +16,8 @@ namespace {
 // correction; docs/benchmarks.md, "Crack growth: calibrating s0 for growth". At m = 3
 // in 2D, 1.45: fempd's scenes' value, within the 1.44-1.51 of dx = 0.05 and 0.025. The
 // 2D entries were measured after pre-cracks' end points were made exact (2026-12-24,
-// kokkos_kernels/bond_state.hpp: before, the m = 5 strip's crack left its line); the 3D
-// one before, when the same change moved the 2D coarsest strip's R by 0.3 %.
+// kokkos_kernels/bond_state.hpp: before, the m = 5 strip's crack left its line), the 3D
+// one too (2026-12-25: 1.287 and 1.251, from 1.295 and 1.255 before).
 // State-based PD in plane stress at m = 3: R at nine Poisson ratios
 // (benchmarks/run_lps_dissipation.sh, docs/benchmarks.md "Crack growth: the state-based
 // lattice's R against nu"), linear in between: with each inner nu left out, the line
