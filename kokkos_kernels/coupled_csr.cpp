@@ -26,7 +26,7 @@ GO row_column_reach(const CoupledRowsInput& in) {
   return column_reach(in.grid, in.horizon_ratio, any_pd, pd::ForceModel::BondBased);
 }
 
-ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr) {
+ColumnLayout ModelRows<pd::BondBased>::mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr) {
   const RowRules rules(in);
   const GridDesc grid = in.grid;
   const GO n0 = in.n0, n_owned = in.n_owned;
@@ -128,12 +128,9 @@ void allocate_rows(CoupledRows& out, GO n_owned, const CoupledRows* recycle) {
 CoupledRows build_coupled_graph(const CoupledRowsInput& in, const CoupledRows* recycle) {
   check_3d_rows(in);
   return pd::with_force_model(in.force_model, [&](auto model) {
-    CoupledRows out;
-    out.grid = in.grid;
-    out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
-    out.columns = ModelRows<decltype(model)>::mark_columns(in, out.node_ptr);
-    allocate_rows(out, in.n_owned, recycle);
-    return out;
+    return new_graph(in, recycle, [&](const DeviceView<size_t*>& node_ptr) {
+      return ModelRows<decltype(model)>::mark_columns(in, node_ptr);
+    });
   });
 }
 
@@ -197,10 +194,6 @@ void fill_rows_of_dim(const CoupledRowsInput& in, CoupledRows& rows) {
 
 namespace detail {
 
-ColumnLayout ModelRows<pd::BondBased>::mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr) {
-  return detail::mark_columns(in, node_ptr);
-}
-
 void ModelRows<pd::BondBased>::fill(const CoupledRowsInput& in, CoupledRows& rows, bool values_only) {
   const bool scaled = scaled_rows(in);
   if (scaled && values_only) fill_rows_of_dim<true, true>(in, rows);
@@ -210,7 +203,8 @@ void ModelRows<pd::BondBased>::fill(const CoupledRowsInput& in, CoupledRows& row
 }
 
 CoupledRows ModelRows<pd::BondBased>::assemble(const CoupledRowsInput& in, const CoupledRows* recycle) {
-  CoupledRows rows = build_coupled_graph(in, recycle);
+  CoupledRows rows =
+      new_graph(in, recycle, [&](const DeviceView<size_t*>& node_ptr) { return mark_columns(in, node_ptr); });
   fill(in, rows, false);
   return rows;
 }

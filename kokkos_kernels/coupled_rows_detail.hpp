@@ -219,6 +219,19 @@ KOKKOS_INLINE_FUNCTION void count_box_sides(const GridDesc& grid, GO g, GO n0, G
 // (turned into offsets here); recycle as in build_coupled_graph.
 void allocate_rows(CoupledRows& out, GO n_owned, const CoupledRows* recycle);
 
+// A new graph for `in`'s rows: the column layout mark(node_ptr) returns, having
+// stored each row node's column count at node_ptr(n + 1) (a model's mark_columns,
+// model_rows.hpp), then row pointers and storage (allocate_rows).
+template <class Mark>
+CoupledRows new_graph(const CoupledRowsInput& in, const CoupledRows* recycle, Mark&& mark) {
+  CoupledRows out;
+  out.grid = in.grid;
+  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
+  out.columns = mark(out.node_ptr);
+  allocate_rows(out, in.n_owned, recycle);
+  return out;
+}
+
 // Which columns a row has, shared by the graph and the fill kernels.
 struct RowRules {
   GridDesc grid;
@@ -361,9 +374,5 @@ void check_3d_rows(const CoupledRowsInput& in);
 
 // The farthest column any row of `in` can have, in global-id distance.
 GO row_column_reach(const CoupledRowsInput& in);
-
-// Marks the columns of every owned row in a new column layout (and, when node_ptr
-// is given, stores each row node's column count at node_ptr(n + 1)).
-ColumnLayout mark_columns(const CoupledRowsInput& in, const DeviceView<size_t*>& node_ptr);
 
 }  // namespace fempd::detail

@@ -92,11 +92,8 @@ void fill_lps_rows(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, Coupl
 // serves both.
 template <int Dim>
 CoupledRows assemble_with(const LpsRowKernel<Dim>& k, const CoupledRowsInput& in, const CoupledRows* recycle) {
-  CoupledRows out;
-  out.grid = in.grid;
-  out.node_ptr = DeviceView<size_t*>("fempd::node_row_ptr", in.n_owned + 1);
-  out.columns = lps_mark_columns(k, in, out.node_ptr);
-  allocate_rows(out, in.n_owned, recycle);
+  CoupledRows out =
+      new_graph(in, recycle, [&](const DeviceView<size_t*>& node_ptr) { return lps_mark_columns(k, in, node_ptr); });
   fill_lps_rows(k, in, out);
   return out;
 }

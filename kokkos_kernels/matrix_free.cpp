@@ -22,7 +22,7 @@ namespace detail {
 MatrixFreeRows ModelRows<pd::BondBased>::matrix_free(const CoupledRowsInput& in) {
   MatrixFreeRows op;
   op.input = in;
-  op.columns = detail::mark_columns(in, DeviceView<size_t*>());
+  op.columns = mark_columns(in, DeviceView<size_t*>());
   op.bond_blocks = bond_block_table(in);
   return op;
 }
