@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <iterator>
-#include <utility>
 
 #include "scene/scene_text.hpp"
 
@@ -74,13 +73,11 @@ std::string describe(const Entry& e) {
   return s;
 }
 
-// The state-based entries of e's lattice: [first, last) in kTable.
-std::pair<const Entry*, const Entry*> nu_range(const Entry& e) {
-  const Entry* first = std::begin(kTable);
-  while (first != std::end(kTable) && !same_lattice(*first, e)) ++first;
+// Past the last entry of the lattice whose first entry is `first` (entries_in_order).
+const Entry* lattice_end(const Entry* first) {
   const Entry* last = first;
-  while (last != std::end(kTable) && same_lattice(*last, e)) ++last;
-  return {first, last};
+  while (last != std::end(kTable) && same_lattice(*last, *first)) ++last;
+  return last;
 }
 
 }  // namespace
@@ -101,7 +98,7 @@ std::optional<MeasuredDissipation> measured_dissipation(const Scene& scene) {
     if (e.model == PeridynamicsSpec::Model::Bond) return MeasuredDissipation{e.ratio, describe(e) + weights};
     if (scene.material.plane != pd::PlaneModel::Stress) return std::nullopt;
     const double nu = scene.material.nu;
-    const auto [first, last] = nu_range(e);
+    const Entry *first = &e, *last = lattice_end(first);  // e is its lattice's first entry
     for (const Entry* p = first; p != last; ++p)
       if (std::fabs(nu - p->nu) <= same) return MeasuredDissipation{p->ratio, describe(*p) + weights};
     for (const Entry* p = first; p + 1 != last; ++p)
@@ -124,8 +121,8 @@ std::string measured_lattices() {
       s += describe(*e++);
       continue;
     }
-    const auto [first, last] = nu_range(*e);
-    s += lattice_name(*e) + ", nu in [" + format_number(first->nu) + ", " + format_number((last - 1)->nu) + "]";
+    const Entry* last = lattice_end(e);
+    s += lattice_name(*e) + ", nu in [" + format_number(e->nu) + ", " + format_number((last - 1)->nu) + "]";
     e = last;
   }
   return s + " (moment-matched weights, no surface correction; state-based in plane stress)";
