@@ -484,6 +484,16 @@ def fracture_cost_section(rows, out):
     out.append("")
 
 
+def centre_crack_figures(r):
+    """A centre_crack_convergence.py row's growth bracket and peak over LEFM's load, the
+    peak's error, then its broken bonds, rounds, wall time and peak memory."""
+    lo, hi = json.loads(r["growth_bracket"]) if r["growth_bracket"] not in ("", "None") else (float("nan"),) * 2
+    lefm = float(r["peak_load"]) / float(r["peak_over_lefm"])
+    return ["(%.3f, %.3f]" % (lo / lefm, hi / lefm), f(r["peak_over_lefm"], "%.4f"),
+            "%+.1f %%" % (100 * (float(r["peak_over_lefm"]) - 1)), r["broken_bonds"], r["rounds"], f(r["wall_s"]),
+            f(r["peak_rss_mb"])]
+
+
 def growth_calibration_section(rows, out):
     out.append("## Crack growth: calibrating s0 for growth\n")
     out.append("Command: `benchmarks/run_growth_calibration.sh`. First the stable strip "
@@ -515,11 +525,9 @@ def growth_calibration_section(rows, out):
     if plate:
         cells = []
         for r in plate:
-            lo, hi = json.loads(r["growth_bracket"]) if r["growth_bracket"] not in ("", "None") else (float("nan"),) * 2
-            lefm = float(r["peak_load"]) / float(r["peak_over_lefm"])
-            cells.append([r["dx"], r.get("pd_model", "bond"), r["calibration"], r["dissipation_ratio"], "(%.3f, %.3f]" % (lo / lefm, hi / lefm),
-                          f(r["peak_over_lefm"], "%.4f"), "%+.1f %%" % (100 * (float(r["peak_over_lefm"]) - 1)),
-                          r["peak_step"], r["broken_bonds"], r["rounds"], f(r["wall_s"]), f(r["peak_rss_mb"])])
+            fig = centre_crack_figures(r)  # the peak step goes between the peak and the bonds
+            cells.append([r["dx"], r.get("pd_model", "bond"), r["calibration"], r["dissipation_ratio"]] + fig[:3] +
+                         [r["peak_step"]] + fig[3:])
         table(out, ["dx", "model", "s0", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "peak step",
                     "broken bonds", "rounds", "wall s", "peak MB"], cells)
 
@@ -559,13 +567,7 @@ def lps_dissipation_section(rows, out):
         out.append("Then the centre-cracked plate (inputs/plate2d_fracture.yaml, benchmarks/centre_crack_convergence.py "
                    "`--pd-model lps --nu NU --ratio measured`, coupled, 120 load steps, 2 ranks) at two nu the "
                    "scene's own variant does not take, with the R the table gives there:\n")
-        cells = []
-        for r in plate:
-            lo, hi = json.loads(r["growth_bracket"]) if r["growth_bracket"] not in ("", "None") else (float("nan"),) * 2
-            lefm = float(r["peak_load"]) / float(r["peak_over_lefm"])
-            cells.append([r["dx"], r["pd_model"], f(r["dissipation_ratio"], "%.4g"), "(%.3f, %.3f]" % (lo / lefm, hi / lefm),
-                          f(r["peak_over_lefm"], "%.4f"), "%+.1f %%" % (100 * (float(r["peak_over_lefm"]) - 1)),
-                          r["broken_bonds"], r["rounds"], f(r["wall_s"]), f(r["peak_rss_mb"])])
+        cells = [[r["dx"], r["pd_model"], f(r["dissipation_ratio"], "%.4g")] + centre_crack_figures(r) for r in plate]
         table(out, ["dx", "model", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "broken bonds", "rounds",
                     "wall s", "peak MB"], cells)
 

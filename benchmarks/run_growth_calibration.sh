@@ -11,25 +11,17 @@ cmake --build build -j2 --target fempd >/dev/null
 bash benchmarks/machine.sh > benchmarks/results/growth_calibration.machine
 csv=benchmarks/results/growth_dissipation.csv
 rm -f "$csv"
-strip() {  # dx, PD band half-width, label, further arguments of growth_dissipation.py
-  local dx=$1 w=$2 label=$3 out z=""; shift 3
-  [[ " $* " == *" --dim 3 "* ]] && z=", z: [0, 1]"
-  out=$(mktemp -d)
-  $PY benchmarks/growth_dissipation.py --dx "$dx" --ranks 2 --csv "$csv" --label "$label" \
-    --out "$out" --set "regions.pd=[{x: [0, 10], y: [-$w, $w]$z}]" "$@"
-  rm -rf "$out"
-}
-strip 0.1 0.65 "bond m=3"
-strip 0.05 0.35 "bond m=3"
-strip 0.025 0.2 "bond m=3"
-strip 0.05 0.35 "bond m=3, s0 / sqrt(1.45)" --set fracture.dissipation_ratio=1.45
-strip 0.05 0.35 "lps nu=0.2 m=3" --set parameters.pd_model=lps
+strip_run "$csv" 0.1 0.65 "bond m=3"
+strip_run "$csv" 0.05 0.35 "bond m=3"
+strip_run "$csv" 0.025 0.2 "bond m=3"
+strip_run "$csv" 0.05 0.35 "bond m=3, s0 / sqrt(1.45)" --set fracture.dissipation_ratio=1.45
+strip_run "$csv" 0.05 0.35 "lps nu=0.2 m=3" --set parameters.pd_model=lps
 # Other horizon ratios: the band keeps two horizons and a spacing on each side of y = 0.
-strip 0.05 0.35 "bond m=2" --set peridynamics.m=2
-strip 0.05 0.55 "bond m=4" --set peridynamics.m=4
-strip 0.05 0.65 "bond m=5" --set peridynamics.m=5
+strip_run "$csv" 0.05 0.35 "bond m=2" --set peridynamics.m=2
+strip_run "$csv" 0.05 0.55 "bond m=4" --set peridynamics.m=4
+strip_run "$csv" 0.05 0.65 "bond m=5" --set peridynamics.m=5
 # The strip as a slab, 1 thick (about 20 minutes).
-strip 0.1 0.65 "bond 3D m=3" --dim 3
+strip_run "$csv" 0.1 0.65 "bond 3D m=3" --dim 3
 [ "${1:-}" = strips ] && { $PY benchmarks/report.py; exit 0; }
 # The classical s0 to dx = 0.05 only: at 0.025 its run is the calibrated one scaled
 # (docs/fracture.md), 12 minutes more.

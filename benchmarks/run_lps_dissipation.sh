@@ -14,10 +14,7 @@ bash benchmarks/machine.sh > benchmarks/results/lps_dissipation.machine
 csv=benchmarks/results/lps_dissipation.csv
 rm -f "$csv"
 for nu in ${FEMPD_LPS_NU:-0 0.1 0.15 0.2 0.25 0.3 0.3333333333333333 0.4 0.45}; do
-  out=$(mktemp -d)
-  $PY benchmarks/growth_dissipation.py --dx 0.05 --ranks 2 --csv "$csv" --label "lps nu=$nu m=3" --out "$out" \
-    --set "regions.pd=[{x: [0, 10], y: [-0.35, 0.35]}]" --set parameters.pd_model=lps --set "material.nu=$nu"
-  rm -rf "$out"
+  strip_run "$csv" 0.05 0.35 "lps nu=$nu m=3" --set parameters.pd_model=lps --set "material.nu=$nu"
 done
 plate=benchmarks/results/lps_centre_crack.csv
 rm -f "$plate"
