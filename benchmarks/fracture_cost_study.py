@@ -41,9 +41,10 @@ def growth_bracket(hist):
     return None
 
 
-def one_run(fempd, dx, model, extra=()):
+def one_run(fempd, dx, model, extra=(), lefm=LEFM):
     """One whole run on 2 ranks; `extra`: further --set overrides. `coarse` is the
-    coupled model with the extra overrides (regions.fem_coarsening)."""
+    coupled model with the extra overrides (regions.fem_coarsening). `lefm`: the peak
+    load LEFM gives the scene as run (plane strain: LEFM / sqrt(1 - nu^2))."""
     h = 5 + dx / 2
     w = BAND.get(dx, 0.55)
     sets = ["domain.spacing=%g" % dx, "domain.y=[-%g, %g]" % (h, h),
@@ -62,7 +63,7 @@ def one_run(fempd, dx, model, extra=()):
             "solved_nnz": coarse["solved_nnz"] if coarse else s["model"]["nnz"],
             "nnz": s["model"]["nnz"], "wall_s": t["total"], "assembly_s": t["assembly"], "solve_s": t["solve"],
             "peak_rss_mb": max(s["memory"]["peak_rss_mb"]), "peak_load": fr["peak_load"],
-            "peak_over_lefm": fr["peak_load"] / LEFM, "peak_step": fr["peak_step"], "steps": fr["steps"],
+            "peak_over_lefm": fr["peak_load"] / lefm, "peak_step": fr["peak_step"], "steps": fr["steps"],
             "broken_bonds": fr["broken_bonds"], "rounds": sum(int(r["rounds"]) for r in hist),
             "iterations": sum(int(r["iterations"]) for r in hist), "setups": sum(int(r["setups"]) for r in hist),
             "stop": fr["stop"], "growth_bracket": growth_bracket(hist),
