@@ -532,6 +532,104 @@ def growth_calibration_section(rows, out):
                     "broken bonds", "rounds", "wall s", "peak MB"], cells)
 
 
+def set_value(r, key, default=None):
+    """The value a strip row's `sets` (its --set overrides) gave `key`, else `default`."""
+    for item in r["sets"].split(" "):
+        if item.startswith(key + "="):
+            return item.split("=", 1)[1]
+    return default
+
+
+def strip_R(r):
+    """The R measured_dissipation.cpp tabulates: the mean of the total and steady R."""
+    return (float(r["total_R"]) + float(r["steady_R"])) / 2
+
+
+def neighbour_line(a, b, x, R):
+    """The two cells of a leave-one-out check: R at x from the line through the points a
+    and b (each (x, R)), and its error against the measured R."""
+    guess = a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1])
+    return ["%.4f" % guess, "%+.2f %%" % (100 * (guess / R - 1))]
+
+
+def measured_plate_table(out, plate, intro):
+    """centre_crack_convergence.py rows run with `--ratio measured`, under `intro`."""
+    if not plate:
+        return
+    out.append(intro)
+    cells = [[r["dx"], r["pd_model"], f(r["dissipation_ratio"], "%.4g")] + centre_crack_figures(r) for r in plate]
+    table(out, ["dx", "model", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "broken bonds", "rounds",
+                "wall s", "peak MB"], cells)
+
+
+def lps_lattices_section(rows, out):
+    out.append("## Crack growth: the state-based R in plane strain and at m = 2, 4, 5\n")
+    out.append("Command: `benchmarks/run_lps_dissipation.sh lattices`. The strip of the section above (dx = 0.05, "
+               "coupled, 2 ranks; the PD band 0.35 at m = 2, 3, 0.55 at m = 4, 0.65 at m = 5). A 2D state-based "
+               "lattice is set by its in-plane Poisson ratio nu_2D (nu in plane stress, nu / (1 - nu) in plane "
+               "strain; kokkos_kernels/lps_law.hpp): plane strain measures nu_2D past 0.45, to 0.818 (nu = 0.45). "
+               "crack / tip: the crack area by its broken bonds over the tip's advance (total R over total R by "
+               "area). The bond-based lattice's straight crack at the same m reads 1.027, 1.056, 1.055, 1.064 at "
+               "m = 2, 3, 4, 5; where a row exceeds its m's by more than 3 %, bonds break beside the line (the "
+               "crack stays on it, mirror-symmetric: docs/fracture.md) and the row is left out of "
+               "src/scene/measured_dissipation.cpp (`in table`). line / R - 1: "
+               "each inner tabulated nu_2D left out, the line through its neighbours against its R. The m = 3 "
+               "rows at nu_2D <= 0.45 are the section above's. The first two rows check the in-plane rule: plane "
+               "strain at nu = 0.25 with E = 1 - nu^2 is the plane-stress lattice at nu = 1/3, and at nu = 0.3 "
+               "(nu_2D = 0.4286) it lies on the plane-stress line.\n")
+    machine_lines(out, "lps_lattices")
+    checks = [r for r in rows if r["label"].startswith("check:")]
+    stress_m3 = sorted((float(set_value(r, "material.nu")), r) for r in load("lps_dissipation") or [])
+    cells = []
+    for r in checks:
+        nu = float(set_value(r, "material.nu"))
+        nu2 = nu / (1 - nu)
+        near = min(stress_m3, key=lambda p: abs(p[0] - nu2)) if stress_m3 else None
+        if near and abs(near[0] - nu2) < 1e-9:
+            ref, what = strip_R(near[1]), "plane stress at nu = %.4g" % near[0]
+        else:
+            lo = max(p for p in stress_m3 if p[0] < nu2)
+            hi = min(p for p in stress_m3 if p[0] > nu2)
+            ref = strip_R(lo[1]) + (nu2 - lo[0]) / (hi[0] - lo[0]) * (strip_R(hi[1]) - strip_R(lo[1]))
+            what = "the plane-stress line between %.4g and %.4g" % (lo[0], hi[0])
+        cells.append([r["label"][len("check: "):], "%.4f" % nu2, "%.6f" % strip_R(r), what, "%.6f" % ref,
+                      "%+.2g" % (strip_R(r) / ref - 1)])
+    table(out, ["check", "nu_2D", "R", "against", "its R", "R / it - 1"], cells)
+    def spread(r):
+        return float(r["total_R"]) / float(r["total_R_area"])
+
+    # The bond-based lattice's straight crack at the same m and dx ("Crack growth:
+    # calibrating s0 for growth").
+    bond = {int(float(r["m"])): spread(r) for r in load("growth_dissipation") or []
+            if r["model"] == "bond" and r["dx"] == "0.05" and r["label"] == "bond m=%d" % int(float(r["m"]))}
+    lattices = {}
+    for r in [r for r in rows if not r["label"].startswith("check:")] + [r for _, r in stress_m3]:
+        nu = float(set_value(r, "material.nu"))
+        strain = set_value(r, "material.plane", "stress") == "strain"
+        m = int(float(r["m"]))
+        lattices.setdefault(m, []).append((nu / (1 - nu) if strain else nu, nu, strain, r))
+    cells = []
+    for m in sorted(lattices):
+        pts = sorted(lattices[m], key=lambda p: p[0])
+        kept = [p for p in pts if m in bond and spread(p[3]) <= 1.03 * bond[m]]
+        for p in pts:
+            nu2, nu, strain, r = p
+            line = ["", ""]
+            if p in kept and 0 < kept.index(p) < len(kept) - 1:
+                a, b = kept[kept.index(p) - 1], kept[kept.index(p) + 1]
+                line = neighbour_line((a[0], strip_R(a[3])), (b[0], strip_R(b[3])), nu2, strip_R(r))
+            cells.append([m, "strain" if strain else "stress", "%.4g" % nu, "%.4g" % nu2, f(r["s0"], "%.5f"),
+                          f(r["tip_end"], "%.3f"), f(r["total_R"], "%.4f"), f(r["steady_R"], "%.4f"),
+                          "%.4f" % strip_R(r), "%.4f" % spread(r), "yes" if p in kept else "no"] + line +
+                         [f(r["wall_s"])])
+    table(out, ["m", "plane", "nu", "nu_2D", "s0", "tip at lambda = 1", "total R", "steady R", "R", "crack / tip",
+                "in table", "R from the neighbours' line", "line / R - 1", "wall s"], cells)
+    measured_plate_table(out, load("lps_lattice_plates"),
+                         "Then the centre-cracked plate (benchmarks/centre_crack_convergence.py `--ratio measured`, "
+                         "coupled, 120 load steps, 2 ranks) in plane strain (LEFM's load with E / (1 - nu^2)) and at "
+                         "m = 4, with the R the table gives there:\n")
+
+
 def lps_dissipation_section(rows, out):
     out.append("## Crack growth: the state-based lattice's R against nu\n")
     out.append("Command: `benchmarks/run_lps_dissipation.sh`. The stable strip of \"Crack growth: calibrating s0 for "
@@ -542,34 +640,22 @@ def lps_dissipation_section(rows, out):
                "neighbours. The last columns test that line: each inner nu left out, R from its neighbours' line "
                "against the measured one.\n")
     machine_lines(out, "lps_dissipation")
-
-    def nu_of(r):
-        for item in r["sets"].split(" "):
-            if item.startswith("material.nu="):
-                return float(item.split("=", 1)[1])
-        return float("nan")
-
-    pts = sorted((nu_of(r), r) for r in rows)
-    R = [(float(r["total_R"]) + float(r["steady_R"])) / 2 for _, r in pts]
+    pts = sorted((float(set_value(r, "material.nu", "nan")), r) for r in rows)
+    R = [strip_R(r) for _, r in pts]
     cells = []
     for k, (nu, r) in enumerate(pts):
         line = ["", ""]
         if 0 < k < len(pts) - 1:
-            n0, n1 = pts[k - 1][0], pts[k + 1][0]
-            guess = R[k - 1] + (nu - n0) / (n1 - n0) * (R[k + 1] - R[k - 1])
-            line = ["%.4f" % guess, "%+.2f %%" % (100 * (guess / R[k] - 1))]
+            line = neighbour_line((pts[k - 1][0], R[k - 1]), (pts[k + 1][0], R[k + 1]), nu, R[k])
         cells.append(["%.4g" % nu, f(r["s0"], "%.5f"), f(r["tip_end"], "%.3f"), f(r["total_R"], "%.4f"),
                       f(r["steady_R"], "%.4f"), "%.4f" % R[k]] + line + [f(r["wall_s"])])
     table(out, ["nu", "s0", "tip at lambda = 1", "total R", "steady R", "R", "R from the neighbours' line",
                 "line / R - 1", "wall s"], cells)
-    plate = load("lps_centre_crack")
-    if plate:
-        out.append("Then the centre-cracked plate (inputs/plate2d_fracture.yaml, benchmarks/centre_crack_convergence.py "
-                   "`--pd-model lps --nu NU --ratio measured`, coupled, 120 load steps, 2 ranks) at two nu the "
-                   "scene's own variant does not take, with the R the table gives there:\n")
-        cells = [[r["dx"], r["pd_model"], f(r["dissipation_ratio"], "%.4g")] + centre_crack_figures(r) for r in plate]
-        table(out, ["dx", "model", "R", "growth starts (/ LEFM)", "peak / LEFM", "peak error", "broken bonds", "rounds",
-                    "wall s", "peak MB"], cells)
+    measured_plate_table(out, load("lps_centre_crack"),
+                         "Then the centre-cracked plate (inputs/plate2d_fracture.yaml, "
+                         "benchmarks/centre_crack_convergence.py `--pd-model lps --nu NU --ratio measured`, coupled, "
+                         "120 load steps, 2 ranks) at two nu the scene's own variant does not take, with the R the "
+                         "table gives there:\n")
 
 
 def threads_section(rows, out):
@@ -869,6 +955,7 @@ def main():
                           ("scaling", scaling_section), ("accuracy", accuracy_section), ("memory", memory_section), ("estimate", estimate_section),
                           ("output", output_section), ("crack", crack_section), ("resolve", resolve_section), ("round_tolerance", round_tolerance_section), ("fracture_cost", fracture_cost_section),
                           ("growth_dissipation", growth_calibration_section), ("lps_dissipation", lps_dissipation_section),
+                          ("lps_lattices", lps_lattices_section),
                           ("threads", threads_section),
                           ("threads_program", threads_program_section),
                           ("peer", peer_section),

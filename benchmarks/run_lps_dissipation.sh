@@ -4,15 +4,15 @@
 # state-based PD, as run_growth_calibration.sh runs it at nu = 0.2, then the
 # centre-cracked plate with that R (`fracture.dissipation_ratio: measured`). The table of
 # src/scene/measured_dissipation.cpp holds the mean of each strip's total and steady R.
-#   run_lps_dissipation.sh [strips|lattices|plates|all]   (default all, about 95 minutes;
+#   run_lps_dissipation.sh [strips|lattices|plates|all]   (default all, about 75 minutes;
 #   lattices is lattice-strips then lattice-plates)
 #   strips    plane stress at m = 3, dx = 0.05, nine nu (5 minutes)
 #             -> benchmarks/results/lps_dissipation.csv
-#   lattices  the other lattices (about 55 minutes) -> lps_lattices.csv, lps_lattice_plates.csv:
+#   lattices  the other lattices (about 35 minutes) -> lps_lattices.csv, lps_lattice_plates.csv:
 #             a 2D LPS lattice is set by its in-plane nu alone (nu in plane stress,
 #             nu / (1 - nu) in plane strain), so plane strain at nu_2D <= 0.45 is the
 #             plane-stress table, and plane strain measures it beyond, to nu = 0.45
-#             (nu_2D = 0.818); two checks of that at m = 3; m = 2, 4 and 5 at ten nu_2D;
+#             (nu_2D = 0.818); two checks of that at m = 3; m = 2 and 4 at ten nu_2D;
 #             then the plate in plane strain and at m = 4
 #   plates    the plate in plane stress at m = 3 at two other nu (35 minutes)
 #             -> lps_centre_crack.csv
@@ -58,7 +58,9 @@ if runs lattice-strips; then
   # nu = 1/3 to round-off; at nu = 0.3 (nu_2D = 0.4286) the plane-stress line.
   lps_strip "$csv" 3 "check: lps m=3 plane strain nu=0.25 E=0.9375" 0.25 strain --set material.E=0.9375
   lps_strip "$csv" 3 "check: lps m=3 plane strain nu=0.3" 0.3 strain
-  for m in 2 4 5; do
+  # m = 5 (FEMPD_LPS_OTHER_M="2 4 5", 4 minutes a strip) spreads its damage beside the line
+  # at every nu (docs/fracture.md): its three rows in the CSV are from such a run, stopped.
+  for m in ${FEMPD_LPS_OTHER_M:-2 4}; do
     for nu in 0 0.1 0.2 0.3 0.4 0.45; do lps_strip "$csv" "$m" "lps m=$m nu=$nu" "$nu" stress; done
     for nu in $strain_other; do lps_strip "$csv" "$m" "lps m=$m plane strain nu=$nu" "$nu" strain; done
   done
@@ -67,10 +69,15 @@ fi
 if runs lattice-plates; then
   plate=benchmarks/results/lps_lattice_plates.csv
   rm -f "$plate"
-  $PY benchmarks/centre_crack_convergence.py --pd-model lps --nu 0.4 --plane strain --ratio measured \
+  # Plane strain at nu = 0.38 (nu_2D = 0.613, between two entries); m = 4 at dx = 0.05 only
+  # (the plate's PD band at dx = 0.1, 0.55, is too narrow for a horizon of 0.4), in plane
+  # stress at nu = 0.2 and in plane strain at nu = 0.4 (nu_2D = 0.667).
+  $PY benchmarks/centre_crack_convergence.py --pd-model lps --nu 0.38 --plane strain --ratio measured \
     --calibrations growth --spacings 0.1,0.05 --append --out "$plate"
   $PY benchmarks/centre_crack_convergence.py --pd-model lps --nu 0.2 --m 4 --ratio measured \
-    --calibrations growth --spacings 0.1,0.05 --append --out "$plate"
+    --calibrations growth --spacings 0.05 --append --out "$plate"
+  $PY benchmarks/centre_crack_convergence.py --pd-model lps --nu 0.4 --plane strain --m 4 --ratio measured \
+    --calibrations growth --spacings 0.05 --append --out "$plate"
 fi
 
 if runs plates; then

@@ -34,6 +34,15 @@ inline LpsMaterial lps_material_2d(double E, double nu, PlaneModel plane) {
   return {2.0 * kappa - 4.0 * mu, 8.0 * mu, 2};
 }
 
+// The in-plane Poisson ratio of a 2D material: nu in plane stress, nu / (1 - nu) in plane
+// strain. Plane strain at (E, nu) is plane stress at (E / (1 - nu^2), nu / (1 - nu)): the
+// same kappa and mu here, the same D in the elements (fem_elements.hpp). So a 2D lattice's
+// stiffness ratios, and every energy of a crack's history in units of G0, depend on this
+// ratio alone (src/scene/measured_dissipation.cpp; tests/kokkos_kernels/test_lps_rows.cpp).
+KOKKOS_INLINE_FUNCTION constexpr double in_plane_poisson_ratio(double nu, PlaneModel plane) {
+  return plane == PlaneModel::Stress ? nu : nu / (1.0 - nu);
+}
+
 inline LpsMaterial lps_material_1d(double E) { return {E, 0.0, 1}; }
 
 // A 3D material: t = (3 K / m) theta w r + (15 mu / m) w (e - theta r / 3), the

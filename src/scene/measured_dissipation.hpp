@@ -20,7 +20,8 @@ struct MeasuredDissipation {
 };
 
 // The measured R of the scene's lattice, or nullopt where none was measured. Reads
-// scene.peridynamics, scene.domain.dim and scene.material.nu (state-based only).
+// scene.peridynamics, scene.domain.dim and scene.material.nu and .plane (state-based
+// only: a 2D state-based lattice is its in-plane nu's, kokkos_kernels/lps_law.hpp).
 std::optional<MeasuredDissipation> measured_dissipation(const Scene& scene);
 
 // The lattices the table holds, for the refusal's message.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "kokkos_kernels/equilibrium_kernels.hpp"
+#include "kokkos_kernels/fem_elements.hpp"
 #include "linalg/linear_system.hpp"
 #include "kokkos_kernels/lps_rows.hpp"
 #include "kokkos_kernels/matrix_free.hpp"
@@ -223,6 +224,33 @@ bool crosses_test_crack(GO a, GO b) {
 // bond, and the bond-based row's is c beta V^2 / r with c = 24 mu / (pi t delta^3)
 // (bond_law.hpp): their ratio is m_continuum / m_i, m_continuum = 2 pi t delta^3 / 3
 // (w = 1 / r). Rows whose partners' horizons are whole have m_i = m of the bulk.
+// A 2D material in plane strain at (E, nu) is plane stress at (E / (1 - nu^2),
+// in_plane_poisson_ratio): the state-based constants and the Q4 element both, so a
+// coupled 2D model, and the R of src/scene/measured_dissipation.cpp, depend on the
+// in-plane ratio alone. Expected from the textbook identity, not from the code's own map.
+TEST(LpsLaw, PlaneStrainIsPlaneStressAtTheInPlanePoissonRatio) {
+  const double E = 2.5;
+  for (double nu : {0.0, 0.2, 0.25, 0.4, 0.45}) {
+    const double nu2 = pd::in_plane_poisson_ratio(nu, pd::PlaneModel::Strain), E2 = E / (1 - nu * nu);
+    EXPECT_NEAR(nu2, nu / (1 - nu), 1e-15);
+    EXPECT_EQ(pd::in_plane_poisson_ratio(nu, pd::PlaneModel::Stress), nu);
+    const pd::LpsMaterial strain = pd::lps_material_2d(E, nu, pd::PlaneModel::Strain);
+    const pd::LpsMaterial stress = pd::lps_material_2d(E2, nu2, pd::PlaneModel::Stress);
+    // A = 2 kappa - 4 mu with kappa = lambda + mu = E / (2 (1 + nu) (1 - 2 nu)) and
+    // mu = E / (2 (1 + nu)) in plane strain.
+    const double mu = E / (2 * (1 + nu)), kappa = E / (2 * (1 + nu) * (1 - 2 * nu));
+    EXPECT_NEAR(strain.A, 2 * kappa - 4 * mu, 1e-13 * E) << "nu " << nu;
+    EXPECT_NEAR(stress.A, strain.A, 1e-13 * E) << "nu " << nu;
+    EXPECT_NEAR(stress.B, strain.B, 1e-13 * E) << "nu " << nu;
+    const fem::ElementMatrix a = fem::quad4_element(E, nu, 1.0, 0.1, pd::PlaneModel::Strain);
+    const fem::ElementMatrix b = fem::quad4_element(E2, nu2, 1.0, 0.1, pd::PlaneModel::Stress);
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j) EXPECT_NEAR(a.k[i][j], b.k[i][j], 1e-13 * E) << "nu " << nu << " k" << i << j;
+  }
+  // A 2D ratio past 1/2 is a plane-strain material's (nu = 0.45: 0.818).
+  EXPECT_NEAR(pd::in_plane_poisson_ratio(0.45, pd::PlaneModel::Strain), 0.8181818181818182, 1e-15);
+}
+
 TEST(LpsRows, AtTheBondBasedPoissonRatioInteriorRowsAreTheBondRowsTimesTheMomentRatio) {
   const int n = 21;  // stencil radius 4: nodes 8..12 have whole two-horizon neighbourhoods
   for (const auto& [plane, nu] : {std::pair<std::string, double>{"stress", 1.0 / 3.0}, {"strain", 0.25}}) {

@@ -308,7 +308,8 @@ TEST(SceneLoader, FractureEnergyGivesTheCriticalStretchOfTheModel) {
 // `fracture.dissipation_ratio: measured` takes the R of the scene's lattice from the
 // table of src/scene/measured_dissipation.cpp, which the docs quote (docs/fracture.md,
 // "Calibrating s0 for growth": 2.01, 1.45, 1.31, 1.25 at m = 2, 3, 4, 5 in 2D, 1.27 at
-// m = 3 in 3D; state-based at nu = 0.2 and m = 3: 1.37); the refusals are below
+// m = 3 in 3D; state-based at nu = 0.2 and m = 3: 1.37; state-based at other nu, in
+// plane strain and at m = 2, 4); the refusals are below
 // (fracture_ratio_unmeasured_*).
 TEST(SceneLoader, MeasuredDissipationRatioIsTheLatticesOwn) {
   const std::string statics =
@@ -350,6 +351,29 @@ TEST(SceneLoader, MeasuredDissipationRatioIsTheLatticesOwn) {
   EXPECT_EQ(lattice, "state-based 2D, m = 3, nu = 0.27 (linear between nu = 0.25 and 0.3), moment-matched weights");
   s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0"}, &R, &lattice);
   EXPECT_EQ(R, 1.238);
+  // Plane strain at nu is the plane-stress lattice at nu / (1 - nu) (kokkos_kernels/
+  // lps_law.hpp): at 0.25 the entry of 1/3, at 0.2 that of 0.25.
+  s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.25", "material.plane=strain"}, &R, &lattice);
+  EXPECT_EQ(R, 1.445);
+  EXPECT_EQ(lattice, "state-based 2D, m = 3, in-plane nu = 0.3333333333 (plane strain, nu = 0.25), moment-matched weights");
+  s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.2", "material.plane=strain"}, &R, &lattice);
+  EXPECT_EQ(R, 1.400);
+  // Past nu_2D = 0.45 the entries measured in plane strain: at nu = 0.375 that of 0.6.
+  s0_of({"peridynamics.m=3", "peridynamics.model=lps", "material.nu=0.375", "material.plane=strain"}, &R, &lattice);
+  EXPECT_EQ(R, 1.564);
+  EXPECT_EQ(lattice, "state-based 2D, m = 3, in-plane nu = 0.6 (plane strain, nu = 0.375), moment-matched weights");
+  // Other horizon ratios: m = 2 at nu = 0.25, halfway from 0.2 (1.840) to 0.3 (1.968);
+  // m = 4 in plane strain at 0.45 (nu_2D = 0.818, the last entry) and at 0.4 (nu_2D = 2/3,
+  // two thirds of the way from 0.6 (1.341) to 0.7 (1.281)).
+  s0_of({"peridynamics.m=2", "peridynamics.model=lps", "material.nu=0.25"}, &R, &lattice);
+  EXPECT_NEAR(R, 1.904, 1e-12);
+  EXPECT_EQ(lattice, "state-based 2D, m = 2, nu = 0.25 (linear between nu = 0.2 and 0.3), moment-matched weights");
+  s0_of({"peridynamics.m=4", "peridynamics.model=lps", "material.nu=0.45", "material.plane=strain"}, &R, &lattice);
+  EXPECT_EQ(R, 1.170);
+  s0_of({"peridynamics.m=4", "peridynamics.model=lps", "material.nu=0.4", "material.plane=strain"}, &R, &lattice);
+  EXPECT_NEAR(R, 1.341 - 2.0 / 3.0 * 0.060, 1e-12);
+  EXPECT_EQ(lattice, "state-based 2D, m = 4, in-plane nu = 0.6666666667 (plane strain, nu = 0.4) (linear between nu "
+                     "= 0.6 and 0.7), moment-matched weights");
   // 3D bond-based at m = 3: G0 = 6 E s0^2 delta / 5.
   SceneOptions cube;
   cube.overrides = {"peridynamics.m=3"};
@@ -454,8 +478,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_ratio_zero", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=0"}, "'fracture.dissipation_ratio': the energy a growing crack dissipates per unit area over G0 must lie in (0, 10], got 0"},
         BadScene{"fracture_ratio_unmeasured_m", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.m=6"}, "'fracture.dissipation_ratio': no R was measured for this lattice; fempd has it for bond-based 2D, m = 2;"},
         BadScene{"fracture_ratio_unmeasured_weights", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.partial_volume=hhb"}, "no R was measured for this lattice"},
-        BadScene{"fracture_ratio_unmeasured_nu", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.48"}, "state-based 2D, m = 3, nu in [0, 0.45] (moment-matched weights, no surface correction; state-based in plane stress). Measure it with benchmarks/growth_dissipation.py"},
-        BadScene{"fracture_ratio_unmeasured_plane_strain", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.2", "material.plane=strain"}, "no R was measured for this lattice"},
+        BadScene{"fracture_ratio_unmeasured_nu", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=-0.2"}, "state-based 2D, m = 2, nu in [0, 0.6]; state-based 2D, m = 3, nu in [0, 0.65]; state-based 2D, m = 4, nu in [0, 0.8181818182] (moment-matched weights, no surface correction; a 2D state-based lattice's nu is its in-plane one: nu in plane stress, nu / (1 - nu) in plane strain). Measure it with benchmarks/growth_dissipation.py"},
+        BadScene{"fracture_ratio_unmeasured_plane_strain", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.4", "material.plane=strain"}, "no R was measured for this lattice"},
+        BadScene{"fracture_ratio_unmeasured_lps_m5", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=5", "material.nu=0.2"}, "no R was measured for this lattice"},
         BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
         BadScene{"fracture_no_steps", replace(kFracture, ", load_steps: 4", ""), {}, "give exactly one of 'load_steps' (a count) or 'load_factors' (a list)"},
         BadScene{"fracture_zero_steps", kFracture, {"fracture.load_steps=0"}, "'fracture.load_steps': must be between 1 and 100000, got 0"},
