@@ -5,7 +5,9 @@
 // analytic fields, the nodal force -V div(sigma) of a quadratic field, FEM's solution.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -189,6 +191,42 @@ TEST(StateBased, Table1PlateAtNuPointThreeMatchesFemAndIsBalanced) {
   EXPECT_GT(std::fabs(hhb.equilibrium.e_r[1]), 5e-3);
   const RunResult bond = run("coupled", 1.0, {"peridynamics.model=bond"});
   EXPECT_GT(std::fabs(bond.equilibrium.e_r[1]), 0.03);
+}
+
+// Plane strain at (E, nu) is plane stress at (E / (1 - nu^2), nu / (1 - nu)) in the whole
+// coupled model (kokkos_kernels/lps_law.hpp, in_plane_poisson_ratio), which lets
+// src/scene/measured_dissipation.cpp key a 2D state-based lattice by its in-plane nu: the
+// Table 1 plate, coupled LPS under its loads, in plane strain at nu = 0.2 and in plane
+// stress at nu = 0.25 with E = 1 / 0.96 gives the same displacements (to the solves'
+// tolerance), and the same e_r; in plane stress at nu = 0.2 it does not.
+TEST(StateBased, PlaneStrainIsPlaneStressAtTheInPlanePoissonRatio) {
+  auto run = [](std::vector<std::string> material) {
+    SceneOptions o;
+    o.overrides = {"parameters.material=nu03", "parameters.model=coupled", "domain.spacing=1", "output.csv=true",
+                   "solver.type=iterative", "solver.tolerance=1e-13"};
+    o.overrides.insert(o.overrides.end(), material.begin(), material.end());
+    return testkit::run_file_quiet("inputs/plate2d_table1.yaml", o);
+  };
+  const RunResult strain = run({"material.nu=0.2", "material.plane=strain"});
+  char E[32];
+  std::snprintf(E, sizeof E, "material.E=%.17g", 1 / 0.96);
+  const RunResult stress = run({"material.nu=0.25", E});
+  const RunResult other = run({"material.nu=0.2"});
+  ASSERT_TRUE(strain.solve && strain.solve->converged && stress.solve && stress.solve->converged);
+  EXPECT_NEAR(strain.equilibrium.e_r[1], stress.equilibrium.e_r[1], 1e-9);
+  if (!is_root()) return;
+  const std::vector<double>&a = strain.nodes_table.u, &b = stress.nodes_table.u, &c = other.nodes_table.u;
+  ASSERT_EQ(a.size(), b.size());
+  double scale = 0, diff = 0, apart = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    scale = std::max(scale, std::fabs(a[k]));
+    diff = std::max(diff, std::fabs(a[k] - b[k]));
+    apart = std::max(apart, std::fabs(a[k] - c[k]));
+  }
+  std::printf("[ info ] plane strain nu 0.2 against plane stress nu 0.25: %.2e of max |u| (plane stress nu 0.2: %.2e)\n",
+              diff / scale, apart / scale);
+  EXPECT_LT(diff, 1e-9 * scale);
+  EXPECT_GT(apart, 1e-2 * scale);
 }
 
 // The README's bar (FEM | PD | FEM, end load F = 1, E = A = 1) with LPS in 1D: the
