@@ -44,6 +44,7 @@ fempd_add_gtest(NAME test_model RANKS 1 2 3 LABELS quick
 fempd_add_gtest(NAME test_core RANKS 1 2 3 LABELS quick
   SOURCES core/test_collective.cpp
           bc/test_node_selection.cpp
+          bc/test_boundary_conditions.cpp
           output/test_output_set.cpp
           output/test_exodus_writer.cpp
           linalg/test_write_system.cpp

@@ -29,6 +29,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
   j["model"] = {{"dimension", res.dim},     {"nodes", res.nodes},
                 {"fem_nodes", res.fem_nodes}, {"pd_nodes", res.pd_nodes},
                 {"removed_nodes", res.removed_nodes},
+                {"constrained_near_pd", res.constrained_near_pd},
                 {"dofs", res.dofs},          {"elements", res.elements},
                 {"bonds", res.bonds},        {"nnz", res.nnz >= 0 ? json(res.nnz) : json(nullptr)}};
   if (res.coarsening)

@@ -33,6 +33,7 @@ struct RunResult {
   int dim = 1;
   long long nodes = 0, fem_nodes = 0, pd_nodes = 0, dofs = 0, elements = 0, bonds = 0, nnz = 0;
   long long removed_nodes = 0;  // inside domain.cutouts: in the grid's numbering, not in the body
+  long long constrained_near_pd = 0;  // src/bc/boundary_conditions.hpp, constraint_warning
   // regions.fem_coarsening (src/model/fem_coarsening.hpp): blocks of k cells a side
   // that are one element, the nodes tied to their corners, and the system solved on
   // the rest.
