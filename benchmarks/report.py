@@ -545,10 +545,21 @@ def strip_R(r):
     return (float(r["total_R"]) + float(r["steady_R"])) / 2
 
 
+def in_plane_nu(r):
+    """A strip row's in-plane Poisson ratio: nu, or nu / (1 - nu) in plane strain."""
+    nu = float(set_value(r, "material.nu"))
+    return nu / (1 - nu) if set_value(r, "material.plane", "stress") == "strain" else nu
+
+
+def line_through(a, b, x):
+    """The value at x of the line through the points a and b, each (x, R)."""
+    return a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1])
+
+
 def neighbour_line(a, b, x, R):
     """The two cells of a leave-one-out check: R at x from the line through the points a
     and b (each (x, R)), and its error against the measured R."""
-    guess = a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1])
+    guess = line_through(a, b, x)
     return ["%.4f" % guess, "%+.2f %%" % (100 * (guess / R - 1))]
 
 
@@ -582,19 +593,19 @@ def lps_lattices_section(rows, out):
     stress_m3 = sorted((float(set_value(r, "material.nu")), r) for r in load("lps_dissipation") or [])
     cells = []
     for r in checks:
-        nu = float(set_value(r, "material.nu"))
-        nu2 = nu / (1 - nu)
+        nu2 = in_plane_nu(r)
         near = min(stress_m3, key=lambda p: abs(p[0] - nu2)) if stress_m3 else None
         if near and abs(near[0] - nu2) < 1e-9:
             ref, what = strip_R(near[1]), "plane stress at nu = %.4g" % near[0]
         else:
-            lo = max(p for p in stress_m3 if p[0] < nu2)
-            hi = min(p for p in stress_m3 if p[0] > nu2)
-            ref = strip_R(lo[1]) + (nu2 - lo[0]) / (hi[0] - lo[0]) * (strip_R(hi[1]) - strip_R(lo[1]))
+            lo = max((p for p in stress_m3 if p[0] < nu2), key=lambda p: p[0])
+            hi = min((p for p in stress_m3 if p[0] > nu2), key=lambda p: p[0])
+            ref = line_through((lo[0], strip_R(lo[1])), (hi[0], strip_R(hi[1])), nu2)
             what = "the plane-stress line between %.4g and %.4g" % (lo[0], hi[0])
         cells.append([r["label"][len("check: "):], "%.4f" % nu2, "%.6f" % strip_R(r), what, "%.6f" % ref,
                       "%+.2g" % (strip_R(r) / ref - 1)])
     table(out, ["check", "nu_2D", "R", "against", "its R", "R / it - 1"], cells)
+
     def spread(r):
         return float(r["total_R"]) / float(r["total_R_area"])
 
@@ -604,10 +615,9 @@ def lps_lattices_section(rows, out):
             if r["model"] == "bond" and r["dx"] == "0.05" and r["label"] == "bond m=%d" % int(float(r["m"]))}
     lattices = {}
     for r in [r for r in rows if not r["label"].startswith("check:")] + [r for _, r in stress_m3]:
-        nu = float(set_value(r, "material.nu"))
         strain = set_value(r, "material.plane", "stress") == "strain"
         m = int(float(r["m"]))
-        lattices.setdefault(m, []).append((nu / (1 - nu) if strain else nu, nu, strain, r))
+        lattices.setdefault(m, []).append((in_plane_nu(r), float(set_value(r, "material.nu")), strain, r))
     cells = []
     for m in sorted(lattices):
         pts = sorted(lattices[m], key=lambda p: p[0])

@@ -74,7 +74,7 @@ constexpr Entry kTable[] = {
     {PeridynamicsSpec::Model::Lps, 2, 4, 0.5, 1.340},
     {PeridynamicsSpec::Model::Lps, 2, 4, 0.6, 1.341},
     {PeridynamicsSpec::Model::Lps, 2, 4, 0.7, 1.281},
-    {PeridynamicsSpec::Model::Lps, 2, 4, 0.45 / 0.55, 1.170},
+    {PeridynamicsSpec::Model::Lps, 2, 4, pd::in_plane_poisson_ratio(0.45, pd::PlaneModel::Strain), 1.170},
 };
 
 constexpr bool same_lattice(const Entry& a, const Entry& b) {
