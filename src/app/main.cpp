@@ -89,10 +89,11 @@ int cli_main(int argc, char** argv, MPI_Comm comm) {
     if (rank == 0) std::printf("estimate: %s\n", estimate.summary().c_str());
     fempd::require_resources(estimate, comm);
     const fempd::Model model = fempd::build_model(scene, comm);
-    if (scene.job == fempd::JobType::Static)
-      if (const std::string w = fempd::constraint_warning(fempd::build_boundary_conditions(scene, model));
-          !w.empty() && rank == 0)
-        std::fprintf(stderr, "fempd: warning: %s\n", w.c_str());
+    if (scene.job == fempd::JobType::Static) {
+      const fempd::BoundaryConditions bc = fempd::build_boundary_conditions(scene, model);
+      const std::string w = fempd::constraint_warning(fempd::constrained_nodes_near_pd(model, bc, comm));
+      if (!w.empty() && rank == 0) std::fprintf(stderr, "fempd: warning: %s\n", w.c_str());
+    }
     // Whether the cracks fit the regions is decided on the families (model/crack_checks.hpp).
     if (!scene.cracks.empty()) fempd::build_families(model, comm);
     if (rank == 0)

@@ -225,8 +225,8 @@ class SceneRun {
 
   void solve() {
     bc_ = build_boundary_conditions(scene_, model());
-    res_.constrained_near_pd = bc_.constrained_near_pd;
-    if (const std::string w = constraint_warning(bc_); !w.empty() && mpi_rank(comm_) == 0)
+    res_.constrained_near_pd = constrained_nodes_near_pd(model(), bc_, comm_);
+    if (const std::string w = constraint_warning(res_.constrained_near_pd); !w.empty() && mpi_rank(comm_) == 0)
       std::fprintf(stderr, "fempd: warning: %s\n", w.c_str());
     require_finite(bc_.loads, "applied nodal load", model(), comm_);
     if (scene_.fem_coarsening > 1) tie_coarse_elements();

@@ -10,6 +10,7 @@
 
 #include "bc/node_selection.hpp"
 #include "core/error.hpp"
+#include "core/mpi_utils.hpp"
 #include "kokkos_kernels/cutouts.hpp"
 #include "kokkos_kernels/neighbor_list.hpp"
 #include "kokkos_kernels/rigid_body_modes.hpp"
@@ -110,48 +111,45 @@ std::vector<double> face_shares(const GridDesc& grid, const std::vector<GO>& nod
   return share;
 }
 
-// The constrained nodes outside the PD region (and outside the cut-outs) with a PD node
-// in their family: the PD regions are the scene's boxes (model.pd_boxes, as
-// region_map_from_boxes flags them: the regions a run starts with, not those
-// fracture.grow_pd adds), the family the stencil's offsets. Every rank counts every
-// constrained node, so the count needs no reduction.
-long long constrained_nodes_near_pd(const Model& model, const std::map<GO, double>& fixed_dofs,
-                                    const std::vector<Box>& cutouts) {
-  if (model.pd_nodes == 0 || model.fem_nodes == 0 || fixed_dofs.empty()) return 0;
-  const GridDesc& grid = model.grid;
-  const int dim = grid.dim;
-  const double tol = region_tolerance(grid);
-  const auto stencil_view = pd::make_stencil(dim, model.m, model.rule);
-  const auto stencil = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stencil_view);
-  auto is_pd = [&](GO g) {
-    if (node_is_removed(cutouts.data(), cutouts.size(), grid, g)) return false;
-    for (const Box& b : model.pd_boxes)
-      if (box_contains(b, dim, grid.x(g), grid.y(g), tol, grid.z(g))) return true;
-    return false;
-  };
-  long long count = 0;
-  GO last = -1;
-  for (const auto& entry : fixed_dofs) {
-    const GO n = entry.first / dim;
-    if (n == last) continue;  // the node's other components
-    last = n;
-    if (is_pd(n) || node_is_removed(cutouts.data(), cutouts.size(), grid, n)) continue;
-    const GO i = grid.ix(n), j = grid.iy(n), k = grid.iz(n);
-    for (size_t s = 0; s < stencil.extent(0); ++s) {
-      const GO a = i + stencil(s).di, b = j + stencil(s).dj, c = k + stencil(s).dk;
-      if (!grid.inside(a, b, c) || !is_pd(grid.node(a, b, c))) continue;
-      ++count;
-      break;
-    }
-  }
-  return count;
-}
-
 }  // namespace
 
-std::string constraint_warning(const BoundaryConditions& bc) {
-  if (bc.constrained_near_pd == 0) return "";
-  return std::to_string(bc.constrained_near_pd) +
+long long constrained_nodes_near_pd(const Model& model, const BoundaryConditions& bc, MPI_Comm comm) {
+  if (model.pd_nodes == 0 || model.fem_nodes == 0) return 0;
+  // PD and removed as classify_nodes (src/model/model.cpp) decides them, on the flags
+  // of the nodes the owned rows reach (a family lies within that window).
+  const GridDesc grid = model.grid;
+  const int dim = grid.dim;
+  const GO n0 = model.owned.first;
+  const RegionMap regions = model.regions;
+  const Cutouts cutouts = model.zones.cutouts;
+  const auto fixed = bc.fixed;
+  const auto stencil = pd::make_stencil(dim, model.m, model.rule);
+  const GO n_stencil = GO(stencil.extent(0));
+  long long local = 0;
+  Kokkos::parallel_reduce(
+      "fempd::bc::constrained_near_pd", RangePolicy(0, model.owned.count),
+      KOKKOS_LAMBDA(const GO n, long long& count) {
+        bool constrained = false;
+        for (int c = 0; c < dim; ++c) constrained = constrained || fixed(n * dim + c) != 0;
+        const GO g = n0 + n;
+        auto pd = [&](GO h) { return !cutouts.node_removed(grid, h) && regions.is_pd(h); };
+        if (!constrained || cutouts.node_removed(grid, g) || pd(g)) return;
+        const GO i = grid.ix(g), j = grid.iy(g), k = grid.iz(g);
+        for (GO s = 0; s < n_stencil; ++s) {
+          const GO a = i + stencil(s).di, b = j + stencil(s).dj, e = k + stencil(s).dk;
+          if (grid.inside(a, b, e) && pd(grid.node(a, b, e))) {
+            ++count;
+            return;
+          }
+        }
+      },
+      local);
+  return sum_over_ranks(local, comm);
+}
+
+std::string constraint_warning(long long constrained_near_pd) {
+  if (constrained_near_pd == 0) return "";
+  return std::to_string(constrained_near_pd) +
          " constrained node(s) outside the PD region lie within a horizon of PD nodes: the coupling ties "
          "those PD nodes to the constraint by bonds while its reaction is its elements' force alone, and the "
          "body comes out too stiff (docs/fracture.md, \"Plane strain, and other horizon ratios\"); keep a "
@@ -192,7 +190,6 @@ BoundaryConditions build_boundary_conditions(const Scene& scene, const Model& mo
   check_rigid_body_modes(grid, fixed);
 
   BoundaryConditions bc;
-  bc.constrained_near_pd = constrained_nodes_near_pd(model, fixed, cutouts);
   const GO n_dofs = model.owned.count * dim, d0 = model.owned.first * dim;
   bc.fixed = DeviceView<std::uint8_t*>("fempd::bc_fixed", n_dofs);
   bc.value = DeviceView<double*>("fempd::bc_value", n_dofs);

@@ -32,9 +32,7 @@ GripRun strip_with_band(const std::string& half) {
   GripRun g;
   g.near = r.constrained_near_pd;
   g.grip_force = r.fracture->history.at(0).load_measure;
-  BoundaryConditions bc;
-  bc.constrained_near_pd = g.near;
-  g.warning = constraint_warning(bc);
+  g.warning = constraint_warning(g.near);
   return g;
 }
 
