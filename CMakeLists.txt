@@ -52,6 +52,7 @@ add_subdirectory(kokkos_kernels)
 add_library(fempd_lib STATIC
   src/app/fracture_output.cpp
   src/app/load_stepping.cpp
+  src/app/softening_step.cpp
   src/app/run_scene.cpp
   src/bc/boundary_conditions.cpp
   src/bc/node_selection.cpp
@@ -60,6 +61,7 @@ add_library(fempd_lib STATIC
   src/diagnostics/equilibrium.cpp
   src/diagnostics/out_of_balance_force.cpp
   src/linalg/linear_system.cpp
+  src/linalg/preconditioner_reuse.cpp
   src/linalg/tied_operator.cpp
   src/linalg/parameter_check.cpp
   src/linalg/parameter_list.cpp

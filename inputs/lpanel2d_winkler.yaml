@@ -31,6 +31,7 @@
 parameters:
   model: coupled   # coupled | pd | grow
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.18)
+  bonds: brittle   # brittle | softening (bond-based: the concrete's tensile strength 2.7 MPa)
 variants:
   model:
     pd: {regions.pd: all}
@@ -39,6 +40,9 @@ variants:
   pd_model:
     bond: {}
     lps: {peridynamics.model: lps, material.nu: 0.18}
+  bonds:
+    brittle: {}
+    softening: {fracture.softening: {strength: 2.7}}
 domain:
   dimension: 2
   x: [0, 500]

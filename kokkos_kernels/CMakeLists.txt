@@ -3,6 +3,7 @@
 # (fempd_trilinos), a Kokkos of one's own in kokkos_kernels/standalone/ (Kokkos::kokkos).
 add_library(fempd_kernels STATIC
   bond_failure.cpp
+  bond_softening.cpp
   bond_state.cpp
   cell_list.cpp
   column_layout.cpp

@@ -12,6 +12,17 @@
 
 namespace fempd::pd {
 
+// The linearised stretch of a bond (partner column lc, stencil entry e, length r)
+// under the displacement u_col on the column layout.
+KOKKOS_INLINE_FUNCTION double bond_stretch(const GridDesc& grid, const DeviceView<const double*>& u_col, LO own,
+                                           LO lc, const StencilEntry& e, double r) {
+  const int dim = grid.dim;
+  double s = (double(e.di) * grid.dx / r) * (u_col(lc * dim) - u_col(own * dim));
+  if (dim >= 2) s += (double(e.dj) * grid.dx / r) * (u_col(lc * dim + 1) - u_col(own * dim + 1));
+  if (dim == 3) s += (double(e.dk) * grid.dx / r) * (u_col(lc * dim + 2) - u_col(own * dim + 2));
+  return s / r;
+}
+
 struct StretchInput {
   GridDesc grid;
   GO n0 = 0;

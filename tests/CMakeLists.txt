@@ -20,6 +20,7 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_material_zones.cpp
           kokkos_kernels/test_bond_state.cpp
           kokkos_kernels/test_bond_failure_3d.cpp
+          kokkos_kernels/test_bond_softening.cpp
           kokkos_kernels/test_cutouts.cpp
           kokkos_kernels/test_cutouts_3d.cpp
           kokkos_kernels/test_rigid_body_modes.cpp
@@ -96,6 +97,10 @@ fempd_add_gtest(NAME test_fracture RANKS 1 2 3 LABELS quick
 # Stable growth and the calibration of s0: longer runs, on one and two ranks.
 fempd_add_gtest(NAME test_fracture_growth RANKS 1 2 LABELS quick
   SOURCES app/test_fracture_growth.cpp)
+# Softening bonds: a whole L-panel at dx = 10 (half a minute per rank count), so
+# not under the sanitizers (the kernels' own test is test_bond_softening.cpp).
+fempd_add_gtest(NAME test_fracture_softening RANKS 1 2 LABELS quick no_sanitize
+  SOURCES app/test_fracture_softening.cpp)
 fempd_add_gtest(NAME test_state_based RANKS 1 2 3 LABELS quick
   SOURCES app/test_state_based.cpp)
 

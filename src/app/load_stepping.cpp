@@ -8,9 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "app/softening_step.hpp"
 #include "kokkos_kernels/bond_failure.hpp"
+#include "kokkos_kernels/bond_softening.hpp"
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
 #include "diagnostics/equilibrium.hpp"
@@ -34,6 +37,13 @@ SolverSpec round_solver(const SolverSpec& solver, double round_tolerance) {
 }
 
 namespace {
+
+// The smallest step between consecutive load factors, the first from 0.
+double smallest_increment(const std::vector<double>& factors) {
+  double m = factors.empty() ? 0.0 : factors[0];
+  for (size_t k = 1; k < factors.size(); ++k) m = std::min(m, factors[k] - factors[k - 1]);
+  return m;
+}
 
 // The stored energy 1/2 u . f and the potential energy 1/2 u . f - loads . u, f = K u
 // (owned dofs; plain sums over ranks: the energy rise they feed is judged against the
@@ -166,7 +176,19 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   CoupledRows& rows = state.rows;
   const int dim = model.dim();
   const GO n_dofs = model.owned_dofs();
+  // fracture.softening: each bond's largest stretch, and the Newton solves' model
+  // (src/app/softening_step.hpp); made before the stretch input reads the factors.
+  std::optional<pd::SofteningLaw> law;
+  pd::BondHistory history;
+  if (spec.softening) {
+    law = pd::softening_law(spec.critical_stretch, spec.softening->peak_stretch);
+    history = pd::make_bond_history(families.list);
+  }
   pd::StretchInput stretch = stretch_input(model, families, rows.columns);
+  std::optional<SofteningModel> softening;
+  if (law) softening.emplace(SofteningModel{model, families, rows, *state.system, stretch, *law, history});
+  PreconditionerReuse reuse;  // of every solve below: the load steps', their rounds' and Newton's
+  DeviceView<double*> converged("fempd::fracture::converged", law ? n_dofs : 0);
 
   FractureResult out;
   DeviceView<double*> f("fempd::fracture::f", n_dofs), f_prev("fempd::fracture::f_prev", n_dofs),
@@ -192,9 +214,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   double work = 0;
   double crack_area = 0;  // the new crack's, at the end of the last step (LoadStep::crack_area)
   bool have_solution = false, solve_failed = false;
-  int fresh_iterations = -1;  // iterations of the last solve with a new preconditioner
-  double solved_lambda = 0;   // the load factor the current u solves
-  bool rebuild = false;       // the next solve builds a new one
+  double solved_lambda = 0;  // the load factor the current u solves
   // Re-solves after a breaking round at fracture.round_tolerance: a decision they cannot
   // take (within round_margin, src/results/fracture_result.hpp), and every step's end,
   // continue them to solver.tolerance.
@@ -203,9 +223,13 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   double& round_margin = out.round_margin;  // 10x the largest stretch error measured, at least
   bool tighten = false;  // the next solve continues a loose one to solver.tolerance
   DeviceView<double*> change("fempd::fracture::change", n_dofs);
-  for (size_t k = 0; k < spec.load_factors.size() && out.stop.empty(); ++k) {
+  // The load factors to apply; softening steps whose Newton solve does not converge
+  // are bisected (a factor halfway from the last converged one is put first).
+  std::vector<double> factors = spec.load_factors;
+  const double min_increment = softening ? smallest_increment(spec.load_factors) / spec.softening->max_bisection : 0.0;
+  for (size_t k = 0; k < factors.size() && out.stop.empty(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double lambda = spec.load_factors[k];
+    const double lambda = factors[k];
     const DeviceView<double*> value = scaled_copy(bc.value, lambda);
     const DeviceView<double*> loads = scaled_copy(bc.loads, lambda);
     LoadStep step;
@@ -219,154 +243,178 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     // u (lambda / solved_lambda) solves this step's system before any bond breaks. The
     // elastic steps then start converged, and a step that breaks bonds starts from the
     // elastic solution at its own load rather than the last step's.
+    if (softening) Kokkos::deep_copy(converged, u);  // the last converged state (softening is not linear)
     if (have_solution && solved_lambda != 0.0 && lambda != solved_lambda) KokkosBlas::scal(u, lambda / solved_lambda, u);
-    while (true) {
-      Kokkos::deep_copy(last, u);  // the state to fall back on
-      // After the first solve: start from the last u, and keep the preconditioner
-      // while it serves (a few broken bonds change K little). A reused one that fails,
-      // or that needed more than twice the iterations of the last new one, is rebuilt.
-      SolveOptions options;
-      options.warm_start = have_solution;
-      options.reuse_preconditioner = fresh_iterations >= 0 && !rebuild;
-      options.keep_preconditioner = true;
-      // The elastic increment (no round yet) is solved tight: its state is the step's
-      // reference for work and energy.
-      const bool tight = !loose_on || step.rounds == 0 || tighten;
-      const bool continues_loose = tighten;
-      tighten = false;
-      SolveReport report;
-      auto attempt = [&] {
-        try {
-          report = state.system->solve(tight ? solver : loose, fixed, value, loads, u, options);
-        } catch (const Error& e) {
-          // A solver that breaks down (NaN) on a body that has come apart: a failed
-          // solve like any other once there is a state to keep; before that, the error.
-          if (!have_solution) throw;
-          report = SolveReport{};
-          report.converged = false;
-          report.preconditioner_reused = options.reuse_preconditioner;  // so that a fresh one is tried
-          report.solver_status = e.what();
+    if (softening) {
+      // Bonds soften: the step is one Newton solve (src/app/softening_step.hpp).
+      // Newton stalls where the crack runs: bisect the increment, and at the smallest
+      // one end the step by rounds at the fixed load.
+      const bool smallest = !(lambda - solved_lambda > min_increment);
+      const SofteningStepReport r =
+          solve_softening_step(*softening, solver, fixed, value, loads, u, spec.max_rounds,
+                               spec.softening->tolerance, smallest, reuse, comm);
+      out.relaxation_rounds += r.relaxation_rounds;
+      if (r.relaxed) ++out.relaxed_steps;
+      step.iterations += r.iterations;
+      step.setups += r.setups;
+      step.rounds = r.newton_iterations;
+      out.last_solve = r.last_solve;
+      out.newton_iterations += r.newton_iterations;
+      if (!r.converged) {
+        Kokkos::deep_copy(u, converged);
+        restore_softening_state(*softening, u, comm);
+        const double mid = 0.5 * (solved_lambda + lambda);
+        if (!r.linear_failure && !smallest) {
+          factors.insert(factors.begin() + std::ptrdiff_t(k), mid);
+          ++out.bisections;
+          --k;  // the loop's ++k comes back to the new factor (k wraps at 0 and back: unsigned)
+          continue;
         }
-        step.iterations += report.iterations;
-        if (!report.preconditioner_reused) ++step.setups;
-      };
-      attempt();
-      if (!report.converged && report.preconditioner_reused) {
-        Kokkos::deep_copy(u, last);
-        options.reuse_preconditioner = false;
-        attempt();
-      }
-      rebuild = false;
-      if (!report.preconditioner_reused) fresh_iterations = report.iterations;
-      else if (report.iterations > 2 * fresh_iterations + 10) rebuild = true;
-      out.last_solve = report;
-      if (!report.converged) {
-        // After bonds broke the body may have come apart: the last converged state
-        // stands, and this step gets no row (its u does not balance its matrix).
-        Kokkos::deep_copy(u, last);
         solve_failed = true;
-        out.failed = have_solution;
-        out.stop = "the solve failed at load factor " + std::to_string(lambda) + " after " +
-                   std::to_string(step.rounds) + " breaking round(s) (" + report.solver_status +
-                   "): the body has come apart or lost its supports";
-        break;
+        out.failed = r.linear_failure && have_solution;  // a body come apart; not a Newton stall
+        out.stop = "load factor " + std::to_string(lambda) + ": " + r.why;
+      } else {
+        have_solution = true;
+        solved_lambda = lambda;
+        step.broken_step = r.broken;
+        broken_total += r.broken;
+        out.softening_bonds = r.softening;
+        // The whole step is its increment: work by the trapezoid from the last step.
+        state.system->apply(u, f);
+        state.system->gather_tied_forces(f);
+        Kokkos::deep_copy(f_first, f);
+        Kokkos::deep_copy(u_first, u);
+        rise = 0;
+        first_stored = 0;
+        // Damage at the transition: bonds with a FEM end (which never soften) past s_peak.
+        stretch.u_col = state.system->to_columns(u);
+        if (!out.reached_fem &&
+            max_over_ranks(pd::peak_stretch_ratio(stretch, softening->law.s_peak).fem_end, comm) >= 1.0)
+          out.reached_fem = true, out.reached_fem_step = step.step;
       }
-      have_solution = true;
-      solved_lambda = lambda;
-      // A loose re-solve that met solver.tolerance anyway is as good as a tight one.
-      const bool accurate = tight || report.relative_residual <= solver.tolerance;
-      if (!tight) ++out.loose_solves;
-      stretch.u_col = state.system->to_columns(u);
-      if (continues_loose) {
-        // What the continuation changed: the loose state's error in s / s0.
-        KokkosBlas::update(1.0, u, -1.0, last, 0.0, change);
-        const double error = max_over_ranks(
-            pd::peak_stretch_ratio_change(stretch, state.system->to_columns(change), spec.critical_stretch), comm);
-        ++out.tightened_solves;
-        out.round_stretch_error = std::max(out.round_stretch_error, error);
-        round_margin = std::max(round_margin, 10.0 * error);
-        if (loose_on && round_margin > kMaxRoundDecisionMargin) {
-          loose_on = false;
-          out.round_tolerance_dropped_step = step.step;
+    } else {
+      while (true) {
+        Kokkos::deep_copy(last, u);  // the state to fall back on
+        // After the first solve: start from the last u, and keep the preconditioner
+        // while it serves (a few broken bonds change K little; src/linalg/
+        // preconditioner_reuse.hpp). A solver that breaks down before there is a state
+        // to keep is the run's error.
+        // The elastic increment (no round yet) is solved tight: its state is the step's
+        // reference for work and energy.
+        const bool tight = !loose_on || step.rounds == 0 || tighten;
+        const bool continues_loose = tighten;
+        tighten = false;
+        const SolveReport report = solve_reusing(*state.system, tight ? solver : loose, fixed, value, loads, u, last,
+                                                 have_solution, reuse, step.iterations, step.setups, !have_solution);
+        out.last_solve = report;
+        if (!report.converged) {
+          // After bonds broke the body may have come apart: the last converged state
+          // stands, and this step gets no row (its u does not balance its matrix).
+          Kokkos::deep_copy(u, last);
+          solve_failed = true;
+          out.failed = have_solution;
+          out.stop = "the solve failed at load factor " + std::to_string(lambda) + " after " +
+                     std::to_string(step.rounds) + " breaking round(s) (" + report.solver_status +
+                     "): the body has come apart or lost its supports";
+          break;
         }
-      }
-      if (spec.grow_pd) {
-        // Elements strained towards s0 turn PD before any bond breaks near them; the
-        // solve is then redone at this load on the new model, from this u.
-        const double limit = spec.grow_pd->strain * spec.critical_stretch;
+        have_solution = true;
+        solved_lambda = lambda;
+        // A loose re-solve that met solver.tolerance anyway is as good as a tight one.
+        const bool accurate = tight || report.relative_residual <= solver.tolerance;
+        if (!tight) ++out.loose_solves;
+        stretch.u_col = state.system->to_columns(u);
+        if (continues_loose) {
+          // What the continuation changed: the loose state's error in s / s0.
+          KokkosBlas::update(1.0, u, -1.0, last, 0.0, change);
+          const double error = max_over_ranks(
+              pd::peak_stretch_ratio_change(stretch, state.system->to_columns(change), spec.critical_stretch), comm);
+          ++out.tightened_solves;
+          out.round_stretch_error = std::max(out.round_stretch_error, error);
+          round_margin = std::max(round_margin, 10.0 * error);
+          if (loose_on && round_margin > kMaxRoundDecisionMargin) {
+            loose_on = false;
+            out.round_tolerance_dropped_step = step.step;
+          }
+        }
+        if (spec.grow_pd) {
+          // Elements strained towards s0 turn PD before any bond breaks near them; the
+          // solve is then redone at this load on the new model, from this u.
+          const double limit = spec.grow_pd->strain * spec.critical_stretch;
+          if (!accurate) {
+            // Certain only if no element lies within the margin of the threshold.
+            const auto count = [&](double l) {
+              return sum_over_ranks((long long)strained_fem_nodes(model, rows.columns, stretch.u_col, l).size(), comm);
+            };
+            if (count(limit * (1 - round_margin)) != count(limit * (1 + round_margin))) {
+              tighten = true;
+              continue;
+            }
+          }
+          const std::vector<long long> seeds = strained_fem_nodes(model, rows.columns, stretch.u_col, limit);
+          const long long added = grow_pd_region(model, seeds, spec.grow_pd->margin * model.delta, comm);
+          if (added > 0) {
+            families = build_families(model, comm, &families);
+            rows = assemble_coupled_rows(rows_input(model, families));
+            state.system = std::make_unique<LinearSystem>(comm, dim, model.num_nodes(), rows);
+            // Coarse elements: the blocks the region grew near turn fine again. K has every
+            // fine row, so that is new ties alone (src/model/fem_coarsening.hpp).
+            if (scene.fem_coarsening > 1)
+              state.system->tie_nodes(tie_coarse_cells(model, scene, bc.fixed, bc.loads, comm));
+            stretch = stretch_input(model, families, rows.columns);
+            all_bonds = families.bonds;
+            reuse.fresh_iterations = -1;  // a new matrix: a new preconditioner
+            step.pd_added += added;
+            out.pd_added += added;
+            ++out.growths;
+            energy_reference = false;  // the potential of another operator
+            continue;
+          }
+        }
+        {
+          state.system->apply(u, f);  // f is the step's scratch until its end
+          const Energies e = energies(u, f, loads, comm);
+          // A continuation refines the same state: no rise between the two.
+          if (step.rounds > 0 && energy_reference && !continues_loose) rise = std::max(rise, e.potential - potential);
+          else if (step.rounds == 0) {
+            first_stored = e.stored;
+            // The end of the step's elastic increment; its grip forces are the tied
+            // model's (coarse elements), as the step's end ones are below.
+            state.system->gather_tied_forces(f);
+            Kokkos::deep_copy(f_first, f);
+            Kokkos::deep_copy(u_first, u);
+          }
+          potential = e.potential;
+          energy_reference = true;
+        }
+        const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
+        // The FEM-end peak feeds a warning set once, and a loose state's certainty.
+        const double peak = max_over_ranks(local.breakable, comm);
+        const double fem_peak = !accurate || !out.reached_fem ? max_over_ranks(local.fem_end, comm) : 0.0;
         if (!accurate) {
-          // Certain only if no element lies within the margin of the threshold.
-          const auto count = [&](double l) {
-            return sum_over_ranks((long long)strained_fem_nodes(model, rows.columns, stretch.u_col, l).size(), comm);
-          };
-          if (count(limit * (1 - round_margin)) != count(limit * (1 + round_margin))) {
+          // A loose state decides only what it decides with certainty; the step's end and
+          // bonds near s0 (either side) wait for the tight solution.
+          const long long near =
+              sum_over_ranks(pd::count_stretch_ratios_near_one(stretch, spec.critical_stretch, round_margin), comm);
+          if (!(peak >= 1.0) || near > 0 || std::fabs(fem_peak - 1.0) < round_margin) {
             tighten = true;
             continue;
           }
         }
-        const std::vector<long long> seeds = strained_fem_nodes(model, rows.columns, stretch.u_col, limit);
-        const long long added = grow_pd_region(model, seeds, spec.grow_pd->margin * model.delta, comm);
-        if (added > 0) {
-          families = build_families(model, comm, &families);
-          rows = assemble_coupled_rows(rows_input(model, families));
-          state.system = std::make_unique<LinearSystem>(comm, dim, model.num_nodes(), rows);
-          // Coarse elements: the blocks the region grew near turn fine again. K has every
-          // fine row, so that is new ties alone (src/model/fem_coarsening.hpp).
-          if (scene.fem_coarsening > 1)
-            state.system->tie_nodes(tie_coarse_cells(model, scene, bc.fixed, bc.loads, comm));
-          stretch = stretch_input(model, families, rows.columns);
-          all_bonds = families.bonds;
-          fresh_iterations = -1;  // a new matrix: a new preconditioner
-          step.pd_added += added;
-          out.pd_added += added;
-          ++out.growths;
-          energy_reference = false;  // the potential of another operator
-          continue;
+        if (!out.reached_fem && fem_peak >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
+        if (!(peak >= 1.0)) break;
+        if (step.rounds >= spec.max_rounds) {
+          out.stop = "fracture.max_rounds = " + std::to_string(spec.max_rounds) + " breaking rounds at load factor " +
+                     std::to_string(lambda) + " did not reach a state without overstretched bonds";
+          break;
         }
+        const double floor = spec.rule == FractureSpec::Break::All ? 1.0 : peak;
+        const long long broken = sum_over_ranks(pd::break_stretched_bonds(stretch, spec.critical_stretch, floor), comm);
+        step.broken_step += broken;
+        broken_total += broken;
+        refill_after_breaking(model, families, rows, comm);
+        ++step.rounds;
       }
-      {
-        state.system->apply(u, f);  // f is the step's scratch until its end
-        const Energies e = energies(u, f, loads, comm);
-        // A continuation refines the same state: no rise between the two.
-        if (step.rounds > 0 && energy_reference && !continues_loose) rise = std::max(rise, e.potential - potential);
-        else if (step.rounds == 0) {
-          first_stored = e.stored;
-          // The end of the step's elastic increment; its grip forces are the tied
-          // model's (coarse elements), as the step's end ones are below.
-          state.system->gather_tied_forces(f);
-          Kokkos::deep_copy(f_first, f);
-          Kokkos::deep_copy(u_first, u);
-        }
-        potential = e.potential;
-        energy_reference = true;
-      }
-      const pd::StretchPeak local = pd::peak_stretch_ratio(stretch, spec.critical_stretch);
-      // The FEM-end peak feeds a warning set once, and a loose state's certainty.
-      const double peak = max_over_ranks(local.breakable, comm);
-      const double fem_peak = !accurate || !out.reached_fem ? max_over_ranks(local.fem_end, comm) : 0.0;
-      if (!accurate) {
-        // A loose state decides only what it decides with certainty; the step's end and
-        // bonds near s0 (either side) wait for the tight solution.
-        const long long near =
-            sum_over_ranks(pd::count_stretch_ratios_near_one(stretch, spec.critical_stretch, round_margin), comm);
-        if (!(peak >= 1.0) || near > 0 || std::fabs(fem_peak - 1.0) < round_margin) {
-          tighten = true;
-          continue;
-        }
-      }
-      if (!out.reached_fem && fem_peak >= 1.0) out.reached_fem = true, out.reached_fem_step = step.step;
-      if (!(peak >= 1.0)) break;
-      if (step.rounds >= spec.max_rounds) {
-        out.stop = "fracture.max_rounds = " + std::to_string(spec.max_rounds) + " breaking rounds at load factor " +
-                   std::to_string(lambda) + " did not reach a state without overstretched bonds";
-        break;
-      }
-      const double floor = spec.rule == FractureSpec::Break::All ? 1.0 : peak;
-      const long long broken = sum_over_ranks(pd::break_stretched_bonds(stretch, spec.critical_stretch, floor), comm);
-      step.broken_step += broken;
-      broken_total += broken;
-      refill_after_breaking(model, families, rows, comm);
-      ++step.rounds;
     }
     if (solve_failed) break;
     // The state at the end of the step: forces, reactions, energies.
@@ -406,11 +454,14 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
                     lambda, measure / out.peak_load);
       out.stop = why;
     }
-    const bool last = !out.stop.empty() || k + 1 == spec.load_factors.size();
+    const bool last = !out.stop.empty() || k + 1 == factors.size();
     if (sink) sink(step, StepState{u, f, loads, reactions, fixed, last});
   }
   out.broken = broken_total;
-  if (out.stop.empty()) out.stop = "all " + std::to_string(spec.load_factors.size()) + " load factors applied";
+  if (out.stop.empty()) {
+    out.stop = "all " + std::to_string(spec.load_factors.size()) + " load factors applied";
+    if (out.bisections > 0) out.stop += " (and " + std::to_string(out.bisections) + " bisecting ones)";
+  }
   if (!out.history.empty()) out.dissipated = out.history.back().external_work - out.history.back().stored_energy;
   out.new_crack_area = grown_crack_area(scene, model, families, comm);
   return out;

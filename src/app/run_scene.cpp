@@ -269,9 +269,10 @@ class SceneRun {
   // Load steps with bond failure; history.csv and the Exodus series grow as they finish.
   void solve_load_steps(const SolverSpec& spec) {
     fracture_output_.emplace(scene_, model(), *families_, output_ ? output_->staging() : std::string(), comm_);
+    const char* rounds = scene_.fracture->softening ? " Newton iteration(s)" : " round(s)";
     const auto sink = [&](const LoadStep& s, const StepState& state) {
       progress_("step " + std::to_string(s.step) + ": load factor " + std::to_string(s.load_factor) + ", " +
-                std::to_string(s.broken_step) + " bonds broken in " + std::to_string(s.rounds) + " round(s)");
+                std::to_string(s.broken_step) + " bonds broken in " + std::to_string(s.rounds) + rounds);
       fracture_output_->record(s, state);
     };
     res_.fracture = run_load_steps(scene_, {*model_, *families_, rows_, system_}, bc_, u_, spec, sink, comm_);

@@ -64,11 +64,23 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 res.fracture->history.size(), res.fracture->stop.c_str(), res.fracture->peak_load,
                 res.fracture->peak_step, res.broken_bonds, res.fracture->dissipated, res.fracture->new_crack_area,
                 !res.fracture->reached_fem ? ""
+                : scene.fracture->softening
+                    ? " (warning: bonds with a FEM end were stretched past the peak stretch and do not soften: "
+                      "widen regions.pd to hold the zone of softening bonds)"
                 : scene.fracture->grow_pd
                     ? " (warning: bonds with a FEM end were stretched past s0 and kept: lower "
                       "fracture.grow_pd.strain or raise its margin)"
                     : " (warning: bonds with a FEM end were stretched past s0 and kept: widen regions.pd, or let "
                       "it grow with fracture.grow_pd)");
+  if (res.fracture && scene.fracture->softening)
+    std::printf("fracture: softening bonds (peak stretch %.6g, broken at %.6g): %lld Newton iterations, %d "
+                "bisected step(s), %d step(s) ended by %lld rounds at a fixed load; %lld bonds softening at the "
+                "end\n",
+                scene.fracture->softening->peak_stretch,
+                scene.fracture->critical_stretch * scene.fracture->critical_stretch /
+                    scene.fracture->softening->peak_stretch,
+                res.fracture->newton_iterations, res.fracture->bisections, res.fracture->relaxed_steps,
+                res.fracture->relaxation_rounds, res.fracture->softening_bonds);
   if (res.fracture && res.fracture->growths > 0)
     std::printf("fracture: the PD region grew %d time(s) by %lld nodes in all (fracture.grow_pd); the model "
                 "above is the one the run ended on\n",

@@ -76,6 +76,16 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                      {"damage_reached_fem_step", fr.reached_fem_step > 0 ? json(fr.reached_fem_step) : json(nullptr)},
                      {"pd_nodes_added", fr.pd_added},
                      {"region_growths", fr.growths},
+                     {"softening", spec.softening ? json({{"peak_stretch", spec.softening->peak_stretch},
+                                                          {"final_stretch", spec.critical_stretch * spec.critical_stretch /
+                                                                                spec.softening->peak_stretch},
+                                                          {"tolerance", spec.softening->tolerance},
+                                                          {"newton_iterations", fr.newton_iterations},
+                                                          {"softening_bonds", fr.softening_bonds},
+                                                          {"bisections", fr.bisections},
+                                                          {"relaxed_steps", fr.relaxed_steps},
+                                                          {"relaxation_rounds", fr.relaxation_rounds}})
+                                                  : json(nullptr)},
                      {"round_tolerance", spec.round_tolerance > 0 ? json(spec.round_tolerance) : json(nullptr)},
                      {"loose_resolves", fr.loose_solves},
                      {"tightened_solves", fr.tightened_solves},

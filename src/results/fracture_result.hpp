@@ -79,9 +79,17 @@ struct FractureResult {
   // Load steps (1-based) that broke more than fracture.step_warning_fraction of the PD
   // bonds: too coarse to follow the crack there (or the crack ran unstably).
   std::vector<int> large_steps;
-  bool reached_fem = false;  // a bond with a FEM end was stretched past s0 (it does not break)
+  bool reached_fem = false;  // a bond with a FEM end was stretched past s0 (it does not break; softening: past s_peak)
   int reached_fem_step = 0;  // the first step where it was (1-based), 0 if never
   SolveReport last_solve;
+  // fracture.softening: Newton iterations over all steps (each a tangent solve), and
+  // the bonds past their peak stretch but not broken at the end (the process zone).
+  long long newton_iterations = 0, softening_bonds = 0;
+  int bisections = 0;  // load factors put in between the scene's where Newton stalled
+  // Steps that Newton could not end at the smallest increment, ended by rounds at a
+  // fixed load (src/app/softening_step.hpp), and those rounds.
+  int relaxed_steps = 0;
+  long long relaxation_rounds = 0;
   // Re-solves after a breaking round at fracture.round_tolerance, and solves that
   // continued one of them to solver.tolerance (where it could not decide, and before
   // every step's end); the largest change of a breakable bond's s / s0 that such a

@@ -130,6 +130,18 @@ struct FractureSpec {
     double margin = 2.0;
   };
   std::optional<Growth> grow_pd;
+  // fracture.softening (kokkos_kernels/bond_softening.hpp): a bond's force falls
+  // linearly from peak_stretch to zero at critical_stretch^2 / peak_stretch instead of
+  // snapping at critical_stretch (the same work of separation); each load step is
+  // then a Newton solve to `tolerance` (src/app/softening_step.hpp).
+  struct Softening {
+    double peak_stretch = 0;   // < critical_stretch
+    double tolerance = 1e-6;   // ||free residual|| / ||K u||
+    // A step whose Newton solve stalls is bisected while its increment exceeds the
+    // scene's smallest over this.
+    double max_bisection = 16;
+  };
+  std::optional<Softening> softening;
 };
 
 enum class JobType { ImposedDisplacement, Static };

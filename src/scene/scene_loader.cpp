@@ -478,6 +478,57 @@ std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
 // fracture: the critical stretch (or the fracture energy it follows from, for the
 // scene's dimension and plane model: docs/theory.md, "Critical stretch") and the
 // load steps.
+// fracture.softening: {strength: f_t} (the peak stretch f_t / E, the stretch of a
+// bond along a uniaxial stress f_t) or {ratio: k} (s_final / s_peak = k, so s_peak =
+// s0 / sqrt(k)); tolerance of the Newton solves. Bond-based only: a state-based
+// bond's force depends on its neighbours' through the dilatation, and its tangent
+// is not a factor per bond (kokkos_kernels/bond_softening.hpp).
+FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene, const FractureSpec& spec) {
+  if (!node.is_map())
+    throw Error("scene key 'fracture.softening': must be a map, e.g. {strength: 2.7} or {ratio: 10}");
+  if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
+    throw Error("scene key 'fracture.softening': bond-based PD only (peridynamics.model: bond); a state-based "
+                "bond's tangent couples it to its neighbours' dilatations");
+  if (spec.grow_pd)
+    throw Error("scene key 'fracture.softening': not with fracture.grow_pd (a growing region would rebuild the "
+                "families and lose the bonds' softening history)");
+  if (spec.rule != FractureSpec::Break::All)
+    throw Error("scene key 'fracture.softening': bonds soften rather than break one at a time; "
+                "fracture.break: most_stretched does not apply");
+  const bool by_strength = node.has("strength"), by_ratio = node.has("ratio");
+  if (by_strength == by_ratio)
+    throw Error("scene key 'fracture.softening': give exactly one of 'strength' (the tensile strength, a stress) "
+                "or 'ratio' (the stretch at which a bond is broken over its peak stretch, > 1)");
+  FractureSpec::Softening soft;
+  const double s0 = spec.critical_stretch;
+  if (by_strength) {
+    const double ft = node.number("strength");
+    if (!(ft > 0) || !std::isfinite(ft))
+      throw Error("scene key 'fracture.softening.strength': must be a positive number, got " + format_number(ft));
+    soft.peak_stretch = ft / scene.material.E;
+    if (!(soft.peak_stretch < s0))
+      throw Error("scene key 'fracture.softening.strength': " + format_number(ft) + " gives a peak stretch " +
+                  format_number(soft.peak_stretch) + " (strength / E) at or above the brittle bond's s0 = " +
+                  format_number(s0) + " at this horizon, so no softening branch has the work of separation G0; "
+                  "lower the strength or the horizon (s0 grows as 1 / sqrt(delta))");
+  } else {
+    const double k = node.number("ratio");
+    if (!(k > 1 && k <= 1e6))
+      throw Error("scene key 'fracture.softening.ratio': the broken bond's stretch over its peak stretch must "
+                  "lie in (1, 1e6], got " + format_number(k));
+    soft.peak_stretch = s0 / std::sqrt(k);
+  }
+  soft.max_bisection = node.number_or("max_bisection", soft.max_bisection);
+  if (!(soft.max_bisection >= 1 && soft.max_bisection <= 1e9))
+    throw Error("scene key 'fracture.softening.max_bisection': how many times finer than the smallest load step "
+                "a stalled step may be bisected; must lie in [1, 1e9], got " + format_number(soft.max_bisection));
+  soft.tolerance = node.number_or("tolerance", soft.tolerance);
+  if (!(soft.tolerance > 0 && soft.tolerance < 1))
+    throw Error("scene key 'fracture.softening.tolerance': must lie in (0, 1), got " +
+                format_number(soft.tolerance));
+  return soft;
+}
+
 std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& scene) {
   const auto f = root.optional_child("fracture");
   if (!f) return std::nullopt;
@@ -592,6 +643,7 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
                   "with it must lie in (0, 100], got " + format_number(grow.margin));
     spec.grow_pd = grow;
   }
+  if (const auto soft = f->optional_child("softening")) spec.softening = read_softening(*soft, scene, spec);
   spec.failure_fraction = f->number_or("failure_fraction", spec.failure_fraction);
   if (!(spec.failure_fraction > 0 && spec.failure_fraction < 1))
     throw Error("scene key 'fracture.failure_fraction': must lie in (0, 1), got " +
@@ -778,8 +830,12 @@ double read_round_tolerance(const SceneNode& root, const Scene& scene) {
   constexpr double kDefaultRoundTolerance = 1e-7;
   const FractureSpec& spec = *scene.fracture;
   const SolverSpec& solver = scene.solver;
-  const bool applies = solver.kind == SolverSpec::Kind::Iterative && spec.rule == FractureSpec::Break::All;
+  const bool applies = solver.kind == SolverSpec::Kind::Iterative && spec.rule == FractureSpec::Break::All &&
+                       !spec.softening;
   const auto f = root.optional_child("fracture");
+  if (spec.softening && f->has("round_tolerance"))
+    throw Error("scene key 'fracture.round_tolerance': softening bonds take Newton solves "
+                "(fracture.softening.tolerance), not breaking rounds");
   if (!f->has("round_tolerance")) return applies ? std::max(kDefaultRoundTolerance, solver.tolerance) : 0.0;
   const double t = f->number("round_tolerance");
   if (!(t > 0 && t < 1))

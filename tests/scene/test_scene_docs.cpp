@@ -90,6 +90,14 @@ fracture: {critical_stretch: 0.01, load_steps: 2, grow_pd: {strain: 0.6, margin:
 job: {type: static, constraints: [{segment: [[0, 0], [0, 1]], u: 0, v: 0}, {segment: [[2, 0], [2, 1]], u: 0.02}]}
 )");
   scenes.push_back(R"(
+domain: {dimension: 2, x: [0, 2], y: [0, 1], spacing: 0.25}
+material: {E: 1, nu: 0.3333333333333333}
+regions: {pd: [{x: [0.5, 1.5], y: [0, 1]}]}
+peridynamics: {m: 2}
+fracture: {critical_stretch: 0.01, load_steps: 2, softening: {ratio: 4, tolerance: 1e-7, max_bisection: 8}}
+job: {type: static, constraints: [{segment: [[0, 0], [0, 1]], u: 0, v: 0}, {segment: [[2, 0], [2, 1]], u: 0.02}]}
+)");
+  scenes.push_back(R"(
 domain: {dimension: 3, x: [0, 1], y: [0, 1], z: [0, 1], spacing: 0.5}
 material: {E: 1, nu: 0.25, zones: [{x: [0, 1], y: [0, 1], z: [0, 0.5], E: 2}]}
 job:

@@ -305,6 +305,26 @@ TEST(SceneLoader, FractureEnergyGivesTheCriticalStretchOfTheModel) {
   EXPECT_NEAR(R.fracture->critical_stretch, std::sqrt(0.002 * 4 * M_PI / 9) / 1.2, 1e-12);
 }
 
+// fracture.softening: the peak stretch from the strength (f_t / E) or the ratio
+// (s0 / sqrt(k)), the bonds' work of separation kept (s_peak s_final = s0^2, which the
+// kernel takes: kokkos_kernels/bond_softening.hpp), and the defaults.
+TEST(SceneLoader, SofteningTakesItsPeakStretchFromTheStrengthOrTheRatio) {
+  SceneOptions o;
+  o.overrides = {"material.E=2", "fracture.softening={strength: 0.005}"};
+  const Scene a = testkit::scene_from(kFracture2d, o);
+  ASSERT_TRUE(a.fracture && a.fracture->softening);
+  EXPECT_DOUBLE_EQ(a.fracture->softening->peak_stretch, 0.0025);
+  EXPECT_EQ(a.fracture->softening->tolerance, 1e-6);
+  EXPECT_EQ(a.fracture->softening->max_bisection, 16);
+  EXPECT_EQ(a.fracture->round_tolerance, 0.0);  // no breaking rounds to loosen
+  o.overrides = {"fracture.softening={ratio: 16, tolerance: 1e-7, max_bisection: 8}"};
+  const Scene b = testkit::scene_from(kFracture2d, o);
+  EXPECT_DOUBLE_EQ(b.fracture->softening->peak_stretch, 0.01 / 4);
+  EXPECT_EQ(b.fracture->softening->tolerance, 1e-7);
+  EXPECT_EQ(b.fracture->softening->max_bisection, 8);
+  EXPECT_FALSE(testkit::scene_from(kFracture2d).fracture->softening);
+}
+
 // `fracture.dissipation_ratio: measured` takes the R of the scene's lattice from the
 // table of src/scene/measured_dissipation.cpp, which the docs quote (docs/fracture.md,
 // "Calibrating s0 for growth": 2.01, 1.45, 1.31, 1.25 at m = 2, 3, 4, 5 in 2D, 1.27 at
@@ -481,6 +501,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_ratio_unmeasured_nu", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=-0.2"}, "state-based 2D, m = 2, nu in [0, 0.6]; state-based 2D, m = 3, nu in [0, 0.65]; state-based 2D, m = 4, nu in [0, 0.8181818182] (moment-matched weights, no surface correction; a 2D state-based lattice's nu is its in-plane one: nu in plane stress, nu / (1 - nu) in plane strain). Measure it with benchmarks/growth_dissipation.py"},
         BadScene{"fracture_ratio_unmeasured_plane_strain", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=3", "material.nu=0.4", "material.plane=strain"}, "no R was measured for this lattice"},
         BadScene{"fracture_ratio_unmeasured_lps_m5", replace(kFracture2d, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=measured", "peridynamics.model=lps", "peridynamics.m=5", "material.nu=0.2"}, "no R was measured for this lattice"},
+        BadScene{"softening_no_map", kFracture2d, {"fracture.softening=3"}, "'fracture.softening': must be a map"},
+        BadScene{"softening_both", kFracture2d, {"fracture.softening={strength: 0.001, ratio: 4}"}, "'fracture.softening': give exactly one of 'strength'"},
+        BadScene{"softening_neither", kFracture2d, {"fracture.softening={tolerance: 1e-6}"}, "'fracture.softening': give exactly one of 'strength'"},
+        BadScene{"softening_strong", kFracture2d, {"fracture.softening={strength: 0.02}"}, "'fracture.softening.strength': 0.02 gives a peak stretch 0.02 (strength / E) at or above the brittle bond's s0 = 0.01"},
+        BadScene{"softening_strength_negative", kFracture2d, {"fracture.softening={strength: -1}"}, "'fracture.softening.strength': must be a positive number, got -1"},
+        BadScene{"softening_ratio_one", kFracture2d, {"fracture.softening={ratio: 1}"}, "'fracture.softening.ratio': the broken bond's stretch over its peak stretch must lie in (1, 1e6], got 1"},
+        BadScene{"softening_tolerance", kFracture2d, {"fracture.softening={ratio: 4, tolerance: 0}"}, "'fracture.softening.tolerance': must lie in (0, 1), got 0"},
+        BadScene{"softening_bisection", kFracture2d, {"fracture.softening={ratio: 4, max_bisection: 0.5}"}, "'fracture.softening.max_bisection'"},
+        BadScene{"softening_lps", kFracture2d, {"fracture.softening={ratio: 4}", "peridynamics.model=lps"}, "'fracture.softening': bond-based PD only"},
+        BadScene{"softening_grow", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.grow_pd={}"}, "'fracture.softening': not with fracture.grow_pd"},
+        BadScene{"softening_most_stretched", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.break=most_stretched"}, "fracture.break: most_stretched does not apply"},
+        BadScene{"softening_round_tolerance", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.round_tolerance=1e-6"}, "'fracture.round_tolerance': softening bonds take Newton solves"},
         BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
         BadScene{"fracture_no_steps", replace(kFracture, ", load_steps: 4", ""), {}, "give exactly one of 'load_steps' (a count) or 'load_factors' (a list)"},
         BadScene{"fracture_zero_steps", kFracture, {"fracture.load_steps=0"}, "'fracture.load_steps': must be between 1 and 100000, got 0"},

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Softening bonds against brittle ones (docs/fracture.md, "A softening bond law"), each
+# run whole on 2 ranks, one after the other, timed by the wall clock:
+# - the L-shaped panel (inputs/lpanel2d_winkler.yaml, bonds = brittle | softening, the
+#   concrete's f_t = 2.7 MPa) at dx = 10 and 5 mm (FEMPD_SOFTENING_FINE=1 adds 2.5 mm,
+#   about 20 minutes more): the peak and the load at 0.55 mm beside the experiment's;
+# - the stable strip (inputs/strip2d_stable_crack.yaml, dx = 0.1) with softening ratio
+#   k = 3 and 5 against brittle bonds: the dissipated energy per unit of new crack.
+# -> benchmarks/results/softening.csv (+ .machine). About 15 minutes.
+source "$(dirname "$0")/common.sh"
+cmake --build build -j2 --target fempd >/dev/null
+csv=benchmarks/results/softening.csv
+rm -f "$csv"
+bash benchmarks/machine.sh > benchmarks/results/softening.machine
+run() {  # run LABEL GRIP AT SCENE [fempd arguments]
+  local label=$1 grip=$2 at=$3 scene=$4 out t0 t1; shift 4
+  out=$(mktemp -d)
+  t0=$(date +%s.%N)
+  mpirun $MPI_FLAGS -np 2 build/bin/fempd run "$scene" --quiet --out "$out" --set output.csv=false \
+    --set output.vtu=false --set output.exodus=false "$@"
+  t1=$(date +%s.%N)
+  $PY benchmarks/softening_row.py "$out" "$csv" "$label" "$(awk "BEGIN { print $t1 - $t0 }")" "$grip" $at
+  rm -rf "$out"
+}
+spacings="10 5"
+[[ ${FEMPD_SOFTENING_FINE:-0} == 1 ]] && spacings="10 5 2.5"
+for dx in $spacings; do
+  for bonds in brittle softening; do
+    run "lpanel dx=$dx $bonds" 0.8 0.55 inputs/lpanel2d_winkler.yaml --set "domain.spacing=$dx" \
+      --set "parameters.bonds=$bonds"
+  done
+done
+run "strip dx=0.1 brittle" 0.1 "" inputs/strip2d_stable_crack.yaml
+for k in 3 5; do
+  run "strip dx=0.1 softening k=$k" 0.1 "" inputs/strip2d_stable_crack.yaml --set "fracture.softening={ratio: $k}"
+done

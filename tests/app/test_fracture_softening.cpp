@@ -1,0 +1,96 @@
+// Softening bonds (fracture.softening; kokkos_kernels/bond_softening.hpp, src/app/
+// softening_step.hpp) on the L-shaped panel at dx = 10 mm with the concrete's tensile
+// strength, 2.7 MPa, beside the brittle run of the same scene (docs/fracture.md, "A
+// softening bond law"). Checked against what follows from the law, not from a run:
+// - before any bond passes s_peak both runs are the same linear model, so the first
+//   step that dissipates lies where the brittle run's first break does, scaled by
+//   s_peak / s0 (the peak stretch is linear in the load);
+// - damage never heals, so the dissipated energy never falls (to round-off);
+// - every fully broken bond dissipated its work of separation, the brittle bond's, and
+//   the crack area counts those bonds as a straight cut would (pd::cut_bond_measure),
+//   so the dissipated energy is at least G0 times the new crack area;
+// and the run's own figures, measured (9.60 kN at 0.18 mm; brittle 14.39 kN).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "core/mpi_utils.hpp"
+#include "fracture_support.hpp"
+#include "test_support.hpp"
+
+using namespace fempd;
+
+namespace {
+
+SceneOptions coarse(std::vector<std::string> more = {}) {
+  SceneOptions o;
+  o.overrides = {"domain.spacing=10", "output.csv=false", "output.vtu=false", "output.exodus=false"};
+  o.overrides.insert(o.overrides.end(), more.begin(), more.end());
+  return o;
+}
+
+double dissipated(const LoadStep& s) { return s.external_work - s.stored_energy; }
+
+}  // namespace
+
+TEST(FractureSoftening, LPanelSoftensFromThePeakStretchAndDissipatesAtLeastG0PerUnitCrack) {
+  const RunResult brittle = testkit::run_file_quiet("inputs/lpanel2d_winkler.yaml", coarse());
+  const RunResult soft =
+      testkit::run_file_quiet("inputs/lpanel2d_winkler.yaml", coarse({"parameters.bonds=softening"}));
+  ASSERT_TRUE(brittle.fracture && soft.fracture);
+  const FractureResult &b = *brittle.fracture, &s = *soft.fracture;
+  ASSERT_TRUE(s.failed) << s.stop;  // complete failure, every step converged on the way
+  EXPECT_NE(s.stop.find("complete failure"), std::string::npos) << s.stop;
+  EXPECT_GT(s.newton_iterations, 0);
+
+  // The elastic start: the same load at the same load factor.
+  EXPECT_NEAR(s.history.front().load_measure / b.history.front().load_measure, 1.0, 1e-9);
+  // Onset: the first step that dissipates against the brittle run's first break,
+  // scaled by s_peak / s0 = (2.7 / 25850) / s0.
+  const double s0 = 0.000400302, s_peak = 2.7 / 25850.0;  // s0 from G0: the console's figure
+  const size_t kb = testkit::first_breaking_step(b.history);
+  ASSERT_GT(kb, 0u);
+  ASSERT_LT(kb, b.history.size());
+  const double onset_lo = b.history[kb - 1].load_factor * s_peak / s0, onset_hi = b.history[kb].load_factor * s_peak / s0;
+  size_t ks = 0;
+  while (ks < s.history.size() && !(dissipated(s.history[ks]) > 1e-9 * s.history[ks].stored_energy)) ++ks;
+  ASSERT_GT(ks, 0u);
+  ASSERT_LT(ks, s.history.size());
+  EXPECT_GE(s.history[ks].load_factor, onset_lo);       // it dissipates once a bond is past s_peak
+  EXPECT_LT(s.history[ks - 1].load_factor, onset_hi);   // and not before the brittle bracket says it can
+
+  // Irreversible: the dissipated energy never falls (measured: by 3.6e-12 of the
+  // stored energy at worst, round-off).
+  for (size_t k = 1; k < s.history.size(); ++k)
+    EXPECT_GE(dissipated(s.history[k]) - dissipated(s.history[k - 1]), -1e-9 * s.history[k].stored_energy)
+        << "step " << s.history[k].step;
+
+  // The lower bound, and how far above it the softened bonds around the crack put it
+  // (measured 1.12).
+  const double G0 = 0.089;
+  ASSERT_GT(s.new_crack_area, 0.0);
+  const double ratio = s.dissipated / (G0 * s.new_crack_area);
+  EXPECT_GE(ratio, 1.0);
+  EXPECT_LT(ratio, 1.3);
+
+  // The peak: two thirds of the brittle one (the strength scale f_t / E is below the
+  // brittle bonds' s0 at this horizon), as measured, and before the brittle peak.
+  EXPECT_NEAR(s.peak_load, 9599.7, 0.01 * 9599.7);
+  EXPECT_LT(s.peak_load, 0.75 * b.peak_load);
+  EXPECT_LT(s.history[size_t(s.peak_step - 1)].load_factor, b.history[size_t(b.peak_step - 1)].load_factor);
+
+  // The crack: from the corner across the arm, as the brittle one (test_lpanel.cpp).
+  if (mpi_rank(MPI_COMM_WORLD) != 0) return;
+  const NodeTable& t = soft.nodes_table;
+  std::map<double, double> highest;  // x -> highest y damaged past 0.35
+  for (size_t n = 0; n < t.x.size(); ++n) {
+    if (t.damage[n] <= 0.35) continue;
+    EXPECT_GE(t.y[n], 240) << t.x[n] << ", " << t.y[n];
+    EXPECT_LE(t.x[n], 280) << t.x[n] << ", " << t.y[n];
+    highest[t.x[n]] = std::max(highest.count(t.x[n]) ? highest[t.x[n]] : 0.0, t.y[n]);
+  }
+  ASSERT_FALSE(highest.empty());
+  EXPECT_LE(highest.begin()->first, 90.0);  // measured 70: the last 70 mm hold softened, not broken, bonds
+  for (double x = highest.begin()->first; x <= 250; x += 10) EXPECT_TRUE(highest.count(x)) << "gap at x = " << x;
+}
