@@ -94,3 +94,33 @@ TEST(FractureSoftening, LPanelSoftensFromThePeakStretchAndDissipatesAtLeastG0Per
   EXPECT_LE(highest.begin()->first, 90.0);  // measured 70: the last 70 mm hold softened, not broken, bonds
   for (double x = highest.begin()->first; x <= 250; x += 10) EXPECT_TRUE(highest.count(x)) << "gap at x = " << x;
 }
+
+// The stable strip (inputs/strip2d_stable_crack.yaml, dx = 0.1) with steep softening
+// (ratio 3) and coarse load steps that Newton cannot end (a softened lattice's crack
+// advances in bursts): bisected once at most (max_bisection 1), the stalled steps end
+// by rounds at a fixed load. Each step still ends in equilibrium (the strip's y
+// reactions cancel by symmetry, so their sum is the free dofs' residual: measured
+// 4.7e-8 of the force scale at worst), damage never heals, every broken bond
+// dissipated its work of separation, and the crack stays on y = 0.
+TEST(FractureSoftening, StalledStepsEndByRoundsAtAFixedLoadInEquilibrium) {
+  SceneOptions o;
+  o.overrides = {"fracture.load_steps=~", "fracture.load_factors=[0.3, 0.36, 0.4, 0.44, 0.48]",
+                 "fracture.softening={ratio: 3, max_bisection: 1}", "output.vtu=false", "output.exodus=false"};
+  const RunResult r = testkit::run_file_quiet("inputs/strip2d_stable_crack.yaml", o);
+  ASSERT_TRUE(r.fracture.has_value());
+  const FractureResult& fr = *r.fracture;
+  EXPECT_NE(fr.stop.find("all 5 load factors applied"), std::string::npos) << fr.stop;
+  EXPECT_GE(fr.relaxed_steps, 1);
+  EXPECT_GT(fr.relaxation_rounds, 0);
+  EXPECT_GT(fr.broken, 0);
+  for (size_t k = 0; k < fr.history.size(); ++k) {
+    const LoadStep& s = fr.history[k];
+    EXPECT_LT(std::fabs(s.imbalance[1]), 1e-5) << "step " << s.step;
+    if (k > 0) EXPECT_GE(dissipated(s) - dissipated(fr.history[k - 1]), -1e-9 * s.stored_energy) << "step " << s.step;
+  }
+  EXPECT_GE(fr.dissipated / (1e-3 * fr.new_crack_area), 1.0);
+  if (mpi_rank(MPI_COMM_WORLD) != 0) return;
+  const NodeTable& t = r.nodes_table;
+  for (size_t n = 0; n < t.x.size(); ++n)
+    if (t.damage[n] > 0) EXPECT_LE(std::fabs(t.y[n]), 0.35 + 1e-9) << t.x[n] << ", " << t.y[n];
+}
