@@ -16,7 +16,7 @@ run() {  # run LABEL GRIP AT SCENE [fempd arguments]
   local label=$1 grip=$2 at=$3 scene=$4 out t0 t1; shift 4
   out=$(mktemp -d)
   t0=$(date +%s.%N)
-  mpirun $MPI_FLAGS -np 2 build/bin/fempd run "$scene" --quiet --out "$out" --set output.csv=false \
+  mpirun -np 2 build/bin/fempd run "$scene" --quiet --out "$out" --set output.csv=false \
     --set output.vtu=false --set output.exodus=false "$@"
   t1=$(date +%s.%N)
   $PY benchmarks/softening_row.py "$out" "$csv" "$label" "$(awk "BEGIN { print $t1 - $t0 }")" "$grip" $at
