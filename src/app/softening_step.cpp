@@ -156,10 +156,12 @@ void relax(const SofteningModel& m, const SolverSpec& solver, const DeviceView<c
       return;
     }
     out.residual = secant_residual(m, u, y, fixed, loads, comm);
-    // A solve that had nothing to do (its start met the solver's tolerance) leaves the
-    // rounds at a fixed point: the residual is then the linear solves' floor (seen at
-    // 2.4e-8 on the L-panel with solver.tolerance 1e-8), which no round lowers.
-    if (out.residual <= tolerance || (round > 1 && report.iterations == 0)) return commit(m, u, comm, out);
+    // An iterative solve that had nothing to do (its start met the solver's tolerance)
+    // leaves the rounds at a fixed point: the residual is then the linear solves' floor
+    // (seen at 2.4e-8 on the L-panel with solver.tolerance 1e-8), which no round lowers.
+    // (A direct solve reports no iterations; its floor is round-off.)
+    const bool at_floor = solver.kind == SolverSpec::Kind::Iterative && round > 1 && report.iterations == 0;
+    if (out.residual <= tolerance || at_floor) return commit(m, u, comm, out);
     const pd::SofteningCounts committed = set_factors(m, u, pd::SofteningFactor::Commit, comm);
     out.broken += sum_over_ranks(committed.broken, comm);
     if (round == next_newton) {
