@@ -5,8 +5,11 @@
 #   concrete's f_t = 2.7 MPa) at dx = 10 and 5 mm (FEMPD_SOFTENING_FINE=1 adds 2.5 mm,
 #   about 20 minutes more): the peak and the load at 0.55 mm beside the experiment's;
 # - the stable strip (inputs/strip2d_stable_crack.yaml, dx = 0.1) with softening ratio
-#   k = 3 and 5 against brittle bonds: the dissipated energy per unit of new crack.
-# -> benchmarks/results/softening.csv (+ .machine). About 15 minutes.
+#   k = 3 and 5 against brittle bonds: the dissipated energy per unit of new crack;
+# - the centre-cracked plate (inputs/plate2d_fracture.yaml) with k = 3 at dx = 0.1 and
+#   0.05 and k = 5 at 0.1, in benchmarks/fracture_cost_study.py's geometry (node rows
+#   half a spacing off the crack line): the peak against LEFM's 0.11347.
+# -> benchmarks/results/softening.csv (+ .machine). About 10 minutes.
 source "$(dirname "$0")/common.sh"
 cmake --build build -j2 --target fempd >/dev/null
 csv=benchmarks/results/softening.csv
@@ -34,3 +37,14 @@ run "strip dx=0.1 brittle" 0.1 "" inputs/strip2d_stable_crack.yaml
 for k in 3 5; do
   run "strip dx=0.1 softening k=$k" 0.1 "" inputs/strip2d_stable_crack.yaml --set "fracture.softening={ratio: $k}"
 done
+plate() {  # plate DX BAND K
+  local dx=$1 w=$2 k=$3 h
+  h=$(awk "BEGIN { print 5 + $dx / 2 }")
+  run "plate dx=$dx softening k=$k" 0.3 "" inputs/plate2d_fracture.yaml --set "domain.spacing=$dx" \
+    --set "domain.y=[-$h, $h]" --set "regions.pd=[{x: [-5, 5], y: [-$w, $w]}]" \
+    --set "job.constraints=[{segment: [[-5, $h], [5, $h]], v: 0.3}, {segment: [[-5, -$h], [5, -$h]], v: 0}, {point: [0, -$h], u: 0}]" \
+    --set "fracture.softening={ratio: $k}"
+}
+plate 0.1 0.55 3
+plate 0.1 0.55 5
+plate 0.05 0.525 3
