@@ -279,11 +279,6 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
         step.broken_step = r.broken;
         broken_total += r.broken;
         out.softening_bonds = r.softening;
-        // The whole step is its increment: work by the trapezoid from the last step.
-        state.system->apply(u, f);
-        state.system->gather_tied_forces(f);
-        Kokkos::deep_copy(f_first, f);
-        Kokkos::deep_copy(u_first, u);
         rise = 0;
         first_stored = 0;
         // Damage at the transition: bonds with a FEM end (which never soften) past s_peak.
@@ -420,6 +415,11 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     // The state at the end of the step: forces, reactions, energies.
     ordered_apply(rows, dim, state.system->to_columns(u), f);
     state.system->gather_tied_forces(f);  // coarse elements: the masters' forces
+    if (softening) {
+      // The whole step is its increment: work by the trapezoid from the last step.
+      Kokkos::deep_copy(f_first, f);
+      Kokkos::deep_copy(u_first, u);
+    }
     const StepSums sums = step_sums(StepFields{loads, value, f, f_prev, u, u_prev, f_first, u_first, bc.value, fixed}, dim, comm);
     {
       BoundaryConditions step_bc = bc;  // this step's loads; reactions come out of f

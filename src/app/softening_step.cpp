@@ -137,13 +137,15 @@ void relax(const SofteningModel& m, const SolverSpec& solver, const DeviceView<c
            SofteningStepReport& out) {
   DeviceView<double*> y("fempd::softening::Ks_u", u.extent(0)), last("fempd::softening::last", u.extent(0));
   out.relaxed = true;
+  // The damage committed so far; after each round's commit the factors are these
+  // again (the secant of the new kappa), so only a Newton retry that fails resets them.
+  set_factors(m, u, pd::SofteningFactor::History, comm);
   for (int round = 1, next_newton = 10;; ++round) {
     if (round > max_rounds) {
       out.why = std::to_string(max_rounds) + " rounds at a fixed load (fracture.max_rounds) did not reach " +
                 "fracture.softening.tolerance";
       return;
     }
-    set_factors(m, u, pd::SofteningFactor::History, comm);
     Kokkos::deep_copy(last, u);
     const SolveReport report =
         solve_reusing(m.system, solver, fixed, value, loads, u, last, true, reuse, out.iterations, out.setups);
@@ -170,6 +172,7 @@ void relax(const SofteningModel& m, const SolverSpec& solver, const DeviceView<c
       if (newton(m, solver, fixed, value, loads, u, max_rounds, tolerance, reuse, comm, out))
         return commit(m, u, comm, out);
       Kokkos::deep_copy(u, last);
+      set_factors(m, u, pd::SofteningFactor::History, comm);
     }
   }
 }

@@ -50,7 +50,7 @@ struct SofteningStepReport {
 };
 
 // relax_on_stall: when Newton stalls, end the step by rounds at the fixed load
-// (relax_softening_step in the .cpp) instead of returning unconverged.
+// (`relax` in the .cpp) instead of returning unconverged.
 // u: the predictor in, the converged state out (left as the last iterate when not
 // converged: the caller restores its state and calls restore_softening_state).
 // Collective.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "kokkos_kernels/bond_softening.hpp"
+
 namespace fempd {
 
 namespace {
@@ -72,15 +74,14 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                       "fracture.grow_pd.strain or raise its margin)"
                     : " (warning: bonds with a FEM end were stretched past s0 and kept: widen regions.pd, or let "
                       "it grow with fracture.grow_pd)");
-  if (res.fracture && scene.fracture->softening)
+  if (res.fracture && scene.fracture->softening) {
+    const pd::SofteningLaw law = pd::softening_law(scene.fracture->critical_stretch, scene.fracture->softening->peak_stretch);
     std::printf("fracture: softening bonds (peak stretch %.6g, broken at %.6g): %lld Newton iterations, %d "
                 "bisected step(s), %d step(s) ended by %lld rounds at a fixed load; %lld bonds softening at the "
                 "end\n",
-                scene.fracture->softening->peak_stretch,
-                scene.fracture->critical_stretch * scene.fracture->critical_stretch /
-                    scene.fracture->softening->peak_stretch,
-                res.fracture->newton_iterations, res.fracture->bisections, res.fracture->relaxed_steps,
-                res.fracture->relaxation_rounds, res.fracture->softening_bonds);
+                law.s_peak, law.s_final, res.fracture->newton_iterations, res.fracture->bisections,
+                res.fracture->relaxed_steps, res.fracture->relaxation_rounds, res.fracture->softening_bonds);
+  }
   if (res.fracture && res.fracture->growths > 0)
     std::printf("fracture: the PD region grew %d time(s) by %lld nodes in all (fracture.grow_pd); the model "
                 "above is the one the run ended on\n",

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
+#include "kokkos_kernels/bond_softening.hpp"
 #include "output/node_table.hpp"
 
 namespace fempd {
@@ -77,8 +78,9 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                      {"pd_nodes_added", fr.pd_added},
                      {"region_growths", fr.growths},
                      {"softening", spec.softening ? json({{"peak_stretch", spec.softening->peak_stretch},
-                                                          {"final_stretch", spec.critical_stretch * spec.critical_stretch /
-                                                                                spec.softening->peak_stretch},
+                                                          {"final_stretch", pd::softening_law(spec.critical_stretch,
+                                                                                              spec.softening->peak_stretch)
+                                                                                .s_final},
                                                           {"tolerance", spec.softening->tolerance},
                                                           {"newton_iterations", fr.newton_iterations},
                                                           {"softening_bonds", fr.softening_bonds},

@@ -475,9 +475,6 @@ std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
   return cracks;
 }
 
-// fracture: the critical stretch (or the fracture energy it follows from, for the
-// scene's dimension and plane model: docs/theory.md, "Critical stretch") and the
-// load steps.
 // fracture.softening: {strength: f_t} (the peak stretch f_t / E, the stretch of a
 // bond along a uniaxial stress f_t) or {ratio: k} (s_final / s_peak = k, so s_peak =
 // s0 / sqrt(k)); tolerance of the Newton solves. Bond-based only: a state-based
@@ -529,6 +526,9 @@ FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene
   return soft;
 }
 
+// fracture: the critical stretch (or the fracture energy it follows from, for the
+// scene's dimension and plane model: docs/theory.md, "Critical stretch") and the
+// load steps.
 std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& scene) {
   const auto f = root.optional_child("fracture");
   if (!f) return std::nullopt;
