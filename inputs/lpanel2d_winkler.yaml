@@ -26,12 +26,19 @@
 # grows"): no guess of the path. Measured: peak 14.41 kN (0.15 % above the box's),
 # complete failure one step later, 40 PD nodes growing to 420 (the box has 542).
 #   fempd run inputs/lpanel2d_winkler.yaml --set parameters.model=grow
+# With softening bonds elements turn PD at 0.5 s_peak, so the region reaches the
+# support and the load point unless kept off them (fracture.grow_pd.exclude; PD next
+# to a grip fails there or stiffens the body): peak 9.63 kN (0.29 % above the box's),
+# 40 PD nodes growing to 775, with
+#   fempd run inputs/lpanel2d_winkler.yaml --set parameters.model=grow --set parameters.bonds=softening \
+#     --set 'fracture.grow_pd={strain: 0.5, margin: 2, exclude: [{x: [0, 250], y: [0, 60]}, {x: [380, 500], y: [250, 500]}]}'
+# (without `exclude`: 8.67 kN, the arm failing at its clamped edge).
 # tests/app/test_lpanel.cpp checks the path, the cut-out and the elastic stiffness,
 # and the grown region's peak and path against the box's.
 parameters:
   model: coupled   # coupled | pd | grow
   pd_model: bond   # bond (nu = 1/3) | lps (nu = 0.18)
-  bonds: brittle   # brittle | softening (bond-based: the concrete's tensile strength 2.7 MPa)
+  bonds: brittle   # brittle | softening | bilinear (bond-based: the concrete's tensile strength 2.7 MPa; linear or Petersson's bilinear branch)
 variants:
   model:
     pd: {regions.pd: all}
@@ -43,6 +50,7 @@ variants:
   bonds:
     brittle: {}
     softening: {fracture.softening: {strength: 2.7}}
+    bilinear: {fracture.softening: {strength: 2.7, shape: bilinear}}
 domain:
   dimension: 2
   x: [0, 500]

@@ -1,18 +1,6 @@
 #include "bond_softening.hpp"
 
-#include <cmath>
-#include <string>
-
-#include "kernel_error.hpp"
-
 namespace fempd::pd {
-
-SofteningLaw softening_law(double s0, double s_peak) {
-  if (!(s0 > 0) || !std::isfinite(s0) || !(s_peak > 0) || !(s_peak < s0))
-    throw KernelError("a softening bond needs 0 < s_peak < s0 (s0 the brittle bond's critical stretch), got s_peak = " +
-                      std::to_string(s_peak) + ", s0 = " + std::to_string(s0));
-  return {s_peak, s0 * s0 / s_peak};
-}
 
 BondHistory make_bond_history(NeighborList& families) {
   const size_t n = families.num_bonds();
@@ -24,6 +12,13 @@ BondHistory make_bond_history(NeighborList& families) {
   h.kappa = DeviceView<double*>("fempd::pd::bond_kappa", n);  // zeros: no stretch yet
   h.base = DeviceView<double*>("fempd::pd::bond_base_factor", n);
   Kokkos::deep_copy(h.base, families.factor);
+  return h;
+}
+
+BondHistory carry_bond_history(const NeighborList& from, const BondHistory& history, NeighborList& to) {
+  BondHistory h = make_bond_history(to);
+  carry_bond_values(from, to, history.kappa, h.kappa);
+  carry_bond_values(from, to, history.base, h.base);
   return h;
 }
 

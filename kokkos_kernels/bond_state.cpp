@@ -88,12 +88,18 @@ double cut_bond_measure(const DeviceView<StencilEntry*>& stencil, int dim, doubl
 
 long long carry_bond_factors(const NeighborList& from, const NeighborList& to) {
   if (from.factor.extent(0) == 0) return 0;  // every bond intact in one material
+  return carry_bond_values(from, to, from.factor, to.factor);
+}
+
+long long carry_bond_values(const NeighborList& from, const NeighborList& to,
+                            const DeviceView<const double*>& from_values, const DeviceView<double*>& to_values) {
   const auto off_a = from.offsets, off_b = to.offsets;
   const auto nbr_a = from.neighbor, nbr_b = to.neighbor;
-  const auto fa = from.factor, fb = to.factor;
+  const auto fa = from_values;
+  const auto fb = to_values;
   long long differ = 0;
   Kokkos::parallel_reduce(
-      "fempd::pd::carry_bond_factors", RangePolicy(0, GO(off_a.extent(0)) - 1),
+      "fempd::pd::carry_bond_values", RangePolicy(0, GO(off_a.extent(0)) - 1),
       KOKKOS_LAMBDA(const GO n, long long& bad) {
         const size_t a0 = off_a(n), len = off_a(n + 1) - a0, b0 = off_b(n);
         if (len == 0) return;

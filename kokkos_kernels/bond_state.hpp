@@ -74,6 +74,10 @@ DeviceView<double*> bond_factors(const GridDesc& grid, GO n0, const NeighborList
 // number of nodes whose families differ in length or members (0 unless the caller
 // broke that rule; those nodes are left as built).
 long long carry_bond_factors(const NeighborList& from, const NeighborList& to);
+// The same for any value per bond (a softening bond's largest stretch, say:
+// bond_softening.hpp): from_values of `from`'s bonds into to_values of `to`'s.
+long long carry_bond_values(const NeighborList& from, const NeighborList& to,
+                            const DeviceView<const double*>& from_values, const DeviceView<double*>& to_values);
 
 // phi of each owned node (see above); all zeros without factors.
 DeviceView<double*> node_damage(const NeighborList& list, const DeviceView<StencilEntry*>& stencil);

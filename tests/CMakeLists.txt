@@ -21,6 +21,7 @@ fempd_add_gtest(NAME test_kokkos_kernels RANKS 1 2 3 LABELS quick
           kokkos_kernels/test_bond_state.cpp
           kokkos_kernels/test_bond_failure_3d.cpp
           kokkos_kernels/test_bond_softening.cpp
+          kokkos_kernels/test_softening_law.cpp
           kokkos_kernels/test_cutouts.cpp
           kokkos_kernels/test_cutouts_3d.cpp
           kokkos_kernels/test_rigid_body_modes.cpp

@@ -181,7 +181,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   std::optional<pd::SofteningLaw> law;
   pd::BondHistory history;
   if (spec.softening) {
-    law = pd::softening_law(spec.critical_stretch, spec.softening->peak_stretch);
+    law = spec.softening->law;
     history = pd::make_bond_history(families.list);
   }
   pd::StretchInput stretch = stretch_input(model, families, rows.columns);
@@ -227,6 +227,30 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
   // are bisected (a factor halfway from the last converged one is put first).
   std::vector<double> factors = spec.load_factors;
   const double min_increment = softening ? smallest_increment(spec.load_factors) / spec.softening->max_bisection : 0.0;
+  // fracture.grow_pd: finite elements strained past `limit` turn PD, with the nodes within
+  // the margin; the model, the families (their bonds' state carried), the rows and the
+  // system are rebuilt. Returns the nodes added (0: nothing changed). Collective.
+  const auto grow = [&](double limit, LoadStep& step) -> long long {
+    const std::vector<long long> seeds = strained_fem_nodes(model, rows.columns, stretch.u_col, limit);
+    const long long added = grow_pd_region(model, seeds, spec.grow_pd->margin * model.delta, spec.grow_pd->exclude, comm);
+    if (added == 0) return 0;
+    const Families before = families;  // views: the old families' bonds, for the history
+    families = build_families(model, comm, &families);
+    if (softening) history = pd::carry_bond_history(before.list, history, families.list);
+    rows = assemble_coupled_rows(rows_input(model, families));
+    state.system = std::make_unique<LinearSystem>(comm, dim, model.num_nodes(), rows);
+    // Coarse elements: the blocks the region grew near turn fine again. K has every
+    // fine row, so that is new ties alone (src/model/fem_coarsening.hpp).
+    if (scene.fem_coarsening > 1) state.system->tie_nodes(tie_coarse_cells(model, scene, bc.fixed, bc.loads, comm));
+    stretch = stretch_input(model, families, rows.columns);
+    if (softening) softening.emplace(SofteningModel{model, families, rows, *state.system, stretch, *law, history});
+    all_bonds = families.bonds;
+    reuse.fresh_iterations = -1;  // a new matrix: a new preconditioner
+    step.pd_added += added;
+    out.pd_added += added;
+    ++out.growths;
+    return added;
+  };
   for (size_t k = 0; k < factors.size() && out.stop.empty(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const double lambda = factors[k];
@@ -248,44 +272,58 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     if (softening) {
       // Bonds soften: the step is one Newton solve (src/app/softening_step.hpp).
       // Newton stalls where the crack runs: bisect the increment, and at the smallest
-      // one end the step by rounds at the fixed load.
-      const bool smallest = !(lambda - solved_lambda > min_increment);
-      const SofteningStepReport r =
-          solve_softening_step(*softening, solver, fixed, value, loads, u, spec.max_rounds,
-                               spec.softening->tolerance, smallest, reuse, comm);
-      out.relaxation_rounds += r.relaxation_rounds;
-      if (r.relaxed) ++out.relaxed_steps;
-      step.iterations += r.iterations;
-      step.setups += r.setups;
-      step.rounds = r.newton_iterations;
-      out.last_solve = r.last_solve;
-      out.newton_iterations += r.newton_iterations;
-      if (!r.converged) {
-        Kokkos::deep_copy(u, converged);
-        restore_softening_state(*softening, u, comm);
-        const double mid = 0.5 * (solved_lambda + lambda);
-        if (!r.linear_failure && !smallest) {
-          factors.insert(factors.begin() + std::ptrdiff_t(k), mid);
-          ++out.bisections;
-          --k;  // the loop's ++k comes back to the new factor (k wraps at 0 and back: unsigned)
-          continue;
+      // one end the step by rounds at the fixed load. Where the PD region grows, the
+      // load is solved again on the new model (no bisection then: the load is the one
+      // just solved).
+      bool regrown = false, bisected = false;
+      do {
+        const bool smallest = regrown || !(lambda - solved_lambda > min_increment);
+        const SofteningStepReport r =
+            solve_softening_step(*softening, solver, fixed, value, loads, u, spec.max_rounds,
+                                 spec.softening->tolerance, smallest, reuse, comm);
+        out.relaxation_rounds += r.relaxation_rounds;
+        if (r.relaxed) ++out.relaxed_steps;
+        step.iterations += r.iterations;
+        step.setups += r.setups;
+        step.rounds += r.newton_iterations;
+        out.last_solve = r.last_solve;
+        out.newton_iterations += r.newton_iterations;
+        if (!r.converged) {
+          Kokkos::deep_copy(u, converged);
+          restore_softening_state(*softening, u, comm);
+          if (!r.linear_failure && !smallest) {
+            factors.insert(factors.begin() + std::ptrdiff_t(k), 0.5 * (solved_lambda + lambda));
+            ++out.bisections;
+            bisected = true;
+            break;
+          }
+          solve_failed = true;
+          out.failed = r.linear_failure && have_solution;  // a body come apart; not a Newton stall
+          out.stop = "load factor " + std::to_string(lambda) + ": " + r.why;
+          break;
         }
-        solve_failed = true;
-        out.failed = r.linear_failure && have_solution;  // a body come apart; not a Newton stall
-        out.stop = "load factor " + std::to_string(lambda) + ": " + r.why;
-      } else {
         have_solution = true;
         solved_lambda = lambda;
-        step.broken_step = r.broken;
+        step.broken_step += r.broken;
         broken_total += r.broken;
         out.softening_bonds = r.softening;
         rise = 0;
         first_stored = 0;
-        // Damage at the transition: bonds with a FEM end (which never soften) past s_peak.
         stretch.u_col = state.system->to_columns(u);
+        // Elements strained towards the peak stretch (bonds soften past it) turn PD.
+        regrown = spec.grow_pd && grow(spec.grow_pd->strain * softening->law.s_peak, step) > 0;
+        if (regrown) {
+          Kokkos::deep_copy(converged, u);  // the state to fall back on, on the new model
+          continue;
+        }
+        // Damage at the transition: bonds with a FEM end (which never soften) past s_peak.
         if (!out.reached_fem &&
             max_over_ranks(pd::peak_stretch_ratio(stretch, softening->law.s_peak).fem_end, comm) >= 1.0)
           out.reached_fem = true, out.reached_fem_step = step.step;
+      } while (regrown);
+      if (bisected) {
+        --k;  // the loop's ++k comes back to the new factor (k wraps at 0 and back: unsigned)
+        continue;
       }
     } else {
       while (true) {
@@ -346,22 +384,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
               continue;
             }
           }
-          const std::vector<long long> seeds = strained_fem_nodes(model, rows.columns, stretch.u_col, limit);
-          const long long added = grow_pd_region(model, seeds, spec.grow_pd->margin * model.delta, comm);
-          if (added > 0) {
-            families = build_families(model, comm, &families);
-            rows = assemble_coupled_rows(rows_input(model, families));
-            state.system = std::make_unique<LinearSystem>(comm, dim, model.num_nodes(), rows);
-            // Coarse elements: the blocks the region grew near turn fine again. K has every
-            // fine row, so that is new ties alone (src/model/fem_coarsening.hpp).
-            if (scene.fem_coarsening > 1)
-              state.system->tie_nodes(tie_coarse_cells(model, scene, bc.fixed, bc.loads, comm));
-            stretch = stretch_input(model, families, rows.columns);
-            all_bonds = families.bonds;
-            reuse.fresh_iterations = -1;  // a new matrix: a new preconditioner
-            step.pd_added += added;
-            out.pd_added += added;
-            ++out.growths;
+          if (grow(limit, step) > 0) {
             energy_reference = false;  // the potential of another operator
             continue;
           }

@@ -40,7 +40,8 @@ std::vector<long long> strained_fem_nodes(const Model& model, const ColumnLayout
   return out;
 }
 
-long long grow_pd_region(Model& model, const std::vector<long long>& seeds, double radius, MPI_Comm comm) {
+long long grow_pd_region(Model& model, const std::vector<long long>& seeds, double radius,
+                         const std::vector<Box>& exclude, MPI_Comm comm) {
   // Every rank needs every seed: its window holds flags of its neighbours' nodes.
   const int size = mpi_size(comm);
   const int mine = int(seeds.size());
@@ -57,6 +58,12 @@ long long grow_pd_region(Model& model, const std::vector<long long>& seeds, doub
   const double r_cells = radius / grid.dx;
   const GO R = GO(std::floor(r_cells + kOnGridTolerance));
   const double r2 = (r_cells + kOnGridTolerance) * (r_cells + kOnGridTolerance);
+  const double tol = region_tolerance(grid);
+  auto excluded = [&](GO g) {
+    for (const Box& b : exclude)
+      if (box_contains(b, grid.dim, grid.x(g), grid.y(g), tol, grid.z(g))) return true;
+    return false;
+  };
   for (long long s : all) {
     const GO i = grid.ix(s), j = grid.iy(s), k = grid.iz(s);
     const GO dj_max = grid.dim >= 2 ? R : 0, dk_max = grid.dim == 3 ? R : 0;
@@ -65,7 +72,7 @@ long long grow_pd_region(Model& model, const std::vector<long long>& seeds, doub
         for (GO di = -R; di <= R; ++di) {
           if (double(di * di + dj * dj + dk * dk) > r2 || !grid.inside(i + di, j + dj, k + dk)) continue;
           const GO g = grid.node(i + di, j + dj, k + dk);
-          if (g >= lo && g < hi) flags(size_t(g - lo)) = 1;
+          if (g >= lo && g < hi && !excluded(g)) flags(size_t(g - lo)) = 1;
         }
   }
   Kokkos::deep_copy(model.regions.flags, flags);

@@ -20,9 +20,11 @@ namespace fempd {
 std::vector<long long> strained_fem_nodes(const Model& model, const ColumnLayout& columns,
                                           const DeviceView<const double*>& u_col, double limit);
 
-// Every node within `radius` of a seed (any rank's) becomes PD; the flags of every
-// rank's window and the model's counts follow (classify_nodes). Returns the number
-// of nodes that became PD, the same on every rank. Collective.
-long long grow_pd_region(Model& model, const std::vector<long long>& seeds, double radius, MPI_Comm comm);
+// Every node within `radius` of a seed (any rank's) becomes PD, unless it lies in
+// one of the `exclude` boxes (boundaries included, region_tolerance); the flags of
+// every rank's window and the model's counts follow (classify_nodes). Returns the
+// number of nodes that became PD, the same on every rank. Collective.
+long long grow_pd_region(Model& model, const std::vector<long long>& seeds, double radius,
+                         const std::vector<Box>& exclude, MPI_Comm comm);
 
 }  // namespace fempd

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "kokkos_kernels/bond_softening.hpp"
+#include "kokkos_kernels/softening_law.hpp"
 
 namespace fempd {
 
@@ -75,11 +75,15 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                     : " (warning: bonds with a FEM end were stretched past s0 and kept: widen regions.pd, or let "
                       "it grow with fracture.grow_pd)");
   if (res.fracture && scene.fracture->softening) {
-    const pd::SofteningLaw law = pd::softening_law(scene.fracture->critical_stretch, scene.fracture->softening->peak_stretch);
-    std::printf("fracture: softening bonds (peak stretch %.6g, broken at %.6g): %lld Newton iterations, %d "
+    const pd::SofteningLaw& law = scene.fracture->softening->law;
+    char kink[96] = "";
+    if (law.bilinear())
+      std::snprintf(kink, sizeof kink, ", kink at %.6g with %.3g of the peak force", law.s_kink,
+                    law.f_kink / law.s_peak);
+    std::printf("fracture: softening bonds (peak stretch %.6g%s, broken at %.6g): %lld Newton iterations, %d "
                 "bisected step(s), %d step(s) ended by %lld rounds at a fixed load; %lld bonds softening at the "
                 "end\n",
-                law.s_peak, law.s_final, res.fracture->newton_iterations, res.fracture->bisections,
+                law.s_peak, kink, law.s_final, res.fracture->newton_iterations, res.fracture->bisections,
                 res.fracture->relaxed_steps, res.fracture->relaxation_rounds, res.fracture->softening_bonds);
   }
   if (res.fracture && res.fracture->growths > 0)

@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/mpi_utils.hpp"
-#include "kokkos_kernels/bond_softening.hpp"
+#include "kokkos_kernels/softening_law.hpp"
 #include "output/node_table.hpp"
 
 namespace fempd {
@@ -77,10 +77,14 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                      {"damage_reached_fem_step", fr.reached_fem_step > 0 ? json(fr.reached_fem_step) : json(nullptr)},
                      {"pd_nodes_added", fr.pd_added},
                      {"region_growths", fr.growths},
-                     {"softening", spec.softening ? json({{"peak_stretch", spec.softening->peak_stretch},
-                                                          {"final_stretch", pd::softening_law(spec.critical_stretch,
-                                                                                              spec.softening->peak_stretch)
-                                                                                .s_final},
+                     {"softening", spec.softening ? json({{"peak_stretch", spec.softening->law.s_peak},
+                                                          {"final_stretch", spec.softening->law.s_final},
+                                                          {"shape", spec.softening->law.bilinear() ? "bilinear" : "linear"},
+                                                          {"kink", spec.softening->law.bilinear()
+                                                                       ? json({{"stretch", spec.softening->law.s_kink},
+                                                                               {"force_over_peak",
+                                                                                spec.softening->shape.kink_force}})
+                                                                       : json(nullptr)},
                                                           {"tolerance", spec.softening->tolerance},
                                                           {"newton_iterations", fr.newton_iterations},
                                                           {"softening_bonds", fr.softening_bonds},

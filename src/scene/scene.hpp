@@ -13,6 +13,7 @@
 #include "kokkos_kernels/bond_law.hpp"
 #include "kokkos_kernels/grid.hpp"
 #include "kokkos_kernels/partial_volume.hpp"
+#include "kokkos_kernels/softening_law.hpp"
 #include "linalg/solver_spec.hpp"
 #include "scene/expression.hpp"
 
@@ -124,18 +125,23 @@ struct FractureSpec {
   double round_tolerance = 0;
   // The PD region grows where finite elements strain towards s0
   // (src/model/region_growth.hpp): cells whose largest principal strain reaches
-  // `strain` s0 turn their nodes PD, with every node within `margin` horizons of them.
+  // `strain` s0 turn their nodes PD, with every node within `margin` horizons of them
+  // (with softening bonds: `strain` times the peak stretch, where bonds begin to soften).
   struct Growth {
     double strain = 0.5;
     double margin = 2.0;
+    // Nodes in these boxes stay FEM: supports, say, where PD nodes with half a family
+    // at a clamped edge would fail first (docs/fracture.md, "A PD region that grows").
+    std::vector<Box> exclude;
   };
   std::optional<Growth> grow_pd;
-  // fracture.softening (kokkos_kernels/bond_softening.hpp): a bond's force falls
-  // linearly from peak_stretch to zero at critical_stretch^2 / peak_stretch instead of
+  // fracture.softening (kokkos_kernels/softening_law.hpp): a bond's force falls
+  // from its peak stretch to zero along a linear or bilinear branch instead of
   // snapping at critical_stretch (the same work of separation); each load step is
   // then a Newton solve to `tolerance` (src/app/softening_step.hpp).
   struct Softening {
-    double peak_stretch = 0;   // < critical_stretch
+    pd::SofteningShape shape;  // as the scene gave it (linear unless fracture.softening.shape)
+    pd::SofteningLaw law;      // from critical_stretch, the peak stretch and the shape
     double tolerance = 1e-6;   // ||free residual|| / ||K u||
     // A step whose Newton solve stalls is bisected while its increment exceeds the
     // scene's smallest over this.

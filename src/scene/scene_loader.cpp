@@ -476,19 +476,18 @@ std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
 }
 
 // fracture.softening: {strength: f_t} (the peak stretch f_t / E, the stretch of a
-// bond along a uniaxial stress f_t) or {ratio: k} (s_final / s_peak = k, so s_peak =
-// s0 / sqrt(k)); tolerance of the Newton solves. Bond-based only: a state-based
-// bond's force depends on its neighbours' through the dilatation, and its tangent
-// is not a factor per bond (kokkos_kernels/bond_softening.hpp).
+// bond along a uniaxial stress f_t) or {ratio: k} (s_final / s_peak = k); the
+// branch's shape: linear, or bilinear with its kink at kink_stretch of the branch and
+// kink_force of the peak force (Petersson's 2/9 and 1/3 unless given); tolerance of
+// the Newton solves. Bond-based only: a state-based bond's force depends on its
+// neighbours' through the dilatation, and its tangent is not a factor per bond
+// (kokkos_kernels/bond_softening.hpp).
 FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene, const FractureSpec& spec) {
   if (!node.is_map())
     throw Error("scene key 'fracture.softening': must be a map, e.g. {strength: 2.7} or {ratio: 10}");
   if (scene.peridynamics->model == PeridynamicsSpec::Model::Lps)
     throw Error("scene key 'fracture.softening': bond-based PD only (peridynamics.model: bond); a state-based "
                 "bond's tangent couples it to its neighbours' dilatations");
-  if (spec.grow_pd)
-    throw Error("scene key 'fracture.softening': not with fracture.grow_pd (a growing region would rebuild the "
-                "families and lose the bonds' softening history)");
   if (spec.rule != FractureSpec::Break::All)
     throw Error("scene key 'fracture.softening': bonds soften rather than break one at a time; "
                 "fracture.break: most_stretched does not apply");
@@ -497,15 +496,36 @@ FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene
     throw Error("scene key 'fracture.softening': give exactly one of 'strength' (the tensile strength, a stress) "
                 "or 'ratio' (the stretch at which a bond is broken over its peak stretch, > 1)");
   FractureSpec::Softening soft;
+  const std::string shape = lower(node.text_or("shape", "linear"));
+  if (shape == "bilinear") {
+    soft.shape = {2.0 / 9.0, 1.0 / 3.0};
+    soft.shape.kink_stretch = node.number_or("kink_stretch", soft.shape.kink_stretch);
+    if (!(soft.shape.kink_stretch > 0 && soft.shape.kink_stretch < 1))
+      throw Error("scene key 'fracture.softening.kink_stretch': where the kink lies on the softening branch, as a "
+                  "fraction of the way from the peak stretch to the stretch that breaks the bond; must lie in "
+                  "(0, 1), got " + format_number(soft.shape.kink_stretch));
+    soft.shape.kink_force = node.number_or("kink_force", soft.shape.kink_force);
+    if (!(soft.shape.kink_force > 0 && soft.shape.kink_force < 1))
+      throw Error("scene key 'fracture.softening.kink_force': the force at the kink over the peak force; must lie "
+                  "in (0, 1), got " + format_number(soft.shape.kink_force));
+  } else if (shape == "linear") {
+    for (const char* key : {"kink_stretch", "kink_force"})
+      if (node.has(key))
+        throw Error(std::string("scene key 'fracture.softening.") + key +
+                    "': a kink belongs to a bilinear branch; add shape: bilinear");
+  } else {
+    throw Error("scene key 'fracture.softening.shape': must be 'linear' or 'bilinear', got '" + brief(shape) + "'");
+  }
   const double s0 = spec.critical_stretch;
+  double peak = 0;
   if (by_strength) {
     const double ft = node.number("strength");
     if (!(ft > 0) || !std::isfinite(ft))
       throw Error("scene key 'fracture.softening.strength': must be a positive number, got " + format_number(ft));
-    soft.peak_stretch = ft / scene.material.E;
-    if (!(soft.peak_stretch < s0))
+    peak = ft / scene.material.E;
+    if (!(peak < s0))
       throw Error("scene key 'fracture.softening.strength': " + format_number(ft) + " gives a peak stretch " +
-                  format_number(soft.peak_stretch) + " (strength / E) at or above the brittle bond's s0 = " +
+                  format_number(peak) + " (strength / E) at or above the brittle bond's s0 = " +
                   format_number(s0) + " at this horizon, so no softening branch has the work of separation G0; "
                   "lower the strength or the horizon (s0 grows as 1 / sqrt(delta))");
   } else {
@@ -513,8 +533,9 @@ FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene
     if (!(k > 1 && k <= 1e6))
       throw Error("scene key 'fracture.softening.ratio': the broken bond's stretch over its peak stretch must "
                   "lie in (1, 1e6], got " + format_number(k));
-    soft.peak_stretch = s0 / std::sqrt(k);
+    peak = pd::peak_stretch_for_ratio(s0, k, soft.shape);
   }
+  soft.law = pd::softening_law(s0, peak, soft.shape);
   soft.max_bisection = node.number_or("max_bisection", soft.max_bisection);
   if (!(soft.max_bisection >= 1 && soft.max_bisection <= 1e9))
     throw Error("scene key 'fracture.softening.max_bisection': how many times finer than the smallest load step "
@@ -635,12 +656,19 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     FractureSpec::Growth grow;
     grow.strain = g->number_or("strain", grow.strain);
     if (!(grow.strain > 0 && grow.strain <= 1))
-      throw Error("scene key 'fracture.grow_pd.strain': the share of the critical stretch at which a finite "
-                  "element turns PD must lie in (0, 1], got " + format_number(grow.strain));
+      throw Error("scene key 'fracture.grow_pd.strain': the share of the critical stretch (of the peak "
+                  "stretch with fracture.softening) at which a finite element turns PD must lie in (0, 1], got " + format_number(grow.strain));
     grow.margin = g->number_or("margin", grow.margin);
     if (!(grow.margin > 0 && grow.margin <= 100))
       throw Error("scene key 'fracture.grow_pd.margin': the horizons around a strained element that turn PD "
                   "with it must lie in (0, 100], got " + format_number(grow.margin));
+    if (const auto ex = g->optional_child("exclude")) {
+      if (!ex->is_sequence())
+        throw Error("scene key 'fracture.grow_pd.exclude': expected a list of boxes where the PD region may not "
+                    "grow, e.g. [{x: [0, 250], y: [0, 50]}]");
+      for (size_t i = 0; i < ex->size(); ++i)
+        grow.exclude.push_back(read_box_inside(ex->element(i), scene.domain, "box kept FEM"));
+    }
     spec.grow_pd = grow;
   }
   if (const auto soft = f->optional_child("softening")) spec.softening = read_softening(*soft, scene, spec);

@@ -9,7 +9,8 @@
 // - every fully broken bond dissipated its work of separation, the brittle bond's, and
 //   the crack area counts those bonds as a straight cut would (pd::cut_bond_measure),
 //   so the dissipated energy is at least G0 times the new crack area;
-// and the run's own figures, measured (9.60 kN at 0.18 mm; brittle 14.39 kN).
+// and the run's own figures, measured (9.60 kN at 0.18 mm; brittle 14.39 kN); then
+// Petersson's bilinear branch against the linear one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,6 +94,85 @@ TEST(FractureSoftening, LPanelSoftensFromThePeakStretchAndDissipatesAtLeastG0Per
   ASSERT_FALSE(highest.empty());
   EXPECT_LE(highest.begin()->first, 90.0);  // measured 70: the last 70 mm hold softened, not broken, bonds
   for (double x = highest.begin()->first; x <= 250; x += 10) EXPECT_TRUE(highest.count(x)) << "gap at x = " << x;
+}
+
+// Petersson's bilinear branch (bonds = bilinear: the kink at 2/9 of the branch with a
+// third of the peak force) against the linear one, both from the same peak stretch:
+// - they are the same model until a bond passes s_peak, so the histories agree up to
+//   the step before the first that dissipates, and that step is the same;
+// - every broken bond dissipated the brittle bond's work, so D >= G0 x new crack area;
+// - the bilinear branch falls faster at first: the peak is lower;
+// and the measured figures: the peak, and a tail that carries more load (the branch
+// reaches 1.8 times as far).
+TEST(FractureSoftening, LPanelBilinearBranchLowersThePeakAndLengthensTheTail) {
+  const RunResult lin =
+      testkit::run_file_quiet("inputs/lpanel2d_winkler.yaml", coarse({"parameters.bonds=softening"}));
+  const RunResult bil =
+      testkit::run_file_quiet("inputs/lpanel2d_winkler.yaml", coarse({"parameters.bonds=bilinear"}));
+  ASSERT_TRUE(lin.fracture && bil.fracture);
+  const FractureResult &a = *lin.fracture, &b = *bil.fracture;
+  size_t ka = 0, kb = 0;
+  while (ka < a.history.size() && !(dissipated(a.history[ka]) > 1e-9 * a.history[ka].stored_energy)) ++ka;
+  while (kb < b.history.size() && !(dissipated(b.history[kb]) > 1e-9 * b.history[kb].stored_energy)) ++kb;
+  ASSERT_GT(ka, 0u);
+  ASSERT_LT(kb, b.history.size());
+  EXPECT_EQ(kb, ka);
+  for (size_t k = 0; k < ka; ++k)
+    EXPECT_NEAR(b.history[k].load_measure, a.history[k].load_measure, 1e-9 * std::fabs(a.history[k].load_measure))
+        << "step " << k + 1;
+  for (size_t k = 1; k < b.history.size(); ++k)
+    EXPECT_GE(dissipated(b.history[k]) - dissipated(b.history[k - 1]), -1e-9 * b.history[k].stored_energy)
+        << "step " << b.history[k].step;
+  ASSERT_GT(b.new_crack_area, 0.0);
+  EXPECT_GE(b.dissipated / (0.089 * b.new_crack_area), 1.0);
+  EXPECT_LT(b.peak_load, a.peak_load);
+  // Measured: 8.49 kN against 9.60 (the experiment's 7.22), and at 0.55 mm (load
+  // factor 0.6875) 0.91 kN against 0.73 (the experiment's 2.2).
+  EXPECT_NEAR(b.peak_load, 8492.8, 0.01 * 8492.8);
+  auto load_at = [](const FractureResult& r, double factor) {
+    for (const LoadStep& s : r.history)
+      if (std::fabs(s.load_factor - factor) < 1e-12) return s.load_measure;
+    return std::nan("");
+  };
+  EXPECT_GT(load_at(b, 0.6875), 1.15 * load_at(a, 0.6875));
+}
+
+// A PD region that grows (model = grow: PD at first only in a 60 x 60 mm box at the
+// corner) with softening bonds, kept off the support and the load point
+// (fracture.grow_pd.exclude), against the box of the coupled run. Each growth carries
+// the bonds' largest stretches into the new families (pd::carry_bond_history), so
+// - damage never heals: the dissipated energy never falls from one step to the next
+//   on the same model (a step where the region grew measures its stored energy with
+//   another operator: PD rows where there were elements);
+// - every broken bond dissipated its work: D >= G0 x new crack area;
+// - the crack and its peak are the box's (measured: 9.63 kN against 9.60, 0.29 %;
+//   1 100 bonds broken against 1 096), from fewer PD nodes at the peak.
+TEST(FractureSoftening, LPanelGrowingRegionWithSofteningBondsFindsTheBoxesPeak) {
+  const RunResult box =
+      testkit::run_file_quiet("inputs/lpanel2d_winkler.yaml", coarse({"parameters.bonds=softening"}));
+  const RunResult grow = testkit::run_file_quiet(
+      "inputs/lpanel2d_winkler.yaml",
+      coarse({"parameters.bonds=softening", "parameters.model=grow",
+              "fracture.grow_pd={strain: 0.5, margin: 2, exclude: [{x: [0, 250], y: [0, 60]}, "
+              "{x: [380, 500], y: [250, 500]}]}"}));
+  ASSERT_TRUE(box.fracture && grow.fracture);
+  const FractureResult &a = *box.fracture, &b = *grow.fracture;
+  EXPECT_GT(b.growths, 1);
+  EXPECT_GT(b.pd_added, 0);
+  int same_model = 0;
+  for (size_t k = 1; k < b.history.size(); ++k) {
+    if (b.history[k].pd_nodes != b.history[k - 1].pd_nodes) continue;
+    ++same_model;
+    EXPECT_GE(dissipated(b.history[k]) - dissipated(b.history[k - 1]), -1e-9 * b.history[k].stored_energy)
+        << "step " << b.history[k].step;
+  }
+  EXPECT_GT(same_model, 60);
+  ASSERT_GT(b.new_crack_area, 0.0);
+  EXPECT_GE(b.dissipated / (0.089 * b.new_crack_area), 1.0);
+  EXPECT_NEAR(b.peak_load / a.peak_load, 1.0, 0.01);
+  EXPECT_NEAR(double(grow.broken_bonds) / double(box.broken_bonds), 1.0, 0.02);
+  // The region at the peak was smaller than the box: it grew with the crack.
+  EXPECT_LT(b.history[size_t(b.peak_step - 1)].pd_nodes, box.pd_nodes);
 }
 
 // The stable strip (inputs/strip2d_stable_crack.yaml, dx = 0.1) with steep softening

@@ -1,7 +1,6 @@
-// The softening bond (kokkos_kernels/bond_softening.hpp). The law against its
-// definition: continuous, its tangent the derivative of its force, its work of
-// separation the brittle bond's 1/2 s0^2. The factors on a 3D grid half PD: the
-// tangent rows applied to du equal the central difference of the secant forces
+// The softening bond's factors (kokkos_kernels/bond_softening.hpp; the law itself:
+// test_softening_law.cpp). On a 3D grid half PD, for a linear branch and a bilinear
+// one: the tangent rows applied to du equal the central difference of the secant forces
 // K_s(u) u (what Newton needs of them, src/app/softening_step.cpp), with bonds on
 // every branch; bonds with a FEM end keep their factor; a commit is irreversible.
 #include <gtest/gtest.h>
@@ -11,49 +10,11 @@
 
 #include "kokkos_kernels/bond_softening.hpp"
 #include "kokkos_kernels/bond_state.hpp"
-#include "kokkos_kernels/kernel_error.hpp"
+#include "hand_lists.hpp"
 #include "rows_3d_support.hpp"
 
 namespace fempd::test3d {
 namespace {
-
-TEST(BondSoftening, LawIsContinuousItsTangentIsTheDerivativeAndItsWorkIsTheBrittleBonds) {
-  const double s0 = 1.0e-3;
-  const pd::SofteningLaw law = pd::softening_law(s0, 2.5e-4);
-  EXPECT_DOUBLE_EQ(law.s_final, 4.0e-3);  // s0^2 / s_peak
-  // The force on first loading (kappa = s) by its definition: c s up to s_peak, then a
-  // line to 0 at s_final.
-  auto by_hand = [&](double s) {
-    return s <= law.s_peak ? s : s < law.s_final ? law.s_peak * (law.s_final - s) / (law.s_final - law.s_peak) : 0.0;
-  };
-  for (double s : {-1e-3, 0.0, 1e-4, 2.5e-4, 1e-3, 3.9e-3, 4e-3, 5e-3})
-    EXPECT_NEAR(law.force(s, s), by_hand(s), 1e-18) << "s = " << s;
-  // Tangent = derivative: on the loading branch (kappa below s), and unloading from
-  // kappa = 2e-3 (secant to the origin), by central differences away from the kinks.
-  const double h = 1e-9;
-  for (double s : {1e-4, 5e-4, 2e-3, 3.5e-3}) {
-    const double fd = (law.force(s + h, s + h) - law.force(s - h, s - h)) / (2 * h);
-    EXPECT_NEAR(law.tangent(s, s - 2 * h), fd, 1e-6) << "loading at s = " << s;
-  }
-  for (double s : {-1e-3, 5e-4, 1.5e-3}) {
-    const double fd = (law.force(s + h, 2e-3) - law.force(s - h, 2e-3)) / (2 * h);
-    EXPECT_NEAR(law.tangent(s, 2e-3), fd, 1e-6) << "unloading at s = " << s;
-    EXPECT_NEAR(law.secant(2e-3), fd, 1e-6);
-  }
-  EXPECT_LT(law.tangent(1e-3, 0.0), 0.0);  // softening
-  EXPECT_EQ(law.tangent(5e-3, 0.0), 0.0);  // broken
-  // Work of separation: the trapezoid rule is exact on a piecewise-linear force whose
-  // kinks (s_peak, s_final) are nodes of the partition.
-  const int n = 16000;  // s_final / n = 2.5e-7: s_peak is node 1000
-  double work = 0;
-  for (int k = 0; k < n; ++k) {
-    const double a = law.s_final * k / n, b = law.s_final * (k + 1) / n;
-    work += 0.5 * (law.force(a, a) + law.force(b, b)) * (b - a);
-  }
-  EXPECT_NEAR(work, 0.5 * s0 * s0, 1e-12 * s0 * s0);
-  EXPECT_THROW(pd::softening_law(s0, s0), KernelError);
-  EXPECT_THROW(pd::softening_law(s0, 0.0), KernelError);
-}
 
 // x < 0 PD, the rest FEM: bonds with a FEM end exist on the PD side's edge.
 bool left_half(GO i, GO, GO) { return i < 5; }
@@ -74,7 +35,8 @@ void set_u(Fields& f, const std::function<double(GO, int)>& u) {
   f.in.u_col = to_device("test::u_col", u_col);
 }
 
-TEST(BondSoftening, TangentRowsAreTheDerivativeOfTheSecantForces) {
+// The tangent rows of `law` against the central difference of its secant forces.
+void check_tangent_rows(const pd::SofteningLaw& law) {
   Fields f{make_problem(9, 7, 6, 2.0, true, left_half), {}, {}, {}};
   Problem3D& p = f.p;
   const GridDesc& g = p.grid;
@@ -103,7 +65,6 @@ TEST(BondSoftening, TangentRowsAreTheDerivativeOfTheSecantForces) {
   auto du = [&](GO n, int c) {
     return 1e-3 * std::sin(1.0 + 3.0 * double(n) + double(c));
   };
-  const pd::SofteningLaw law{3e-4, 1.2e-3};
   set_u(f, u1);
   pd::set_softening_factors(f.in, law, history, pd::SofteningFactor::Commit);
 
@@ -112,7 +73,8 @@ TEST(BondSoftening, TangentRowsAreTheDerivativeOfTheSecantForces) {
   set_u(f, u2);
   const auto off = to_host_vector(p.in.families.offsets);
   const auto nbr = to_host_vector(p.in.families.neighbor);
-  long long branch[4] = {0, 0, 0, 0};  // elastic, softening further, unloading from damage, broken
+  // elastic, softening further (before the kink), unloading from damage, broken, softening past the kink
+  long long branch[5] = {0, 0, 0, 0, 0};
   std::vector<bool> fem_end(nbr.size(), false);
   for (GO n = 0; n < p.own.count; ++n)
     for (size_t q = off[size_t(n)]; q < off[size_t(n) + 1]; ++q) {
@@ -125,9 +87,15 @@ TEST(BondSoftening, TangentRowsAreTheDerivativeOfTheSecantForces) {
       for (int c = 0; c < 3; ++c) s += d[c] * (u2(b, c) - u2(a, c));
       s /= r2;
       const double k = std::max(kappa[q], s);
-      branch[k >= law.s_final ? 3 : s > kappa[q] && s > law.s_peak ? 1 : kappa[q] > law.s_peak ? 2 : 0]++;
+      branch[k >= law.s_final                ? 3
+             : s > kappa[q] && s > law.s_peak ? (s < law.s_kink ? 1 : law.bilinear() ? 4 : 1)
+             : kappa[q] > law.s_peak          ? 2
+                                              : 0]++;
     }
-  for (int b = 0; b < 4; ++b) EXPECT_GT(sum_over_ranks(branch[b], MPI_COMM_WORLD), 10) << "branch " << b << ": " << branch[0] << " " << branch[1] << " " << branch[2] << " " << branch[3];
+  for (int b = 0; b < (law.bilinear() ? 5 : 4); ++b)
+    EXPECT_GT(sum_over_ranks(branch[b], MPI_COMM_WORLD), 10)
+        << "branch " << b << ": " << branch[0] << " " << branch[1] << " " << branch[2] << " " << branch[3] << " "
+        << branch[4];
 
   // f(v) = K_s(v) v; the tangent rows at u2 applied to du; the central difference.
   auto secant_force = [&](double t) {
@@ -176,6 +144,32 @@ TEST(BondSoftening, TangentRowsAreTheDerivativeOfTheSecantForces) {
   EXPECT_EQ(to_host_vector(p.in.families.factor), committed);
   for (size_t q = 0; q < committed.size(); ++q)
     if (!fem_end[q]) ASSERT_DOUBLE_EQ(committed[q], law.secant(kappa2[q])) << "bond " << q;
+}
+
+// The PD region grew (fracture.grow_pd with softening bonds): node 0 was PD and keeps
+// its bonds' largest stretches and base factors; node 1 was PD too, with no bonds
+// stretched; node 2 is new to the region: its bonds start unstretched, their built
+// factors their base. The new families' factors are those carry_bond_factors left.
+TEST(BondSoftening, AGrownRegionCarriesTheHistoryOfItsOldBonds) {
+  const auto list = testkit::hand_list;
+  const pd::NeighborList from = list({0, 2, 3, 3}, {5, 6, 7}, {0.25, 0.1, 1.0});
+  pd::BondHistory old;
+  old.kappa = to_device("test::kappa", std::vector<double>{1e-3, 2e-3, 0.0});
+  old.base = to_device("test::base", std::vector<double>{1.0, 0.2, 1.0});
+  pd::NeighborList to = list({0, 2, 3, 5}, {5, 6, 7, 8, 1}, {0.25, 0.1, 1.0, 0.9, 1.0});
+  const pd::BondHistory h = pd::carry_bond_history(from, old, to);
+  EXPECT_EQ(to_host_vector(h.kappa), (std::vector<double>{1e-3, 2e-3, 0.0, 0.0, 0.0}));
+  EXPECT_EQ(to_host_vector(h.base), (std::vector<double>{1.0, 0.2, 1.0, 0.9, 1.0}));
+}
+
+TEST(BondSoftening, TangentRowsAreTheDerivativeOfTheSecantForces) { check_tangent_rows(pd::SofteningLaw{3e-4, 1.2e-3}); }
+
+// The same with a kink: bonds soften on both segments at u2.
+TEST(BondSoftening, BilinearTangentRowsAreTheDerivativeOfTheSecantForces) {
+  pd::SofteningLaw law{3e-4, 1.4e-3};
+  law.s_kink = 6e-4;
+  law.f_kink = 1e-4;
+  check_tangent_rows(law);
 }
 
 }  // namespace

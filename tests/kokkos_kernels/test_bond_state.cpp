@@ -10,6 +10,7 @@
 #include "kokkos_kernels/host_vector.hpp"
 #include "core/mpi_utils.hpp"
 #include "model/model.hpp"
+#include "hand_lists.hpp"
 #include "test_support.hpp"
 
 using namespace fempd;
@@ -293,13 +294,7 @@ job: {type: imposed_displacement, displacement: {u: x}}
 // factors are copied; node 1's grew (a caller's error) and is counted and left as
 // built; node 2 was FEM and keeps its new factors.
 TEST(BondState, CarriedFactorsCopyEqualFamiliesAndCountTheOthers) {
-  auto list = [](const std::vector<size_t>& off, const std::vector<GO>& nbr, const std::vector<double>& f) {
-    pd::NeighborList l;
-    l.offsets = to_device("test::offsets", off);
-    l.neighbor = to_device("test::neighbor", nbr);
-    l.factor = to_device("test::factor", f);
-    return l;
-  };
+  const auto list = testkit::hand_list;
   const pd::NeighborList from = list({0, 2, 3, 3}, {5, 6, 7}, {0.0, 0.5, 0.0});
   const pd::NeighborList to = list({0, 2, 4, 6}, {5, 6, 7, 8, 1, 3}, {1, 1, 1, 1, 1, 1});
   EXPECT_EQ(pd::carry_bond_factors(from, to), 1);

@@ -116,7 +116,7 @@ TEST(RegionGrowth, TurnsTheNodesWithinTheRadiusPdOnEveryWindow) {
   ASSERT_GT(expected_added, 20);
   const long long pd_before = p.model.pd_nodes, elements_before = p.model.elements;
 
-  const long long added = grow_pd_region(p.model, seeds, 0.6, testkit::world());
+  const long long added = grow_pd_region(p.model, seeds, 0.6, {}, testkit::world());
   EXPECT_EQ(added, expected_added);
   EXPECT_EQ(p.model.pd_nodes, pd_before + expected_added);
   EXPECT_EQ(p.model.fem_nodes + p.model.pd_nodes, grid.num_nodes());
@@ -132,7 +132,27 @@ TEST(RegionGrowth, TurnsTheNodesWithinTheRadiusPdOnEveryWindow) {
     EXPECT_EQ(flags[k] != 0, in_box(grid.x(g), grid.y(g)) || near_seed(grid.x(g), grid.y(g))) << "window node " << g;
   }
   // No seed anywhere: nothing changes.
-  EXPECT_EQ(grow_pd_region(p.model, {}, 0.6, testkit::world()), 0);
+  EXPECT_EQ(grow_pd_region(p.model, {}, 0.6, {}, testkit::world()), 0);
+}
+
+// The same seed with the nodes x >= 3.5 kept FEM (fracture.grow_pd.exclude): only the
+// nodes within the radius left of x = 3.5 turn PD, those on the box's edge staying FEM.
+TEST(RegionGrowth, ExcludedNodesStayFem) {
+  Coupled p(kPlate);
+  const GridDesc& grid = p.model.grid;
+  std::vector<long long> seeds;
+  if (mpi_rank(testkit::world()) == 0) seeds.push_back(grid.node(14, 4));  // (3.5, 1.0)
+  const std::vector<Box> exclude{{3.5, 4.0, 0.0, 2.0}};
+  auto turns = [&](double x, double y) { return std::hypot(x - 3.5, y - 1.0) <= 0.6 + 1e-9 && x < 3.5 - 1e-9; };
+  long long expected_added = 0;
+  for (GO g = 0; g < grid.num_nodes(); ++g) expected_added += turns(grid.x(g), grid.y(g)) && !in_box(grid.x(g), grid.y(g));
+  ASSERT_GT(expected_added, 5);
+  EXPECT_EQ(grow_pd_region(p.model, seeds, 0.6, exclude, testkit::world()), expected_added);
+  const std::vector<std::uint8_t> is_pd = to_host_vector<std::uint8_t>(p.model.owned_is_pd);
+  for (GO n = 0; n < p.model.owned.count; ++n) {
+    const GO g = p.model.owned.first + n;
+    EXPECT_EQ(is_pd[size_t(n)] != 0, in_box(grid.x(g), grid.y(g)) || turns(grid.x(g), grid.y(g))) << "node " << g;
+  }
 }
 
 // Broken bonds stay broken when the region grows: the old PD nodes' new families
@@ -148,7 +168,7 @@ TEST(RegionGrowth, NewFamiliesKeepTheOldBondsState) {
   }
   std::vector<long long> seeds;
   if (mpi_rank(testkit::world()) == 0) seeds.push_back(p.model.grid.node(14, 4));
-  ASSERT_GT(grow_pd_region(p.model, seeds, 0.6, testkit::world()), 0);
+  ASSERT_GT(grow_pd_region(p.model, seeds, 0.6, {}, testkit::world()), 0);
   const Families grown = build_families(p.model, testkit::world(), &old);
   EXPECT_GT(grown.bonds, old.bonds);
 
@@ -184,7 +204,7 @@ TEST(RegionGrowth, CorrectedFactorsOfAGrownRegionAreThoseOfItsFinalShape) {
   const Families old = build_families(p.model, testkit::world());
   std::vector<long long> seeds;
   if (mpi_rank(testkit::world()) == 0) seeds.push_back(p.model.grid.node(14, 4));
-  ASSERT_GT(grow_pd_region(p.model, seeds, 0.6, testkit::world()), 0);
+  ASSERT_GT(grow_pd_region(p.model, seeds, 0.6, {}, testkit::world()), 0);
   const Families grown = build_families(p.model, testkit::world(), &old);
   const Families fresh = build_families(p.model, testkit::world());
   const auto fg = to_host_vector<double>(grown.list.factor), ff = to_host_vector<double>(fresh.list.factor);
@@ -314,7 +334,7 @@ TEST(RegionGrowth3D, TurnsTheNodesWithinTheSphereOfTheRadiusPd) {
   for (GO n = 0; n < g.num_nodes(); ++n) expected_added += near_seed(n) && !in_block_box(g.x(n), g.y(n), g.z(n));
   EXPECT_EQ(expected_added, 19);  // offsets with |d| <= 1.6 cells: 1 + 6 + 12, all FEM
   const long long pd_before = b.model.pd_nodes;
-  EXPECT_EQ(grow_pd_region(b.model, seeds, 0.4, testkit::world()), expected_added);
+  EXPECT_EQ(grow_pd_region(b.model, seeds, 0.4, {}, testkit::world()), expected_added);
   EXPECT_EQ(b.model.pd_nodes, pd_before + expected_added);
   const std::vector<std::uint8_t> flags = to_host_vector<std::uint8_t>(b.model.regions.flags);
   for (size_t q = 0; q < flags.size(); ++q) {

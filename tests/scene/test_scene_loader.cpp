@@ -306,23 +306,42 @@ TEST(SceneLoader, FractureEnergyGivesTheCriticalStretchOfTheModel) {
 }
 
 // fracture.softening: the peak stretch from the strength (f_t / E) or the ratio
-// (s0 / sqrt(k)), the bonds' work of separation kept (s_peak s_final = s0^2, which the
-// kernel takes: kokkos_kernels/bond_softening.hpp), and the defaults.
+// (s0 / sqrt(k) for the linear branch, s0 / sqrt(1 + (k - 1)(t + psi)) for the
+// bilinear one), the law the kernels take (kokkos_kernels/softening_law.hpp), and the
+// defaults: linear; Petersson's kink (2/9 of the branch, 1/3 of the peak force).
 TEST(SceneLoader, SofteningTakesItsPeakStretchFromTheStrengthOrTheRatio) {
   SceneOptions o;
   o.overrides = {"material.E=2", "fracture.softening={strength: 0.005}"};
   const Scene a = testkit::scene_from(kFracture2d, o);
   ASSERT_TRUE(a.fracture && a.fracture->softening);
-  EXPECT_DOUBLE_EQ(a.fracture->softening->peak_stretch, 0.0025);
+  EXPECT_DOUBLE_EQ(a.fracture->softening->law.s_peak, 0.0025);
+  EXPECT_DOUBLE_EQ(a.fracture->softening->law.s_final, 0.01 * 0.01 / 0.0025);  // s0 = 0.01
+  EXPECT_FALSE(a.fracture->softening->law.bilinear());
   EXPECT_EQ(a.fracture->softening->tolerance, 1e-6);
   EXPECT_EQ(a.fracture->softening->max_bisection, 16);
   EXPECT_EQ(a.fracture->round_tolerance, 0.0);  // no breaking rounds to loosen
   o.overrides = {"fracture.softening={ratio: 16, tolerance: 1e-7, max_bisection: 8}"};
   const Scene b = testkit::scene_from(kFracture2d, o);
-  EXPECT_DOUBLE_EQ(b.fracture->softening->peak_stretch, 0.01 / 4);
+  EXPECT_DOUBLE_EQ(b.fracture->softening->law.s_peak, 0.01 / 4);
+  EXPECT_DOUBLE_EQ(b.fracture->softening->law.s_final, 0.04);
   EXPECT_EQ(b.fracture->softening->tolerance, 1e-7);
   EXPECT_EQ(b.fracture->softening->max_bisection, 8);
   EXPECT_FALSE(testkit::scene_from(kFracture2d).fracture->softening);
+  // Bilinear with Petersson's kink, t + psi = 5/9, at ratio k = 10: s_peak = s0 / sqrt(6),
+  // the kink 2/9 of the way to 10 s_peak with the force s_peak / 3.
+  o.overrides = {"fracture.softening={ratio: 10, shape: bilinear}"};
+  const pd::SofteningLaw c = testkit::scene_from(kFracture2d, o).fracture->softening->law;
+  EXPECT_TRUE(c.bilinear());
+  EXPECT_DOUBLE_EQ(c.s_peak, 0.01 / std::sqrt(6.0));
+  EXPECT_DOUBLE_EQ(c.s_final, 10 * c.s_peak);
+  EXPECT_DOUBLE_EQ(c.s_kink, c.s_peak + 2.0 / 9.0 * 9 * c.s_peak);
+  EXPECT_DOUBLE_EQ(c.f_kink, c.s_peak / 3);
+  o.overrides = {"material.E=2", "fracture.softening={strength: 0.005, shape: BiLinear, kink_stretch: 0.5, kink_force: 0.25}"};
+  const pd::SofteningLaw d = testkit::scene_from(kFracture2d, o).fracture->softening->law;
+  // s_final - s_peak = (s0^2 - s_peak^2) / (s_peak (t + psi)) = (1e-4 - 6.25e-6) / (0.0025 x 0.75) = 0.05
+  EXPECT_DOUBLE_EQ(d.s_final, 0.0025 + 0.05);
+  EXPECT_DOUBLE_EQ(d.s_kink, 0.0025 + 0.025);
+  EXPECT_DOUBLE_EQ(d.f_kink, 0.0025 / 4);
 }
 
 // `fracture.dissipation_ratio: measured` takes the R of the scene's lattice from the
@@ -510,8 +529,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"softening_tolerance", kFracture2d, {"fracture.softening={ratio: 4, tolerance: 0}"}, "'fracture.softening.tolerance': must lie in (0, 1), got 0"},
         BadScene{"softening_bisection", kFracture2d, {"fracture.softening={ratio: 4, max_bisection: 0.5}"}, "'fracture.softening.max_bisection'"},
         BadScene{"softening_lps", kFracture2d, {"fracture.softening={ratio: 4}", "peridynamics.model=lps"}, "'fracture.softening': bond-based PD only"},
-        BadScene{"softening_grow", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.grow_pd={}"}, "'fracture.softening': not with fracture.grow_pd"},
         BadScene{"softening_most_stretched", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.break=most_stretched"}, "fracture.break: most_stretched does not apply"},
+        BadScene{"softening_shape", kFracture2d, {"fracture.softening={ratio: 4, shape: exponential}"}, "'fracture.softening.shape': must be 'linear' or 'bilinear', got 'exponential'"},
+        BadScene{"softening_kink_linear", kFracture2d, {"fracture.softening={ratio: 4, kink_force: 0.5}"}, "'fracture.softening.kink_force': a kink belongs to a bilinear branch; add shape: bilinear"},
+        BadScene{"softening_kink_stretch", kFracture2d, {"fracture.softening={ratio: 4, shape: bilinear, kink_stretch: 1}"}, "'fracture.softening.kink_stretch': where the kink lies on the softening branch, as a fraction of the way from the peak stretch to the stretch that breaks the bond; must lie in (0, 1), got 1"},
+        BadScene{"softening_kink_force", kFracture2d, {"fracture.softening={ratio: 4, shape: bilinear, kink_force: 0}"}, "'fracture.softening.kink_force': the force at the kink over the peak force; must lie in (0, 1), got 0"},
         BadScene{"softening_round_tolerance", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.round_tolerance=1e-6"}, "'fracture.round_tolerance': softening bonds take Newton solves"},
         BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
         BadScene{"fracture_no_steps", replace(kFracture, ", load_steps: 4", ""), {}, "give exactly one of 'load_steps' (a count) or 'load_factors' (a list)"},
@@ -524,8 +546,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fracture_fraction", kFracture, {"fracture.failure_fraction=1.5"}, "'fracture.failure_fraction': must lie in (0, 1), got 1.5"},
         BadScene{"grow_pd_1d", kFracture, {"fracture.grow_pd={}"}, "'fracture.grow_pd': only in 2D and 3D scenes"},
         BadScene{"grow_pd_not_map", kFracture2d, {"fracture.grow_pd=yes"}, "'fracture.grow_pd': must be a map, e.g. {strain: 0.5, margin: 2}"},
-        BadScene{"grow_pd_strain_zero", kFracture2d, {"fracture.grow_pd={strain: 0}"}, "'fracture.grow_pd.strain': the share of the critical stretch at which a finite element turns PD must lie in (0, 1], got 0"},
-        BadScene{"grow_pd_strain_above_one", kFracture2d, {"fracture.grow_pd={strain: 1.5}"}, "'fracture.grow_pd.strain': the share of the critical stretch at which a finite element turns PD must lie in (0, 1], got 1.5"},
+        BadScene{"grow_pd_strain_zero", kFracture2d, {"fracture.grow_pd={strain: 0}"}, "'fracture.grow_pd.strain': the share of the critical stretch (of the peak stretch with fracture.softening) at which a finite element turns PD must lie in (0, 1], got 0"},
+        BadScene{"grow_pd_strain_above_one", kFracture2d, {"fracture.grow_pd={strain: 1.5}"}, "'fracture.grow_pd.strain': the share of the critical stretch (of the peak stretch with fracture.softening) at which a finite element turns PD must lie in (0, 1], got 1.5"},
+        BadScene{"grow_pd_exclude_not_list", kFracture2d, {"fracture.grow_pd={exclude: {x: [0, 1], y: [0, 1]}}"}, "'fracture.grow_pd.exclude': expected a list of boxes where the PD region may not grow"},
+        BadScene{"grow_pd_exclude_outside", kFracture2d, {"fracture.grow_pd={exclude: [{x: [0, 1], y: [0, 99]}]}"}, "'fracture.grow_pd.exclude[0]': the box kept FEM x in [0, 1], y in [0, 99] lies outside the domain"},
         BadScene{"grow_pd_margin", kFracture2d, {"fracture.grow_pd={margin: -1}"}, "'fracture.grow_pd.margin': the horizons around a strained element that turn PD with it must lie in (0, 100], got -1"},
         BadScene{"grow_pd_unknown_key", kFracture2d, {"fracture.grow_pd={strain: 0.5, margins: 2}"}, "fracture.grow_pd.margins"},
         BadScene{"round_tolerance_zero", kFracture, {"fracture.round_tolerance=0"}, "'fracture.round_tolerance': must lie in (0, 1), got 0"},
