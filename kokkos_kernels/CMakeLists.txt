@@ -4,7 +4,6 @@
 add_library(fempd_kernels STATIC
   bond_failure.cpp
   bond_softening.cpp
-  softening_law.cpp
   bond_state.cpp
   cell_list.cpp
   column_layout.cpp

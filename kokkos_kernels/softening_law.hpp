@@ -16,11 +16,16 @@
 // at which the stress vanishes) is the usual bilinear choice (docs/fracture.md,
 // "A softening bond law").
 //
-// Kept apart from the kernels that use it (bond_softening.hpp) so that the scene
-// (src/scene/scene.hpp) holds the law it read, and every reader of it takes the
-// same numbers.
+// Kept apart from the kernels that use it (bond_softening.hpp), and header-only, so
+// that the scene (src/scene/scene.hpp) holds the law it read, every reader of it
+// takes the same numbers, and the scene reader still builds alone (the fuzzer,
+// tests/fuzz/run_fuzz.sh, compiles src/scene/ without the kernels' library).
 #pragma once
 
+#include <cmath>
+#include <string>
+
+#include "kernel_error.hpp"
 #include "kokkos_types.hpp"
 
 namespace fempd::pd {
@@ -72,13 +77,38 @@ struct SofteningShape {
   bool linear() const { return kink_stretch == 0.0 && kink_force == 1.0; }
 };
 
+inline void check_softening_shape(const SofteningShape& shape) {
+  if (shape.linear()) return;
+  if (!(shape.kink_stretch > 0 && shape.kink_stretch < 1) || !(shape.kink_force > 0 && shape.kink_force < 1))
+    throw KernelError("a bilinear softening branch needs its kink's stretch and force fractions in (0, 1), got " +
+                      std::to_string(shape.kink_stretch) + " and " + std::to_string(shape.kink_force));
+}
+
 // The law for a brittle-equivalent s0 (same work of separation), a peak stretch
 // below it and a shape; KernelError unless 0 < s_peak < s0 and the shape is linear
 // or has both fractions in (0, 1).
-SofteningLaw softening_law(double s0, double s_peak, SofteningShape shape = {});
+inline SofteningLaw softening_law(double s0, double s_peak, SofteningShape shape = {}) {
+  if (!(s0 > 0) || !std::isfinite(s0) || !(s_peak > 0) || !(s_peak < s0))
+    throw KernelError("a softening bond needs 0 < s_peak < s0 (s0 the brittle bond's critical stretch), got s_peak = " +
+                      std::to_string(s_peak) + ", s0 = " + std::to_string(s0));
+  check_softening_shape(shape);
+  // The linear law as it was first written (s0^2 / s_peak), not through the general
+  // formula, whose round-off differs.
+  if (shape.linear()) return {s_peak, s0 * s0 / s_peak};
+  const double span = (s0 * s0 - s_peak * s_peak) / (s_peak * (shape.kink_stretch + shape.kink_force));
+  SofteningLaw law{s_peak, s_peak + span};
+  law.s_kink = s_peak + shape.kink_stretch * span;
+  law.f_kink = shape.kink_force * s_peak;
+  return law;
+}
 
 // The peak stretch whose law, of this shape, breaks a bond at k times it
 // (s_final = k s_peak, k > 1): s0 / sqrt(1 + (k - 1) (t + psi)), s0 / sqrt(k) when linear.
-double peak_stretch_for_ratio(double s0, double k, SofteningShape shape = {});
+inline double peak_stretch_for_ratio(double s0, double k, SofteningShape shape = {}) {
+  check_softening_shape(shape);
+  if (!(k > 1) || !std::isfinite(k))
+    throw KernelError("a softening bond breaks at more than its peak stretch; got the ratio " + std::to_string(k));
+  return shape.linear() ? s0 / std::sqrt(k) : s0 / std::sqrt(1.0 + (k - 1.0) * (shape.kink_stretch + shape.kink_force));
+}
 
 }  // namespace fempd::pd
