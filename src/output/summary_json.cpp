@@ -83,7 +83,7 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                                                           {"kink", spec.softening->law.bilinear()
                                                                        ? json({{"stretch", spec.softening->law.s_kink},
                                                                                {"force_over_peak",
-                                                                                spec.softening->shape.kink_force}})
+                                                                                spec.softening->law.f_kink / spec.softening->law.s_peak}})
                                                                        : json(nullptr)},
                                                           {"tolerance", spec.softening->tolerance},
                                                           {"newton_iterations", fr.newton_iterations},

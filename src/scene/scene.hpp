@@ -140,8 +140,7 @@ struct FractureSpec {
   // snapping at critical_stretch (the same work of separation); each load step is
   // then a Newton solve to `tolerance` (src/app/softening_step.hpp).
   struct Softening {
-    pd::SofteningShape shape;  // as the scene gave it (linear unless fracture.softening.shape)
-    pd::SofteningLaw law;      // from critical_stretch, the peak stretch and the shape
+    pd::SofteningLaw law;      // from critical_stretch, the peak stretch and the branch's shape
     double tolerance = 1e-6;   // ||free residual|| / ||K u||
     // A step whose Newton solve stalls is bisected while its increment exceeds the
     // scene's smallest over this.

@@ -496,25 +496,26 @@ FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene
     throw Error("scene key 'fracture.softening': give exactly one of 'strength' (the tensile strength, a stress) "
                 "or 'ratio' (the stretch at which a bond is broken over its peak stretch, > 1)");
   FractureSpec::Softening soft;
-  const std::string shape = lower(node.text_or("shape", "linear"));
-  if (shape == "bilinear") {
-    soft.shape = {2.0 / 9.0, 1.0 / 3.0};
-    soft.shape.kink_stretch = node.number_or("kink_stretch", soft.shape.kink_stretch);
-    if (!(soft.shape.kink_stretch > 0 && soft.shape.kink_stretch < 1))
+  const std::string shape_name = lower(node.text_or("shape", "linear"));
+  pd::SofteningShape shape;  // linear unless fracture.softening.shape says otherwise
+  if (shape_name == "bilinear") {
+    shape = {2.0 / 9.0, 1.0 / 3.0};
+    shape.kink_stretch = node.number_or("kink_stretch", shape.kink_stretch);
+    if (!(shape.kink_stretch > 0 && shape.kink_stretch < 1))
       throw Error("scene key 'fracture.softening.kink_stretch': where the kink lies on the softening branch, as a "
                   "fraction of the way from the peak stretch to the stretch that breaks the bond; must lie in "
-                  "(0, 1), got " + format_number(soft.shape.kink_stretch));
-    soft.shape.kink_force = node.number_or("kink_force", soft.shape.kink_force);
-    if (!(soft.shape.kink_force > 0 && soft.shape.kink_force < 1))
+                  "(0, 1), got " + format_number(shape.kink_stretch));
+    shape.kink_force = node.number_or("kink_force", shape.kink_force);
+    if (!(shape.kink_force > 0 && shape.kink_force < 1))
       throw Error("scene key 'fracture.softening.kink_force': the force at the kink over the peak force; must lie "
-                  "in (0, 1), got " + format_number(soft.shape.kink_force));
-  } else if (shape == "linear") {
+                  "in (0, 1), got " + format_number(shape.kink_force));
+  } else if (shape_name == "linear") {
     for (const char* key : {"kink_stretch", "kink_force"})
       if (node.has(key))
         throw Error(std::string("scene key 'fracture.softening.") + key +
                     "': a kink belongs to a bilinear branch; add shape: bilinear");
   } else {
-    throw Error("scene key 'fracture.softening.shape': must be 'linear' or 'bilinear', got '" + brief(shape) + "'");
+    throw Error("scene key 'fracture.softening.shape': must be 'linear' or 'bilinear', got '" + brief(shape_name) + "'");
   }
   const double s0 = spec.critical_stretch;
   double peak = 0;
@@ -533,9 +534,9 @@ FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene
     if (!(k > 1 && k <= 1e6))
       throw Error("scene key 'fracture.softening.ratio': the broken bond's stretch over its peak stretch must "
                   "lie in (1, 1e6], got " + format_number(k));
-    peak = pd::peak_stretch_for_ratio(s0, k, soft.shape);
+    peak = pd::peak_stretch_for_ratio(s0, k, shape);
   }
-  soft.law = pd::softening_law(s0, peak, soft.shape);
+  soft.law = pd::softening_law(s0, peak, shape);
   soft.max_bisection = node.number_or("max_bisection", soft.max_bisection);
   if (!(soft.max_bisection >= 1 && soft.max_bisection <= 1e9))
     throw Error("scene key 'fracture.softening.max_bisection': how many times finer than the smallest load step "
