@@ -34,6 +34,7 @@ BondHistory carry_bond_history(const NeighborList& from, const BondHistory& hist
 enum class SofteningFactor {
   Secant,   // base x secant(max(kappa, s)): the state u would leave (K_s: f = K_s u)
   Tangent,  // base x tangent(s, kappa): K_t, the derivative of K_s(u) u
+  LoadingTangent,  // base x loading_tangent(s, kappa): K_t with bonds at kappa loading on
   Commit,   // kappa <- max(kappa, s), then the secant: the step is over
   History,  // base x secant(kappa): the damage committed so far, whatever u is
 };
@@ -46,5 +47,18 @@ struct SofteningCounts {
 // keep their base factor.
 SofteningCounts set_softening_factors(const StretchInput& in, const SofteningLaw& law, const BondHistory& history,
                                       SofteningFactor what);
+
+// Where the bonds stand against their loading surface, the stretch past which a bond
+// dissipates: max(kappa, s_peak) (below it a bond is elastic or unloads along its
+// secant). Over this rank's softening-capable bonds (those set_softening_factors
+// sets) not yet broken, at the stretch in.u_col gives them:
+struct LoadingReach {
+  long long loading = 0;  // bonds at or past their surface and past s_peak (loading_tangent's branch)
+  // With a direction v_col: the smallest t with s(u + t v) = (1 + overshoot) x the
+  // surface over the bonds v stretches (stretch is linear in u); +infinity if none.
+  double reach = 0;
+};
+LoadingReach loading_reach(const StretchInput& in, const DeviceView<const double*>& v_col, const SofteningLaw& law,
+                           const BondHistory& history, double overshoot);
 
 }  // namespace fempd::pd

@@ -55,11 +55,19 @@ struct SofteningLaw {
   // softening branch when s passes both kappa and s_peak, the secant of
   // max(kappa, s) otherwise (unloading, reloading, elastic).
   KOKKOS_INLINE_FUNCTION double tangent(double s, double kappa) const {
-    if (s > kappa && s > s_peak) {
-      if (s < s_kink) return (f_kink - s_peak) / (s_kink - s_peak);
-      return s < s_final ? -f_kink / (s_final - s_kink) : 0.0;
-    }
-    return secant(kappa > s ? kappa : s);
+    return s > kappa && s > s_peak ? branch_slope(s) : secant(kappa > s ? kappa : s);
+  }
+  // The tangent of a bond that goes on loading from where it is: at s = kappa past
+  // the peak (a state just committed) the branch's slope, where tangent() takes the
+  // secant. The dissipation-controlled step (src/app/dissipation_step.hpp) predicts
+  // from such a state; along the secant alone no bond would dissipate.
+  KOKKOS_INLINE_FUNCTION double loading_tangent(double s, double kappa) const {
+    return s >= kappa && s > s_peak ? branch_slope(s) : secant(kappa > s ? kappa : s);
+  }
+  // df / ds over c on the softening branch, at s > s_peak.
+  KOKKOS_INLINE_FUNCTION double branch_slope(double s) const {
+    if (s < s_kink) return (f_kink - s_peak) / (s_kink - s_peak);
+    return s < s_final ? -f_kink / (s_final - s_kink) : 0.0;
   }
   // The force over c at stretch s after the largest stretch kappa (for tests: the
   // law itself, of which secant and tangent are the quotient and the derivative).

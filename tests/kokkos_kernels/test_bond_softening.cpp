@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <vector>
 
 #include "kokkos_kernels/bond_softening.hpp"
@@ -35,21 +37,37 @@ void set_u(Fields& f, const std::function<double(GO, int)>& u) {
   f.in.u_col = to_device("test::u_col", u_col);
 }
 
-// The tangent rows of `law` against the central difference of its secant forces.
-void check_tangent_rows(const pd::SofteningLaw& law) {
-  Fields f{make_problem(9, 7, 6, 2.0, true, left_half), {}, {}, {}};
+// The half-PD grid with its rows and stretch input, and a history of its bonds.
+void make_fields(Fields& f, pd::BondHistory& history) {
   Problem3D& p = f.p;
-  const GridDesc& g = p.grid;
-  p.in.families.factor = pd::bond_factors(g, p.own.first, p.in.families, MaterialZones{}, 0.0, {}, true);
-  const pd::BondHistory history = pd::make_bond_history(p.in.families);
+  p.in.families.factor = pd::bond_factors(p.grid, p.own.first, p.in.families, MaterialZones{}, 0.0, {}, true);
+  history = pd::make_bond_history(p.in.families);
   f.rows = assemble_coupled_rows(p.in);
   f.ghosts = to_host_vector(f.rows.columns.ghosts);
-  f.in.grid = g;
+  f.in.grid = p.grid;
   f.in.n0 = p.own.first;
   f.in.families = p.in.families;
   f.in.stencil = p.in.stencil;
   f.in.regions = p.in.regions;
   f.in.columns = f.rows.columns;
+}
+
+// The linearised stretch of bond (a, b) under u, by hand.
+double hand_stretch(const GridDesc& g, GO a, GO b, const std::function<double(GO, int)>& u) {
+  const double d[3] = {g.x(b) - g.x(a), g.y(b) - g.y(a), g.z(b) - g.z(a)};
+  const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  double s = 0;
+  for (int c = 0; c < 3; ++c) s += d[c] * (u(b, c) - u(a, c));
+  return s / r2;
+}
+
+// The tangent rows of `law` against the central difference of its secant forces.
+void check_tangent_rows(const pd::SofteningLaw& law) {
+  Fields f{make_problem(9, 7, 6, 2.0, true, left_half), {}, {}, {}};
+  Problem3D& p = f.p;
+  const GridDesc& g = p.grid;
+  pd::BondHistory history;
+  make_fields(f, history);
   // Two fields with stretches of order 1e-3 that vary from bond to bond: the first
   // sets kappa (a commit), the second is where the tangent is taken, so that some
   // bonds unload from kappa, some soften further, some are broken, some elastic.
@@ -160,6 +178,68 @@ TEST(BondSoftening, AGrownRegionCarriesTheHistoryOfItsOldBonds) {
   const pd::BondHistory h = pd::carry_bond_history(from, old, to);
   EXPECT_EQ(to_host_vector(h.kappa), (std::vector<double>{1e-3, 2e-3, 0.0, 0.0, 0.0}));
   EXPECT_EQ(to_host_vector(h.base), (std::vector<double>{1.0, 0.2, 1.0, 0.9, 1.0}));
+}
+
+// Where the bonds stand against their loading surface, max(kappa, s_peak), after a
+// commit at u1, by brute force over the families: the bonds at or past it (and past
+// the peak) at u2, and how far along du the first of the others reaches it.
+TEST(BondSoftening, LoadingReachIsTheFirstBondToReachItsSurfaceAlongADirection) {
+  const pd::SofteningLaw law{3e-4, 1.2e-3};
+  Fields f{make_problem(9, 7, 6, 2.0, true, left_half), {}, {}, {}};
+  Problem3D& p = f.p;
+  const GridDesc& g = p.grid;
+  pd::BondHistory history;
+  make_fields(f, history);
+  auto u1 = [&](GO n, int c) { return 1e-3 * (c == 0 ? g.x(n) + 0.3 * std::sin(7 * g.y(n)) : 0.4 * g.y(n) * g.z(n)); };
+  auto u2 = [&](GO n, int c) { return 0.9 * u1(n, c) + 1e-4 * std::cos(2.0 * double(n) + double(c)); };
+  auto du = [&](GO n, int c) { return 1e-3 * std::sin(1.0 + 3.0 * double(n) + double(c)); };
+  set_u(f, u1);
+  pd::set_softening_factors(f.in, law, history, pd::SofteningFactor::Commit);
+  const auto kappa = to_host_vector(history.kappa);
+  const auto off = to_host_vector(p.in.families.offsets);
+  const auto nbr = to_host_vector(p.in.families.neighbor);
+  const double overshoot = 1e-6;
+  const auto du_col = [&] {
+    Fields d = f;
+    set_u(d, du);
+    return d.in.u_col;
+  }();
+  const auto by_hand = [&](const std::function<double(GO, int)>& u) {
+    pd::LoadingReach h{0, std::numeric_limits<double>::infinity()};
+    for (GO n = 0; n < p.own.count; ++n)
+      for (size_t q = off[size_t(n)]; q < off[size_t(n) + 1]; ++q) {
+        const GO a = p.own.first + n, b = nbr[q];
+        if (!p.region[size_t(b)] || kappa[q] >= law.s_final) continue;
+        const double s = hand_stretch(g, a, b, u), sv = hand_stretch(g, a, b, du);
+        if (s >= kappa[q] && s > law.s_peak) ++h.loading;
+        if (sv > 0) h.reach = std::min(h.reach, ((1 + overshoot) * std::max(kappa[q], law.s_peak) - s) / sv);
+      }
+    return h;
+  };
+  // At u2 some bonds are past their surface (a reach <= 0: the first is there already).
+  const pd::LoadingReach at_u2 = by_hand(u2);
+  set_u(f, u2);
+  const pd::LoadingReach along = pd::loading_reach(f.in, du_col, law, history, overshoot);
+  EXPECT_EQ(along.loading, at_u2.loading);
+  EXPECT_NEAR(along.reach, at_u2.reach, 1e-9 * std::fabs(at_u2.reach));
+  EXPECT_LE(along.reach, 0.0);
+  const long long all = sum_over_ranks(at_u2.loading, MPI_COMM_WORLD);
+  EXPECT_GT(all, 10);  // the field has bonds on both sides of their surface
+  EXPECT_GT(sum_over_ranks((long long)kappa.size(), MPI_COMM_WORLD), 2 * all);
+  // Without a direction: the count alone.
+  const pd::LoadingReach count = pd::loading_reach(f.in, {}, law, history, overshoot);
+  EXPECT_EQ(count.loading, at_u2.loading);
+  EXPECT_EQ(count.reach, std::numeric_limits<double>::infinity());
+  // At half of u1 every bond is inside its surface: none loads, and the reach along du
+  // is positive, the first bond there just past its surface.
+  auto half = [&](GO n, int c) { return 0.5 * u1(n, c); };
+  const pd::LoadingReach inside = by_hand(half);
+  set_u(f, half);
+  const pd::LoadingReach in_kernel = pd::loading_reach(f.in, du_col, law, history, overshoot);
+  EXPECT_EQ(in_kernel.loading, 0);
+  EXPECT_EQ(inside.loading, 0);
+  EXPECT_GT(in_kernel.reach, 0.0);
+  EXPECT_NEAR(in_kernel.reach, inside.reach, 1e-9 * inside.reach);
 }
 
 TEST(BondSoftening, TangentRowsAreTheDerivativeOfTheSecantForces) { check_tangent_rows(pd::SofteningLaw{3e-4, 1.2e-3}); }

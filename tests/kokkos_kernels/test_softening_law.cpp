@@ -101,5 +101,24 @@ TEST(SofteningLaw, BilinearBranchHasItsKinkWhereGivenAndTheBrittleBondsWork) {
   EXPECT_THROW(pd::peak_stretch_for_ratio(s0, 1.0), KernelError);
 }
 
+// The loading tangent (the dissipation-controlled step's predictor) is the
+// one-sided derivative of the force in the direction of further stretch: at a
+// committed state (s = kappa past the peak) the branch's slope by a forward
+// difference, where tangent() takes the secant; everywhere else it is tangent().
+TEST(SofteningLaw, LoadingTangentAtAJustCommittedStretchIsTheBranchsSlope) {
+  const double s0 = 1.0e-3, sp = 2.5e-4, h = 1e-10;
+  for (const pd::SofteningLaw& law : {pd::softening_law(s0, sp), pd::softening_law(s0, sp, {2.0 / 9.0, 1.0 / 3.0})}) {
+    for (double k : {5e-4, 1.2e-3, 3e-3}) {
+      const double forward = (law.force(k + h, k) - law.force(k, k)) / h;  // kappa follows s past k
+      EXPECT_NEAR(law.loading_tangent(k, k), forward, 1e-6) << "kappa = s = " << k;
+      EXPECT_LT(law.loading_tangent(k, k), 0.0);
+      EXPECT_EQ(law.tangent(k, k), law.secant(k));  // tangent() unloads at s = kappa
+      for (double s : {0.5 * k, k + 1e-5, 2 * k})   // off kappa both agree
+        EXPECT_EQ(law.loading_tangent(s, k), law.tangent(s, k)) << "s = " << s << ", kappa = " << k;
+    }
+    EXPECT_EQ(law.loading_tangent(1e-4, 1e-4), 1.0);  // below the peak: elastic
+  }
+}
+
 }  // namespace
 }  // namespace fempd
