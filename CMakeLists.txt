@@ -53,6 +53,7 @@ add_library(fempd_lib STATIC
   src/app/fracture_output.cpp
   src/app/load_stepping.cpp
   src/app/softening_step.cpp
+  src/app/dissipation_step.cpp
   src/app/run_scene.cpp
   src/bc/boundary_conditions.cpp
   src/bc/node_selection.cpp

@@ -7,7 +7,8 @@ displacement of the load point, the energy, and the Newton solver's counts.
 
 GRIP is the prescribed displacement at load factor 1 (the history's load_measure is
 the grip force; displacement = factor x GRIP); AT the displacement at which the load
-is read (default: none)."""
+is read (default: none). Under dissipation control (fracture.softening.control) the
+row also gives its steps, halvings and held steps (benchmarks/run_dissipation_control.sh)."""
 import csv
 import json
 import os
@@ -30,6 +31,7 @@ def main():
                 break
     g0 = fr["fracture_energy"]
     soft = fr["softening"] or {}
+    control = soft.get("control") or {}
     row = {
         "label": label,
         "nodes": summary["model"]["nodes"],
@@ -42,11 +44,16 @@ def main():
         "stop": fr["stop"],
         "dissipated": fr["dissipated_energy"],
         "new_crack_area": fr["new_crack_area"],
-        "dissipated_over_G0_area": fr["dissipated_energy"] / (g0 * fr["new_crack_area"]) if fr["new_crack_area"] else "",
+        "dissipated_over_G0_area": fr["dissipated_energy"] / (g0 * fr["new_crack_area"])
+        if g0 and fr["new_crack_area"] else "",
         "newton_iterations": soft.get("newton_iterations", ""),
         "bisections": soft.get("bisections", ""),
         "relaxed_steps": soft.get("relaxed_steps", ""),
         "relaxation_rounds": soft.get("relaxation_rounds", ""),
+        "dissipation_step": control.get("dissipation", ""),
+        "dissipation_steps": control.get("steps", ""),
+        "halvings": control.get("halvings", ""),
+        "held_steps": control.get("held_load_steps", ""),
         "gmres_iterations": sum(int(r["iterations"]) for r in rows),
         "seconds": float(seconds),
     }

@@ -102,6 +102,13 @@ fempd_add_gtest(NAME test_fracture_growth RANKS 1 2 LABELS quick
 # not under the sanitizers (the kernels' own test is test_bond_softening.cpp).
 fempd_add_gtest(NAME test_fracture_softening RANKS 1 2 LABELS quick no_sanitize
   SOURCES app/test_fracture_softening.cpp)
+# Dissipation control: the snap-back chain (closed form; a second), and the coarse
+# centre-cracked plate through its drop (half a minute per rank count, so not under
+# the sanitizers).
+fempd_add_gtest(NAME test_dissipation_control RANKS 1 2 LABELS quick
+  SOURCES app/test_dissipation_control.cpp)
+fempd_add_gtest(NAME test_dissipation_control_plate RANKS 1 2 LABELS quick no_sanitize
+  SOURCES app/test_dissipation_control_plate.cpp)
 fempd_add_gtest(NAME test_state_based RANKS 1 2 3 LABELS quick
   SOURCES app/test_state_based.cpp)
 

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "app/dissipation_step.hpp"
 #include "app/softening_step.hpp"
 #include "kokkos_kernels/bond_failure.hpp"
 #include "kokkos_kernels/bond_softening.hpp"
@@ -37,6 +38,12 @@ SolverSpec round_solver(const SolverSpec& solver, double round_tolerance) {
 }
 
 namespace {
+
+// Under dissipation control the last load step ends this far (relative) past the
+// elastic limit, so that one bond is on its softening branch (strictly past its
+// peak stretch, as SofteningLaw::loading_tangent asks) for the first step of
+// dissipation to step by.
+constexpr double kElasticLimitOvershoot = 1e-9;
 
 // The smallest step between consecutive load factors, the first from 0.
 double smallest_increment(const std::vector<double>& factors) {
@@ -251,11 +258,27 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     ++out.growths;
     return added;
   };
-  for (size_t k = 0; k < factors.size() && out.stop.empty(); ++k) {
+  // fracture.softening.control: load steps up to the elastic limit (the first bond at
+  // its peak stretch; the model is linear before it, so the limit is the last elastic
+  // state scaled), then (`dissipating`) each step's load factor is the one at which
+  // it dissipates `tau` (src/app/dissipation_step.hpp): the scene's factors only bound
+  // the run.
+  const FractureSpec::Softening::Control* control =
+      softening && spec.softening->control ? &*spec.softening->control : nullptr;
+  bool dissipating = false;
+  double tau = control ? control->dissipation : 0.0;
+  const LoadPattern unit{fixed, bc.value, bc.loads};
+  for (size_t k = 0; (dissipating || k < factors.size()) && out.stop.empty(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double lambda = factors[k];
-    const DeviceView<double*> value = scaled_copy(bc.value, lambda);
-    const DeviceView<double*> loads = scaled_copy(bc.loads, lambda);
+    double lambda = dissipating ? solved_lambda : factors[k];  // dissipating: the solve finds it
+    if (control && !dissipating && have_solution && out.softening_bonds == 0) {
+      // Past the elastic limit? Then this step ends just past it (a step of
+      // dissipation needs a bond on its softening branch to step by).
+      const double peak = max_over_ranks(pd::peak_stretch_ratio(stretch, law->s_peak).breakable, comm);
+      if (peak * lambda > solved_lambda) lambda = solved_lambda / peak * (1 + kElasticLimitOvershoot);
+    }
+    DeviceView<double*> value = scaled_copy(bc.value, lambda);
+    DeviceView<double*> loads = scaled_copy(bc.loads, lambda);
     LoadStep step;
     // The potential energy of the last solve; the largest change from one solve to the next.
     double potential = 0, rise = -std::numeric_limits<double>::infinity(), first_stored = 0;
@@ -272,15 +295,27 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
     if (softening) {
       // Bonds soften: the step is one Newton solve (src/app/softening_step.hpp).
       // Newton stalls where the crack runs: bisect the increment, and at the smallest
-      // one end the step by rounds at the fixed load. Where the PD region grows, the
-      // load is solved again on the new model (no bisection then: the load is the one
-      // just solved).
+      // one end the step by rounds at the fixed load; under dissipation control take
+      // the step of the dissipation instead (src/app/dissipation_step.hpp), its
+      // dissipation halved where Newton stalls. Where the PD region grows, the load is
+      // solved again on the new model (no bisection then: the load is the one just
+      // solved).
       bool regrown = false, bisected = false;
-      do {
-        const bool smallest = regrown || !(lambda - solved_lambda > min_increment);
-        const SofteningStepReport r =
-            solve_softening_step(*softening, solver, fixed, value, loads, u, spec.max_rounds,
-                                 spec.softening->tolerance, smallest, reuse, comm);
+      // A converged state: its bonds counted, the PD region grown from it.
+      const auto converged_at = [&](const SofteningStepReport& r) {
+        have_solution = true;
+        solved_lambda = lambda;
+        step.broken_step += r.broken;
+        broken_total += r.broken;
+        out.softening_bonds = r.softening;
+        rise = 0;
+        first_stored = 0;
+        stretch.u_col = state.system->to_columns(u);
+        // Elements strained towards the peak stretch (bonds soften past it) turn PD.
+        regrown = spec.grow_pd && grow(spec.grow_pd->strain * softening->law.s_peak, step) > 0;
+        if (regrown) Kokkos::deep_copy(converged, u);  // the state to fall back on, on the new model
+      };
+      const auto count = [&](const SofteningStepReport& r) {
         out.relaxation_rounds += r.relaxation_rounds;
         if (r.relaxed) ++out.relaxed_steps;
         step.iterations += r.iterations;
@@ -288,6 +323,46 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
         step.rounds += r.newton_iterations;
         out.last_solve = r.last_solve;
         out.newton_iterations += r.newton_iterations;
+      };
+      if (dissipating) {
+        DissipationStepReport r;
+        while (true) {
+          const bool smallest = !(0.5 * tau >= control->dissipation / spec.softening->max_bisection);
+          r = solve_dissipation_step(*softening, solver, unit, u, solved_lambda, tau, spec.max_rounds,
+                                     spec.softening->tolerance, smallest, reuse, comm);
+          count(r.step);
+          if (r.step.converged) break;
+          Kokkos::deep_copy(u, converged);
+          restore_softening_state(*softening, u, comm);
+          if (smallest || r.step.linear_failure) {
+            out.failed = r.step.linear_failure;
+            solve_failed = true;
+            char why[120];
+            std::snprintf(why, sizeof why, "load factor %.6g, dissipating %.3g a step: ", solved_lambda, tau);
+            out.stop = why + r.step.why;
+            break;
+          }
+          tau *= 0.5;
+          ++out.dissipation_cuts;
+        }
+        if (solve_failed) break;
+        ++out.dissipation_steps;
+        if (r.held_load) ++out.dissipation_held_steps;
+        lambda = r.load_factor;
+        step.load_factor = lambda;
+        value = scaled_copy(bc.value, lambda);
+        loads = scaled_copy(bc.loads, lambda);
+        // Quick steps earn back a halved dissipation (Verhoosel et al.'s rule of thumb:
+        // the step follows the Newton iterations it took).
+        if (r.step.newton_iterations <= 4) tau = std::min(2.0 * tau, control->dissipation);
+        converged_at(r.step);
+      }
+      for (bool at_load = !dissipating || regrown; at_load;) {
+        const bool smallest = regrown || !(lambda - solved_lambda > min_increment);
+        const SofteningStepReport r =
+            solve_softening_step(*softening, solver, fixed, value, loads, u, spec.max_rounds,
+                                 spec.softening->tolerance, smallest, reuse, comm);
+        count(r);
         if (!r.converged) {
           Kokkos::deep_copy(u, converged);
           restore_softening_state(*softening, u, comm);
@@ -302,28 +377,21 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
           out.stop = "load factor " + std::to_string(lambda) + ": " + r.why;
           break;
         }
-        have_solution = true;
-        solved_lambda = lambda;
-        step.broken_step += r.broken;
-        broken_total += r.broken;
-        out.softening_bonds = r.softening;
-        rise = 0;
-        first_stored = 0;
-        stretch.u_col = state.system->to_columns(u);
-        // Elements strained towards the peak stretch (bonds soften past it) turn PD.
-        regrown = spec.grow_pd && grow(spec.grow_pd->strain * softening->law.s_peak, step) > 0;
-        if (regrown) {
-          Kokkos::deep_copy(converged, u);  // the state to fall back on, on the new model
-          continue;
-        }
-        // Damage at the transition: bonds with a FEM end (which never soften) past s_peak.
-        if (!out.reached_fem &&
-            max_over_ranks(pd::peak_stretch_ratio(stretch, softening->law.s_peak).fem_end, comm) >= 1.0)
-          out.reached_fem = true, out.reached_fem_step = step.step;
-      } while (regrown);
+        converged_at(r);
+        at_load = regrown;
+      }
       if (bisected) {
         --k;  // the loop's ++k comes back to the new factor (k wraps at 0 and back: unsigned)
         continue;
+      }
+      if (solve_failed) break;
+      // Damage at the transition: bonds with a FEM end (which never soften) past s_peak.
+      if (!out.reached_fem &&
+          max_over_ranks(pd::peak_stretch_ratio(stretch, softening->law.s_peak).fem_end, comm) >= 1.0)
+        out.reached_fem = true, out.reached_fem_step = step.step;
+      if (control && !dissipating && out.softening_bonds > 0) {
+        dissipating = true;  // from the next step on
+        out.dissipation_from_step = step.step + 1;
       }
     } else {
       while (true) {
@@ -477,7 +545,20 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
                     lambda, measure / out.peak_load);
       out.stop = why;
     }
-    const bool last = !out.stop.empty() || k + 1 == factors.size();
+    if (out.stop.empty() && dissipating && step.step >= out.dissipation_from_step) {
+      char why[200];
+      if (lambda >= spec.load_factors.back())
+        std::snprintf(why, sizeof why, "the last load factor (%.6g) passed under dissipation control, at %.6g",
+                      spec.load_factors.back(), lambda);
+      else if (out.dissipation_steps >= control->steps)
+        std::snprintf(why, sizeof why,
+                      "fracture.softening.control.steps = %d dissipation-controlled steps taken, at load factor %.6g",
+                      control->steps, lambda);
+      else
+        why[0] = '\0';
+      out.stop = why;
+    }
+    const bool last = !out.stop.empty() || (!dissipating && k + 1 == factors.size());
     if (sink) sink(step, StepState{u, f, loads, reactions, fixed, last});
   }
   out.broken = broken_total;

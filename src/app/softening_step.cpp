@@ -13,10 +13,7 @@
 
 namespace fempd {
 
-namespace {
-
-// Factors for `what` at x, refilled into the rows.
-pd::SofteningCounts set_factors(const SofteningModel& m, const DeviceView<const double*>& x,
+pd::SofteningCounts refill_softening_factors(const SofteningModel& m, const DeviceView<const double*>& x,
                                 pd::SofteningFactor what, MPI_Comm comm) {
   m.stretch.u_col = m.system.to_columns(x);
   const pd::SofteningCounts counts = pd::set_softening_factors(m.stretch, m.law, m.history, what);
@@ -24,12 +21,10 @@ pd::SofteningCounts set_factors(const SofteningModel& m, const DeviceView<const 
   return counts;
 }
 
-// y = K_s(x) x, and ||loads - y|| over the free dofs relative to the larger of ||y||
-// and ||loads|| over all dofs (a body with no force left has converged).
-double secant_residual(const SofteningModel& m, const DeviceView<const double*>& x, const DeviceView<double*>& y,
+double softening_residual(const SofteningModel& m, const DeviceView<const double*>& x, const DeviceView<double*>& y,
                        const DeviceView<const std::uint8_t*>& fixed, const DeviceView<const double*>& loads,
                        MPI_Comm comm) {
-  set_factors(m, x, pd::SofteningFactor::Secant, comm);
+  refill_softening_factors(m, x, pd::SofteningFactor::Secant, comm);
   m.system.apply(x, y);
   double rr = 0, yy = 0, ll = 0;
   Kokkos::parallel_reduce(
@@ -45,6 +40,8 @@ double secant_residual(const SofteningModel& m, const DeviceView<const double*>&
   const double ref = std::sqrt(std::max(yy, ll));
   return ref > 0 ? std::sqrt(rr) / ref : 0.0;
 }
+
+namespace {
 
 // Newton iterations from u at the committed damage (the header), until the residual
 // is within tolerance (true; the damage is not committed) or they stall: no halving
@@ -64,7 +61,7 @@ bool newton(const SofteningModel& m, const SolverSpec& solver, const DeviceView<
       y_try("fempd::softening::y_try", n);
   // At the predictor the prescribed dofs may not hold their values yet (the first
   // step starts from 0), so at least one Newton solve is taken.
-  double residual = secant_residual(m, u, y, fixed, loads, comm);
+  double residual = softening_residual(m, u, y, fixed, loads, comm);
   double best_residual = residual;
   for (int it = 0, best_at = 0;; ++it) {
     if (residual < 0.5 * best_residual) best_residual = residual, best_at = it;
@@ -76,7 +73,7 @@ bool newton(const SofteningModel& m, const SolverSpec& solver, const DeviceView<
       out.residual = residual;
       return false;
     }
-    set_factors(m, u, pd::SofteningFactor::Tangent, comm);
+    refill_softening_factors(m, u, pd::SofteningFactor::Tangent, comm);
     m.system.apply(u, z);
     KokkosBlas::update(1.0, loads, 1.0, z, 0.0, b);
     KokkosBlas::axpy(-1.0, y, b);  // b = loads + K_t u - K_s u
@@ -98,13 +95,13 @@ bool newton(const SofteningModel& m, const SolverSpec& solver, const DeviceView<
     double best = std::numeric_limits<double>::infinity();
     for (double alpha = 1.0; alpha >= 1.0 / 16.0; alpha *= 0.5) {
       KokkosBlas::update(1.0, u, alpha, du, 0.0, u_try);
-      const double r = secant_residual(m, u_try, y_try, fixed, loads, comm);
+      const double r = softening_residual(m, u_try, y_try, fixed, loads, comm);
       best = std::min(best, r);
       if (r < residual) break;
     }
     if (!(best < residual)) {
       KokkosBlas::update(1.0, u, 1.0, du, 0.0, u_try);
-      best = secant_residual(m, u_try, y_try, fixed, loads, comm);
+      best = softening_residual(m, u_try, y_try, fixed, loads, comm);
     }
     Kokkos::deep_copy(u, u_try);
     Kokkos::deep_copy(y, y_try);
@@ -116,13 +113,16 @@ bool newton(const SofteningModel& m, const SolverSpec& solver, const DeviceView<
   }
 }
 
-// Commits the damage at u and ends the report of a converged step.
-void commit(const SofteningModel& m, const DeviceView<const double*>& u, MPI_Comm comm, SofteningStepReport& out) {
-  const pd::SofteningCounts committed = set_factors(m, u, pd::SofteningFactor::Commit, comm);
+}  // namespace
+
+void commit_softening(const SofteningModel& m, const DeviceView<const double*>& u, MPI_Comm comm, SofteningStepReport& out) {
+  const pd::SofteningCounts committed = refill_softening_factors(m, u, pd::SofteningFactor::Commit, comm);
   out.broken += sum_over_ranks(committed.broken, comm);
   out.softening = sum_over_ranks(committed.softening, comm);
   out.converged = true;
 }
+
+namespace {
 
 // Rounds at a fixed load, as the brittle bonds' are (src/app/load_stepping.cpp):
 // solve with the damage committed so far, commit each bond's largest stretch, repeat.
@@ -139,7 +139,7 @@ void relax(const SofteningModel& m, const SolverSpec& solver, const DeviceView<c
   out.relaxed = true;
   // The damage committed so far; after each round's commit the factors are these
   // again (the secant of the new kappa), so only a Newton retry that fails resets them.
-  set_factors(m, u, pd::SofteningFactor::History, comm);
+  refill_softening_factors(m, u, pd::SofteningFactor::History, comm);
   for (int round = 1, next_newton = 10;; ++round) {
     if (round > max_rounds) {
       out.why = std::to_string(max_rounds) + " rounds at a fixed load (fracture.max_rounds) did not reach " +
@@ -157,22 +157,22 @@ void relax(const SofteningModel& m, const SolverSpec& solver, const DeviceView<c
                 "): the body has come apart or lost its supports";
       return;
     }
-    out.residual = secant_residual(m, u, y, fixed, loads, comm);
+    out.residual = softening_residual(m, u, y, fixed, loads, comm);
     // An iterative solve that had nothing to do (its start met the solver's tolerance)
     // leaves the rounds at a fixed point: the residual is then the linear solves' floor
     // (seen at 2.4e-8 on the L-panel with solver.tolerance 1e-8), which no round lowers.
     // (A direct solve reports no iterations; its floor is round-off.)
     const bool at_floor = solver.kind == SolverSpec::Kind::Iterative && round > 1 && report.iterations == 0;
-    if (out.residual <= tolerance || at_floor) return commit(m, u, comm, out);
-    const pd::SofteningCounts committed = set_factors(m, u, pd::SofteningFactor::Commit, comm);
+    if (out.residual <= tolerance || at_floor) return commit_softening(m, u, comm, out);
+    const pd::SofteningCounts committed = refill_softening_factors(m, u, pd::SofteningFactor::Commit, comm);
     out.broken += sum_over_ranks(committed.broken, comm);
     if (round == next_newton) {
       next_newton *= 2;
       Kokkos::deep_copy(last, u);
       if (newton(m, solver, fixed, value, loads, u, max_rounds, tolerance, reuse, comm, out))
-        return commit(m, u, comm, out);
+        return commit_softening(m, u, comm, out);
       Kokkos::deep_copy(u, last);
-      set_factors(m, u, pd::SofteningFactor::History, comm);
+      refill_softening_factors(m, u, pd::SofteningFactor::History, comm);
     }
   }
 }
@@ -180,7 +180,7 @@ void relax(const SofteningModel& m, const SolverSpec& solver, const DeviceView<c
 }  // namespace
 
 void restore_softening_state(const SofteningModel& m, const DeviceView<const double*>& u, MPI_Comm comm) {
-  set_factors(m, u, pd::SofteningFactor::Secant, comm);
+  refill_softening_factors(m, u, pd::SofteningFactor::Secant, comm);
 }
 
 SofteningStepReport solve_softening_step(const SofteningModel& m, const SolverSpec& solver,
@@ -193,7 +193,7 @@ SofteningStepReport solve_softening_step(const SofteningModel& m, const SolverSp
   DeviceView<double*> u_in("fempd::softening::u_in", u.extent(0));
   Kokkos::deep_copy(u_in, u);
   if (newton(m, solver, fixed, value, loads, u, max_iterations, tolerance, reuse, comm, out)) {
-    commit(m, u, comm, out);
+    commit_softening(m, u, comm, out);
   } else if (relax_on_stall) {
     Kokkos::deep_copy(u, u_in);
     relax(m, solver, fixed, value, loads, u, max_iterations, tolerance, reuse, comm, out);

@@ -61,6 +61,22 @@ SofteningStepReport solve_softening_step(const SofteningModel& m, const SolverSp
                                          int max_iterations, double tolerance, bool relax_on_stall,
                                          PreconditionerReuse& reuse, MPI_Comm comm);
 
+// Factors for `what` at x, refilled into the rows (and m.stretch.u_col set to x's
+// columns). Collective.
+pd::SofteningCounts refill_softening_factors(const SofteningModel& m, const DeviceView<const double*>& x,
+                                pd::SofteningFactor what, MPI_Comm comm);
+
+// y = K_s(x) x, and ||loads - y|| over the free dofs relative to the larger of ||y||
+// and ||loads|| over all dofs (a body with no force left has converged). Leaves the
+// secant factors of x in the rows. Collective.
+double softening_residual(const SofteningModel& m, const DeviceView<const double*>& x, const DeviceView<double*>& y,
+                       const DeviceView<const std::uint8_t*>& fixed, const DeviceView<const double*>& loads,
+                       MPI_Comm comm);
+
+// Commits the damage at u (each bond's kappa) and ends the report of a converged
+// step: its broken and softening bonds. Collective.
+void commit_softening(const SofteningModel& m, const DeviceView<const double*>& u, MPI_Comm comm, SofteningStepReport& out);
+
 // The secant factors of the committed state at u (a converged step's u, whose
 // stretches the committed kappa bound) refilled into the rows. Collective.
 void restore_softening_state(const SofteningModel& m, const DeviceView<const double*>& u, MPI_Comm comm);

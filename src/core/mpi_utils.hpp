@@ -24,6 +24,11 @@ inline double max_over_ranks(double v, MPI_Comm comm) {
   MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
   return out;
 }
+inline double min_over_ranks(double v, MPI_Comm comm) {
+  double out = v;
+  MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MIN, comm);
+  return out;
+}
 inline long long sum_over_ranks(long long v, MPI_Comm comm) {
   long long out = v;
   MPI_Allreduce(&v, &out, 1, MPI_LONG_LONG, MPI_SUM, comm);

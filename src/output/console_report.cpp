@@ -85,6 +85,15 @@ void print_report(const Scene& scene, const RunResult& res, const std::string& o
                 "end\n",
                 law.s_peak, kink, law.s_final, res.fracture->newton_iterations, res.fracture->bisections,
                 res.fracture->relaxed_steps, res.fracture->relaxation_rounds, res.fracture->softening_bonds);
+    if (const auto& control = scene.fracture->softening->control) {
+      if (res.fracture->dissipation_from_step > 0)
+        std::printf("fracture: dissipation control from step %d: %d step(s) of at most %.3g dissipated (halved %d "
+                    "time(s) where Newton stalled; %d step(s) held the load of Newton's best iterate instead)\n",
+                    res.fracture->dissipation_from_step, res.fracture->dissipation_steps, control->dissipation,
+                    res.fracture->dissipation_cuts, res.fracture->dissipation_held_steps);
+      else
+        std::printf("fracture: dissipation control never started: no bond reached its peak stretch\n");
+    }
   }
   if (res.fracture && res.fracture->growths > 0)
     std::printf("fracture: the PD region grew %d time(s) by %lld nodes in all (fracture.grow_pd); the model "

@@ -16,6 +16,18 @@ nlohmann::ordered_json numbers_or_null(const std::vector<double>& v) {
   for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr));
   return a;
 }
+// fracture.softening.control (src/app/dissipation_step.hpp): null under load control.
+nlohmann::ordered_json control_json(const FractureSpec& spec, const FractureResult& fr) {
+  if (!spec.softening || !spec.softening->control) return nullptr;
+  const FractureSpec::Softening::Control& c = *spec.softening->control;
+  return {{"dissipation", c.dissipation},
+          {"max_steps", c.steps},
+          {"from_step", fr.dissipation_from_step > 0 ? nlohmann::ordered_json(fr.dissipation_from_step)
+                                                     : nlohmann::ordered_json(nullptr)},
+          {"steps", fr.dissipation_steps},
+          {"halvings", fr.dissipation_cuts},
+          {"held_load_steps", fr.dissipation_held_steps}};
+}
 }  // namespace
 
 nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
@@ -90,7 +102,8 @@ nlohmann::ordered_json summary_json(const Scene& scene, const RunResult& res) {
                                                           {"softening_bonds", fr.softening_bonds},
                                                           {"bisections", fr.bisections},
                                                           {"relaxed_steps", fr.relaxed_steps},
-                                                          {"relaxation_rounds", fr.relaxation_rounds}})
+                                                          {"relaxation_rounds", fr.relaxation_rounds},
+                                                          {"control", control_json(spec, fr)}})
                                                   : json(nullptr)},
                      {"round_tolerance", spec.round_tolerance > 0 ? json(spec.round_tolerance) : json(nullptr)},
                      {"loose_resolves", fr.loose_solves},

@@ -90,6 +90,14 @@ struct FractureResult {
   // fixed load (src/app/softening_step.hpp), and those rounds.
   int relaxed_steps = 0;
   long long relaxation_rounds = 0;
+  // fracture.softening.control (src/app/dissipation_step.hpp): the step (1-based) from
+  // which the load factor was the solves' (0: never), the steps so taken, the times a
+  // stalled one was retried with half the dissipation, and the steps that stalled at
+  // the smallest and held the load of Newton's best iterate instead.
+  int dissipation_from_step = 0;
+  int dissipation_steps = 0;
+  int dissipation_cuts = 0;
+  int dissipation_held_steps = 0;
   // Re-solves after a breaking round at fracture.round_tolerance, and solves that
   // continued one of them to solver.tolerance (where it could not decide, and before
   // every step's end); the largest change of a breakable bond's s / s0 that such a

@@ -145,6 +145,17 @@ struct FractureSpec {
     // A step whose Newton solve stalls is bisected while its increment exceeds the
     // scene's smallest over this.
     double max_bisection = 16;
+    // fracture.softening.control: dissipation control (src/app/dissipation_step.hpp).
+    // Once a load step dissipates `dissipation` or more (or stalls with bonds
+    // softening), every later step dissipates `dissipation`, halved where Newton
+    // stalls (down to dissipation / max_bisection) and doubled back after quick steps;
+    // the run ends past the last load factor, at complete failure, or after `steps`
+    // such steps.
+    struct Control {
+      double dissipation = 0;
+      int steps = 2000;
+    };
+    std::optional<Control> control;
   };
   std::optional<Softening> softening;
 };

@@ -479,7 +479,8 @@ std::vector<CrackSpec> read_cracks(const SceneNode& root, const Scene& scene) {
 // bond along a uniaxial stress f_t) or {ratio: k} (s_final / s_peak = k); the
 // branch's shape: linear, or bilinear with its kink at kink_stretch of the branch and
 // kink_force of the peak force (Petersson's 2/9 and 1/3 unless given); tolerance of
-// the Newton solves. Bond-based only: a state-based bond's force depends on its
+// the Newton solves; control: {dissipation: tau, steps: n}, dissipation control
+// (src/app/dissipation_step.hpp). Bond-based only: a state-based bond's force depends on its
 // neighbours' through the dilatation, and its tangent is not a factor per bond
 // (kokkos_kernels/bond_softening.hpp).
 FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene, const FractureSpec& spec) {
@@ -545,6 +546,24 @@ FractureSpec::Softening read_softening(const SceneNode& node, const Scene& scene
   if (!(soft.tolerance > 0 && soft.tolerance < 1))
     throw Error("scene key 'fracture.softening.tolerance': must lie in (0, 1), got " +
                 format_number(soft.tolerance));
+  if (const auto control = node.optional_child("control")) {
+    if (!control->is_map() || !control->has("dissipation"))
+      throw Error("scene key 'fracture.softening.control': must be a map with 'dissipation' (the energy each "
+                  "load step dissipates once the crack grows), e.g. {dissipation: 1e-5}");
+    FractureSpec::Softening::Control c;
+    c.dissipation = control->number("dissipation");
+    if (!(c.dissipation > 0) || !std::isfinite(c.dissipation))
+      throw Error("scene key 'fracture.softening.control.dissipation': the energy a step dissipates; must be a "
+                  "positive number, got " + format_number(c.dissipation));
+    if (control->has("steps")) {
+      const long long steps = control->integer("steps");
+      if (steps < 1 || steps > 100000)
+        throw Error("scene key 'fracture.softening.control.steps': the most dissipation-controlled steps; must be "
+                    "between 1 and 100000, got " + std::to_string(steps));
+      c.steps = int(steps);
+    }
+    soft.control = c;
+  }
   return soft;
 }
 

@@ -95,7 +95,7 @@ material: {E: 1, nu: 0.3333333333333333}
 regions: {pd: [{x: [0.5, 1.5], y: [0, 1]}]}
 peridynamics: {m: 2}
 fracture: {critical_stretch: 0.01, load_steps: 2, softening: {ratio: 4, tolerance: 1e-7, max_bisection: 8,
-            shape: bilinear, kink_stretch: 0.3, kink_force: 0.4}}
+            shape: bilinear, kink_stretch: 0.3, kink_force: 0.4, control: {dissipation: 1e-6, steps: 50}}}
 job: {type: static, constraints: [{segment: [[0, 0], [0, 1]], u: 0, v: 0}, {segment: [[2, 0], [2, 1]], u: 0.02}]}
 )");
   scenes.push_back(R"(

@@ -342,6 +342,15 @@ TEST(SceneLoader, SofteningTakesItsPeakStretchFromTheStrengthOrTheRatio) {
   EXPECT_DOUBLE_EQ(d.s_final, 0.0025 + 0.05);
   EXPECT_DOUBLE_EQ(d.s_kink, 0.0025 + 0.025);
   EXPECT_DOUBLE_EQ(d.f_kink, 0.0025 / 4);
+  // Load control unless fracture.softening.control says otherwise.
+  EXPECT_FALSE(testkit::scene_from(kFracture2d, o).fracture->softening->control);
+  o.overrides = {"fracture.softening={ratio: 4, control: {dissipation: 3e-6}}"};
+  const auto control = testkit::scene_from(kFracture2d, o).fracture->softening->control;
+  ASSERT_TRUE(control);
+  EXPECT_EQ(control->dissipation, 3e-6);
+  EXPECT_EQ(control->steps, 2000);
+  o.overrides = {"fracture.softening={ratio: 4, control: {dissipation: 1, steps: 7}}"};
+  EXPECT_EQ(testkit::scene_from(kFracture2d, o).fracture->softening->control->steps, 7);
 }
 
 // `fracture.dissipation_ratio: measured` takes the R of the scene's lattice from the
@@ -533,6 +542,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"softening_shape", kFracture2d, {"fracture.softening={ratio: 4, shape: exponential}"}, "'fracture.softening.shape': must be 'linear' or 'bilinear', got 'exponential'"},
         BadScene{"softening_kink_linear", kFracture2d, {"fracture.softening={ratio: 4, kink_force: 0.5}"}, "'fracture.softening.kink_force': a kink belongs to a bilinear branch; add shape: bilinear"},
         BadScene{"softening_kink_stretch", kFracture2d, {"fracture.softening={ratio: 4, shape: bilinear, kink_stretch: 1}"}, "'fracture.softening.kink_stretch': where the kink lies on the softening branch, as a fraction of the way from the peak stretch to the stretch that breaks the bond; must lie in (0, 1), got 1"},
+        BadScene{"softening_control_not_map", kFracture2d, {"fracture.softening={ratio: 4, control: dissipation}"}, "'fracture.softening.control': must be a map with 'dissipation'"},
+        BadScene{"softening_control_no_dissipation", kFracture2d, {"fracture.softening={ratio: 4, control: {steps: 5}}"}, "'fracture.softening.control': must be a map with 'dissipation'"},
+        BadScene{"softening_control_dissipation", kFracture2d, {"fracture.softening={ratio: 4, control: {dissipation: -1}}"}, "'fracture.softening.control.dissipation': the energy a step dissipates; must be a positive number, got -1"},
+        BadScene{"softening_control_steps", kFracture2d, {"fracture.softening={ratio: 4, control: {dissipation: 1, steps: 0}}"}, "'fracture.softening.control.steps': the most dissipation-controlled steps; must be between 1 and 100000, got 0"},
+        BadScene{"softening_control_unknown", kFracture2d, {"fracture.softening={ratio: 4, control: {dissipation: 1, step: 3}}"}, "unknown scene key 'fracture.softening.control.step' (did you mean 'steps'?)"},
         BadScene{"softening_kink_force", kFracture2d, {"fracture.softening={ratio: 4, shape: bilinear, kink_force: 0}"}, "'fracture.softening.kink_force': the force at the kink over the peak force; must lie in (0, 1), got 0"},
         BadScene{"softening_round_tolerance", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.round_tolerance=1e-6"}, "'fracture.round_tolerance': softening bonds take Newton solves"},
         BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
