@@ -110,6 +110,7 @@ bool to_loading_surface(Step& s, const DeviceView<double*>& u, double& lambda, I
                      s.comm);
   if (!(t < std::numeric_limits<double>::infinity())) {
     s.out.step.why = "no bond reaches its loading surface as the load grows, so no step dissipates anything";
+    s.out.no_dissipation = true;
     return false;
   }
   KokkosBlas::axpy(t, v, u);
@@ -240,7 +241,7 @@ DissipationStepReport solve_dissipation_step(const SofteningModel& m, const Solv
   DeviceView<double*> u_start("fempd::dissipation::u_start", relax_on_stall ? u.extent(0) : 0);
   if (relax_on_stall) Kokkos::deep_copy(u_start, u);
   bool converged = newton(s, u, lambda, max_iterations, now);
-  if (!converged && relax_on_stall) {
+  if (!converged && relax_on_stall && !out.no_dissipation) {
     // Newton cycles between branch sets at the smallest dissipation: the step is then
     // the load-controlled one to Newton's best load factor (solve_softening_step, its
     // rounds at a fixed load included: src/app/softening_step.hpp), from the start.

@@ -58,6 +58,7 @@ struct DissipationStepReport {
   double load_factor = 0;    // the one the step found
   double dissipated = 0;     // D of the step (tau to the tolerance when converged, unless held_load)
   bool held_load = false;    // Newton stalled, and the step was the load-controlled one to its best load factor
+  bool no_dissipation = false;  // no bond can reach its loading surface: no step dissipates anything
 };
 
 // From the converged state u at load factor lambda_0 (its damage committed), the

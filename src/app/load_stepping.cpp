@@ -334,7 +334,7 @@ FractureResult run_load_steps(const Scene& scene, const SteppedModel& state, con
           if (r.step.converged) break;
           Kokkos::deep_copy(u, converged);
           restore_softening_state(*softening, u, comm);
-          if (smallest || r.step.linear_failure) {
+          if (smallest || r.step.linear_failure || r.no_dissipation) {
             out.failed = r.step.linear_failure;
             solve_failed = true;
             char why[120];
