@@ -692,6 +692,13 @@ std::optional<FractureSpec> read_fracture(const SceneNode& root, const Scene& sc
     spec.grow_pd = grow;
   }
   if (const auto soft = f->optional_child("softening")) spec.softening = read_softening(*soft, scene, spec);
+  // Not yet: a region grown at the elastic limit can hold bonds already past their
+  // peak, and the first step of dissipation from it jumped far (the L-panel:
+  // docs/fracture.md, "Dissipation control").
+  if (spec.softening && spec.softening->control && spec.grow_pd)
+    throw Error("scene key 'fracture.softening.control': not with fracture.grow_pd yet (the first step of "
+                "dissipation after the region grows is not controlled); give the PD region as boxes, or use "
+                "load steps");
   spec.failure_fraction = f->number_or("failure_fraction", spec.failure_fraction);
   if (!(spec.failure_fraction > 0 && spec.failure_fraction < 1))
     throw Error("scene key 'fracture.failure_fraction': must lie in (0, 1), got " +

@@ -547,6 +547,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"softening_control_dissipation", kFracture2d, {"fracture.softening={ratio: 4, control: {dissipation: -1}}"}, "'fracture.softening.control.dissipation': the energy a step dissipates; must be a positive number, got -1"},
         BadScene{"softening_control_steps", kFracture2d, {"fracture.softening={ratio: 4, control: {dissipation: 1, steps: 0}}"}, "'fracture.softening.control.steps': the most dissipation-controlled steps; must be between 1 and 100000, got 0"},
         BadScene{"softening_control_unknown", kFracture2d, {"fracture.softening={ratio: 4, control: {dissipation: 1, step: 3}}"}, "unknown scene key 'fracture.softening.control.step' (did you mean 'steps'?)"},
+        BadScene{"softening_control_grow_pd", kFracture2d, {"fracture.softening={ratio: 4, control: {dissipation: 1}}", "fracture.grow_pd={strain: 0.5}"}, "'fracture.softening.control': not with fracture.grow_pd yet"},
         BadScene{"softening_kink_force", kFracture2d, {"fracture.softening={ratio: 4, shape: bilinear, kink_force: 0}"}, "'fracture.softening.kink_force': the force at the kink over the peak force; must lie in (0, 1), got 0"},
         BadScene{"softening_round_tolerance", kFracture2d, {"fracture.softening={ratio: 4}", "fracture.round_tolerance=1e-6"}, "'fracture.round_tolerance': softening bonds take Newton solves"},
         BadScene{"fracture_ratio_large", replace(kFracture, "critical_stretch: 0.01", "fracture_energy: 1"), {"fracture.dissipation_ratio=11"}, "must lie in (0, 10], got 11"},
