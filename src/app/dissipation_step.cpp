@@ -29,6 +29,15 @@ double prescribed_work(const SofteningModel& m, const LoadPattern& unit, const D
   return dot(unit.value, scratch, comm);
 }
 
+// A state's load factor and its two conjugates (the header).
+struct LoadConjugates {
+  double lambda = 0, q_force = 0, q_reaction = 0;
+};
+// The energy dissipated from state a to state b (the header).
+double dissipation_between(const LoadConjugates& a, const LoadConjugates& b) {
+  return 0.5 * (a.lambda * b.q_force - b.lambda * a.q_force + b.lambda * a.q_reaction - a.lambda * b.q_reaction);
+}
+
 // What an iterate is judged by: the free residual, the conjugates, D - tau.
 struct Iterate {
   double residual = 0;
@@ -56,14 +65,21 @@ struct Step {
         value_loads(dot(unit_.value, unit_.loads, comm_)), loads("fempd::dissipation::loads", n),
         value("fempd::dissipation::value", n), scratch("fempd::dissipation::scratch", n) {}
 
+  // The conjugates of the state x at lambda, kx = K x with the rows' factors.
+  LoadConjugates conjugates(const DeviceView<const double*>& x, double lambda, const DeviceView<const double*>& kx) {
+    return {lambda, dot(unit.loads, x, comm), prescribed_work(m, unit, kx, scratch, comm) - lambda * value_loads};
+  }
+  // The conjugates of x with the rows' factors (kx: scratch for K x).
+  LoadConjugates conjugates_at(const DeviceView<const double*>& x, double lambda, const DeviceView<double*>& kx) {
+    m.system.apply(x, kx);
+    return conjugates(x, lambda, kx);
+  }
   // The iterate (x, lambda) with the secant of x's damage (left in the rows; kx = K_s x).
   Iterate judge(const DeviceView<const double*>& x, double lambda, const DeviceView<double*>& kx) {
     KokkosBlas::scal(loads, lambda, unit.loads);
     Iterate it;
     it.residual = softening_residual(m, x, kx, unit.fixed, loads, comm);
-    it.at.lambda = lambda;
-    it.at.q_force = dot(unit.loads, x, comm);
-    it.at.q_reaction = prescribed_work(m, unit, kx, scratch, comm) - lambda * value_loads;
+    it.at = conjugates(x, lambda, kx);
     it.excess = dissipation_between(start, it.at) - tau;
     return it;
   }
@@ -87,8 +103,8 @@ struct Step {
 // of the first bond it reaches when it starts inside every bond's (to_loading_surface).
 constexpr double kSurfaceOvershoot = 1e-9;
 
-// A state inside every bond's loading surface (a state the rounds below left: they
-// commit damage it does not stretch to) dissipates nothing along any tangent, so no
+// A state inside every bond's loading surface (a held step's can be: its rounds at a
+// fixed load commit damage the state does not stretch to) dissipates nothing along any tangent, so no
 // linearised D - tau fixes lambda. Such a state is elastic until a bond reaches its
 // surface: it moves along the secant response v to a unit load factor, u + t v, to
 // just past the first bond's surface, dissipating nothing (the secant is the state's).
@@ -217,25 +233,14 @@ bool newton(Step& s, const DeviceView<double*>& u, double& lambda, int max_itera
 
 }  // namespace
 
-LoadConjugates load_conjugates(const SofteningModel& m, const LoadPattern& unit, const DeviceView<const double*>& u,
-                               double lambda, MPI_Comm comm) {
-  const size_t n = u.extent(0);
-  DeviceView<double*> y("fempd::dissipation::Ks_u", n), scratch("fempd::dissipation::scratch", n);
-  m.system.apply(u, y);
-  LoadConjugates c;
-  c.lambda = lambda;
-  c.q_force = dot(unit.loads, u, comm);
-  c.q_reaction = prescribed_work(m, unit, y, scratch, comm) - lambda * dot(unit.value, unit.loads, comm);
-  return c;
-}
-
 DissipationStepReport solve_dissipation_step(const SofteningModel& m, const SolverSpec& solver,
                                              const LoadPattern& unit, const DeviceView<double*>& u, double lambda_0,
                                              double dissipation, int max_iterations, double tolerance,
                                              bool relax_on_stall, PreconditionerReuse& reuse, MPI_Comm comm) {
   DissipationStepReport out;
   Step s(m, solver, unit, dissipation, tolerance, reuse, comm, out, u.extent(0));
-  s.start = load_conjugates(m, unit, u, lambda_0, comm);  // the converged state: the rows hold its secant
+  DeviceView<double*> ku("fempd::dissipation::K_u", u.extent(0));
+  s.start = s.conjugates_at(u, lambda_0, ku);  // the converged state: the rows hold its secant
   double lambda = lambda_0;
   Iterate now;
   DeviceView<double*> u_start("fempd::dissipation::u_start", relax_on_stall ? u.extent(0) : 0);
@@ -256,24 +261,20 @@ DissipationStepReport solve_dissipation_step(const SofteningModel& m, const Solv
     KokkosBlas::scal(value, lambda, unit.value);
     const SofteningStepReport fixed_load = solve_softening_step(m, solver, unit.fixed, value, loads, u, max_iterations,
                                                                 tolerance, true, reuse, comm);
-    SofteningStepReport& step = out.step;
-    step.converged = fixed_load.converged;
-    step.linear_failure = fixed_load.linear_failure;
-    step.newton_iterations += fixed_load.newton_iterations;
-    step.relaxed = true;
-    step.relaxation_rounds += fixed_load.relaxation_rounds;
-    step.iterations += fixed_load.iterations;
-    step.setups += fixed_load.setups;
-    step.residual = fixed_load.residual;
-    step.broken = fixed_load.broken;
-    step.softening = fixed_load.softening;
-    step.last_solve = fixed_load.last_solve;
-    step.why = fixed_load.converged ? std::string() : why + "; then at the fixed load factor " +
-                                                          std::to_string(lambda) + ": " + fixed_load.why;
+    // The held step's report, with the stalled Newton solve's work counted in.
+    const SofteningStepReport stalled = out.step;
+    out.step = fixed_load;
+    out.step.newton_iterations += stalled.newton_iterations;
+    out.step.iterations += stalled.iterations;
+    out.step.setups += stalled.setups;
+    out.step.relaxed = true;
+    out.step.why = fixed_load.converged ? std::string()
+                                        : why + "; then at the fixed load factor " + std::to_string(lambda) + ": " +
+                                              fixed_load.why;
     out.load_factor = lambda;
     if (fixed_load.converged) {
       out.held_load = true;
-      out.dissipated = dissipation_between(s.start, load_conjugates(m, unit, u, lambda, comm));
+      out.dissipated = dissipation_between(s.start, s.conjugates_at(u, lambda, ku));
     }
     return out;
   }

@@ -34,25 +34,11 @@
 
 namespace fempd {
 
-// A state's load factor and its two conjugates (above).
-struct LoadConjugates {
-  double lambda = 0, q_force = 0, q_reaction = 0;
-};
-// The energy dissipated from state a to state b (above).
-inline double dissipation_between(const LoadConjugates& a, const LoadConjugates& b) {
-  return 0.5 * (a.lambda * b.q_force - b.lambda * a.q_force + b.lambda * a.q_reaction - a.lambda * b.q_reaction);
-}
 // The unit load pattern: forces f^ and prescribed values g^ (load factor 1).
 struct LoadPattern {
   DeviceView<const std::uint8_t*> fixed;
   DeviceView<const double*> value, loads;
 };
-// The conjugates of the state u at load factor lambda, with the rows' current factors
-// (the secant of u's damage: restore_softening_state or a converged step leaves
-// them). Collective.
-LoadConjugates load_conjugates(const SofteningModel& m, const LoadPattern& unit, const DeviceView<const double*>& u,
-                               double lambda, MPI_Comm comm);
-
 struct DissipationStepReport {
   SofteningStepReport step;  // converged, Newton iterations, solves, broken and softening bonds, why not
   double load_factor = 0;    // the one the step found
